@@ -1,0 +1,3 @@
+add_executable(dwmpc main.cpp model_commands.cpp)
+target_link_libraries(dwmpc PRIVATE dwmpc_core dwmpc_mujoco CLI11::CLI11 spdlog::spdlog)
+install(TARGETS dwmpc EXPORT dwmpcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

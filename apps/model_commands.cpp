@@ -1,0 +1,150 @@
+#include "model_commands.hpp"
+
+#include <dwmpc/model/mjcf_writer.hpp>
+#include <dwmpc/model/model_error.hpp>
+#include <dwmpc/model/urdf_loader.hpp>
+#include <dwmpc/mujoco/model_check.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace dwmpc::app {
+
+namespace {
+
+struct UrdfArgs {
+  std::string path;
+  std::string root;
+  std::string base = "auto";
+  std::vector<std::string> keep;
+};
+
+void addUrdfArgs(CLI::App* cmd, UrdfArgs& a) {
+  cmd->add_option("urdf", a.path, "URDF file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--root", a.root, "Root link (default: the URDF's root)");
+  cmd->add_option("--base", a.base, "Base type")->check(CLI::IsMember({"auto", "floating", "fixed"}));
+  cmd->add_option("--joints", a.keep, "Moving joints to keep (default: all; the rest are locked at 0)")
+      ->delimiter(',');
+}
+
+UrdfOptions toOptions(const UrdfArgs& a) {
+  UrdfOptions o;
+  o.root_link = a.root;
+  o.base = a.base == "floating" ? BaseChoice::Floating : a.base == "fixed" ? BaseChoice::Fixed : BaseChoice::Auto;
+  o.keep_joints = a.keep;
+  return o;
+}
+
+std::string limit(double x) {
+  if (std::abs(x) >= 1e19) return "inf";
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+void printInfo(const UrdfArgs& args) {
+  const RobotModel model = loadUrdf(args.path, toOptions(args));
+  std::printf("model %s (%s)\n", model.name.c_str(), model.source.c_str());
+  std::printf("base: %s   nq = %d   nv = %d   joints = %d   bodies = %zu   total mass = %.4f kg\n",
+              model.base == BaseType::Floating ? "floating" : "fixed", model.nq, model.nv, model.nj,
+              model.bodies.size(), model.totalMass());
+  std::printf("\n%-4s %-28s %-10s %-12s %-12s %-10s %-10s\n", "idx", "joint", "type", "lower", "upper", "effort",
+              "velocity");
+  for (std::size_t i = 1; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    std::printf("%-4d %-28s %-10s %-12s %-12s %-10s %-10s\n", b.idx_v, b.joint_name.c_str(),
+                b.joint_type == JointType::Revolute ? "revolute" : "prismatic", limit(b.lower).c_str(),
+                limit(b.upper).c_str(), limit(b.effort).c_str(), limit(b.velocity).c_str());
+  }
+  std::printf("\n%-28s %-28s %s\n", "frame", "on body", "leaf");
+  for (const auto& f : model.frames)
+    std::printf("%-28s %-28s %s\n", f.name.c_str(), model.bodies[f.body].name.c_str(), f.leaf ? "yes" : "");
+}
+
+int runCheck(const UrdfArgs& args, ModelCheckOptions opts, bool json) {
+  const ModelCheckResult r = checkModel(args.path, toOptions(args), opts);
+  const bool ok = r.passed();
+  if (json) {
+    std::printf(
+        "{\"urdf\": \"%s\", \"samples\": %d, \"nq\": %d, \"nv\": %d, \"mass_matrix\": %.3e, \"bias\": %.3e, "
+        "\"jacobian\": %.3e, \"kinematics\": %.3e, \"step_dx\": %.3e, \"step_du\": %.3e, \"dynamics_bound\": %.1e, "
+        "\"derivative_bound\": %.1e, \"passed\": %s}\n",
+        args.path.c_str(), r.samples, r.nq, r.nv, r.mass_matrix, r.bias, r.jacobian, r.kinematics, r.step_dx,
+        r.step_du, r.dynamics_bound, r.derivative_bound, ok ? "true" : "false");
+  } else {
+    std::printf("model check of %s: %d samples, nq = %d, nv = %d, %zu contact frames\n", args.path.c_str(),
+                r.samples, r.nq, r.nv, r.contact_frames.size());
+    auto row = [](const char* what, double e, double bound, const char* against) {
+      std::printf("  %-26s %10.3e  (bound %.0e, against %s)  %s\n", what, e, bound, against,
+                  e <= bound ? "ok" : "FAIL");
+    };
+    row("mass matrix M", r.mass_matrix, r.dynamics_bound, "MuJoCo mj_fullM");
+    row("bias b", r.bias, r.dynamics_bound, "MuJoCo qfrc_bias");
+    row("frame Jacobians", r.jacobian, r.dynamics_bound, "MuJoCo mj_jac");
+    row("frame placements", r.kinematics, r.dynamics_bound, "MuJoCo site_xpos/xmat");
+    row("step d/dx", r.step_dx, r.derivative_bound, "central differences");
+    row("step d/du", r.step_du, r.derivative_bound, "central differences");
+    std::printf("%s\n", ok ? "PASSED" : "FAILED");
+  }
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+void addModelCommands(CLI::App& app) {
+  CLI::App* model = app.add_subcommand("model", "Inspect and validate robot models");
+  model->require_subcommand(1);
+
+  auto info_args = std::make_shared<UrdfArgs>();
+  CLI::App* info = model->add_subcommand("info", "Print coordinates, joints with limits, frames and mass");
+  addUrdfArgs(info, *info_args);
+  info->callback([info_args] { printInfo(*info_args); });
+
+  auto check_args = std::make_shared<UrdfArgs>();
+  auto check_opts = std::make_shared<ModelCheckOptions>();
+  auto json = std::make_shared<bool>(false);
+  CLI::App* check = model->add_subcommand(
+      "check", "Compare M, b, frame Jacobians and placements with MuJoCo at random states, and the step "
+               "derivatives with central finite differences; exits 1 when a bound is exceeded");
+  addUrdfArgs(check, *check_args);
+  check->add_option("--samples", check_opts->samples, "Random states")->check(CLI::PositiveNumber)->capture_default_str();
+  check->add_option("--seed", check_opts->seed, "Random seed")->capture_default_str();
+  check->add_option("--contacts", check_opts->contact_frames, "Contact frames for the step (default: leaf links)")
+      ->delimiter(',');
+  check->add_option("--derivative-samples", check_opts->derivative_samples,
+                    "States at which derivatives are checked (default: all)");
+  check->add_flag("--json", *json, "Print one JSON object");
+  check->callback([check_args, check_opts, json] {
+    const int code = runCheck(*check_args, *check_opts, *json);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+
+  auto mjcf_args = std::make_shared<UrdfArgs>();
+  auto mjcf_opts = std::make_shared<MjcfOptions>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* mjcf = model->add_subcommand("mjcf", "Write the MuJoCo model: free joint, floor, foot spheres, motors");
+  addUrdfArgs(mjcf, *mjcf_args);
+  mjcf->add_option("-o,--output", *out, "Output file (default: standard output)");
+  mjcf->add_option("--feet", mjcf_opts->foot_frames, "Links that get a contact sphere")->delimiter(',');
+  mjcf->add_option("--foot-radius", mjcf_opts->foot_radius, "Contact sphere radius [m]")->capture_default_str();
+  mjcf->add_option("--friction", mjcf_opts->foot_friction, "Foot and floor friction")->capture_default_str();
+  mjcf->add_option("--timestep", mjcf_opts->timestep, "Physics time step [s]")->capture_default_str();
+  mjcf->callback([mjcf_args, mjcf_opts, out] {
+    mjcf_opts->urdf = toOptions(*mjcf_args);
+    const std::string text = mjcfFromUrdf(mjcf_args->path, *mjcf_opts);
+    if (out->empty()) {
+      std::cout << text;
+    } else {
+      std::ofstream f(*out);
+      if (!f) throw ModelError("cannot write '" + *out + "'");
+      f << text;
+    }
+  });
+}
+
+}  // namespace dwmpc::app

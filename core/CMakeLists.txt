@@ -1,0 +1,34 @@
+# dwmpc_core: robot model, rigid-body algorithms and their derivatives, model files.
+add_library(dwmpc_core SHARED
+  src/util_strings.cpp
+  src/model/robot_model.cpp
+  src/model/robot_data.cpp
+  src/model/urdf_tree.cpp
+  src/model/urdf_loader.cpp
+  src/model/mjcf_writer.cpp
+  src/algorithms/kinematics.cpp
+  src/algorithms/rnea.cpp
+  src/algorithms/crba.cpp
+  src/algorithms/forward_dynamics.cpp
+  src/algorithms/rnea_derivatives.cpp
+  src/algorithms/euler_step.cpp
+)
+add_library(dwmpc::core ALIAS dwmpc_core)
+set_target_properties(dwmpc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME dwmpc_core)
+target_include_directories(dwmpc_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(dwmpc_core PUBLIC Eigen3::Eigen PRIVATE spdlog::spdlog ${urdfdom_LIBRARIES})
+target_include_directories(dwmpc_core PRIVATE ${urdfdom_INCLUDE_DIRS})
+
+# dwmpc_mujoco: comparisons against MuJoCo (model check); the simulator lives here later.
+add_library(dwmpc_mujoco SHARED src/mujoco/model_check.cpp)
+add_library(dwmpc::mujoco ALIAS dwmpc_mujoco)
+set_target_properties(dwmpc_mujoco PROPERTIES EXPORT_NAME mujoco OUTPUT_NAME dwmpc_mujoco)
+target_link_libraries(dwmpc_mujoco PUBLIC dwmpc_core PRIVATE mujoco::mujoco spdlog::spdlog)
+
+install(TARGETS dwmpc_core dwmpc_mujoco EXPORT dwmpcTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,53 @@
+#pragma once
+// Semi-implicit Euler step of a whole robot or of one subsystem, and its exact Jacobians.
+//
+//   v+ = v + dt a,   q+ = q (+) dt v+
+//
+// The system's own accelerations a_D solve the rows D of
+//   M(q) a + b(q, v) - Jc(q)^T lambda = S tau
+// while the other coordinates' accelerations a_O are parameters. D = every coordinate
+// is the whole-body step; D = floating base + one leg pair is the paper's subsystem, with
+// the whole-body M and b at the full configuration and the other joints' state held
+// fixed. One code path serves both, so the centralised problem is the one-subsystem case.
+
+#include <dwmpc/model/robot_data.hpp>
+
+namespace dwmpc {
+
+class EulerStep {
+ public:
+  /// own_joints: indices 0..nj-1 of the joints this system owns (empty: all joints);
+  /// own_contacts: indices into contact_frames whose forces it owns (empty: all).
+  EulerStep(const RobotModel& model, std::vector<int> contact_frames,
+            std::vector<int> own_joints = {}, std::vector<int> own_contacts = {});
+
+  /// q (nq) and v (nv) are full; tau holds the own joints' torques; lambda all contacts'
+  /// forces (3 per contact, world frame; the others' act as parameters); a_other (nv)
+  /// the other coordinates' accelerations (own entries ignored; empty means zero).
+  void compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau,
+               const VecX& lambda, const VecX& a_other, double dt, bool with_derivatives);
+
+  int ndof() const { return static_cast<int>(dofs_.size()); }
+  int nu() const { return static_cast<int>(own_joints_.size() + 3 * own_contacts_.size()); }
+  const std::vector<int>& dofs() const { return dofs_; }
+  const std::vector<int>& ownJoints() const { return own_joints_; }
+  const std::vector<int>& ownContacts() const { return own_contacts_; }
+  const std::vector<int>& contactFrames() const { return contact_frames_; }
+
+  const VecX& qNext() const { return q_next_; }  // full nq; others advanced with their a_other
+  const VecX& vNext() const { return v_next_; }  // full nv
+  const VecX& acceleration() const { return a_; }  // full nv
+  /// d(dq+, v+)/d(dq, v) over the own coordinates (tangent space), 2 ndof x 2 ndof.
+  const MatX& Fx() const { return Fx_; }
+  /// d(dq+, v+)/d(tau_own, lambda_own), 2 ndof x nu.
+  const MatX& Fu() const { return Fu_; }
+
+ private:
+  const RobotModel& model_;
+  std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_;
+  VecX q_next_, v_next_, a_, rhs_;
+  MatX M_dd_, Jc_, dtau_, da_, Fx_, Fu_;
+  Eigen::LLT<MatX> llt_;
+};
+
+}  // namespace dwmpc

@@ -1,0 +1,31 @@
+#pragma once
+// MJCF for MuJoCo generated from a URDF: MuJoCo's own URDF import makes a fixed base and
+// reads meshes, so the simulator model is written here instead. One MuJoCo body per URDF
+// link, fixed ones welded without a joint (so MuJoCo's dynamics check our merging of
+// fixed joints independently; fusestatic stays off because MuJoCo's fusing loses about
+// 1e-8 of precision), one site per link, a free joint on a floating root, and
+// optionally a floor, foot contact spheres and torque motors with the URDF's limits.
+
+#include <dwmpc/model/urdf_loader.hpp>
+
+#include <string>
+#include <vector>
+
+namespace dwmpc {
+
+struct MjcfOptions {
+  UrdfOptions urdf;
+  bool floor = true;
+  std::vector<std::string> foot_frames;  // links that get a contact sphere
+  double foot_radius = 0.02;
+  double foot_friction = 1.0;
+  bool motors = true;  // torque motors, ctrlrange = +-effort where the URDF gives one
+  double timestep = 0.001;
+};
+
+/// MJCF text for the URDF file at urdf_path. Throws ModelError like loadUrdf.
+std::string mjcfFromUrdf(const std::string& urdf_path, const MjcfOptions& options = {});
+std::string mjcfFromUrdfString(const std::string& xml, const std::string& source,
+                               const MjcfOptions& options = {});
+
+}  // namespace dwmpc

@@ -1,0 +1,14 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace dwmpc {
+
+/// Edit distance, for "did you mean" suggestions.
+std::size_t editDistance(const std::string& a, const std::string& b);
+
+/// Up to `count` candidates closest to `name`, formatted as "'a', 'b'".
+std::string closestNames(const std::string& name, const std::vector<std::string>& candidates,
+                         std::size_t count = 3);
+
+}  // namespace dwmpc

@@ -1,0 +1,113 @@
+#include <dwmpc/algorithms/crba.hpp>
+#include <dwmpc/algorithms/euler_step.hpp>
+#include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/algorithms/rnea.hpp>
+#include <dwmpc/algorithms/rnea_derivatives.hpp>
+#include <dwmpc/model/model_error.hpp>
+
+#include <numeric>
+
+namespace dwmpc {
+
+EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames,
+                     std::vector<int> own_joints, std::vector<int> own_contacts)
+    : model_(model),
+      contact_frames_(std::move(contact_frames)),
+      own_joints_(std::move(own_joints)),
+      own_contacts_(std::move(own_contacts)) {
+  if (own_joints_.empty()) {
+    own_joints_.resize(model.nj);
+    std::iota(own_joints_.begin(), own_joints_.end(), 0);
+  }
+  if (own_contacts_.empty()) {
+    own_contacts_.resize(contact_frames_.size());
+    std::iota(own_contacts_.begin(), own_contacts_.end(), 0);
+  }
+  for (int j : own_joints_)
+    if (j < 0 || j >= model.nj) throw ModelError(model.source + ": joint index out of range in subsystem");
+  for (int c : own_contacts_)
+    if (c < 0 || c >= static_cast<int>(contact_frames_.size()))
+      throw ModelError(model.source + ": contact index out of range in subsystem");
+  for (int k = 0; k < model.nbase_v; ++k) dofs_.push_back(k);
+  for (int j : own_joints_) dofs_.push_back(model.nbase_v + j);
+  const int n = ndof();
+  q_next_ = VecX::Zero(model.nq);
+  v_next_ = VecX::Zero(model.nv);
+  a_ = VecX::Zero(model.nv);
+  rhs_ = VecX::Zero(n);
+  M_dd_ = MatX::Zero(n, n);
+  Jc_ = MatX::Zero(3 * contact_frames_.size(), model.nv);
+  dtau_ = MatX::Zero(n, 2 * n + nu());
+  da_ = MatX::Zero(n, 2 * n + nu());
+  Fx_ = MatX::Zero(2 * n, 2 * n);
+  Fu_ = MatX::Zero(2 * n, nu());
+  llt_ = Eigen::LLT<MatX>(n);
+}
+
+void EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau,
+                        const VecX& lambda, const VecX& a_other, double dt, bool with_derivatives) {
+  const int n = ndof();
+  const int nbv = model_.nbase_v;
+  forwardKinematics(model_, data, q, v);
+  detail::crbaPass(model_, data);
+
+  // Own accelerations from the own rows, the others' accelerations as parameters.
+  if (a_other.size() == model_.nv) a_ = a_other; else a_.setZero();
+  for (int d : dofs_) a_[d] = 0.0;
+  detail::rneaPass(model_, data, v, a_, contact_frames_, lambda);
+  for (int i = 0; i < n; ++i) {
+    rhs_[i] = -data.tau[dofs_[i]];
+    for (int jj = 0; jj < n; ++jj) M_dd_(i, jj) = data.M(dofs_[i], dofs_[jj]);
+  }
+  for (std::size_t j = 0; j < own_joints_.size(); ++j) rhs_[nbv + j] += tau[j];
+  llt_.compute(M_dd_);
+  llt_.solveInPlace(rhs_);
+  for (int i = 0; i < n; ++i) a_[dofs_[i]] = rhs_[i];
+
+  v_next_ = v + dt * a_;
+  q_next_ = model_.integrate(q, dt * v_next_);
+  if (!with_derivatives) return;
+
+  // Inverse-dynamics derivatives at the true accelerations, own columns only.
+  detail::rneaPass(model_, data, v, a_, contact_frames_, lambda);
+  for (int k : dofs_) detail::rneaDerivativeColumn(model_, data, k, contact_frames_, lambda);
+  contactJacobian(model_, data, contact_frames_, Jc_);
+
+  // da/d(q, v, tau, lambda) = M_DD^-1 [-dID/dq, -dID/dv, S, Jc^T] on the own rows.
+  dtau_.setZero();
+  for (int i = 0; i < n; ++i) {
+    for (int jj = 0; jj < n; ++jj) {
+      dtau_(i, jj) = -data.dtau_dq(dofs_[i], dofs_[jj]);
+      dtau_(i, n + jj) = -data.dtau_dv(dofs_[i], dofs_[jj]);
+    }
+  }
+  for (std::size_t j = 0; j < own_joints_.size(); ++j) dtau_(nbv + j, 2 * n + j) = 1.0;
+  const int c0 = 2 * n + static_cast<int>(own_joints_.size());
+  for (std::size_t c = 0; c < own_contacts_.size(); ++c)
+    for (int i = 0; i < n; ++i)
+      for (int r = 0; r < 3; ++r) dtau_(i, c0 + 3 * c + r) = Jc_(3 * own_contacts_[c] + r, dofs_[i]);
+  da_ = dtau_;
+  llt_.solveInPlace(da_);
+
+  // v+ = v + dt a
+  auto dv_dq = Fx_.block(n, 0, n, n);
+  auto dv_dv = Fx_.block(n, n, n, n);
+  dv_dq = dt * da_.leftCols(n);
+  dv_dv = dt * da_.middleCols(n, n);
+  dv_dv.diagonal().array() += 1.0;
+  Fu_.bottomRows(n) = dt * da_.rightCols(nu());
+
+  // q+ = q (+) dt v+: identity on R^n coordinates, SO(3) Jacobians on the base rotation.
+  Fx_.topRows(n) = dt * Fx_.bottomRows(n);
+  Fu_.topRows(n) = dt * Fu_.bottomRows(n);
+  if (nbv > 0) {
+    const Vec3 w = dt * v_next_.segment<3>(3);
+    const Mat3 Jr = rightJacobianSO3(w);
+    Fx_.block(3, 0, 3, 2 * n) = (Jr * Fx_.block(3, 0, 3, 2 * n)).eval();
+    Fu_.block(3, 0, 3, nu()) = (Jr * Fu_.block(3, 0, 3, nu())).eval();
+    Fx_.block<3, 3>(3, 3) += expSO3(w).transpose() - Mat3::Identity();
+  }
+  for (int i = 0; i < n; ++i) Fx_(i, i) += 1.0;
+}
+
+}  // namespace dwmpc

@@ -1,0 +1,118 @@
+// Derivation (world frame, see spatial.hpp for conventions). Moving coordinate k by
+// eps along its world twist s moves the subtree of k rigidly. With vp, ap the twist and
+// acceleration of the frame the joint group of k hangs from, for each body i of the
+// subtree (w = v_i - vp, alpha = a_i - ap):
+//   d S_j   = s x S_j                    (j in the group of k or below)
+//   d I_i   = s x* I_i - I_i s x
+//   d v_i   = s x w
+//   d a_i   = s x alpha - (s x vp) x w
+//   d fext  = (0, (velocity of the contact point under s) x lambda)
+// Differentiating v_i with respect to the rate of coordinate k instead:
+//   d v_i = s,  d a_i = s x w + vj x s   (vj: twist right after joint group k)
+// Bodies outside the subtree do not move; subtree wrenches of the ancestors change by
+// the change of the whole subtree's wrench.
+
+#include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/algorithms/rnea.hpp>
+#include <dwmpc/algorithms/rnea_derivatives.hpp>
+
+namespace dwmpc {
+
+namespace {
+
+struct ParentMotion {
+  Vec6 vp, ap, vj;
+};
+
+ParentMotion parentMotion(const RobotModel& model, const RobotData& data, int k) {
+  const int b = model.dof_body[k];
+  if (b > 0) {
+    const int p = model.bodies[b].parent;
+    return {data.ov[p], data.oa[p], data.ov[b]};
+  }
+  if (k < 3) return {Vec6::Zero(), data.a_world, data.v_base_translation};
+  return {data.v_base_translation, data.a_base_translation, data.ov[0]};
+}
+
+template <typename Column>
+void writeRows(const RobotModel& model, const RobotData& data, int k, bool with_subspace_change,
+               Column&& out) {
+  const int b = model.dof_body[k];
+  const int g = model.dof_group_start[k];
+  const auto s = data.S.col(k);
+  for (int j = 0; j < model.nv; ++j) {
+    const int bj = model.dof_body[j];
+    const auto Sj = data.S.col(j);
+    if (model.isAncestorOrSelf(b, bj)) {
+      double val = Sj.dot(data.dF[bj]);
+      if (with_subspace_change && j >= g) val += motionCross(s, Sj).dot(data.F[bj]);
+      out[j] = val;
+    } else if (model.isAncestorOrSelf(bj, b)) {
+      out[j] = Sj.dot(data.dF[b]);
+    } else {
+      out[j] = 0.0;
+    }
+  }
+}
+
+void accumulateSubtree(const RobotModel& model, RobotData& data, int b) {
+  for (int i = model.bodies[b].subtree_end - 1; i > b; --i)
+    data.dF[model.bodies[i].parent] += data.dF[i];
+}
+
+}  // namespace
+
+namespace detail {
+
+void rneaDerivativeColumn(const RobotModel& model, RobotData& data, int k,
+                          const std::vector<int>& contact_frames, const VecX& lambda) {
+  const Vec6 s = data.S.col(k);
+  const int b = model.dof_body[k];
+  const int end = model.bodies[b].subtree_end;
+  const ParentMotion pm = parentMotion(model, data, k);
+  const Vec6 s_vp = motionCross(s, pm.vp);
+  const Vec6 s_ap = motionCross(s, pm.ap);
+
+  // d/dq_k
+  for (int i = b; i < end; ++i) {
+    const Mat6& I = data.oI[i];
+    const Vec6 w = data.ov[i] - pm.vp;
+    const Vec6 dv = motionCross(s, w);
+    const Vec6 Ia = I * data.oa[i];
+    Vec6 df = forceCross(s, Ia) - I * (s_ap + motionCross(s_vp, w)) + forceCross(dv, data.h[i]) +
+              forceCross(data.ov[i], forceCross(s, data.h[i]) - I * s_vp);
+    for (std::size_t c = 0; c < contact_frames.size(); ++c) {
+      if (model.frames[contact_frames[c]].body != i) continue;
+      const Vec3 dp = pointVelocity(s, data.contact_points[c]);
+      df.tail<3>() -= dp.cross(lambda.segment<3>(3 * c));
+    }
+    data.dF[i] = df;
+  }
+  accumulateSubtree(model, data, b);
+  writeRows(model, data, k, true, data.dtau_dq.col(k));
+
+  // d/dv_k
+  for (int i = b; i < end; ++i) {
+    const Mat6& I = data.oI[i];
+    const Vec6 da = motionCross(s, data.ov[i] - pm.vp) + motionCross(pm.vj, s);
+    data.dF[i] = I * da + forceCross(s, data.h[i]) + forceCross(data.ov[i], I * s);
+  }
+  accumulateSubtree(model, data, b);
+  writeRows(model, data, k, false, data.dtau_dv.col(k));
+}
+
+}  // namespace detail
+
+void rneaDerivatives(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v,
+                     const VecX& a, const std::vector<int>& contact_frames, const VecX& lambda,
+                     const std::vector<int>& columns) {
+  forwardKinematics(model, data, q, v);
+  detail::rneaPass(model, data, v, a, contact_frames, lambda);
+  if (columns.empty()) {
+    for (int k = 0; k < model.nv; ++k) detail::rneaDerivativeColumn(model, data, k, contact_frames, lambda);
+  } else {
+    for (int k : columns) detail::rneaDerivativeColumn(model, data, k, contact_frames, lambda);
+  }
+}
+
+}  // namespace dwmpc

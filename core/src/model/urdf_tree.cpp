@@ -1,0 +1,172 @@
+#include "urdf_tree.hpp"
+
+#include <dwmpc/model/model_error.hpp>
+#include <dwmpc/util/strings.hpp>
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+namespace dwmpc::detail {
+
+namespace {
+
+/// Collects urdfdom's console_bridge messages so that they reach our error message
+/// instead of stderr.
+class CapturingOutput : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+  }
+  std::vector<std::string> messages;
+};
+
+struct LinkGraph {
+  std::map<std::string, TiXmlElement*> links;
+  std::map<std::string, std::string> parent_of;               // child link -> parent link
+  std::map<std::string, std::vector<std::string>> children;   // parent link -> child links
+  std::map<std::string, TiXmlElement*> joint_of_child;        // child link -> joint element
+};
+
+LinkGraph readGraph(TiXmlElement* robot) {
+  LinkGraph g;
+  for (auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link"))
+    if (const char* n = e->Attribute("name")) g.links[n] = e;
+  for (auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    auto* p = e->FirstChildElement("parent");
+    auto* c = e->FirstChildElement("child");
+    const char* pn = p ? p->Attribute("link") : nullptr;
+    const char* cn = c ? c->Attribute("link") : nullptr;
+    if (!pn || !cn) continue;  // urdfdom reports it with the joint's name
+    g.parent_of[cn] = pn;
+    g.children[pn].push_back(cn);
+    g.joint_of_child[cn] = e;
+  }
+  return g;
+}
+
+std::set<std::string> subtreeOf(const LinkGraph& g, const std::string& root) {
+  std::set<std::string> out;
+  std::function<void(const std::string&)> visit = [&](const std::string& l) {
+    if (!out.insert(l).second) return;
+    auto it = g.children.find(l);
+    if (it != g.children.end())
+      for (const auto& c : it->second) visit(c);
+  };
+  visit(root);
+  return out;
+}
+
+std::vector<std::string> keysOf(const std::map<std::string, TiXmlElement*>& m) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : m) out.push_back(k);
+  return out;
+}
+
+}  // namespace
+
+std::string readTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError("cannot open " + what + " file '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+UrdfTree parseUrdfTree(const std::string& xml, const std::string& source, const UrdfOptions& options) {
+  UrdfTree tree;
+  tree.source = source;
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error())
+    throw ModelError(source + ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol()) +
+                     ": malformed XML: " + doc.ErrorDesc());
+  TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw ModelError(source + ": no <robot> element: not a URDF file");
+
+  // Choose the root and drop every link that is not below it.
+  const LinkGraph g = readGraph(robot);
+  if (g.links.empty()) throw ModelError(source + ": <robot> has no <link> element");
+  std::string root = options.root_link;
+  if (!root.empty()) {
+    if (!g.links.count(root))
+      throw ModelError(source + ": root link '" + root + "' not found (closest: " +
+                       closestNames(root, keysOf(g.links)) + ")");
+  } else {
+    std::vector<std::string> roots, stray;
+    for (const auto& [name, e] : g.links) {
+      if (g.parent_of.count(name)) continue;
+      (g.children.count(name) ? roots : stray).push_back(name);
+    }
+    if (roots.size() > 1) {
+      std::string list;
+      for (const auto& r : roots) list += (list.empty() ? "'" : ", '") + r + "'";
+      throw ModelError(source + ": several root links (" + list + "); name one as the root link");
+    }
+    root = roots.empty() ? (stray.empty() ? g.links.begin()->first : stray.front()) : roots.front();
+  }
+  const std::set<std::string> keep = subtreeOf(g, root);
+  for (const auto& [name, e] : g.links) {
+    if (keep.count(name)) continue;
+    tree.warnings.push_back(source + ": ignoring link '" + name + "', which is not connected below the root link '" + root + "'");
+    robot->RemoveChild(e);
+  }
+  for (const auto& [child, e] : g.joint_of_child) {
+    if (keep.count(child) && child != root) continue;
+    robot->RemoveChild(e);
+  }
+
+  TiXmlPrinter printer;
+  doc.Accept(&printer);
+  CapturingOutput capture;
+  console_bridge::useOutputHandler(&capture);
+  try {
+    tree.model = urdf::parseURDF(printer.Str());
+  } catch (const std::exception& e) {
+    capture.messages.push_back(e.what());
+    tree.model.reset();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!tree.model) {
+    std::string why;
+    for (const auto& m : capture.messages) why += (why.empty() ? "" : "; ") + m;
+    throw ModelError(source + ": invalid URDF: " + (why.empty() ? "urdfdom rejected it" : why));
+  }
+  for (const auto& m : capture.messages) tree.warnings.push_back(source + ": " + m);
+  return tree;
+}
+
+Transform toTransform(const urdf::Pose& pose) {
+  Transform t;
+  t.p = Vec3(pose.position.x, pose.position.y, pose.position.z);
+  Quat q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+  t.R = q.normalized().toRotationMatrix();
+  return t;
+}
+
+bool isMovingJoint(const urdf::Joint& joint) { return joint.type != urdf::Joint::FIXED; }
+
+bool isKeptJoint(const urdf::Joint& joint, const UrdfOptions& options) {
+  if (!isMovingJoint(joint)) return false;
+  if (options.keep_joints.empty()) return !options.locked_positions.count(joint.name);
+  for (const auto& n : options.keep_joints)
+    if (n == joint.name) return true;
+  return false;
+}
+
+Transform jointMotion(const urdf::Joint& joint, double q) {
+  Transform t;
+  const Vec3 axis = Vec3(joint.axis.x, joint.axis.y, joint.axis.z).normalized();
+  if (joint.type == urdf::Joint::PRISMATIC)
+    t.p = axis * q;
+  else if (joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS)
+    t.R = Eigen::AngleAxisd(q, axis).toRotationMatrix();
+  return t;
+}
+
+}  // namespace dwmpc::detail

@@ -1,0 +1,28 @@
+#pragma once
+// Private to core: the URDF parsed by urdfdom after the loader's clean-up (stray roots
+// dropped, root chosen), shared by the model loader and the MJCF writer.
+
+#include <dwmpc/model/urdf_loader.hpp>
+
+#include <urdf_world/types.h>
+#include <urdf_model/model.h>
+
+namespace dwmpc::detail {
+
+struct UrdfTree {
+  urdf::ModelInterfaceSharedPtr model;
+  std::string source;
+  std::vector<std::string> warnings;
+};
+
+std::string readTextFile(const std::string& path, const std::string& what);
+UrdfTree parseUrdfTree(const std::string& xml, const std::string& source, const UrdfOptions& options);
+
+Transform toTransform(const urdf::Pose& pose);
+bool isMovingJoint(const urdf::Joint& joint);
+/// Whether a moving joint is kept (true) or locked by the options.
+bool isKeptJoint(const urdf::Joint& joint, const UrdfOptions& options);
+/// The joint's motion at position q (rotation or translation along its axis).
+Transform jointMotion(const urdf::Joint& joint, double q);
+
+}  // namespace dwmpc::detail

@@ -1,0 +1,198 @@
+#include <dwmpc/algorithms/crba.hpp>
+#include <dwmpc/algorithms/euler_step.hpp>
+#include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/algorithms/rnea.hpp>
+#include <dwmpc/model/mjcf_writer.hpp>
+#include <dwmpc/model/model_error.hpp>
+#include <dwmpc/mujoco/model_check.hpp>
+
+#include <mujoco/mujoco.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <unistd.h>
+
+namespace dwmpc {
+
+namespace {
+
+double relativeError(const MatX& ours, const MatX& ref) {
+  const double scale = ref.cwiseAbs().maxCoeff();
+  return (ours - ref).cwiseAbs().maxCoeff() / std::max(scale, 1e-300);
+}
+
+struct MjModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct MjDataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+
+std::unique_ptr<mjModel, MjModelDeleter> loadMujoco(const std::string& mjcf, const std::string& source) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("dwmpc_check_" + std::to_string(::getpid()) + ".xml");
+  {
+    std::ofstream out(path);
+    out << mjcf;
+  }
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  std::filesystem::remove(path);
+  if (!m) throw ModelError(source + ": MuJoCo rejected the generated MJCF: " + error);
+  return std::unique_ptr<mjModel, MjModelDeleter>(m);
+}
+
+/// Finite-difference oracle of the semi-implicit Euler step in the tangent space.
+void finiteDifferenceStep(const RobotModel& model, RobotData& data, EulerStep& step, const VecX& q,
+                          const VecX& v, const VecX& tau, const VecX& lambda, double dt, MatX& Fx, MatX& Fu) {
+  const int nv = model.nv;
+  const double h = 1e-5;
+  const VecX none;
+  auto eval = [&](const VecX& qq, const VecX& vv, const VecX& tt, const VecX& ll, VecX& qn, VecX& vn) {
+    step.compute(data, qq, vv, tt, ll, none, dt, false);
+    qn = step.qNext();
+    vn = step.vNext();
+  };
+  VecX qp, vp, qm, vm;
+  Fx.resize(2 * nv, 2 * nv);
+  Fu.resize(2 * nv, step.nu());
+  for (int i = 0; i < 2 * nv; ++i) {
+    VecX e = VecX::Zero(nv);
+    e[i % nv] = h;
+    if (i < nv) {
+      eval(model.integrate(q, e), v, tau, lambda, qp, vp);
+      eval(model.integrate(q, -e), v, tau, lambda, qm, vm);
+    } else {
+      eval(q, v + e, tau, lambda, qp, vp);
+      eval(q, v - e, tau, lambda, qm, vm);
+    }
+    Fx.col(i) << model.difference(qm, qp) / (2 * h), (vp - vm) / (2 * h);
+  }
+  for (int i = 0; i < step.nu(); ++i) {
+    VecX tp = tau, tm = tau, lp = lambda, lm = lambda;
+    if (i < tau.size()) {
+      tp[i] += h;
+      tm[i] -= h;
+    } else {
+      lp[i - tau.size()] += h;
+      lm[i - tau.size()] -= h;
+    }
+    eval(q, v, tp, lp, qp, vp);
+    eval(q, v, tm, lm, qm, vm);
+    Fu.col(i) << model.difference(qm, qp) / (2 * h), (vp - vm) / (2 * h);
+  }
+}
+
+}  // namespace
+
+bool ModelCheckResult::passed() const {
+  return mass_matrix <= dynamics_bound && bias <= dynamics_bound && jacobian <= dynamics_bound &&
+         kinematics <= dynamics_bound && step_dx <= derivative_bound && step_du <= derivative_bound;
+}
+
+ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urdf, const ModelCheckOptions& options) {
+  const RobotModel model = loadUrdf(urdf_path, urdf);
+  MjcfOptions mjcf_options;
+  mjcf_options.urdf = urdf;
+  mjcf_options.floor = false;
+  mjcf_options.motors = false;
+  const auto m = loadMujoco(mjcfFromUrdf(urdf_path, mjcf_options), urdf_path);
+  std::unique_ptr<mjData, MjDataDeleter> d(mj_makeData(m.get()));
+  if (m->nv != model.nv || m->nq != model.nq)
+    throw ModelError(urdf_path + ": MuJoCo built nq=" + std::to_string(m->nq) + ", nv=" + std::to_string(m->nv) +
+                     " but dwmpc has nq=" + std::to_string(model.nq) + ", nv=" + std::to_string(model.nv));
+
+  // Our coordinate -> MuJoCo's, matched by joint name.
+  std::vector<int> qmap(model.nq), vmap(model.nv);
+  for (int k = 0; k < model.nbase_q; ++k) qmap[k] = k;
+  for (int k = 0; k < model.nbase_v; ++k) vmap[k] = k;
+  for (int i = 1; i < static_cast<int>(model.bodies.size()); ++i) {
+    const int jid = mj_name2id(m.get(), mjOBJ_JOINT, model.bodies[i].joint_name.c_str());
+    if (jid < 0) throw ModelError(urdf_path + ": joint '" + model.bodies[i].joint_name + "' missing in MuJoCo");
+    qmap[model.bodies[i].idx_q] = m->jnt_qposadr[jid];
+    vmap[model.bodies[i].idx_v] = m->jnt_dofadr[jid];
+  }
+  std::vector<int> sites(model.frames.size());
+  for (std::size_t f = 0; f < model.frames.size(); ++f) {
+    sites[f] = mj_name2id(m.get(), mjOBJ_SITE, model.frames[f].name.c_str());
+    if (sites[f] < 0) throw ModelError(urdf_path + ": frame '" + model.frames[f].name + "' missing in MuJoCo");
+  }
+
+  std::vector<int> contacts;
+  ModelCheckResult r;
+  if (options.contact_frames.empty()) {
+    for (std::size_t f = 0; f < model.frames.size(); ++f)
+      if (model.frames[f].leaf && model.frames[f].body != 0) contacts.push_back(static_cast<int>(f));
+  } else {
+    for (const auto& name : options.contact_frames) contacts.push_back(model.frameId(name));
+  }
+  for (int c : contacts) r.contact_frames.push_back(model.frames[c].name);
+
+  RobotData data(model);
+  EulerStep step(model, contacts);
+  std::mt19937 rng(options.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  MatX Mmj(model.nv, model.nv), Mours(model.nv, model.nv), J(6, model.nv), Jmj(6, model.nv);
+  std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv), dense(m->nv * m->nv);
+  const int deriv_samples = options.derivative_samples < 0 ? options.samples : options.derivative_samples;
+
+  for (int s = 0; s < options.samples; ++s) {
+    const VecX q = model.randomConfiguration(rng);
+    VecX v(model.nv);
+    for (int k = 0; k < model.nv; ++k) v[k] = normal(rng);
+    for (int k = 0; k < model.nq; ++k) d->qpos[qmap[k]] = q[k];
+    for (int k = 0; k < model.nv; ++k) d->qvel[vmap[k]] = v[k];
+    mj_forward(m.get(), d.get());
+
+    mj_fullM(m.get(), dense.data(), d->qM);
+    for (int a = 0; a < model.nv; ++a)
+      for (int b = 0; b < model.nv; ++b) Mmj(a, b) = dense[vmap[a] * m->nv + vmap[b]];
+    Mours = crba(model, data, q);
+    r.mass_matrix = std::max(r.mass_matrix, relativeError(Mours, Mmj));
+
+    VecX bmj(model.nv);
+    for (int a = 0; a < model.nv; ++a) bmj[a] = d->qfrc_bias[vmap[a]];
+    r.bias = std::max(r.bias, relativeError(bias(model, data, q, v), bmj));
+
+    forwardKinematics(model, data, q);
+    for (std::size_t f = 0; f < model.frames.size(); ++f) {
+      const Transform X = framePlacement(model, data, static_cast<int>(f));
+      MatX pose(3, 4), pose_mj(3, 4);
+      pose << X.R, X.p;
+      for (int a = 0; a < 3; ++a) {
+        pose_mj(a, 3) = d->site_xpos[3 * sites[f] + a];
+        for (int b = 0; b < 3; ++b) pose_mj(a, b) = d->site_xmat[9 * sites[f] + 3 * a + b];
+      }
+      r.kinematics = std::max(r.kinematics, relativeError(pose, pose_mj));
+      frameJacobian(model, data, static_cast<int>(f), J);
+      mj_jac(m.get(), d.get(), jacp.data(), jacr.data(), d->site_xpos + 3 * sites[f], m->site_bodyid[sites[f]]);
+      for (int k = 0; k < model.nv; ++k)
+        for (int a = 0; a < 3; ++a) {
+          Jmj(a, k) = jacp[a * m->nv + vmap[k]];
+          Jmj(3 + a, k) = jacr[a * m->nv + vmap[k]];
+        }
+      if (Jmj.cwiseAbs().maxCoeff() > 0.0) r.jacobian = std::max(r.jacobian, relativeError(J, Jmj));
+    }
+
+    if (s < deriv_samples) {
+      VecX tau(model.nj), lambda(3 * contacts.size());
+      for (int j = 0; j < model.nj; ++j) tau[j] = normal(rng) * std::min(model.bodies[j + 1].effort, 10.0);
+      for (int k = 0; k < lambda.size(); ++k) lambda[k] = normal(rng) * 20.0;
+      step.compute(data, q, v, tau, lambda, VecX(), options.dt, true);
+      const MatX Fx = step.Fx(), Fu = step.Fu();
+      MatX Fx_fd, Fu_fd;
+      finiteDifferenceStep(model, data, step, q, v, tau, lambda, options.dt, Fx_fd, Fu_fd);
+      r.step_dx = std::max(r.step_dx, relativeError(Fx, Fx_fd));
+      if (Fu.size() > 0) r.step_du = std::max(r.step_du, relativeError(Fu, Fu_fd));
+    }
+  }
+  r.samples = options.samples;
+  r.nq = model.nq;
+  r.nv = model.nv;
+  r.dynamics_bound = options.dynamics_bound;
+  r.derivative_bound = options.derivative_bound;
+  return r;
+}
+
+}  // namespace dwmpc
