@@ -1,1 +1,3 @@
-
+add_executable(bench_dynamics bench_dynamics.cpp)
+target_link_libraries(bench_dynamics PRIVATE dwmpc_core benchmark::benchmark)
+target_compile_definitions(bench_dynamics PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -5,6 +5,7 @@
 #include <dwmpc/algorithms/rnea_derivatives.hpp>
 #include <dwmpc/model/model_error.hpp>
 
+#include <algorithm>
 #include <numeric>
 
 namespace dwmpc {
@@ -37,8 +38,10 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames,
   rhs_ = VecX::Zero(n);
   M_dd_ = MatX::Zero(n, n);
   Jc_ = MatX::Zero(3 * contact_frames_.size(), model.nv);
-  dtau_ = MatX::Zero(n, 2 * n + nu());
+  dtau_ = MatX::Zero(n, 2 * n + 3 * own_contacts_.size());
   da_ = MatX::Zero(n, 2 * n + nu());
+  Minv_ = MatX::Zero(n, n);
+  rot_rows_ = MatX::Zero(3, std::max(2 * n, nu()));
   Fx_ = MatX::Zero(2 * n, 2 * n);
   Fu_ = MatX::Zero(2 * n, nu());
   llt_ = Eigen::LLT<MatX>(n);
@@ -74,20 +77,22 @@ void EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
   contactJacobian(model_, data, contact_frames_, Jc_);
 
   // da/d(q, v, tau, lambda) = M_DD^-1 [-dID/dq, -dID/dv, S, Jc^T] on the own rows.
-  dtau_.setZero();
+  // M_DD^-1 is formed once: the torque columns are its columns, the rest one product
+  // (faster than a blocked triangular solve with this many right-hand sides).
+  const int nt = static_cast<int>(own_joints_.size());
   for (int i = 0; i < n; ++i) {
     for (int jj = 0; jj < n; ++jj) {
       dtau_(i, jj) = -data.dtau_dq(dofs_[i], dofs_[jj]);
       dtau_(i, n + jj) = -data.dtau_dv(dofs_[i], dofs_[jj]);
     }
   }
-  for (std::size_t j = 0; j < own_joints_.size(); ++j) dtau_(nbv + j, 2 * n + j) = 1.0;
-  const int c0 = 2 * n + static_cast<int>(own_joints_.size());
   for (std::size_t c = 0; c < own_contacts_.size(); ++c)
     for (int i = 0; i < n; ++i)
-      for (int r = 0; r < 3; ++r) dtau_(i, c0 + 3 * c + r) = Jc_(3 * own_contacts_[c] + r, dofs_[i]);
-  da_ = dtau_;
-  llt_.solveInPlace(da_);
+      for (int r = 0; r < 3; ++r) dtau_(i, 2 * n + 3 * c + r) = Jc_(3 * own_contacts_[c] + r, dofs_[i]);
+  Minv_.setIdentity();
+  llt_.solveInPlace(Minv_);
+  da_.leftCols(2 * n + 3 * own_contacts_.size()).noalias() = Minv_ * dtau_;
+  da_.rightCols(nt) = Minv_.middleCols(nbv, nt);
 
   // v+ = v + dt a
   auto dv_dq = Fx_.block(n, 0, n, n);
@@ -95,7 +100,8 @@ void EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
   dv_dq = dt * da_.leftCols(n);
   dv_dv = dt * da_.middleCols(n, n);
   dv_dv.diagonal().array() += 1.0;
-  Fu_.bottomRows(n) = dt * da_.rightCols(nu());
+  Fu_.block(n, 0, n, nt) = dt * da_.rightCols(nt);
+  Fu_.block(n, nt, n, nu() - nt) = dt * da_.middleCols(2 * n, nu() - nt);
 
   // q+ = q (+) dt v+: identity on R^n coordinates, SO(3) Jacobians on the base rotation.
   Fx_.topRows(n) = dt * Fx_.bottomRows(n);
@@ -103,8 +109,10 @@ void EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
   if (nbv > 0) {
     const Vec3 w = dt * v_next_.segment<3>(3);
     const Mat3 Jr = rightJacobianSO3(w);
-    Fx_.block(3, 0, 3, 2 * n) = (Jr * Fx_.block(3, 0, 3, 2 * n)).eval();
-    Fu_.block(3, 0, 3, nu()) = (Jr * Fu_.block(3, 0, 3, nu())).eval();
+    rot_rows_.leftCols(2 * n).noalias() = Jr * Fx_.block(3, 0, 3, 2 * n);
+    Fx_.block(3, 0, 3, 2 * n) = rot_rows_.leftCols(2 * n);
+    rot_rows_.leftCols(nu()).noalias() = Jr * Fu_.block(3, 0, 3, nu());
+    Fu_.block(3, 0, 3, nu()) = rot_rows_.leftCols(nu());
     Fx_.block<3, 3>(3, 3) += expSO3(w).transpose() - Mat3::Identity();
   }
   for (int i = 0; i < n; ++i) Fx_(i, i) += 1.0;

@@ -35,7 +35,8 @@ void rneaPass(const RobotModel& model, RobotData& data, const VecX& v, const Vec
   }
   for (int i = 0; i < nb; ++i) {
     data.h[i] = data.oI[i] * data.ov[i];
-    data.f[i] = data.oI[i] * data.oa[i] + forceCross(data.ov[i], data.h[i]) - data.fext[i];
+    data.Ia[i] = data.oI[i] * data.oa[i];
+    data.f[i] = data.Ia[i] + forceCross(data.ov[i], data.h[i]) - data.fext[i];
     data.F[i] = data.f[i];
   }
   for (int i = nb - 1; i >= 1; --i) data.F[model.bodies[i].parent] += data.F[i];

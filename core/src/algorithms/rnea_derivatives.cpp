@@ -34,24 +34,30 @@ ParentMotion parentMotion(const RobotModel& model, const RobotData& data, int k)
   return {data.v_base_translation, data.a_base_translation, data.ov[0]};
 }
 
+/// Writes column k of dtau from the subtree wrench changes in data.dF. Rows outside the
+/// subtree of k and its ancestors are zero. With a change of the motion subspace
+/// (position derivatives), (s x S_j).F = -S_j.(s x* F) is folded into the wrench.
 template <typename Column>
-void writeRows(const RobotModel& model, const RobotData& data, int k, bool with_subspace_change,
-               Column&& out) {
+void writeRows(const RobotModel& model, RobotData& data, int k, bool with_subspace_change, Column&& out) {
   const int b = model.dof_body[k];
-  const int g = model.dof_group_start[k];
   const auto s = data.S.col(k);
-  for (int j = 0; j < model.nv; ++j) {
-    const int bj = model.dof_body[j];
-    const auto Sj = data.S.col(j);
-    if (model.isAncestorOrSelf(b, bj)) {
-      double val = Sj.dot(data.dF[bj]);
-      if (with_subspace_change && j >= g) val += motionCross(s, Sj).dot(data.F[bj]);
-      out[j] = val;
-    } else if (model.isAncestorOrSelf(bj, b)) {
-      out[j] = Sj.dot(data.dF[b]);
-    } else {
-      out[j] = 0.0;
-    }
+  out.setZero();
+  const int end = model.bodies[b].subtree_end;
+  for (int i = std::max(b, 1); i < end; ++i) {
+    const int j = model.bodies[i].idx_v;
+    Vec6 w = data.dF[i];
+    if (with_subspace_change) w -= forceCross(s, data.F[i]);
+    out[j] = data.S.col(j).dot(w);
+  }
+  for (int a = b > 0 ? model.bodies[b].parent : -1; a >= 1; a = model.bodies[a].parent)
+    out[model.bodies[a].idx_v] = data.S.col(model.bodies[a].idx_v).dot(data.dF[b]);
+  if (model.nbase_v == 0) return;
+  // Base rows: the base's own subspace moves only under base rotations, and only its
+  // rotation columns move (translation columns are fixed in the world).
+  Vec6 w0 = data.dF[b];
+  for (int j = 0; j < 6; ++j) {
+    if (b == 0 && with_subspace_change && j == 3) w0 -= forceCross(s, data.F[0]);
+    out[j] = data.S.col(j).dot(w0);
   }
 }
 
@@ -73,13 +79,16 @@ void rneaDerivativeColumn(const RobotModel& model, RobotData& data, int k,
   const Vec6 s_vp = motionCross(s, pm.vp);
   const Vec6 s_ap = motionCross(s, pm.ap);
 
-  // d/dq_k
+  // d/dq_k. Translating the whole robot changes no generalised force (the physics is
+  // translation invariant: s x* F and (s x S_j).F cancel), so those columns are zero.
+  if (k < 3 && model.base == BaseType::Floating) {
+    data.dtau_dq.col(k).setZero();
+  } else {
   for (int i = b; i < end; ++i) {
     const Mat6& I = data.oI[i];
     const Vec6 w = data.ov[i] - pm.vp;
     const Vec6 dv = motionCross(s, w);
-    const Vec6 Ia = I * data.oa[i];
-    Vec6 df = forceCross(s, Ia) - I * (s_ap + motionCross(s_vp, w)) + forceCross(dv, data.h[i]) +
+    Vec6 df = forceCross(s, data.Ia[i]) - I * (s_ap + motionCross(s_vp, w)) + forceCross(dv, data.h[i]) +
               forceCross(data.ov[i], forceCross(s, data.h[i]) - I * s_vp);
     for (std::size_t c = 0; c < contact_frames.size(); ++c) {
       if (model.frames[contact_frames[c]].body != i) continue;
@@ -90,6 +99,7 @@ void rneaDerivativeColumn(const RobotModel& model, RobotData& data, int k,
   }
   accumulateSubtree(model, data, b);
   writeRows(model, data, k, true, data.dtau_dq.col(k));
+  }
 
   // d/dv_k
   for (int i = b; i < end; ++i) {

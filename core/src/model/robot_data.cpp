@@ -9,6 +9,7 @@ RobotData::RobotData(const RobotModel& model)
       ov(model.bodies.size(), Vec6::Zero()),
       oa(model.bodies.size(), Vec6::Zero()),
       h(model.bodies.size(), Vec6::Zero()),
+      Ia(model.bodies.size(), Vec6::Zero()),
       f(model.bodies.size(), Vec6::Zero()),
       F(model.bodies.size(), Vec6::Zero()),
       fext(model.bodies.size(), Vec6::Zero()),

@@ -46,7 +46,7 @@ class EulerStep {
   const RobotModel& model_;
   std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_;
   VecX q_next_, v_next_, a_, rhs_;
-  MatX M_dd_, Jc_, dtau_, da_, Fx_, Fu_;
+  MatX M_dd_, Minv_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_;
   Eigen::LLT<MatX> llt_;
 };
 

@@ -24,6 +24,7 @@ struct RobotData {
   Vec6 a_world = Vec6::Zero();             // a0 = -g: acceleration of the world frame
   Vec6 a_base_translation = Vec6::Zero();  // acceleration after the base's translation group
   std::vector<Vec6> h;     // momentum oI * ov
+  std::vector<Vec6> Ia;    // oI * oa
   std::vector<Vec6> f;     // net body wrench oI oa + ov x* h - external
   std::vector<Vec6> F;     // subtree wrench
   std::vector<Vec6> fext;  // external wrench on each body
