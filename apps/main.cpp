@@ -1,12 +1,11 @@
 // The dwmpc command line.
-#include "model_commands.hpp"
-
-#include <dwmpc/model/model_error.hpp>
-
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
+#include <dwmpc/model/model_error.hpp>
 #include <iostream>
+
+#include "model_commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"dwmpc: distributed whole-body model predictive control for legged robots"};

@@ -1,13 +1,12 @@
 #include "model_commands.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
 #include <dwmpc/model/mjcf_writer.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
 #include <dwmpc/mujoco/model_check.hpp>
-
-#include <spdlog/spdlog.h>
-
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -35,7 +34,9 @@ void addUrdfArgs(CLI::App* cmd, UrdfArgs& a) {
 UrdfOptions toOptions(const UrdfArgs& a) {
   UrdfOptions o;
   o.root_link = a.root;
-  o.base = a.base == "floating" ? BaseChoice::Floating : a.base == "fixed" ? BaseChoice::Fixed : BaseChoice::Auto;
+  o.base = a.base == "floating" ? BaseChoice::Floating
+           : a.base == "fixed"  ? BaseChoice::Fixed
+                                : BaseChoice::Auto;
   o.keep_joints = a.keep;
   return o;
 }
@@ -53,8 +54,8 @@ void printInfo(const UrdfArgs& args) {
   std::printf("base: %s   nq = %d   nv = %d   joints = %d   bodies = %zu   total mass = %.4f kg\n",
               model.base == BaseType::Floating ? "floating" : "fixed", model.nq, model.nv, model.nj,
               model.bodies.size(), model.totalMass());
-  std::printf("\n%-4s %-28s %-10s %-12s %-12s %-10s %-10s\n", "idx", "joint", "type", "lower", "upper", "effort",
-              "velocity");
+  std::printf("\n%-4s %-28s %-10s %-12s %-12s %-10s %-10s\n", "idx", "joint", "type", "lower", "upper",
+              "effort", "velocity");
   for (std::size_t i = 1; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
     std::printf("%-4d %-28s %-10s %-12s %-12s %-10s %-10s\n", b.idx_v, b.joint_name.c_str(),
@@ -72,7 +73,8 @@ int runCheck(const UrdfArgs& args, ModelCheckOptions opts, bool json) {
   if (json) {
     std::printf(
         "{\"urdf\": \"%s\", \"samples\": %d, \"nq\": %d, \"nv\": %d, \"mass_matrix\": %.3e, \"bias\": %.3e, "
-        "\"jacobian\": %.3e, \"kinematics\": %.3e, \"step_dx\": %.3e, \"step_du\": %.3e, \"dynamics_bound\": %.1e, "
+        "\"jacobian\": %.3e, \"kinematics\": %.3e, \"step_dx\": %.3e, \"step_du\": %.3e, \"dynamics_bound\": "
+        "%.1e, "
         "\"derivative_bound\": %.1e, \"passed\": %s}\n",
         args.path.c_str(), r.samples, r.nq, r.nv, r.mass_matrix, r.bias, r.jacobian, r.kinematics, r.step_dx,
         r.step_du, r.dynamics_bound, r.derivative_bound, ok ? "true" : "false");
@@ -109,12 +111,17 @@ void addModelCommands(CLI::App& app) {
   auto check_opts = std::make_shared<ModelCheckOptions>();
   auto json = std::make_shared<bool>(false);
   CLI::App* check = model->add_subcommand(
-      "check", "Compare M, b, frame Jacobians and placements with MuJoCo at random states, and the step "
-               "derivatives with central finite differences; exits 1 when a bound is exceeded");
+      "check",
+      "Compare M, b, frame Jacobians and placements with MuJoCo at random states, and the step "
+      "derivatives with central finite differences; exits 1 when a bound is exceeded");
   addUrdfArgs(check, *check_args);
-  check->add_option("--samples", check_opts->samples, "Random states")->check(CLI::PositiveNumber)->capture_default_str();
+  check->add_option("--samples", check_opts->samples, "Random states")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   check->add_option("--seed", check_opts->seed, "Random seed")->capture_default_str();
-  check->add_option("--contacts", check_opts->contact_frames, "Contact frames for the step (default: leaf links)")
+  check
+      ->add_option("--contacts", check_opts->contact_frames,
+                   "Contact frames for the step (default: leaf links)")
       ->delimiter(',');
   check->add_option("--derivative-samples", check_opts->derivative_samples,
                     "States at which derivatives are checked (default: all)");
@@ -127,11 +134,13 @@ void addModelCommands(CLI::App& app) {
   auto mjcf_args = std::make_shared<UrdfArgs>();
   auto mjcf_opts = std::make_shared<MjcfOptions>();
   auto out = std::make_shared<std::string>();
-  CLI::App* mjcf = model->add_subcommand("mjcf", "Write the MuJoCo model: free joint, floor, foot spheres, motors");
+  CLI::App* mjcf =
+      model->add_subcommand("mjcf", "Write the MuJoCo model: free joint, floor, foot spheres, motors");
   addUrdfArgs(mjcf, *mjcf_args);
   mjcf->add_option("-o,--output", *out, "Output file (default: standard output)");
   mjcf->add_option("--feet", mjcf_opts->foot_frames, "Links that get a contact sphere")->delimiter(',');
-  mjcf->add_option("--foot-radius", mjcf_opts->foot_radius, "Contact sphere radius [m]")->capture_default_str();
+  mjcf->add_option("--foot-radius", mjcf_opts->foot_radius, "Contact sphere radius [m]")
+      ->capture_default_str();
   mjcf->add_option("--friction", mjcf_opts->foot_friction, "Foot and floor friction")->capture_default_str();
   mjcf->add_option("--timestep", mjcf_opts->timestep, "Physics time step [s]")->capture_default_str();
   mjcf->callback([mjcf_args, mjcf_opts, out] {

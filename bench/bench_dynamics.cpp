@@ -1,11 +1,11 @@
 // Rigid-body dynamics timings: the semi-implicit Euler step's exact derivatives against
 // central finite differences, whole body against one subsystem. Run with
 //   build/bench/bench_dynamics --benchmark_repetitions=20 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
 #include <dwmpc/algorithms/euler_step.hpp>
 #include <dwmpc/algorithms/rnea_derivatives.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
-
-#include <benchmark/benchmark.h>
 
 namespace {
 
@@ -70,7 +70,13 @@ void BM_StepDerivativesFiniteDifferences(benchmark::State& state, const char* ro
     }
     for (int i = 0; i < step.nu(); ++i) {
       VecX tp = fx.tau, tm = fx.tau, lp = fx.lambda, lm = fx.lambda;
-      if (i < fx.tau.size()) { tp[i] += h; tm[i] -= h; } else { lp[i - fx.tau.size()] += h; lm[i - fx.tau.size()] -= h; }
+      if (i < fx.tau.size()) {
+        tp[i] += h;
+        tm[i] -= h;
+      } else {
+        lp[i - fx.tau.size()] += h;
+        lm[i - fx.tau.size()] -= h;
+      }
       step.compute(fx.data, fx.q, fx.v, tp, lp, none, 0.01, false);
       const VecX q1 = step.qNext(), v1 = step.vNext();
       step.compute(fx.data, fx.q, fx.v, tm, lm, none, 0.01, false);
@@ -85,8 +91,7 @@ void BM_StepDerivativesFiniteDifferences(benchmark::State& state, const char* ro
 void BM_SubsystemStepDerivatives(benchmark::State& state, const char* robot, bool front) {
   Fixture fx(robot);
   const auto own = front ? fx.joints({"FL_", "FR_"}) : fx.joints({"arm_"});
-  std::vector<int> own_contacts = front ? std::vector<int>{0, 1} : std::vector<int>{};
-  if (!front && own_contacts.empty()) own_contacts = {};
+  const std::vector<int> own_contacts = front ? std::vector<int>{0, 1} : std::vector<int>{};
   EulerStep step(fx.model, fx.feet, own, own_contacts);
   const VecX tau = VecX::Constant(static_cast<int>(own.size()), 2.0);
   const VecX a_other = VecX::Zero(fx.model.nv);
@@ -110,10 +115,13 @@ void BM_RneaDerivatives(benchmark::State& state, const char* robot) {
 
 BENCHMARK_CAPTURE(BM_StepDerivatives, quadruped, "quadruped")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_StepDerivativesFiniteDifferences, quadruped, "quadruped")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SubsystemStepDerivatives, quadruped_front, "quadruped", true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SubsystemStepDerivatives, quadruped_front, "quadruped", true)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_RneaDerivatives, quadruped, "quadruped")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_StepDerivatives, quadruped_arm, "quadruped_arm")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SubsystemStepDerivatives, quadruped_arm_front, "quadruped_arm", true)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SubsystemStepDerivatives, quadruped_arm_arm, "quadruped_arm", false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SubsystemStepDerivatives, quadruped_arm_front, "quadruped_arm", true)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SubsystemStepDerivatives, quadruped_arm_arm, "quadruped_arm", false)
+    ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

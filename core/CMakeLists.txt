@@ -1,6 +1,7 @@
 # dwmpc_core: robot model, rigid-body algorithms and their derivatives, model files.
 add_library(dwmpc_core SHARED
   src/util_strings.cpp
+  src/util_small_dense.cpp
   src/model/robot_model.cpp
   src/model/robot_data.cpp
   src/model/urdf_tree.cpp

@@ -1,1 +1,41 @@
+include(GoogleTest)
 
+function(dwmpc_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE dwmpc_core dwmpc_mujoco GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+dwmpc_test(test_spatial)
+dwmpc_test(test_closed_form)
+dwmpc_test(test_urdf_loader)
+dwmpc_test(test_derivatives)
+dwmpc_test(test_against_mujoco)
+dwmpc_test(test_model_files)
+target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
+
+# The command line as a user runs it.
+add_test(NAME cli.model_check_quadruped
+  COMMAND dwmpc model check ${PROJECT_SOURCE_DIR}/configs/robots/quadruped.urdf --samples 50)
+set_tests_properties(cli.model_check_quadruped PROPERTIES PASS_REGULAR_EXPRESSION "PASSED")
+add_test(NAME cli.model_check_json
+  COMMAND dwmpc model check ${PROJECT_SOURCE_DIR}/configs/robots/quadruped_arm.urdf --samples 20 --json)
+set_tests_properties(cli.model_check_json PROPERTIES PASS_REGULAR_EXPRESSION "\"passed\": true")
+add_test(NAME cli.model_info
+  COMMAND dwmpc model info ${PROJECT_SOURCE_DIR}/configs/robots/quadruped_arm.urdf)
+set_tests_properties(cli.model_info PROPERTIES PASS_REGULAR_EXPRESSION "nq = 25   nv = 24   joints = 18")
+add_test(NAME cli.missing_file COMMAND dwmpc model check ${CMAKE_CURRENT_BINARY_DIR}/no_such_robot.urdf)
+set_tests_properties(cli.missing_file PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.bad_urdf_message COMMAND dwmpc model info ${CMAKE_CURRENT_SOURCE_DIR}/data/negative_mass.urdf)
+set_tests_properties(cli.bad_urdf_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "negative_mass.urdf: link 'pole' <inertial> <mass value>")
+add_test(NAME cli.help COMMAND dwmpc model check --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--samples")
+
+# find_package(dwmpc) from an install, as a consumer project would.
+add_test(NAME install.consumer_find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(install.consumer_find_package PROPERTIES TIMEOUT 300)

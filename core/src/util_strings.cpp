@@ -1,6 +1,5 @@
-#include <dwmpc/util/strings.hpp>
-
 #include <algorithm>
+#include <dwmpc/util/strings.hpp>
 #include <numeric>
 
 namespace dwmpc {

@@ -1,29 +1,32 @@
+#include <algorithm>
 #include <dwmpc/algorithms/crba.hpp>
 #include <dwmpc/algorithms/euler_step.hpp>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/algorithms/rnea.hpp>
 #include <dwmpc/algorithms/rnea_derivatives.hpp>
 #include <dwmpc/model/model_error.hpp>
-
-#include <algorithm>
+#include <dwmpc/util/small_dense.hpp>
 #include <numeric>
 
 namespace dwmpc {
 
-EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames,
-                     std::vector<int> own_joints, std::vector<int> own_contacts)
+namespace {
+std::vector<int> range(int n) {
+  std::vector<int> r(n);
+  std::iota(r.begin(), r.end(), 0);
+  return r;
+}
+}  // namespace
+
+EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames)
+    : EulerStep(model, contact_frames, range(model.nj), range(static_cast<int>(contact_frames.size()))) {}
+
+EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
+                     std::vector<int> own_contacts)
     : model_(model),
       contact_frames_(std::move(contact_frames)),
       own_joints_(std::move(own_joints)),
       own_contacts_(std::move(own_contacts)) {
-  if (own_joints_.empty()) {
-    own_joints_.resize(model.nj);
-    std::iota(own_joints_.begin(), own_joints_.end(), 0);
-  }
-  if (own_contacts_.empty()) {
-    own_contacts_.resize(contact_frames_.size());
-    std::iota(own_contacts_.begin(), own_contacts_.end(), 0);
-  }
   for (int j : own_joints_)
     if (j < 0 || j >= model.nj) throw ModelError(model.source + ": joint index out of range in subsystem");
   for (int c : own_contacts_)
@@ -41,21 +44,26 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames,
   dtau_ = MatX::Zero(n, 2 * n + 3 * own_contacts_.size());
   da_ = MatX::Zero(n, 2 * n + nu());
   Minv_ = MatX::Zero(n, n);
+  L_ = MatX::Zero(n, n);
+  a_dd_ = VecX::Zero(n);
   rot_rows_ = MatX::Zero(3, std::max(2 * n, nu()));
   Fx_ = MatX::Zero(2 * n, 2 * n);
   Fu_ = MatX::Zero(2 * n, nu());
   llt_ = Eigen::LLT<MatX>(n);
 }
 
-void EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau,
-                        const VecX& lambda, const VecX& a_other, double dt, bool with_derivatives) {
+bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau, const VecX& lambda,
+                        const VecX& a_other, double dt, bool with_derivatives) {
   const int n = ndof();
   const int nbv = model_.nbase_v;
   forwardKinematics(model_, data, q, v);
   detail::crbaPass(model_, data);
 
   // Own accelerations from the own rows, the others' accelerations as parameters.
-  if (a_other.size() == model_.nv) a_ = a_other; else a_.setZero();
+  if (a_other.size() == model_.nv)
+    a_ = a_other;
+  else
+    a_.setZero();
   for (int d : dofs_) a_[d] = 0.0;
   detail::rneaPass(model_, data, v, a_, contact_frames_, lambda);
   for (int i = 0; i < n; ++i) {
@@ -63,13 +71,21 @@ void EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
     for (int jj = 0; jj < n; ++jj) M_dd_(i, jj) = data.M(dofs_[i], dofs_[jj]);
   }
   for (std::size_t j = 0; j < own_joints_.size(); ++j) rhs_[nbv + j] += tau[j];
-  llt_.compute(M_dd_);
-  llt_.solveInPlace(rhs_);
-  for (int i = 0; i < n; ++i) a_[dofs_[i]] = rhs_[i];
+  if (with_derivatives) {
+    // M_DD^-1 serves the accelerations and all their derivatives below.
+    if (!choleskyInverse(M_dd_, L_, Minv_)) return false;
+    a_dd_.noalias() = Minv_ * rhs_;
+  } else {
+    llt_.compute(M_dd_);
+    if (llt_.info() != Eigen::Success) return false;
+    a_dd_ = llt_.solve(rhs_);
+  }
+  for (int i = 0; i < n; ++i) a_[dofs_[i]] = a_dd_[i];
+  if (!a_.allFinite()) return false;
 
   v_next_ = v + dt * a_;
   q_next_ = model_.integrate(q, dt * v_next_);
-  if (!with_derivatives) return;
+  if (!with_derivatives) return true;
 
   // Inverse-dynamics derivatives at the true accelerations, own columns only.
   detail::rneaPass(model_, data, v, a_, contact_frames_, lambda);
@@ -77,8 +93,8 @@ void EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
   contactJacobian(model_, data, contact_frames_, Jc_);
 
   // da/d(q, v, tau, lambda) = M_DD^-1 [-dID/dq, -dID/dv, S, Jc^T] on the own rows.
-  // M_DD^-1 is formed once: the torque columns are its columns, the rest one product
-  // (faster than a blocked triangular solve with this many right-hand sides).
+  // With M_DD^-1 formed, the torque columns are its columns and the rest is one product
+  // (several times cheaper at these sizes than a blocked triangular solve).
   const int nt = static_cast<int>(own_joints_.size());
   for (int i = 0; i < n; ++i) {
     for (int jj = 0; jj < n; ++jj) {
@@ -89,8 +105,6 @@ void EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
   for (std::size_t c = 0; c < own_contacts_.size(); ++c)
     for (int i = 0; i < n; ++i)
       for (int r = 0; r < 3; ++r) dtau_(i, 2 * n + 3 * c + r) = Jc_(3 * own_contacts_[c] + r, dofs_[i]);
-  Minv_.setIdentity();
-  llt_.solveInPlace(Minv_);
   da_.leftCols(2 * n + 3 * own_contacts_.size()).noalias() = Minv_ * dtau_;
   da_.rightCols(nt) = Minv_.middleCols(nbv, nt);
 
@@ -116,6 +130,7 @@ void EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
     Fx_.block<3, 3>(3, 3) += expSO3(w).transpose() - Mat3::Identity();
   }
   for (int i = 0; i < n; ++i) Fx_(i, i) += 1.0;
+  return true;
 }
 
 }  // namespace dwmpc

@@ -5,9 +5,8 @@
 
 namespace dwmpc {
 
-const VecX& forwardDynamics(const RobotModel& model, RobotData& data, const VecX& q,
-                            const VecX& v, const VecX& tau,
-                            const std::vector<int>& contact_frames, const VecX& lambda) {
+const VecX& forwardDynamics(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v,
+                            const VecX& tau, const std::vector<int>& contact_frames, const VecX& lambda) {
   forwardKinematics(model, data, q, v);
   detail::crbaPass(model, data);
   data.ddq.setZero();

@@ -81,8 +81,8 @@ void frameJacobian(const RobotModel& model, const RobotData& data, int frame, Ei
   }
 }
 
-void contactJacobian(const RobotModel& model, const RobotData& data,
-                     const std::vector<int>& contact_frames, Eigen::Ref<MatX> Jc) {
+void contactJacobian(const RobotModel& model, const RobotData& data, const std::vector<int>& contact_frames,
+                     Eigen::Ref<MatX> Jc) {
   Jc.setZero();
   for (std::size_t c = 0; c < contact_frames.size(); ++c) {
     const Frame& f = model.frames[contact_frames[c]];

@@ -45,8 +45,8 @@ void rneaPass(const RobotModel& model, RobotData& data, const VecX& v, const Vec
 
 }  // namespace detail
 
-const VecX& rnea(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v,
-                 const VecX& a, const std::vector<int>& contact_frames, const VecX& lambda) {
+const VecX& rnea(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v, const VecX& a,
+                 const std::vector<int>& contact_frames, const VecX& lambda) {
   forwardKinematics(model, data, q, v);
   detail::rneaPass(model, data, v, a, contact_frames, lambda);
   return data.tau;

@@ -62,8 +62,7 @@ void writeRows(const RobotModel& model, RobotData& data, int k, bool with_subspa
 }
 
 void accumulateSubtree(const RobotModel& model, RobotData& data, int b) {
-  for (int i = model.bodies[b].subtree_end - 1; i > b; --i)
-    data.dF[model.bodies[i].parent] += data.dF[i];
+  for (int i = model.bodies[b].subtree_end - 1; i > b; --i) data.dF[model.bodies[i].parent] += data.dF[i];
 }
 
 }  // namespace
@@ -81,27 +80,33 @@ void rneaDerivativeColumn(const RobotModel& model, RobotData& data, int k,
 
   // d/dq_k. Translating the whole robot changes no generalised force (the physics is
   // translation invariant: s x* F and (s x S_j).F cancel), so those columns are zero.
+  // Both invariances are checked against finite differences in test_derivatives.
   if (k < 3 && model.base == BaseType::Floating) {
     data.dtau_dq.col(k).setZero();
   } else {
-  for (int i = b; i < end; ++i) {
-    const Mat6& I = data.oI[i];
-    const Vec6 w = data.ov[i] - pm.vp;
-    const Vec6 dv = motionCross(s, w);
-    Vec6 df = forceCross(s, data.Ia[i]) - I * (s_ap + motionCross(s_vp, w)) + forceCross(dv, data.h[i]) +
-              forceCross(data.ov[i], forceCross(s, data.h[i]) - I * s_vp);
-    for (std::size_t c = 0; c < contact_frames.size(); ++c) {
-      if (model.frames[contact_frames[c]].body != i) continue;
-      const Vec3 dp = pointVelocity(s, data.contact_points[c]);
-      df.tail<3>() -= dp.cross(lambda.segment<3>(3 * c));
+    for (int i = b; i < end; ++i) {
+      const Mat6& I = data.oI[i];
+      const Vec6 w = data.ov[i] - pm.vp;
+      const Vec6 dv = motionCross(s, w);
+      Vec6 df = forceCross(s, data.Ia[i]) - I * (s_ap + motionCross(s_vp, w)) + forceCross(dv, data.h[i]) +
+                forceCross(data.ov[i], forceCross(s, data.h[i]) - I * s_vp);
+      for (std::size_t c = 0; c < contact_frames.size(); ++c) {
+        if (model.frames[contact_frames[c]].body != i) continue;
+        const Vec3 dp = pointVelocity(s, data.contact_points[c]);
+        df.tail<3>() -= dp.cross(lambda.segment<3>(3 * c));
+      }
+      data.dF[i] = df;
     }
-    data.dF[i] = df;
-  }
-  accumulateSubtree(model, data, b);
-  writeRows(model, data, k, true, data.dtau_dq.col(k));
+    accumulateSubtree(model, data, b);
+    writeRows(model, data, k, true, data.dtau_dq.col(k));
   }
 
-  // d/dv_k
+  // d/dv_k. A uniform change of the base's world linear velocity is a Galilean boost of
+  // the whole robot: it changes no force, so those columns are zero as well.
+  if (k < 3 && model.base == BaseType::Floating) {
+    data.dtau_dv.col(k).setZero();
+    return;
+  }
   for (int i = b; i < end; ++i) {
     const Mat6& I = data.oI[i];
     const Vec6 da = motionCross(s, data.ov[i] - pm.vp) + motionCross(pm.vj, s);
@@ -113,8 +118,8 @@ void rneaDerivativeColumn(const RobotModel& model, RobotData& data, int k,
 
 }  // namespace detail
 
-void rneaDerivatives(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v,
-                     const VecX& a, const std::vector<int>& contact_frames, const VecX& lambda,
+void rneaDerivatives(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v, const VecX& a,
+                     const std::vector<int>& contact_frames, const VecX& lambda,
                      const std::vector<int>& columns) {
   forwardKinematics(model, data, q, v);
   detail::rneaPass(model, data, v, a, contact_frames, lambda);

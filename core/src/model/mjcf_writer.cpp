@@ -1,12 +1,11 @@
-#include "urdf_tree.hpp"
-
+#include <Eigen/Eigenvalues>
 #include <dwmpc/model/mjcf_writer.hpp>
 #include <dwmpc/model/model_error.hpp>
-
-#include <Eigen/Eigenvalues>
 #include <iomanip>
 #include <set>
 #include <sstream>
+
+#include "urdf_tree.hpp"
 
 namespace dwmpc {
 
@@ -49,8 +48,8 @@ class MjcfBuilder {
     out_ << "  <option timestep=\"" << num(options_.timestep) << "\" gravity=\"0 0 -9.81\"/>\n";
     out_ << "  <worldbody>\n";
     if (options_.floor)
-      out_ << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" friction=\"" << num(options_.foot_friction)
-           << " 0.005 0.0001\"/>\n";
+      out_ << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" friction=\""
+           << num(options_.foot_friction) << " 0.005 0.0001\"/>\n";
     const auto root = tree_.model->getRoot();
     if (base_ == BaseType::Floating) {
       out_ << "    <body name=\"" << root->name << "\" pos=\"0 0 0\">\n";
@@ -62,7 +61,8 @@ class MjcfBuilder {
       linkContents(*root, 4, /*with_inertial=*/false);
     }
     out_ << "  </worldbody>\n";
-    if (options_.motors && !motors_.str().empty()) out_ << "  <actuator>\n" << motors_.str() << "  </actuator>\n";
+    if (options_.motors && !motors_.str().empty())
+      out_ << "  <actuator>\n" << motors_.str() << "  </actuator>\n";
     out_ << "</mujoco>\n";
     return out_.str();
   }
@@ -81,8 +81,8 @@ class MjcfBuilder {
       Mat3 axes = es.eigenvectors();
       if (axes.determinant() < 0) axes.col(2) *= -1.0;
       const Vec3 moments = es.eigenvalues().cwiseMax(0.0);
-      out_ << pad << "<inertial pos=\"" << vec(T.p) << "\" quat=\"" << quat(axes) << "\" mass=\"" << num(in.mass)
-           << "\" diaginertia=\"" << vec(moments) << "\"/>\n";
+      out_ << pad << "<inertial pos=\"" << vec(T.p) << "\" quat=\"" << quat(axes) << "\" mass=\""
+           << num(in.mass) << "\" diaginertia=\"" << vec(moments) << "\"/>\n";
     }
     out_ << pad << "<site name=\"" << link.name << "\" pos=\"0 0 0\" size=\"0.005\"/>\n";
     if (feet_.count(link.name))
@@ -95,11 +95,13 @@ class MjcfBuilder {
       const bool kept = detail::isKeptJoint(*joint, options_.urdf);
       if (detail::isMovingJoint(*joint) && !kept) {
         double q = 0.0;
-        if (auto it = options_.urdf.locked_positions.find(joint->name); it != options_.urdf.locked_positions.end())
+        if (auto it = options_.urdf.locked_positions.find(joint->name);
+            it != options_.urdf.locked_positions.end())
           q = it->second;
         T = T * detail::jointMotion(*joint, q);
       }
-      out_ << pad << "<body name=\"" << child->name << "\" pos=\"" << vec(T.p) << "\" quat=\"" << quat(T.R) << "\">\n";
+      out_ << pad << "<body name=\"" << child->name << "\" pos=\"" << vec(T.p) << "\" quat=\"" << quat(T.R)
+           << "\">\n";
       if (kept) jointElement(*joint, indent + 2);
       linkContents(*child, indent + 2);
       out_ << pad << "</body>\n";
@@ -110,10 +112,11 @@ class MjcfBuilder {
     const std::string pad(indent, ' ');
     const Vec3 axis = Vec3(joint.axis.x, joint.axis.y, joint.axis.z).normalized();
     const bool slide = joint.type == urdf::Joint::PRISMATIC;
-    out_ << pad << "<joint name=\"" << joint.name << "\" type=\"" << (slide ? "slide" : "hinge") << "\" axis=\""
-         << vec(axis) << "\"";
+    out_ << pad << "<joint name=\"" << joint.name << "\" type=\"" << (slide ? "slide" : "hinge")
+         << "\" axis=\"" << vec(axis) << "\"";
     if (joint.limits && joint.type != urdf::Joint::CONTINUOUS && joint.limits->lower < joint.limits->upper)
-      out_ << " limited=\"true\" range=\"" << num(joint.limits->lower) << " " << num(joint.limits->upper) << "\"";
+      out_ << " limited=\"true\" range=\"" << num(joint.limits->lower) << " " << num(joint.limits->upper)
+           << "\"";
     out_ << "/>\n";
     if (joint.limits && joint.limits->effort > 0.0)
       motors_ << "    <motor name=\"" << joint.name << "\" joint=\"" << joint.name
@@ -132,7 +135,8 @@ class MjcfBuilder {
 
 }  // namespace
 
-std::string mjcfFromUrdfString(const std::string& xml, const std::string& source, const MjcfOptions& options) {
+std::string mjcfFromUrdfString(const std::string& xml, const std::string& source,
+                               const MjcfOptions& options) {
   // Loading the model validates the URDF exactly as the controller will see it.
   const RobotModel model = loadUrdfString(xml, source, options.urdf);
   const detail::UrdfTree tree = detail::parseUrdfTree(xml, source, options.urdf);

@@ -1,8 +1,7 @@
+#include <cmath>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/model/robot_model.hpp>
 #include <dwmpc/util/strings.hpp>
-
-#include <cmath>
 
 namespace dwmpc {
 
@@ -40,15 +39,15 @@ bool RobotModel::hasFrame(const std::string& frame_name) const {
 int RobotModel::frameId(const std::string& frame_name) const {
   for (std::size_t i = 0; i < frames.size(); ++i)
     if (frames[i].name == frame_name) return static_cast<int>(i);
-  throw ModelError(source + ": no frame named '" + frame_name + "' (closest: " +
-                   closestNames(frame_name, frameNames()) + ")");
+  throw ModelError(source + ": no frame named '" + frame_name +
+                   "' (closest: " + closestNames(frame_name, frameNames()) + ")");
 }
 
 int RobotModel::jointIndex(const std::string& joint_name) const {
   for (std::size_t i = 1; i < bodies.size(); ++i)
     if (bodies[i].joint_name == joint_name) return static_cast<int>(i) - 1;
-  throw ModelError(source + ": no moving joint named '" + joint_name + "' (closest: " +
-                   closestNames(joint_name, jointNames()) + ")");
+  throw ModelError(source + ": no moving joint named '" + joint_name +
+                   "' (closest: " + closestNames(joint_name, jointNames()) + ")");
 }
 
 std::vector<std::string> RobotModel::jointNames() const {
@@ -115,8 +114,8 @@ VecX RobotModel::difference(const VecX& q0, const VecX& q1) const {
     d.head<3>() = q1.head<3>() - q0.head<3>();
     const Quat a(q0[3], q0[4], q0[5], q0[6]);
     const Quat b(q1[3], q1[4], q1[5], q1[6]);
-    d.segment<3>(3) = logSO3((a.normalized().toRotationMatrix().transpose() *
-                              b.normalized().toRotationMatrix()));
+    d.segment<3>(3) =
+        logSO3((a.normalized().toRotationMatrix().transpose() * b.normalized().toRotationMatrix()));
   }
   d.tail(nj) = q1.tail(nj) - q0.tail(nj);
   return d;

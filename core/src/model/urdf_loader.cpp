@@ -1,15 +1,14 @@
-#include "urdf_tree.hpp"
-
-#include <dwmpc/algorithms/crba.hpp>
-#include <dwmpc/model/model_error.hpp>
-#include <dwmpc/model/robot_data.hpp>
-#include <dwmpc/util/strings.hpp>
-
 #include <spdlog/spdlog.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <dwmpc/algorithms/crba.hpp>
+#include <dwmpc/model/model_error.hpp>
+#include <dwmpc/model/robot_data.hpp>
+#include <dwmpc/util/strings.hpp>
 #include <set>
+
+#include "urdf_tree.hpp"
 
 namespace dwmpc {
 
@@ -31,7 +30,8 @@ struct InertiaSum {
   }
 };
 
-void validateInertial(const urdf::Inertial& in, const std::string& link, const std::string& source) {
+void validateInertial(const urdf::Inertial& in, const std::string& link, const std::string& source,
+                      std::vector<std::string>& warnings) {
   const std::string where = source + ": link '" + link + "' <inertial>";
   if (!std::isfinite(in.mass) || in.mass < 0.0)
     throw ModelError(where + " <mass value>: " + std::to_string(in.mass) + ", expected a finite value >= 0");
@@ -40,15 +40,16 @@ void validateInertial(const urdf::Inertial& in, const std::string& link, const s
   if (!I.allFinite()) throw ModelError(where + " <inertia>: entries must be finite");
   const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
   const Vec3 ev = es.eigenvalues();
-  const double scale = std::max(1e-12, ev.cwiseAbs().maxCoeff());
-  const double tol = 1e-9 * scale;
-  const bool psd = ev.minCoeff() >= -tol;
-  const bool triangle = ev[0] + ev[1] >= ev[2] - tol;  // principal moments of a real body
-  if (!psd || !triangle) {
-    throw ModelError(where + " <inertia>: not positive definite or not physical (principal moments " +
-                     std::to_string(ev[0]) + ", " + std::to_string(ev[1]) + ", " + std::to_string(ev[2]) +
-                     "; expected >= 0 with each at most the sum of the other two)");
-  }
+  const double tol = 1e-9 * std::max(1e-12, ev.cwiseAbs().maxCoeff());
+  const std::string moments = "principal moments " + std::to_string(ev[0]) + ", " + std::to_string(ev[1]) +
+                              ", " + std::to_string(ev[2]);
+  if (ev.minCoeff() < -tol)
+    throw ModelError(where + " <inertia>: not positive definite (" + moments + "; expected all >= 0)");
+  // A real body has each principal moment at most the sum of the other two; CAD exports
+  // sometimes do not. Dynamics stay well defined, so this only warns.
+  if (ev[0] + ev[1] < ev[2] - tol)
+    warnings.push_back(where + " <inertia>: not physically realisable (" + moments +
+                       "; the largest exceeds the sum of the other two); MuJoCo will reject it");
 }
 
 class TreeBuilder {
@@ -77,7 +78,7 @@ class TreeBuilder {
   void visit(const urdf::Link& link, int body, const Transform& T_body_link) {
     model_.frames.push_back({link.name, body, T_body_link, link.child_links.empty()});
     if (link.inertial) {
-      validateInertial(*link.inertial, link.name, tree_.source);
+      validateInertial(*link.inertial, link.name, tree_.source, *warnings_);
       const Transform T = T_body_link * detail::toTransform(link.inertial->origin);
       const auto& in = *link.inertial;
       Mat3 I;
@@ -92,7 +93,8 @@ class TreeBuilder {
       if (detail::isKeptJoint(*joint, options_)) {
         const Vec3 axis(joint->axis.x, joint->axis.y, joint->axis.z);
         if (!(axis.norm() > 1e-12))
-          throw ModelError(tree_.source + ": joint '" + joint->name + "' <axis xyz>: zero vector, expected a direction");
+          throw ModelError(tree_.source + ": joint '" + joint->name +
+                           "' <axis xyz>: zero vector, expected a direction");
         Body b;
         b.name = child->name;
         b.parent = body;
@@ -109,14 +111,16 @@ class TreeBuilder {
           if (joint->limits->velocity > 0) b.velocity = joint->limits->velocity;
         }
         if (joint->mimic)
-          warnings_->push_back(tree_.source + ": joint '" + joint->name + "' <mimic> is ignored; it moves independently");
+          warnings_->push_back(tree_.source + ": joint '" + joint->name +
+                               "' <mimic> is ignored; it moves independently");
         const int idx = static_cast<int>(model_.bodies.size());
         model_.bodies.push_back(b);
         sums_.emplace_back();
         visit(*child, idx, Transform());
       } else {
         double q = 0.0;
-        if (auto it = options_.locked_positions.find(joint->name); it != options_.locked_positions.end()) q = it->second;
+        if (auto it = options_.locked_positions.find(joint->name); it != options_.locked_positions.end())
+          q = it->second;
         visit(*child, body, T_joint * detail::jointMotion(*joint, q));
       }
     }
@@ -156,8 +160,8 @@ void checkNames(const detail::UrdfTree& tree, const UrdfOptions& options) {
   auto check = [&](const std::string& n, const char* what) {
     for (const auto& m : moving)
       if (m == n) return;
-    throw ModelError(tree.source + ": " + what + " '" + n + "' is not a moving joint of the model (closest: " +
-                     closestNames(n, moving) + ")");
+    throw ModelError(tree.source + ": " + what + " '" + n +
+                     "' is not a moving joint of the model (closest: " + closestNames(n, moving) + ")");
   };
   for (const auto& n : options.keep_joints) check(n, "joint to keep");
   for (const auto& [n, q] : options.locked_positions) check(n, "locked joint");
@@ -179,7 +183,8 @@ void checkMassMatrix(RobotModel& model) {
   crba(model, data, model.neutral());
   Eigen::LLT<MatX> llt(data.M);
   if (llt.info() != Eigen::Success)
-    throw ModelError(model.source + ": the mass matrix is singular at the neutral configuration; "
+    throw ModelError(model.source +
+                     ": the mass matrix is singular at the neutral configuration; "
                      "check the masses and inertias (a floating base needs mass and inertia)");
 }
 
@@ -193,8 +198,9 @@ RobotModel loadUrdfString(const std::string& xml, const std::string& source, con
   model.source = source;
   const std::string root = tree.model->getRoot()->name;
   model.base = options.base == BaseChoice::Fixed ? BaseType::Fixed
-               : options.base == BaseChoice::Floating ? BaseType::Floating
-               : (root == "world" ? BaseType::Fixed : BaseType::Floating);
+               : options.base == BaseChoice::Floating
+                   ? BaseType::Floating
+                   : (root == "world" ? BaseType::Fixed : BaseType::Floating);
   TreeBuilder builder(tree, options, model);
   builder.warnings_ = &tree.warnings;
   builder.build();

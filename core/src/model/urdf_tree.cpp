@@ -1,12 +1,11 @@
 #include "urdf_tree.hpp"
 
-#include <dwmpc/model/model_error.hpp>
-#include <dwmpc/util/strings.hpp>
-
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <dwmpc/model/model_error.hpp>
+#include <dwmpc/util/strings.hpp>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -28,9 +27,9 @@ class CapturingOutput : public console_bridge::OutputHandler {
 
 struct LinkGraph {
   std::map<std::string, TiXmlElement*> links;
-  std::map<std::string, std::string> parent_of;               // child link -> parent link
-  std::map<std::string, std::vector<std::string>> children;   // parent link -> child links
-  std::map<std::string, TiXmlElement*> joint_of_child;        // child link -> joint element
+  std::map<std::string, std::string> parent_of;              // child link -> parent link
+  std::map<std::string, std::vector<std::string>> children;  // parent link -> child links
+  std::map<std::string, TiXmlElement*> joint_of_child;       // child link -> joint element
 };
 
 LinkGraph readGraph(TiXmlElement* robot) {
@@ -95,8 +94,8 @@ UrdfTree parseUrdfTree(const std::string& xml, const std::string& source, const 
   std::string root = options.root_link;
   if (!root.empty()) {
     if (!g.links.count(root))
-      throw ModelError(source + ": root link '" + root + "' not found (closest: " +
-                       closestNames(root, keysOf(g.links)) + ")");
+      throw ModelError(source + ": root link '" + root +
+                       "' not found (closest: " + closestNames(root, keysOf(g.links)) + ")");
   } else {
     std::vector<std::string> roots, stray;
     for (const auto& [name, e] : g.links) {
@@ -113,7 +112,8 @@ UrdfTree parseUrdfTree(const std::string& xml, const std::string& source, const 
   const std::set<std::string> keep = subtreeOf(g, root);
   for (const auto& [name, e] : g.links) {
     if (keep.count(name)) continue;
-    tree.warnings.push_back(source + ": ignoring link '" + name + "', which is not connected below the root link '" + root + "'");
+    tree.warnings.push_back(source + ": ignoring link '" + name +
+                            "', which is not connected below the root link '" + root + "'");
     robot->RemoveChild(e);
   }
   for (const auto& [child, e] : g.joint_of_child) {

@@ -2,10 +2,10 @@
 // Private to core: the URDF parsed by urdfdom after the loader's clean-up (stray roots
 // dropped, root chosen), shared by the model loader and the MJCF writer.
 
-#include <dwmpc/model/urdf_loader.hpp>
-
-#include <urdf_world/types.h>
 #include <urdf_model/model.h>
+#include <urdf_world/types.h>
+
+#include <dwmpc/model/urdf_loader.hpp>
 
 namespace dwmpc::detail {
 

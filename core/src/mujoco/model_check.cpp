@@ -1,3 +1,6 @@
+#include <mujoco/mujoco.h>
+#include <unistd.h>
+
 #include <dwmpc/algorithms/crba.hpp>
 #include <dwmpc/algorithms/euler_step.hpp>
 #include <dwmpc/algorithms/kinematics.hpp>
@@ -5,13 +8,9 @@
 #include <dwmpc/model/mjcf_writer.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/mujoco/model_check.hpp>
-
-#include <mujoco/mujoco.h>
-
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <unistd.h>
 
 namespace dwmpc {
 
@@ -30,8 +29,8 @@ struct MjDataDeleter {
 };
 
 std::unique_ptr<mjModel, MjModelDeleter> loadMujoco(const std::string& mjcf, const std::string& source) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("dwmpc_check_" + std::to_string(::getpid()) + ".xml");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("dwmpc_check_" + std::to_string(::getpid()) + ".xml");
   {
     std::ofstream out(path);
     out << mjcf;
@@ -91,7 +90,8 @@ bool ModelCheckResult::passed() const {
          kinematics <= dynamics_bound && step_dx <= derivative_bound && step_du <= derivative_bound;
 }
 
-ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urdf, const ModelCheckOptions& options) {
+ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urdf,
+                            const ModelCheckOptions& options) {
   const RobotModel model = loadUrdf(urdf_path, urdf);
   MjcfOptions mjcf_options;
   mjcf_options.urdf = urdf;
@@ -100,8 +100,9 @@ ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urd
   const auto m = loadMujoco(mjcfFromUrdf(urdf_path, mjcf_options), urdf_path);
   std::unique_ptr<mjData, MjDataDeleter> d(mj_makeData(m.get()));
   if (m->nv != model.nv || m->nq != model.nq)
-    throw ModelError(urdf_path + ": MuJoCo built nq=" + std::to_string(m->nq) + ", nv=" + std::to_string(m->nv) +
-                     " but dwmpc has nq=" + std::to_string(model.nq) + ", nv=" + std::to_string(model.nv));
+    throw ModelError(urdf_path + ": MuJoCo built nq=" + std::to_string(m->nq) +
+                     ", nv=" + std::to_string(m->nv) + " but dwmpc has nq=" + std::to_string(model.nq) +
+                     ", nv=" + std::to_string(model.nv));
 
   // Our coordinate -> MuJoCo's, matched by joint name.
   std::vector<int> qmap(model.nq), vmap(model.nv);
@@ -109,14 +110,16 @@ ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urd
   for (int k = 0; k < model.nbase_v; ++k) vmap[k] = k;
   for (int i = 1; i < static_cast<int>(model.bodies.size()); ++i) {
     const int jid = mj_name2id(m.get(), mjOBJ_JOINT, model.bodies[i].joint_name.c_str());
-    if (jid < 0) throw ModelError(urdf_path + ": joint '" + model.bodies[i].joint_name + "' missing in MuJoCo");
+    if (jid < 0)
+      throw ModelError(urdf_path + ": joint '" + model.bodies[i].joint_name + "' missing in MuJoCo");
     qmap[model.bodies[i].idx_q] = m->jnt_qposadr[jid];
     vmap[model.bodies[i].idx_v] = m->jnt_dofadr[jid];
   }
   std::vector<int> sites(model.frames.size());
   for (std::size_t f = 0; f < model.frames.size(); ++f) {
     sites[f] = mj_name2id(m.get(), mjOBJ_SITE, model.frames[f].name.c_str());
-    if (sites[f] < 0) throw ModelError(urdf_path + ": frame '" + model.frames[f].name + "' missing in MuJoCo");
+    if (sites[f] < 0)
+      throw ModelError(urdf_path + ": frame '" + model.frames[f].name + "' missing in MuJoCo");
   }
 
   std::vector<int> contacts;
@@ -166,7 +169,8 @@ ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urd
       }
       r.kinematics = std::max(r.kinematics, relativeError(pose, pose_mj));
       frameJacobian(model, data, static_cast<int>(f), J);
-      mj_jac(m.get(), d.get(), jacp.data(), jacr.data(), d->site_xpos + 3 * sites[f], m->site_bodyid[sites[f]]);
+      mj_jac(m.get(), d.get(), jacp.data(), jacr.data(), d->site_xpos + 3 * sites[f],
+             m->site_bodyid[sites[f]]);
       for (int k = 0; k < model.nv; ++k)
         for (int a = 0; a < 3; ++a) {
           Jmj(a, k) = jacp[a * m->nv + vmap[k]];

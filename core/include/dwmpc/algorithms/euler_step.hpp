@@ -16,16 +16,20 @@ namespace dwmpc {
 
 class EulerStep {
  public:
-  /// own_joints: indices 0..nj-1 of the joints this system owns (empty: all joints);
-  /// own_contacts: indices into contact_frames whose forces it owns (empty: all).
-  EulerStep(const RobotModel& model, std::vector<int> contact_frames,
-            std::vector<int> own_joints = {}, std::vector<int> own_contacts = {});
+  /// The whole body: every joint and every contact.
+  EulerStep(const RobotModel& model, std::vector<int> contact_frames);
+  /// A subsystem: own_joints are indices 0..nj-1 of its joints, own_contacts indices into
+  /// contact_frames of the forces it owns (an arm owns none).
+  EulerStep(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
+            std::vector<int> own_contacts);
 
   /// q (nq) and v (nv) are full; tau holds the own joints' torques; lambda all contacts'
   /// forces (3 per contact, world frame; the others' act as parameters); a_other (nv)
   /// the other coordinates' accelerations (own entries ignored; empty means zero).
-  void compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau,
-               const VecX& lambda, const VecX& a_other, double dt, bool with_derivatives);
+  /// Returns false when the step is undefined (mass matrix not positive definite, or
+  /// non-finite accelerations); the outputs are then unspecified.
+  bool compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau, const VecX& lambda,
+               const VecX& a_other, double dt, bool with_derivatives);
 
   int ndof() const { return static_cast<int>(dofs_.size()); }
   int nu() const { return static_cast<int>(own_joints_.size() + 3 * own_contacts_.size()); }
@@ -34,8 +38,8 @@ class EulerStep {
   const std::vector<int>& ownContacts() const { return own_contacts_; }
   const std::vector<int>& contactFrames() const { return contact_frames_; }
 
-  const VecX& qNext() const { return q_next_; }  // full nq; others advanced with their a_other
-  const VecX& vNext() const { return v_next_; }  // full nv
+  const VecX& qNext() const { return q_next_; }    // full nq; others advanced with their a_other
+  const VecX& vNext() const { return v_next_; }    // full nv
   const VecX& acceleration() const { return a_; }  // full nv
   /// d(dq+, v+)/d(dq, v) over the own coordinates (tangent space), 2 ndof x 2 ndof.
   const MatX& Fx() const { return Fx_; }
@@ -45,8 +49,8 @@ class EulerStep {
  private:
   const RobotModel& model_;
   std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_;
-  VecX q_next_, v_next_, a_, rhs_;
-  MatX M_dd_, Minv_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_;
+  VecX q_next_, v_next_, a_, rhs_, a_dd_;
+  MatX M_dd_, Minv_, L_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_;
   Eigen::LLT<MatX> llt_;
 };
 

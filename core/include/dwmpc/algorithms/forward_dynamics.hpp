@@ -7,9 +7,8 @@ namespace dwmpc {
 
 /// Joint accelerations (nv) into data.ddq; tau has one entry per moving joint (nj).
 /// Leaves data.M factorised in data.M_llt.
-const VecX& forwardDynamics(const RobotModel& model, RobotData& data, const VecX& q,
-                            const VecX& v, const VecX& tau,
-                            const std::vector<int>& contact_frames = {},
+const VecX& forwardDynamics(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v,
+                            const VecX& tau, const std::vector<int>& contact_frames = {},
                             const VecX& lambda = VecX());
 
 }  // namespace dwmpc

@@ -16,12 +16,11 @@ Transform framePlacement(const RobotModel& model, const RobotData& data, int fra
 /// World-aligned Jacobian of a frame (6 x nv, rows: linear velocity of the frame origin
 /// in world coordinates, then angular velocity in world coordinates); requires
 /// forwardKinematics at the same q. J must be 6 x nv; it is overwritten.
-void frameJacobian(const RobotModel& model, const RobotData& data, int frame,
-                   Eigen::Ref<MatX> J);
+void frameJacobian(const RobotModel& model, const RobotData& data, int frame, Eigen::Ref<MatX> J);
 
 /// Stack of the linear parts of the contact frames' Jacobians (3 nc x nv).
-void contactJacobian(const RobotModel& model, const RobotData& data,
-                     const std::vector<int>& contact_frames, Eigen::Ref<MatX> Jc);
+void contactJacobian(const RobotModel& model, const RobotData& data, const std::vector<int>& contact_frames,
+                     Eigen::Ref<MatX> Jc);
 
 /// Linear velocity (world) of a frame origin; requires forwardKinematics with v.
 Vec3 frameLinearVelocity(const RobotModel& model, const RobotData& data, int frame);

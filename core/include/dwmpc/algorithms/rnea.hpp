@@ -7,9 +7,8 @@
 namespace dwmpc {
 
 /// Generalised forces (nv) that produce acceleration a at (q, v) under the contact forces.
-const VecX& rnea(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v,
-                 const VecX& a, const std::vector<int>& contact_frames = {},
-                 const VecX& lambda = VecX());
+const VecX& rnea(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v, const VecX& a,
+                 const std::vector<int>& contact_frames = {}, const VecX& lambda = VecX());
 
 /// Bias b(q, v): Coriolis, centrifugal and gravity forces (rnea with a = 0, no contacts).
 const VecX& bias(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v);

@@ -10,9 +10,9 @@ namespace dwmpc {
 
 /// Fills the requested columns (all when empty) of data.dtau_dq and data.dtau_dv.
 /// Also leaves the rnea pass at (q, v, a, lambda) in data.
-void rneaDerivatives(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v,
-                     const VecX& a, const std::vector<int>& contact_frames = {},
-                     const VecX& lambda = VecX(), const std::vector<int>& columns = {});
+void rneaDerivatives(const RobotModel& model, RobotData& data, const VecX& q, const VecX& v, const VecX& a,
+                     const std::vector<int>& contact_frames = {}, const VecX& lambda = VecX(),
+                     const std::vector<int>& columns = {});
 
 namespace detail {
 /// Requires forwardKinematics(q, v) and rneaPass(v, a, contacts) on data.

@@ -7,7 +7,6 @@
 // optionally a floor, foot contact spheres and torque motors with the URDF's limits.
 
 #include <dwmpc/model/urdf_loader.hpp>
-
 #include <string>
 #include <vector>
 

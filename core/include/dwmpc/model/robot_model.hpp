@@ -7,7 +7,6 @@
 // The base tangent space is R^3 x SO(3) with right (body-frame) perturbations.
 
 #include <dwmpc/model/spatial.hpp>
-
 #include <random>
 #include <string>
 #include <vector>
@@ -26,9 +25,9 @@ struct Body {
   Vec3 axis = Vec3::UnitZ();  // joint axis in the body frame, unit length
   Transform placement;        // body frame in the parent body frame at zero joint position
   double mass = 0.0;
-  Vec3 com = Vec3::Zero();          // centre of mass in the body frame
-  Mat3 inertia = Mat3::Zero();      // rotational inertia about the centre of mass, body frame
-  int idx_q = -1, idx_v = -1;       // joint coordinate indices (-1 for the root)
+  Vec3 com = Vec3::Zero();             // centre of mass in the body frame
+  Mat3 inertia = Mat3::Zero();         // rotational inertia about the centre of mass, body frame
+  int idx_q = -1, idx_v = -1;          // joint coordinate indices (-1 for the root)
   double lower = -1e20, upper = 1e20;  // position limits (+-1e20: unbounded)
   double effort = 1e20, velocity = 1e20;
 };
@@ -51,9 +50,9 @@ class RobotModel {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
 
   int nq = 0, nv = 0;
-  int nj = 0;        // moving joints = actuated coordinates
-  int nbase_q = 0;   // 7 for a floating base, 0 for a fixed one
-  int nbase_v = 0;   // 6 or 0
+  int nj = 0;       // moving joints = actuated coordinates
+  int nbase_q = 0;  // 7 for a floating base, 0 for a fixed one
+  int nbase_v = 0;  // 6 or 0
 
   // Per velocity coordinate: the body whose joint it belongs to, and the first
   // coordinate of that joint's group (the base splits into translation and rotation).
@@ -63,8 +62,8 @@ class RobotModel {
   /// Recomputes sizes and index tables after bodies were added; validates the tree.
   void finalize();
 
-  int frameId(const std::string& frame_name) const;   // throws ModelError naming the frame
-  int jointIndex(const std::string& joint_name) const; // 0..nj-1, throws ModelError
+  int frameId(const std::string& frame_name) const;     // throws ModelError naming the frame
+  int jointIndex(const std::string& joint_name) const;  // 0..nj-1, throws ModelError
   bool hasFrame(const std::string& frame_name) const;
   std::vector<std::string> jointNames() const;
   std::vector<std::string> frameNames() const;

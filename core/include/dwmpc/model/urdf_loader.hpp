@@ -4,7 +4,6 @@
 // with their inertias combined; every URDF link stays available as a frame.
 
 #include <dwmpc/model/robot_model.hpp>
-
 #include <map>
 #include <string>
 #include <vector>
@@ -28,8 +27,7 @@ struct UrdfOptions {
 /// Loads and validates a URDF file. Throws ModelError naming the file and the element.
 RobotModel loadUrdf(const std::string& path, const UrdfOptions& options = {});
 /// The same from a string; `source` names it in messages.
-RobotModel loadUrdfString(const std::string& xml, const std::string& source,
-                          const UrdfOptions& options = {});
+RobotModel loadUrdfString(const std::string& xml, const std::string& source, const UrdfOptions& options = {});
 
 /// Warnings of the last load on this thread (also logged through spdlog).
 const std::vector<std::string>& lastUrdfWarnings();

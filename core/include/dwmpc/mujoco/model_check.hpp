@@ -3,7 +3,6 @@
 // derivatives against central finite differences. How a user validates their own URDF.
 
 #include <dwmpc/model/urdf_loader.hpp>
-
 #include <string>
 #include <vector>
 
@@ -14,9 +13,9 @@ struct ModelCheckOptions {
   unsigned seed = 1;
   std::vector<std::string> contact_frames;  // empty: every leaf link
   double dt = 0.01;
-  double dynamics_bound = 1e-9;     // M, b, J, FK against MuJoCo (relative)
-  double derivative_bound = 1e-5;   // step derivatives against finite differences (relative)
-  int derivative_samples = -1;      // -1: same as samples
+  double dynamics_bound = 1e-9;    // M, b, J, FK against MuJoCo (relative)
+  double derivative_bound = 1e-5;  // step derivatives against finite differences (relative)
+  int derivative_samples = -1;     // -1: same as samples
 };
 
 /// Worst relative error over the samples: max |ours - reference| / max |reference|.

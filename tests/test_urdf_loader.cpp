@@ -1,0 +1,230 @@
+// URDF loading: fixed-joint merging, root handling, locked joints, and bad input.
+#include <gtest/gtest.h>
+
+#include <dwmpc/model/model_error.hpp>
+
+#include "test_helpers.hpp"
+
+using namespace dwmpc;
+
+namespace {
+
+const char* kInertia = "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.03\"/>";
+
+std::string armWith(const std::string& extra_links, const std::string& pole_inertial) {
+  return std::string("<robot name=\"arm\"><link name=\"world\"/>") +
+         "<joint name=\"shoulder\" type=\"revolute\"><parent link=\"world\"/><child link=\"pole\"/>"
+         "<axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"3\"/></joint>"
+         "<link name=\"pole\">" +
+         pole_inertial + "</link>" + extra_links + "</robot>";
+}
+
+std::string goodPole() {
+  return std::string("<inertial><origin xyz=\"0 0 -0.5\"/><mass value=\"1\"/>") + kInertia + "</inertial>";
+}
+
+/// Runs f, expects a ModelError, and returns its message.
+template <typename F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ModelError was raised";
+  return "";
+}
+
+}  // namespace
+
+TEST(UrdfLoader, FixedJointsAreMergedWithCombinedInertia) {
+  // A 2 kg cube at the pole's origin welded on (rotated 90 deg about z); the merged body
+  // must carry both masses, their common centre of mass and the parallel-axis inertia.
+  const std::string weld =
+      "<joint name=\"weld\" type=\"fixed\"><parent link=\"pole\"/><child link=\"weight\"/>"
+      "<origin xyz=\"0.2 0 0\" rpy=\"0 0 1.5707963267948966\"/></joint>"
+      "<link name=\"weight\"><inertial><mass value=\"2\"/>"
+      "<inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.2\" iyz=\"0\" izz=\"0.3\"/></inertial></link>";
+  const RobotModel model = loadUrdfString(armWith(weld, goodPole()), "weld.urdf");
+  ASSERT_EQ(model.bodies.size(), 2u);
+  const Body& b = model.bodies[1];
+  EXPECT_NEAR(b.mass, 3.0, 1e-15);
+  const Vec3 c1(0, 0, -0.5), c2(0.2, 0, 0);
+  const Vec3 c = (1.0 * c1 + 2.0 * c2) / 3.0;
+  EXPECT_LT((b.com - c).norm(), 1e-15);
+  Mat3 I2;  // the weight's inertia rotated by 90 deg about z: x and y swap
+  I2 << 0.2, 0, 0, 0, 0.1, 0, 0, 0, 0.3;
+  auto shift = [](double m, const Vec3& d) {
+    return m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+  };
+  const Mat3 expected =
+      Mat3(Vec3(0.01, 0.02, 0.03).asDiagonal()) + shift(1.0, c1 - c) + I2 + shift(2.0, c2 - c);
+  EXPECT_LT((b.inertia - expected).cwiseAbs().maxCoeff(), 1e-14);
+  // Both links stay available as frames on the same body.
+  EXPECT_EQ(model.frames[model.frameId("weight")].body, 1);
+  EXPECT_LT((model.frames[model.frameId("weight")].placement.p - c2).norm(), 1e-15);
+}
+
+TEST(UrdfLoader, StrayRootIsIgnoredWithAWarningNamingIt) {
+  const std::string stray = "<link name=\"base\"/>";
+  const RobotModel model = loadUrdfString(armWith(stray, goodPole()), "stray.urdf");
+  EXPECT_EQ(model.nj, 1);
+  ASSERT_FALSE(lastUrdfWarnings().empty());
+  EXPECT_NE(lastUrdfWarnings()[0].find("'base'"), std::string::npos);
+  EXPECT_NE(lastUrdfWarnings()[0].find("stray.urdf"), std::string::npos);
+}
+
+TEST(UrdfLoader, TwoConnectedRootsNeedAChoice) {
+  const std::string second =
+      "<link name=\"other_root\"/><joint name=\"j2\" type=\"revolute\"><parent "
+      "link=\"other_root\"/><child link=\"other\"/><axis xyz=\"1 0 0\"/><limit lower=\"-1\" "
+      "upper=\"1\" effort=\"1\" velocity=\"1\"/></joint><link name=\"other\">" +
+      goodPole() + "</link>";
+  const std::string xml = armWith(second, goodPole());
+  const std::string msg = errorOf([&] { loadUrdfString(xml, "two_roots.urdf"); });
+  EXPECT_NE(msg.find("two_roots.urdf"), std::string::npos);
+  EXPECT_NE(msg.find("'other_root'"), std::string::npos);
+  EXPECT_NE(msg.find("'world'"), std::string::npos);
+  UrdfOptions o;
+  o.root_link = "other_root";
+  o.base = BaseChoice::Fixed;
+  const RobotModel model = loadUrdfString(xml, "two_roots.urdf", o);
+  EXPECT_EQ(model.jointNames(), std::vector<std::string>{"j2"});
+}
+
+TEST(UrdfLoader, RootChoiceAndBaseType) {
+  UrdfOptions o;
+  o.root_link = "pole";
+  const RobotModel model = loadUrdfString(armWith("", goodPole()), "arm.urdf", o);
+  EXPECT_EQ(model.base, BaseType::Floating);  // not named world
+  EXPECT_EQ(model.nv, 6);
+  o.base = BaseChoice::Fixed;
+  o.root_link.clear();
+  EXPECT_EQ(loadUrdfString(armWith("", goodPole()), "arm.urdf", o).nv, 1);
+}
+
+TEST(UrdfLoader, LockedJointsBecomeFixed) {
+  const RobotModel full = loadUrdf(test::robotPath("quadruped"));
+  UrdfOptions o;
+  o.keep_joints = {"FL_hip_joint", "FL_thigh_joint", "FL_calf_joint"};
+  o.locked_positions["FR_calf_joint"] = -1.5;
+  const RobotModel model = loadUrdf(test::robotPath("quadruped"), o);
+  EXPECT_EQ(model.nj, 3);
+  EXPECT_NEAR(model.totalMass(), full.totalMass(), 1e-12);
+  EXPECT_TRUE(model.hasFrame("FR_foot"));
+  UrdfOptions bad;
+  bad.keep_joints = {"FL_hip_jiont"};
+  const std::string msg = errorOf([&] { loadUrdf(test::robotPath("quadruped"), bad); });
+  EXPECT_NE(msg.find("quadruped.urdf"), std::string::npos);
+  EXPECT_NE(msg.find("'FL_hip_jiont'"), std::string::npos);
+  EXPECT_NE(msg.find("'FL_hip_joint'"), std::string::npos) << "suggests the closest name: " << msg;
+}
+
+TEST(UrdfLoader, MeshesAndPackageUrisDoNotStopALoad) {
+  const std::string visual =
+      "<link name=\"tool\"><visual><geometry><mesh "
+      "filename=\"package://nowhere/meshes/tool.dae\"/></geometry>"
+      "</visual><collision><geometry><mesh filename=\"/absolute/missing.stl\"/></geometry></collision>"
+      "<inertial><mass value=\"0.1\"/>" +
+      std::string(kInertia) +
+      "</inertial></link>"
+      "<joint name=\"tool_joint\" type=\"continuous\"><parent link=\"pole\"/><child link=\"tool\"/>"
+      "<axis xyz=\"0 0 1\"/></joint>";
+  const RobotModel model = loadUrdfString(armWith(visual, goodPole()), "meshes.urdf");
+  EXPECT_EQ(model.nj, 2);
+  EXPECT_LT(model.bodies[2].lower, -1e19);  // continuous: unbounded
+}
+
+TEST(UrdfLoader, MissingFile) {
+  const std::string msg = errorOf([] { loadUrdf("/no/such/robot.urdf"); });
+  EXPECT_NE(msg.find("/no/such/robot.urdf"), std::string::npos);
+}
+
+TEST(UrdfLoader, MalformedXmlNamesFileAndLine) {
+  const std::string path =
+      test::writeTemp("malformed.urdf", "<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n");
+  const std::string msg = errorOf([&] { loadUrdf(path); });
+  EXPECT_NE(msg.find(path), std::string::npos);
+  EXPECT_NE(msg.find("malformed XML"), std::string::npos);
+}
+
+TEST(UrdfLoader, NotAUrdf) {
+  const std::string msg = errorOf([] { loadUrdfString("<mujoco/>", "scene.xml"); });
+  EXPECT_NE(msg.find("scene.xml: no <robot> element"), std::string::npos);
+}
+
+TEST(UrdfLoader, UnknownFrameAndJointNames) {
+  const RobotModel model = loadUrdf(test::robotPath("quadruped"));
+  std::string msg = errorOf([&] { model.frameId("FL_fot"); });
+  EXPECT_NE(msg.find("quadruped.urdf"), std::string::npos);
+  EXPECT_NE(msg.find("'FL_fot'"), std::string::npos);
+  EXPECT_NE(msg.find("'FL_foot'"), std::string::npos);
+  msg = errorOf([&] { model.jointIndex("knee"); });
+  EXPECT_NE(msg.find("'knee'"), std::string::npos);
+}
+
+TEST(UrdfLoader, NegativeMassNamesTheLink) {
+  const std::string pole = std::string("<inertial><mass value=\"-2\"/>") + kInertia + "</inertial>";
+  const std::string msg = errorOf([&] { loadUrdfString(armWith("", pole), "neg.urdf"); });
+  EXPECT_NE(msg.find("neg.urdf: link 'pole' <inertial> <mass value>"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, InertiaThatIsNotPositiveDefiniteNamesTheLink) {
+  for (const char* inertia :
+       {"<inertia ixx=\"-0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.03\"/>",
+        "<inertia ixx=\"0.01\" ixy=\"0.5\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.03\"/>",
+        "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"-0.01\" iyz=\"0\" izz=\"-0.5\"/>"}) {
+    const std::string pole = std::string("<inertial><mass value=\"1\"/>") + inertia + "</inertial>";
+    const std::string msg = errorOf([&] { loadUrdfString(armWith("", pole), "inertia.urdf"); });
+    EXPECT_NE(msg.find("inertia.urdf: link 'pole' <inertial> <inertia>: not positive definite"),
+              std::string::npos)
+        << msg;
+  }
+}
+
+TEST(UrdfLoader, UnphysicalButDefiniteInertiaIsAWarning) {
+  // Principal moments violating A + B >= C: positive definite, so it loads, but the user
+  // is told (MuJoCo would reject it).
+  const std::string pole =
+      std::string("<inertial><mass value=\"1\"/>") +
+      "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.5\"/></inertial>";
+  const RobotModel model = loadUrdfString(armWith("", pole), "triangle.urdf");
+  EXPECT_EQ(model.nj, 1);
+  ASSERT_FALSE(lastUrdfWarnings().empty());
+  EXPECT_NE(lastUrdfWarnings()[0].find("triangle.urdf: link 'pole'"), std::string::npos);
+}
+
+TEST(UrdfLoader, MasslessMovingLinkIsRejected) {
+  const std::string msg = errorOf([&] { loadUrdfString(armWith("", ""), "massless.urdf"); });
+  EXPECT_NE(msg.find("massless.urdf: joint 'shoulder'"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, BadJointsNameTheJoint) {
+  std::string xml = armWith("", goodPole());
+  const std::string zero_axis =
+      std::string(xml).replace(xml.find("<axis xyz=\"0 1 0\"/>"), 19, "<axis xyz=\"0 0 0\"/>");
+  std::string msg = errorOf([&] { loadUrdfString(zero_axis, "axis.urdf"); });
+  EXPECT_NE(msg.find("axis.urdf: joint 'shoulder' <axis xyz>"), std::string::npos) << msg;
+  const std::string floating =
+      std::string(xml).replace(xml.find("type=\"revolute\""), 15, "type=\"floating\"");
+  msg = errorOf([&] { loadUrdfString(floating, "floating.urdf"); });
+  EXPECT_NE(msg.find("floating.urdf: joint 'shoulder'"), std::string::npos) << msg;
+  const std::string no_child =
+      "<robot name=\"r\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\"><parent "
+      "link=\"a\"/><child link=\"ghost\"/></joint></robot>";
+  msg = errorOf([&] { loadUrdfString(no_child, "ghost.urdf"); });
+  EXPECT_NE(msg.find("ghost.urdf: invalid URDF"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, ShippedQuadrupedLayout) {
+  const RobotModel model = loadUrdf(test::robotPath("quadruped"));
+  EXPECT_EQ(model.nq, 19);
+  EXPECT_EQ(model.nv, 18);
+  EXPECT_EQ(model.nj, 12);
+  EXPECT_EQ(model.bodies.size(), 13u);  // rotors and feet merged
+  for (const char* f : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"})
+    EXPECT_TRUE(model.frames[model.frameId(f)].leaf);
+  const VecX effort = model.effortLimits();
+  EXPECT_DOUBLE_EQ(effort.maxCoeff(), 44.0);
+  EXPECT_DOUBLE_EQ(model.lowerLimits()[model.jointIndex("FL_calf_joint")], -2.775);
+}
