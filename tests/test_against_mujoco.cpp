@@ -63,3 +63,13 @@ TEST(AgainstMujoco, TheCheckFailsWhenABoundIsExceeded) {
   o.dynamics_bound = 1e-20;
   EXPECT_FALSE(checkModel(test::robotPath("quadruped"), {}, o).passed());
 }
+
+TEST(AgainstMujoco, MasslessIntermediateLinkAndUnrealisableInertia) {
+  // MuJoCo would reject both as they stand; the check bounds the massless link's mass far
+  // below the tolerance and balances the inertia identically on both sides.
+  ModelCheckOptions o;
+  o.samples = 200;
+  const ModelCheckResult r = checkModel(std::string(DWMPC_CONFIG_DIR) + "/../tests/data/massless_link.urdf", {}, o);
+  EXPECT_EQ(r.nv, 8);
+  expectPasses(r);
+}

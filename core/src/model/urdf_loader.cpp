@@ -31,7 +31,7 @@ struct InertiaSum {
 };
 
 void validateInertial(const urdf::Inertial& in, const std::string& link, const std::string& source,
-                      std::vector<std::string>& warnings) {
+                      bool balance, std::vector<std::string>& warnings) {
   const std::string where = source + ": link '" + link + "' <inertial>";
   if (!std::isfinite(in.mass) || in.mass < 0.0)
     throw ModelError(where + " <mass value>: " + std::to_string(in.mass) + ", expected a finite value >= 0");
@@ -49,7 +49,8 @@ void validateInertial(const urdf::Inertial& in, const std::string& link, const s
   // sometimes do not. Dynamics stay well defined, so this only warns.
   if (ev[0] + ev[1] < ev[2] - tol)
     warnings.push_back(where + " <inertia>: not physically realisable (" + moments +
-                       "; the largest exceeds the sum of the other two); MuJoCo will reject it");
+                       "; the largest exceeds the sum of the other two); " +
+                       (balance ? "raised to the sum" : "MuJoCo will reject it"));
 }
 
 class TreeBuilder {
@@ -78,11 +79,10 @@ class TreeBuilder {
   void visit(const urdf::Link& link, int body, const Transform& T_body_link) {
     model_.frames.push_back({link.name, body, T_body_link, link.child_links.empty()});
     if (link.inertial) {
-      validateInertial(*link.inertial, link.name, tree_.source, *warnings_);
+      validateInertial(*link.inertial, link.name, tree_.source, options_.balance_inertia, *warnings_);
       const Transform T = T_body_link * detail::toTransform(link.inertial->origin);
       const auto& in = *link.inertial;
-      Mat3 I;
-      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      const Mat3 I = detail::linkInertia(in, options_.balance_inertia);
       sums_[body].add(in.mass, T.p, T.R * I * T.R.transpose());
     }
     for (const auto& joint : link.child_joints) {

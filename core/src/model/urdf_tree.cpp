@@ -6,6 +6,7 @@
 
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/util/strings.hpp>
+#include <Eigen/Eigenvalues>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -147,6 +148,17 @@ Transform toTransform(const urdf::Pose& pose) {
   Quat q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
   t.R = q.normalized().toRotationMatrix();
   return t;
+}
+
+Mat3 linkInertia(const urdf::Inertial& in, bool balance) {
+  Mat3 I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  if (!balance) return I;
+  const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
+  Vec3 ev = es.eigenvalues();  // ascending
+  if (ev[2] <= ev[0] + ev[1]) return I;
+  ev[2] = ev[0] + ev[1];
+  return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
 }
 
 bool isMovingJoint(const urdf::Joint& joint) { return joint.type != urdf::Joint::FIXED; }

@@ -22,6 +22,11 @@ Transform toTransform(const urdf::Pose& pose);
 bool isMovingJoint(const urdf::Joint& joint);
 /// Whether a moving joint is kept (true) or locked by the options.
 bool isKeptJoint(const urdf::Joint& joint, const UrdfOptions& options);
+/// The link's rotational inertia about its centre of mass, in the inertial frame. With
+/// balance, principal moments violating A + B >= C are raised to A + B (MuJoCo's
+/// balanceinertia rule), so that MuJoCo and dwmpc can share one realisable model.
+Mat3 linkInertia(const urdf::Inertial& inertial, bool balance);
+
 /// The joint's motion at position q (rotation or translation along its axis).
 Transform jointMotion(const urdf::Joint& joint, double q);
 

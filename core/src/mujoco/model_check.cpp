@@ -90,13 +90,21 @@ bool ModelCheckResult::passed() const {
          kinematics <= dynamics_bound && step_dx <= derivative_bound && step_du <= derivative_bound;
 }
 
-ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urdf,
+ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urdf_options,
                             const ModelCheckOptions& options) {
+  // MuJoCo rejects unrealisable inertias; both sides get the same balanced ones (the
+  // loader warns about each link it changes).
+  UrdfOptions urdf = urdf_options;
+  urdf.balance_inertia = true;
   const RobotModel model = loadUrdf(urdf_path, urdf);
   MjcfOptions mjcf_options;
   mjcf_options.urdf = urdf;
   mjcf_options.floor = false;
   mjcf_options.motors = false;
+  // Massless links between two joints are common; 1e-12 kg and 1e-14 kg m^2 let MuJoCo
+  // load them and change M by far less than the 1e-9 relative bound.
+  mjcf_options.min_body_mass = 1e-12;
+  mjcf_options.min_body_inertia = 1e-14;
   const auto m = loadMujoco(mjcfFromUrdf(urdf_path, mjcf_options), urdf_path);
   std::unique_ptr<mjData, MjDataDeleter> d(mj_makeData(m.get()));
   if (m->nv != model.nv || m->nq != model.nq)

@@ -20,6 +20,11 @@ struct MjcfOptions {
   double foot_friction = 1.0;
   bool motors = true;  // torque motors, ctrlrange = +-effort where the URDF gives one
   double timestep = 0.001;
+  /// Lower bounds MuJoCo puts on every body's mass and principal inertia (0: none).
+  /// MuJoCo rejects massless moving links, which real URDFs often have between two
+  /// joints; a tiny bound lets it load them at a negligible change of the dynamics.
+  double min_body_mass = 0.0;
+  double min_body_inertia = 0.0;
 };
 
 /// MJCF text for the URDF file at urdf_path. Throws ModelError like loadUrdf.

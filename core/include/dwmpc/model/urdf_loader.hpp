@@ -22,6 +22,9 @@ struct UrdfOptions {
   /// locked_positions[name], default 0.
   std::vector<std::string> keep_joints;
   std::map<std::string, double> locked_positions;
+  /// Raise principal moments that violate A + B >= C to A + B (as MuJoCo's
+  /// balanceinertia does) instead of only warning about them.
+  bool balance_inertia = false;
 };
 
 /// Loads and validates a URDF file. Throws ModelError naming the file and the element.
