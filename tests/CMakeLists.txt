@@ -14,6 +14,7 @@ dwmpc_test(test_urdf_loader)
 dwmpc_test(test_derivatives)
 dwmpc_test(test_against_mujoco)
 dwmpc_test(test_model_files)
+dwmpc_test(test_no_allocation)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 
 # The command line as a user runs it.

@@ -69,7 +69,8 @@ TEST(AgainstMujoco, MasslessIntermediateLinkAndUnrealisableInertia) {
   // below the tolerance and balances the inertia identically on both sides.
   ModelCheckOptions o;
   o.samples = 200;
-  const ModelCheckResult r = checkModel(std::string(DWMPC_CONFIG_DIR) + "/../tests/data/massless_link.urdf", {}, o);
+  const ModelCheckResult r =
+      checkModel(std::string(DWMPC_CONFIG_DIR) + "/../tests/data/massless_link.urdf", {}, o);
   EXPECT_EQ(r.nv, 8);
   expectPasses(r);
 }

@@ -37,6 +37,7 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, s
   const int n = ndof();
   q_next_ = VecX::Zero(model.nq);
   v_next_ = VecX::Zero(model.nv);
+  dq_ = VecX::Zero(model.nv);
   a_ = VecX::Zero(model.nv);
   rhs_ = VecX::Zero(n);
   M_dd_ = MatX::Zero(n, n);
@@ -78,13 +79,15 @@ bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
   } else {
     llt_.compute(M_dd_);
     if (llt_.info() != Eigen::Success) return false;
-    a_dd_ = llt_.solve(rhs_);
+    a_dd_ = rhs_;
+    llt_.solveInPlace(a_dd_);
   }
   for (int i = 0; i < n; ++i) a_[dofs_[i]] = a_dd_[i];
   if (!a_.allFinite()) return false;
 
   v_next_ = v + dt * a_;
-  q_next_ = model_.integrate(q, dt * v_next_);
+  dq_ = dt * v_next_;
+  model_.integrate(q, dq_, q_next_);
   if (!with_derivatives) return true;
 
   // Inverse-dynamics derivatives at the true accelerations, own columns only.

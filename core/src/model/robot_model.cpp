@@ -93,7 +93,13 @@ VecX RobotModel::neutral() const {
 }
 
 VecX RobotModel::integrate(const VecX& q, const VecX& v) const {
-  VecX out = q;
+  VecX out(nq);
+  integrate(q, v, out);
+  return out;
+}
+
+void RobotModel::integrate(const VecX& q, const VecX& v, VecX& out) const {
+  out = q;
   if (base == BaseType::Floating) {
     out.head<3>() += v.head<3>();
     const Quat q0(q[3], q[4], q[5], q[6]);
@@ -105,7 +111,6 @@ VecX RobotModel::integrate(const VecX& q, const VecX& v) const {
     out[6] = q1.z();
   }
   out.tail(nj) += v.tail(nj);
-  return out;
 }
 
 VecX RobotModel::difference(const VecX& q0, const VecX& q1) const {

@@ -4,9 +4,9 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/util/strings.hpp>
-#include <Eigen/Eigenvalues>
 #include <fstream>
 #include <functional>
 #include <set>

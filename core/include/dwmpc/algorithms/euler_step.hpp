@@ -49,7 +49,7 @@ class EulerStep {
  private:
   const RobotModel& model_;
   std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_;
-  VecX q_next_, v_next_, a_, rhs_, a_dd_;
+  VecX q_next_, v_next_, dq_, a_, rhs_, a_dd_;
   MatX M_dd_, Minv_, L_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_;
   Eigen::LLT<MatX> llt_;
 };

@@ -81,6 +81,8 @@ class RobotModel {
   VecX neutral() const;
   /// q (+) v: the Lie-group integration of the tangent vector v.
   VecX integrate(const VecX& q, const VecX& v) const;
+  /// The same into a preallocated out (nq); out may not alias q.
+  void integrate(const VecX& q, const VecX& v, VecX& out) const;
   /// The tangent vector d with q0 (+) d = q1.
   VecX difference(const VecX& q0, const VecX& q1) const;
   /// Uniform joints within limits (within +-pi where unbounded), random unit quaternion,
