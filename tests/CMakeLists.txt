@@ -15,6 +15,7 @@ dwmpc_test(test_derivatives)
 dwmpc_test(test_against_mujoco)
 dwmpc_test(test_model_files)
 dwmpc_test(test_no_allocation)
+dwmpc_test(test_ocp_problem)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 
 # The command line as a user runs it.

@@ -84,6 +84,25 @@ TEST_P(Derivatives, FrameJacobianMatchesFiniteDifferences) {
   }
 }
 
+TEST_P(Derivatives, FrameVelocityDerivativeMatchesFiniteDifferences) {
+  Robot r(GetParam());
+  std::mt19937 rng(27);
+  const VecX q = r.model.randomConfiguration(rng), v = test::randomVector(rng, r.model.nv);
+  RobotData scratch(r.model);
+  for (int f : r.feet) {
+    forwardKinematics(r.model, r.data, q, v);
+    MatX dv_dq(3, r.model.nv);
+    frameLinearVelocityDerivative(r.model, r.data, f, dv_dq);
+    const MatX fd = test::centralDifferences(
+        [&](const VecX& d) {
+          forwardKinematics(r.model, scratch, r.model.integrate(q, d), v);
+          return VecX(frameLinearVelocity(r.model, scratch, f));
+        },
+        VecX::Zero(r.model.nv));
+    EXPECT_LT(test::relativeError(dv_dq, fd), 1e-7) << r.model.frames[f].name;
+  }
+}
+
 TEST_P(Derivatives, ForwardDynamicsInvertsRnea) {
   Robot r(GetParam());
   std::mt19937 rng(23);

@@ -103,6 +103,24 @@ Vec3 frameLinearVelocity(const RobotModel& model, const RobotData& data, int fra
   return pointVelocity(data.ov[f.body], data.oMb[f.body].act(f.placement.p));
 }
 
+void frameLinearVelocityDerivative(const RobotModel& model, const RobotData& data, int frame,
+                                   Eigen::Ref<MatX> dv_dq) {
+  // Moving coordinate k along s moves the frame's body: its twist changes by
+  // s x (v_body - vp), its origin by the velocity of s at that point.
+  dv_dq.setZero();
+  const Frame& f = model.frames[frame];
+  const Vec3 p = data.oMb[f.body].act(f.placement.p);
+  const Vec6& vb = data.ov[f.body];
+  for (int k = 0; k < model.nv; ++k) {
+    const int b = model.dof_body[k];
+    if (!model.isAncestorOrSelf(b, f.body)) continue;
+    const Vec6 vp =
+        b > 0 ? data.ov[model.bodies[b].parent] : (k < 3 ? Vec6::Zero() : data.v_base_translation);
+    const Vec6 s = data.S.col(k);
+    dv_dq.col(k) = pointVelocity(motionCross(s, vb - vp), p) + vb.tail<3>().cross(pointVelocity(s, p));
+  }
+}
+
 CenterOfMass centerOfMass(const RobotModel& model, RobotData& data, const VecX& q) {
   forwardKinematics(model, data, q);
   CenterOfMass c;

@@ -25,6 +25,12 @@ void contactJacobian(const RobotModel& model, const RobotData& data, const std::
 /// Linear velocity (world) of a frame origin; requires forwardKinematics with v.
 Vec3 frameLinearVelocity(const RobotModel& model, const RobotData& data, int frame);
 
+/// d(frame origin's world linear velocity)/dq in the tangent space (3 x nv, overwritten);
+/// the derivative with respect to v is the linear part of the frame Jacobian. Requires
+/// forwardKinematics with v.
+void frameLinearVelocityDerivative(const RobotModel& model, const RobotData& data, int frame,
+                                   Eigen::Ref<MatX> dv_dq);
+
 /// Total mass and centre of mass in world coordinates at q.
 struct CenterOfMass {
   double mass = 0.0;

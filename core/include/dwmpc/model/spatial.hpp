@@ -94,4 +94,13 @@ inline Mat3 rightJacobianSO3(const Vec3& w) {
   return Mat3::Identity() - (1.0 - std::cos(th)) / th2 * W + (th - std::sin(th)) / (th2 * th) * W * W;
 }
 
+/// Inverse of the right Jacobian: log(exp(w) exp(dw)) = w + JrInv(w) dw to first order.
+inline Mat3 rightJacobianInverseSO3(const Vec3& w) {
+  const double th2 = w.squaredNorm();
+  const Mat3 W = skew(w);
+  if (th2 < 1e-10) return Mat3::Identity() + 0.5 * W + W * W / 12.0;
+  const double th = std::sqrt(th2);
+  return Mat3::Identity() + 0.5 * W + (1.0 / th2 - (1.0 + std::cos(th)) / (2.0 * th * std::sin(th))) * W * W;
+}
+
 }  // namespace dwmpc

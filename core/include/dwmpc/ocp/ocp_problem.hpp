@@ -1,0 +1,105 @@
+#pragma once
+// The optimal control problem of one (sub)system over N nodes (design-notes section 1):
+// semi-implicit Euler dynamics, quadratic tracking costs, contact, friction, torque and
+// joint-limit constraints, fixed initial state. The whole body is the subsystem that owns
+// every joint and contact, so the split into subsystems reuses this class unchanged.
+//
+// Variables at node k < N: z_k = (dq, dv, tau, lambda) of the own coordinates: the
+// tangent offsets of the own state (base first, then own joints), the own joints'
+// torques and the own contacts' forces. Node N has (dq, dv) only. Everything that is not
+// own (other joints' states and accelerations, other contacts' forces) is a parameter
+// read from the trajectory.
+//
+// evaluate() gives, node by node: cost, gradient and Gauss-Newton Hessian; the dynamics
+// defect x_{k+1} (-) f(x_k, u_k) with its Jacobians; path constraints lower <= c <= upper
+// with their Jacobian. Solvers exploit this stage structure.
+
+#include <dwmpc/algorithms/euler_step.hpp>
+#include <dwmpc/ocp/ocp_types.hpp>
+#include <memory>
+
+namespace dwmpc {
+
+struct NodeEvaluation {
+  double cost = 0.0;
+  VecX gradient;         // nz
+  MatX hessian;          // nz x nz, Gauss-Newton
+  VecX defect;           // nx, k < N: x_{k+1} (-) f(x_k, u_k)
+  MatX defect_z;         // nx x nz: d defect / d z_k
+  MatX defect_next;      // nx x nx: d defect / d dx_{k+1}
+  VecX c, lower, upper;  // path constraints lower <= c <= upper
+  MatX c_z;              // nc x nz
+  bool dynamics_ok = true;
+};
+
+struct OcpEvaluation {
+  std::vector<NodeEvaluation> nodes;  // N + 1
+  VecX initial_defect;                // x_0 (-) x0_hat, own coordinates
+  MatX initial_defect_z;              // nx x nx
+  double cost = 0.0;
+  /// Largest violation of the dynamics, the initial state and the path constraints.
+  double violation() const;
+  bool ok() const;
+};
+
+class OcpProblem {
+ public:
+  /// dt has one entry per interval (N entries). own_joints index 0..nj-1, own_contacts
+  /// index contact_frames.
+  OcpProblem(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
+             std::vector<int> own_contacts, std::vector<double> dt, OcpWeights weights = {},
+             OcpLimits limits = {});
+  /// The centralised problem: every joint and contact.
+  static OcpProblem wholeBody(const RobotModel& model, std::vector<int> contact_frames,
+                              std::vector<double> dt, OcpWeights weights = {}, OcpLimits limits = {});
+
+  int horizon() const { return static_cast<int>(dt_.size()); }
+  int nx() const { return 2 * ndof_; }
+  int nu() const { return static_cast<int>(own_joints_.size() + 3 * own_contacts_.size()); }
+  int nz(int k) const { return k < horizon() ? nx() + nu() : nx(); }
+  int ndof() const { return ndof_; }
+  const std::vector<int>& dofs() const { return dofs_; }
+  const std::vector<int>& ownJoints() const { return own_joints_; }
+  const std::vector<int>& ownContacts() const { return own_contacts_; }
+  const std::vector<int>& contactFrames() const { return contact_frames_; }
+  const std::vector<double>& dt() const { return dt_; }
+  const RobotModel& model() const { return model_; }
+  const OcpWeights& weights() const { return weights_; }
+  const OcpLimits& limits() const { return limits_; }
+
+  /// N + 1 references (contact schedule included). Throws std::invalid_argument on sizes.
+  void setReferences(std::vector<NodeReference> references);
+  const std::vector<NodeReference>& references() const { return references_; }
+  void setInitialState(const VecX& q0, const VecX& v0);
+  const VecX& initialConfiguration() const { return q0_; }
+  const VecX& initialVelocity() const { return v0_; }
+
+  /// Evaluates everything at w. Not thread-safe (uses per-node workspaces).
+  void evaluate(const OcpTrajectory& w, OcpEvaluation& out);
+  /// w <- w (+) alpha dz on the own variables (dz: one vector per node, nz(k) each).
+  void retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const;
+  /// A trajectory that holds x0 at every node with the weight shared by stance feet.
+  OcpTrajectory constantTrajectory(const VecX& q, const VecX& v) const;
+
+ private:
+  void evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
+  /// cost += 1/2 r^T diag(W) r with dr/dz = J on the columns [offset, offset + J.cols()).
+  static void addResidual(NodeEvaluation& e, const VecX& r, const MatX& J, const VecX& W, int offset);
+
+  const RobotModel& model_;
+  std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_;
+  std::vector<int> own_joint_slot_;  // joint index -> position in own_joints_ (-1: not own)
+  std::vector<double> dt_;
+  OcpWeights weights_;
+  OcpLimits limits_;
+  int ndof_ = 0;
+  std::vector<NodeReference> references_;
+  VecX q0_, v0_;
+  // per-node workspaces
+  std::vector<std::unique_ptr<EulerStep>> steps_;
+  std::vector<std::unique_ptr<RobotData>> data_;
+  MatX J_, dvdq_;
+};
+
+}  // namespace dwmpc

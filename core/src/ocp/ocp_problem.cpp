@@ -1,0 +1,338 @@
+#include <cmath>
+#include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/ocp/ocp_problem.hpp>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace dwmpc {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<int> range(int n) {
+  std::vector<int> r(n);
+  std::iota(r.begin(), r.end(), 0);
+  return r;
+}
+
+VecX weights3(const Vec3& w, double scale = 1.0) { return scale * w; }
+
+/// Appends constraint rows lower <= c <= upper with Jacobian rows (nz wide).
+struct ConstraintRows {
+  std::vector<double> c, lo, hi;
+  std::vector<VecX> jac;
+  void add(double value, double lower, double upper, VecX row) {
+    c.push_back(value);
+    lo.push_back(lower);
+    hi.push_back(upper);
+    jac.push_back(std::move(row));
+  }
+  void store(NodeEvaluation& e, int nz) const {
+    const int m = static_cast<int>(c.size());
+    e.c.resize(m);
+    e.lower.resize(m);
+    e.upper.resize(m);
+    e.c_z.setZero(m, nz);
+    for (int i = 0; i < m; ++i) {
+      e.c[i] = c[i];
+      e.lower[i] = lo[i];
+      e.upper[i] = hi[i];
+      e.c_z.row(i) = jac[i].transpose();
+    }
+  }
+};
+
+}  // namespace
+
+double OcpEvaluation::violation() const {
+  double v = initial_defect.size() ? initial_defect.cwiseAbs().maxCoeff() : 0.0;
+  for (const auto& n : nodes) {
+    if (n.defect.size()) v = std::max(v, n.defect.cwiseAbs().maxCoeff());
+    for (int i = 0; i < n.c.size(); ++i) v = std::max({v, n.lower[i] - n.c[i], n.c[i] - n.upper[i]});
+  }
+  return v;
+}
+
+bool OcpEvaluation::ok() const {
+  for (const auto& n : nodes)
+    if (!n.dynamics_ok || !std::isfinite(n.cost)) return false;
+  return true;
+}
+
+OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
+                       std::vector<int> own_contacts, std::vector<double> dt, OcpWeights weights,
+                       OcpLimits limits)
+    : model_(model),
+      contact_frames_(std::move(contact_frames)),
+      own_joints_(std::move(own_joints)),
+      own_contacts_(std::move(own_contacts)),
+      dt_(std::move(dt)),
+      weights_(weights),
+      limits_(limits) {
+  if (dt_.empty()) throw std::invalid_argument("OcpProblem: the horizon needs at least one interval");
+  for (double h : dt_)
+    if (!(h > 0.0)) throw std::invalid_argument("OcpProblem: every dt must be positive");
+  for (int k = 0; k < model.nbase_v; ++k) dofs_.push_back(k);
+  own_joint_slot_.assign(model.nj, -1);
+  for (std::size_t t = 0; t < own_joints_.size(); ++t) {
+    own_joint_slot_.at(own_joints_[t]) = static_cast<int>(t);
+    dofs_.push_back(model.nbase_v + own_joints_[t]);
+  }
+  ndof_ = static_cast<int>(dofs_.size());
+  const int N = horizon();
+  for (int k = 0; k <= N; ++k) {
+    data_.push_back(std::make_unique<RobotData>(model));
+    if (k < N)
+      steps_.push_back(std::make_unique<EulerStep>(model, contact_frames_, own_joints_, own_contacts_));
+  }
+  J_ = MatX::Zero(6, model.nv);
+  dvdq_ = MatX::Zero(3, model.nv);
+  q0_ = model.neutral();
+  v0_ = VecX::Zero(model.nv);
+}
+
+OcpProblem OcpProblem::wholeBody(const RobotModel& model, std::vector<int> contact_frames,
+                                 std::vector<double> dt, OcpWeights weights, OcpLimits limits) {
+  const int nc = static_cast<int>(contact_frames.size());
+  return OcpProblem(model, std::move(contact_frames), range(model.nj), range(nc), std::move(dt), weights,
+                    limits);
+}
+
+void OcpProblem::setReferences(std::vector<NodeReference> references) {
+  if (static_cast<int>(references.size()) != horizon() + 1)
+    throw std::invalid_argument("OcpProblem: expected " + std::to_string(horizon() + 1) +
+                                " node references, got " + std::to_string(references.size()));
+  for (const auto& r : references) {
+    if (r.joint_positions.size() != model_.nj || r.stance.size() != contact_frames_.size() ||
+        r.foot_positions.size() != contact_frames_.size())
+      throw std::invalid_argument("OcpProblem: a node reference has the wrong number of joints or contacts");
+  }
+  references_ = std::move(references);
+}
+
+void OcpProblem::setInitialState(const VecX& q0, const VecX& v0) {
+  if (q0.size() != model_.nq || v0.size() != model_.nv)
+    throw std::invalid_argument("OcpProblem: initial state has the wrong size");
+  q0_ = q0;
+  v0_ = v0;
+}
+
+void OcpProblem::addResidual(NodeEvaluation& e, const VecX& r, const MatX& J, const VecX& W, int offset) {
+  const int m = static_cast<int>(r.size()), w = static_cast<int>(J.cols());
+  for (int i = 0; i < m; ++i) {
+    if (W[i] == 0.0) continue;
+    e.cost += 0.5 * W[i] * r[i] * r[i];
+    e.gradient.segment(offset, w) += W[i] * r[i] * J.row(i).transpose();
+    e.hessian.block(offset, offset, w, w).noalias() += W[i] * J.row(i).transpose() * J.row(i);
+  }
+}
+
+void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale) {
+  const NodeReference& ref = references_[k];
+  const VecX& q = w.q[k];
+  const VecX& v = w.v[k];
+  const int n = ndof_;
+  const OcpWeights& W = weights_;
+  if (model_.nbase_v > 0) {
+    const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+    addResidual(e, q.head<3>() - ref.base_position, Mat3::Identity(), weights3(W.base_position, scale), 0);
+    const Vec3 r_ori = logSO3(ref.base_orientation.normalized().toRotationMatrix().transpose() * R);
+    addResidual(e, r_ori, rightJacobianInverseSO3(r_ori), weights3(W.base_orientation, scale), 3);
+    addResidual(e, v.head<3>() - ref.base_linear_velocity, Mat3::Identity(),
+                weights3(W.base_linear_velocity, scale), n);
+    addResidual(e, v.segment<3>(3) - ref.base_angular_velocity, Mat3::Identity(),
+                weights3(W.base_angular_velocity, scale), n + 3);
+  }
+  const VecX one = VecX::Constant(1, 1.0);
+  const MatX I1 = MatX::Identity(1, 1);
+  for (std::size_t t = 0; t < own_joints_.size(); ++t) {
+    const Body& b = model_.bodies[own_joints_[t] + 1];
+    const int zi = model_.nbase_v + static_cast<int>(t);
+    addResidual(e, VecX::Constant(1, q[b.idx_q] - ref.joint_positions[own_joints_[t]]), I1,
+                one * (scale * W.joint_position), zi);
+    addResidual(e, VecX::Constant(1, v[b.idx_v]), I1, one * (scale * W.joint_velocity), n + zi);
+  }
+  // Swing feet along their trajectories (position Jacobian over the own coordinates).
+  RobotData& d = *data_[k];
+  for (int c : own_contacts_) {
+    if (ref.stance[c]) continue;
+    const int f = contact_frames_[c];
+    frameJacobian(model_, d, f, J_);
+    MatX Jq(3, n);
+    for (int i = 0; i < n; ++i) Jq.col(i) = J_.block<3, 1>(0, dofs_[i]);
+    const Vec3 p = framePlacement(model_, d, f).p;
+    addResidual(e, p - ref.foot_positions[c], Jq, weights3(W.foot_position, scale), 0);
+  }
+}
+
+void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+  const int N = horizon(), n = ndof_, nzk = nz(k);
+  const int nt = static_cast<int>(own_joints_.size());
+  e.cost = 0.0;
+  e.gradient.setZero(nzk);
+  e.hessian.setZero(nzk, nzk);
+  e.dynamics_ok = true;
+  RobotData& d = *data_[k];
+  ConstraintRows rows;
+  auto zrow = [&] { return VecX::Zero(nzk); };
+
+  if (k < N) {
+    // Dynamics: defect = x_{k+1} (-) f(x_k, u_k) on the own coordinates.
+    VecX tau_own(nt);
+    for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
+    const VecX none;
+    EulerStep& st = *steps_[k];
+    e.dynamics_ok =
+        st.compute(d, w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k], true);
+    const VecX dq = model_.difference(st.qNext(), w.q[k + 1]);
+    e.defect.resize(2 * n);
+    for (int i = 0; i < n; ++i) {
+      e.defect[i] = dq[dofs_[i]];
+      e.defect[n + i] = w.v[k + 1][dofs_[i]] - st.vNext()[dofs_[i]];
+    }
+    e.defect_next = MatX::Identity(2 * n, 2 * n);
+    MatX d_df = -MatX::Identity(2 * n, 2 * n);
+    if (model_.nbase_v > 0) {
+      const Vec3 r = e.defect.segment<3>(3);
+      e.defect_next.block<3, 3>(3, 3) = rightJacobianInverseSO3(r);
+      d_df.block<3, 3>(3, 3) = -rightJacobianInverseSO3(-r);
+    }
+    e.defect_z.resize(2 * n, nzk);
+    e.defect_z.leftCols(2 * n) = d_df * st.Fx();
+    e.defect_z.rightCols(nu()) = d_df * st.Fu();
+  } else {
+    forwardKinematics(model_, d, w.q[k], w.v[k]);
+  }
+
+  addStateCosts(k, w, e, k < N ? 1.0 : weights_.terminal_scale);
+  const NodeReference& ref = references_[k];
+
+  if (k < N) {
+    // Control regularisation.
+    const int zt = 2 * n, zl = 2 * n + nt;
+    for (int t = 0; t < nt; ++t)
+      addResidual(e, VecX::Constant(1, w.tau[k][own_joints_[t]]), MatX::Identity(1, 1),
+                  VecX::Constant(1, weights_.torque), zt + t);
+    for (std::size_t c = 0; c < own_contacts_.size(); ++c)
+      addResidual(e, w.lambda[k].segment<3>(3 * own_contacts_[c]), Mat3::Identity(),
+                  VecX::Constant(3, weights_.contact_force), zl + 3 * static_cast<int>(c));
+
+    // Contacts: stance feet stay at their height, do not slip, push inside the friction
+    // pyramid; swing feet carry no force.
+    for (std::size_t cc = 0; cc < own_contacts_.size(); ++cc) {
+      const int c = own_contacts_[cc];
+      const int f = contact_frames_[c];
+      const int zf = zl + 3 * static_cast<int>(cc);
+      const Vec3 lam = w.lambda[k].segment<3>(3 * c);
+      if (ref.stance[c]) {
+        frameJacobian(model_, d, f, J_);
+        frameLinearVelocityDerivative(model_, d, f, dvdq_);
+        const Vec3 p = framePlacement(model_, d, f).p;
+        const Vec3 vel = frameLinearVelocity(model_, d, f);
+        VecX row = zrow();
+        for (int i = 0; i < n; ++i) row[i] = J_(2, dofs_[i]);
+        rows.add(p.z(), ref.foot_positions[c].z(), ref.foot_positions[c].z(), row);
+        for (int a = 0; a < 3; ++a) {
+          VecX r = zrow();
+          for (int i = 0; i < n; ++i) {
+            r[i] = dvdq_(a, dofs_[i]);
+            r[n + i] = J_(a, dofs_[i]);
+          }
+          rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance, r);
+        }
+        const double mu = limits_.friction;
+        for (int axis = 0; axis < 2; ++axis) {
+          for (double sign : {1.0, -1.0}) {
+            VecX r = zrow();
+            r[zf + axis] = sign;
+            r[zf + 2] = -mu;
+            rows.add(sign * lam[axis] - mu * lam.z(), -kInf, 0.0, r);
+          }
+        }
+        VecX r = zrow();
+        r[zf + 2] = 1.0;
+        rows.add(lam.z(), 0.0, limits_.max_normal_force, r);
+      } else {
+        for (int a = 0; a < 3; ++a) {
+          VecX r = zrow();
+          r[zf + a] = 1.0;
+          rows.add(lam[a], 0.0, 0.0, r);
+        }
+      }
+    }
+    for (int t = 0; t < nt; ++t) {
+      const double e_lim = model_.bodies[own_joints_[t] + 1].effort;
+      if (e_lim >= 1e19) continue;
+      VecX r = zrow();
+      r[zt + t] = 1.0;
+      rows.add(w.tau[k][own_joints_[t]], -e_lim, e_lim, r);
+    }
+  }
+  for (int t = 0; t < nt; ++t) {
+    const Body& b = model_.bodies[own_joints_[t] + 1];
+    if (b.lower <= -1e19 && b.upper >= 1e19) continue;
+    VecX r = zrow();
+    r[model_.nbase_v + t] = 1.0;
+    rows.add(w.q[k][b.idx_q], b.lower, b.upper, r);
+  }
+  rows.store(e, nzk);
+}
+
+void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out) {
+  const int N = horizon(), n = ndof_;
+  if (references_.empty()) throw std::logic_error("OcpProblem::evaluate: set the references first");
+  out.nodes.resize(N + 1);
+  out.cost = 0.0;
+  for (int k = 0; k <= N; ++k) {
+    evaluateNode(k, w, out.nodes[k]);
+    out.cost += out.nodes[k].cost;
+  }
+  const VecX dq = model_.difference(q0_, w.q[0]);
+  out.initial_defect.resize(2 * n);
+  for (int i = 0; i < n; ++i) {
+    out.initial_defect[i] = dq[dofs_[i]];
+    out.initial_defect[n + i] = w.v[0][dofs_[i]] - v0_[dofs_[i]];
+  }
+  out.initial_defect_z = MatX::Identity(2 * n, 2 * n);
+  if (model_.nbase_v > 0)
+    out.initial_defect_z.block<3, 3>(3, 3) = rightJacobianInverseSO3(out.initial_defect.segment<3>(3));
+}
+
+void OcpProblem::retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const {
+  const int N = horizon(), n = ndof_, nt = static_cast<int>(own_joints_.size());
+  VecX dq_full = VecX::Zero(model_.nv);
+  for (int k = 0; k <= N; ++k) {
+    dq_full.setZero();
+    for (int i = 0; i < n; ++i) {
+      dq_full[dofs_[i]] = alpha * dz[k][i];
+      w.v[k][dofs_[i]] += alpha * dz[k][n + i];
+    }
+    w.q[k] = model_.integrate(w.q[k], dq_full);
+    if (k == N) break;
+    for (int t = 0; t < nt; ++t) w.tau[k][own_joints_[t]] += alpha * dz[k][2 * n + t];
+    for (std::size_t c = 0; c < own_contacts_.size(); ++c)
+      w.lambda[k].segment<3>(3 * own_contacts_[c]) += alpha * dz[k].segment<3>(2 * n + nt + 3 * c);
+  }
+}
+
+OcpTrajectory OcpProblem::constantTrajectory(const VecX& q, const VecX& v) const {
+  const int N = horizon();
+  OcpTrajectory w;
+  w.q.assign(N + 1, q);
+  w.v.assign(N + 1, v);
+  w.tau.assign(N, VecX::Zero(model_.nj));
+  w.lambda.assign(N, VecX::Zero(3 * contact_frames_.size()));
+  for (int k = 0; k < N; ++k) {
+    int stance = 0;
+    for (std::size_t c = 0; c < contact_frames_.size(); ++c)
+      stance += references_.empty() || references_[k].stance[c];
+    for (std::size_t c = 0; c < contact_frames_.size(); ++c)
+      if ((references_.empty() || references_[k].stance[c]) && stance > 0)
+        w.lambda[k][3 * c + 2] = -model_.gravity.z() * model_.totalMass() / stance;
+  }
+  return w;
+}
+
+}  // namespace dwmpc

@@ -1,0 +1,165 @@
+// The OCP's derivatives against finite differences, node by node, for the whole body and
+// for a subsystem whose other limbs are parameters.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/ocp/ocp_problem.hpp>
+
+#include "test_helpers.hpp"
+
+using namespace dwmpc;
+
+namespace {
+
+struct Scenario {
+  Scenario() : model(loadUrdf(test::robotPath("quadruped_arm"))) {
+    for (const char* f : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"}) feet.push_back(model.frameId(f));
+  }
+  std::vector<int> joints(std::initializer_list<const char*> prefixes) const {
+    std::vector<int> out;
+    for (int j = 0; j < model.nj; ++j)
+      for (const char* p : prefixes)
+        if (model.bodies[j + 1].joint_name.rfind(p, 0) == 0) out.push_back(j);
+    return out;
+  }
+  /// References with a mixed contact schedule and a trajectory near them, randomised.
+  void prepare(OcpProblem& ocp, OcpTrajectory& w, std::mt19937& rng) const {
+    const int N = ocp.horizon();
+    std::vector<NodeReference> refs(N + 1);
+    for (int k = 0; k <= N; ++k) {
+      NodeReference& r = refs[k];
+      r.base_position = Vec3(0.1 * k, 0.02, 0.35);
+      r.base_orientation = Quat(Eigen::AngleAxisd(0.1, Vec3::UnitZ()));
+      r.base_linear_velocity = Vec3(0.3, 0, 0);
+      r.joint_positions = VecX::Constant(model.nj, 0.3);
+      r.stance = {k % 2 == 0, true, k % 2 == 1, true};
+      r.foot_positions.assign(4, Vec3(0.2, 0.1, 0.02));
+    }
+    ocp.setReferences(refs);
+    VecX q0 = model.randomConfiguration(rng);
+    ocp.setInitialState(model.randomConfiguration(rng), test::randomVector(rng, model.nv));
+    w = ocp.constantTrajectory(q0, test::randomVector(rng, model.nv));
+    for (int k = 0; k <= N; ++k) {
+      w.q[k] = model.randomConfiguration(rng);
+      w.v[k] = test::randomVector(rng, model.nv);
+      if (k < N) {
+        w.tau[k] = test::randomVector(rng, model.nj, 5.0);
+        w.lambda[k] = test::randomVector(rng, 12, 40.0);
+        w.a.push_back(test::randomVector(rng, model.nv));
+      }
+    }
+  }
+  RobotModel model;
+  std::vector<int> feet;
+};
+
+/// Finite differences of a node quantity over z_k via the problem's own retraction.
+MatX nodeFiniteDifferences(OcpProblem& ocp, const OcpTrajectory& w, int node, int at,
+                           const std::function<VecX(const OcpEvaluation&)>& pick) {
+  const double h = 1e-5;  // smaller steps lose more to round-off at these random states
+  std::vector<VecX> dz(ocp.horizon() + 1);
+  for (int k = 0; k <= ocp.horizon(); ++k) dz[k] = VecX::Zero(ocp.nz(k));
+  OcpEvaluation ep, em;
+  MatX J;
+  for (int i = 0; i < ocp.nz(at); ++i) {
+    dz[at].setZero();
+    dz[at][i] = 1.0;
+    OcpTrajectory wp = w, wm = w;
+    ocp.retract(wp, dz, h);
+    ocp.retract(wm, dz, -h);
+    ocp.evaluate(wp, ep);
+    const VecX fp = pick(ep);
+    ocp.evaluate(wm, em);
+    const VecX fm = pick(em);
+    if (i == 0) J.resize(fp.size(), ocp.nz(at));
+    J.col(i) = (fp - fm) / (2 * h);
+  }
+  (void)node;
+  return J;
+}
+
+void checkDerivatives(OcpProblem& ocp, OcpTrajectory& w) {
+  OcpEvaluation e;
+  ocp.evaluate(w, e);
+  ASSERT_TRUE(e.ok());
+  for (int k : {0, 1, ocp.horizon()}) {
+    const NodeEvaluation n = e.nodes[k];
+    const MatX g = nodeFiniteDifferences(
+        ocp, w, k, k, [&](const OcpEvaluation& x) { return VecX::Constant(1, x.nodes[k].cost); });
+    EXPECT_LT(test::relativeError(n.gradient.transpose(), g), 1e-6) << "cost gradient, node " << k;
+    if (n.c.size() > 0) {
+      const MatX cz =
+          nodeFiniteDifferences(ocp, w, k, k, [&](const OcpEvaluation& x) { return x.nodes[k].c; });
+      EXPECT_LT(test::relativeError(n.c_z, cz), 1e-6) << "constraint Jacobian, node " << k;
+    }
+    if (k < ocp.horizon()) {
+      const MatX dz =
+          nodeFiniteDifferences(ocp, w, k, k, [&](const OcpEvaluation& x) { return x.nodes[k].defect; });
+      EXPECT_LT(test::relativeError(n.defect_z, dz), 1e-6) << "defect / z_k, node " << k;
+      const MatX dn =
+          nodeFiniteDifferences(ocp, w, k, k + 1, [&](const OcpEvaluation& x) { return x.nodes[k].defect; });
+      EXPECT_LT(test::relativeError(n.defect_next, dn.leftCols(ocp.nx())), 1e-6)
+          << "defect / x_{k+1}, node " << k;
+    }
+    // The Gauss-Newton Hessian is symmetric positive semi-definite.
+    EXPECT_LT((n.hessian - n.hessian.transpose()).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatX>(n.hessian).eigenvalues().minCoeff(), -1e-8);
+  }
+  const MatX d0 =
+      nodeFiniteDifferences(ocp, w, 0, 0, [](const OcpEvaluation& x) { return x.initial_defect; });
+  EXPECT_LT(test::relativeError(e.initial_defect_z, d0.leftCols(ocp.nx())), 1e-6);
+}
+
+}  // namespace
+
+TEST(OcpProblem, WholeBodyDerivativesMatchFiniteDifferences) {
+  Scenario s;
+  OcpProblem ocp = OcpProblem::wholeBody(s.model, s.feet, std::vector<double>(4, 0.01));
+  std::mt19937 rng(41);
+  OcpTrajectory w;
+  s.prepare(ocp, w, rng);
+  checkDerivatives(ocp, w);
+}
+
+TEST(OcpProblem, SubsystemDerivativesMatchFiniteDifferences) {
+  Scenario s;
+  OcpProblem front(s.model, s.feet, s.joints({"FL_", "FR_"}), {0, 1}, {0.01, 0.03, 0.03});
+  EXPECT_EQ(front.nx(), 24);
+  EXPECT_EQ(front.nu(), 12);
+  std::mt19937 rng(42);
+  OcpTrajectory w;
+  s.prepare(front, w, rng);
+  checkDerivatives(front, w);
+  OcpProblem arm(s.model, s.feet, s.joints({"arm_"}), {}, {0.01, 0.01});
+  EXPECT_EQ(arm.nu(), 6);
+  s.prepare(arm, w, rng);
+  checkDerivatives(arm, w);
+}
+
+TEST(OcpProblem, ConstraintsHaveTheExpectedRows) {
+  Scenario s;
+  OcpProblem ocp = OcpProblem::wholeBody(s.model, s.feet, {0.01, 0.01});
+  std::mt19937 rng(43);
+  OcpTrajectory w;
+  s.prepare(ocp, w, rng);
+  OcpEvaluation e;
+  ocp.evaluate(w, e);
+  // Node 0 has stance {true, true, false, true}: 3 stance feet x (height 1 + slip 3 +
+  // friction 4 + normal force 1) + 1 swing foot x 3 + 18 torque limits + 18 joint limits.
+  EXPECT_EQ(e.nodes[0].c.size(), 3 * 9 + 3 + 18 + 18);
+  EXPECT_EQ(e.nodes[2].c.size(), 18);  // last node: joint limits only
+  // A random trajectory violates the dynamics, and the violation says so.
+  double defect = 0.0;
+  for (int k = 0; k < 2; ++k) defect = std::max(defect, e.nodes[k].defect.cwiseAbs().maxCoeff());
+  EXPECT_GE(e.violation(), defect);
+  EXPECT_GT(defect, 0.0);
+}
+
+TEST(OcpProblem, BadSetupIsRejected) {
+  Scenario s;
+  EXPECT_THROW(OcpProblem::wholeBody(s.model, s.feet, {}), std::invalid_argument);
+  EXPECT_THROW(OcpProblem::wholeBody(s.model, s.feet, {0.01, -0.01}), std::invalid_argument);
+  OcpProblem ocp = OcpProblem::wholeBody(s.model, s.feet, {0.01});
+  EXPECT_THROW(ocp.setReferences(std::vector<NodeReference>(1)), std::invalid_argument);
+}
