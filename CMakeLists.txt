@@ -29,6 +29,7 @@ if(DWMPC_NATIVE)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(backends)
 add_subdirectory(apps)
 
 if(DWMPC_BUILD_TESTS)

@@ -14,6 +14,8 @@ add_library(dwmpc_core SHARED
   src/algorithms/rnea_derivatives.cpp
   src/algorithms/euler_step.cpp
   src/ocp/ocp_problem.cpp
+  src/ocp/gait.cpp
+  src/solver/subsystem_solver.cpp
 )
 add_library(dwmpc::core ALIAS dwmpc_core)
 set_target_properties(dwmpc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME dwmpc_core)

@@ -41,3 +41,6 @@ add_test(NAME install.consumer_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(install.consumer_find_package PROPERTIES TIMEOUT 300)
+
+dwmpc_test(test_sqp)
+target_link_libraries(test_sqp PRIVATE dwmpc_sqp)

@@ -177,6 +177,21 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   RobotData& d = *data_[k];
   ConstraintRows rows;
   auto zrow = [&] { return VecX::Zero(nzk); };
+  // Linearised friction pyramid |fx|, |fy| <= mu fz and 0 <= fz <= fmax on the forces at zf.
+  auto addFrictionRows = [&](const Vec3& lam, int zf) {
+    const double mu = limits_.friction;
+    for (int axis = 0; axis < 2; ++axis) {
+      for (double sign : {1.0, -1.0}) {
+        VecX r = zrow();
+        r[zf + axis] = sign;
+        r[zf + 2] = -mu;
+        rows.add(sign * lam[axis] - mu * lam.z(), -kInf, 0.0, r);
+      }
+    }
+    VecX r = zrow();
+    r[zf + 2] = 1.0;
+    rows.add(lam.z(), 0.0, limits_.max_normal_force, r);
+  };
 
   if (k < N) {
     // Dynamics: defect = x_{k+1} (-) f(x_k, u_k) on the own coordinates.
@@ -226,7 +241,11 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
       const int f = contact_frames_[c];
       const int zf = zl + 3 * static_cast<int>(cc);
       const Vec3 lam = w.lambda[k].segment<3>(3 * c);
-      if (ref.stance[c]) {
+      if (ref.stance[c] && k == 0) {
+        // The initial state is fixed by the measurement: state-only constraints there
+        // would be redundant with it (or infeasible); only the forces are constrained.
+        addFrictionRows(lam, zf);
+      } else if (ref.stance[c]) {
         frameJacobian(model_, d, f, J_);
         frameLinearVelocityDerivative(model_, d, f, dvdq_);
         const Vec3 p = framePlacement(model_, d, f).p;
@@ -242,18 +261,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
           }
           rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance, r);
         }
-        const double mu = limits_.friction;
-        for (int axis = 0; axis < 2; ++axis) {
-          for (double sign : {1.0, -1.0}) {
-            VecX r = zrow();
-            r[zf + axis] = sign;
-            r[zf + 2] = -mu;
-            rows.add(sign * lam[axis] - mu * lam.z(), -kInf, 0.0, r);
-          }
-        }
-        VecX r = zrow();
-        r[zf + 2] = 1.0;
-        rows.add(lam.z(), 0.0, limits_.max_normal_force, r);
+        addFrictionRows(lam, zf);
       } else {
         for (int a = 0; a < 3; ++a) {
           VecX r = zrow();
@@ -270,7 +278,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
       rows.add(w.tau[k][own_joints_[t]], -e_lim, e_lim, r);
     }
   }
-  for (int t = 0; t < nt; ++t) {
+  for (int t = 0; t < nt && k > 0; ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
     if (b.lower <= -1e19 && b.upper >= 1e19) continue;
     VecX r = zrow();

@@ -1,0 +1,640 @@
+#include "sqp_solver.hpp"
+
+#include <cholmod.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace dwmpc::sqp {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <typename T>
+T optionAs(const std::string& key, const SolverOption& v) {
+  if constexpr (std::is_same_v<T, double>) {
+    if (auto d = std::get_if<double>(&v)) return *d;
+    if (auto l = std::get_if<long>(&v)) return static_cast<double>(*l);
+    throw SolverError("sqp option '" + key + "': expected a number");
+  } else if constexpr (std::is_same_v<T, long>) {
+    if (auto l = std::get_if<long>(&v)) return *l;
+    throw SolverError("sqp option '" + key + "': expected an integer");
+  } else {
+    if (auto b = std::get_if<bool>(&v)) return *b;
+    throw SolverError("sqp option '" + key + "': expected true or false");
+  }
+}
+
+}  // namespace
+
+/// Everything that depends on the problem's structure, kept between calls (warm start).
+struct SqpSolver::Impl {
+  struct Node {
+    std::vector<int> eq, in;  // path-constraint rows: equalities, inequalities
+    VecX s, zl, zu;           // slacks of the inequalities and their bound duals
+    VecX ds, dzl, dzu;
+    MatX Ht, A, X, W;      // condensed Hessian, equality Jacobian on this node,
+    Eigen::LLT<MatX> llt;  // Ht^-1 A^T, Ht^-1 (previous dynamics on this node)^T
+    VecX gt, u, dz, r;
+    int m = 0, offset = 0;  // equality rows of this group and their offset
+    int nz = 0;
+  };
+
+  OcpProblem* ocp = nullptr;
+  int N = 0, nx = 0;
+  std::vector<Node> nodes;
+  OcpEvaluation ev, trial;
+  VecX nu, nu_new, rhs;
+  bool warm = false;
+  double mu = 0.1, rho = 1.0;
+  double dual_regularization = 1e-13;
+  double theta_max = -1.0;     // filter's upper bound on infeasibility, set at the first step  // keeps Y
+                               // definite when constraints are nearly dependent
+  std::vector<int> structure;  // sizes that the symbolic factorisation was made for
+
+  cholmod_common cc;
+  cholmod_sparse* Y = nullptr;
+  cholmod_factor* L = nullptr;
+  cholmod_dense *B = nullptr, *Xsol = nullptr, *Ywork = nullptr, *Ework = nullptr;
+
+  Impl() {
+    cholmod_start(&cc);
+    cc.nmethods = 1;
+    cc.method[0].ordering = CHOLMOD_NATURAL;  // the block-tridiagonal order is already banded
+    cc.postorder = 0;
+    cc.supernodal = CHOLMOD_SUPERNODAL;
+    cc.print = 0;
+  }
+  ~Impl() {
+    freeFactorisation();
+    cholmod_finish(&cc);
+  }
+  void freeFactorisation() {
+    if (Y) cholmod_free_sparse(&Y, &cc);
+    if (L) cholmod_free_factor(&L, &cc);
+    if (B) cholmod_free_dense(&B, &cc);
+    if (Xsol) cholmod_free_dense(&Xsol, &cc);
+    if (Ywork) cholmod_free_dense(&Ywork, &cc);
+    if (Ework) cholmod_free_dense(&Ework, &cc);
+  }
+
+  int dynRows(int k) const { return k < N ? nx : 0; }
+  int initRows(int k) const { return k == 0 ? nx : 0; }
+
+  /// Splits each node's path constraints into equalities and inequalities; (re)starts
+  /// slacks where the split changed or no warm start exists.
+  void partition(const OcpEvaluation& e) {
+    for (int k = 0; k <= N; ++k) {
+      Node& n = nodes[k];
+      const NodeEvaluation& ne = e.nodes[k];
+      std::vector<int> eq, in;
+      for (int i = 0; i < ne.c.size(); ++i) (ne.lower[i] == ne.upper[i] ? eq : in).push_back(i);
+      const bool changed = eq != n.eq || in != n.in;
+      n.eq = eq;
+      n.in = in;
+      n.nz = ocp->nz(k);
+      n.m = initRows(k) + static_cast<int>(eq.size()) + dynRows(k);
+      if (changed || !warm) initSlacks(n, ne);
+    }
+    int off = 0;
+    for (auto& n : nodes) {
+      n.offset = off;
+      off += n.m;
+    }
+    if (nu.size() != off) nu = VecX::Zero(off);
+  }
+
+  void initSlacks(Node& n, const NodeEvaluation& ne) {
+    const int m = static_cast<int>(n.in.size());
+    n.s.resize(m);
+    n.zl.resize(m);
+    n.zu.resize(m);
+    for (int j = 0; j < m; ++j) {
+      const int i = n.in[j];
+      const double lo = ne.lower[i], hi = ne.upper[i];
+      double margin = 1e-2 * std::max(1.0, std::max(std::isfinite(lo) ? std::abs(lo) : 0.0,
+                                                    std::isfinite(hi) ? std::abs(hi) : 0.0));
+      if (std::isfinite(lo) && std::isfinite(hi)) margin = std::min(margin, 0.25 * (hi - lo));
+      double s = ne.c[i];
+      if (std::isfinite(lo)) s = std::max(s, lo + margin);
+      if (std::isfinite(hi)) s = std::min(s, hi - margin);
+      n.s[j] = s;
+      n.zl[j] = std::isfinite(lo) ? mu / (s - lo) : 0.0;
+      n.zu[j] = std::isfinite(hi) ? mu / (hi - s) : 0.0;
+    }
+  }
+
+  /// Equality rows of group k on z_k (A) and their residuals (r).
+  void assembleEqualities(int k, const OcpEvaluation& e) {
+    Node& n = nodes[k];
+    const NodeEvaluation& ne = e.nodes[k];
+    n.A.setZero(n.m, n.nz);
+    n.r.resize(n.m);
+    int row = 0;
+    if (k == 0) {
+      n.A.block(0, 0, nx, nx) = e.initial_defect_z;
+      n.r.head(nx) = e.initial_defect;
+      row = nx;
+    }
+    for (int i : n.eq) {
+      n.A.row(row) = ne.c_z.row(i);
+      n.r[row++] = ne.c[i] - ne.lower[i];
+    }
+    if (k < N) {
+      n.A.bottomRows(nx) = ne.defect_z;
+      n.r.tail(nx) = ne.defect;
+    }
+  }
+
+  /// Max |dL/dz| scaled as Ipopt does, with the current multipliers.
+  double stationarity(const OcpEvaluation& e) {
+    double worst = 0.0, mult_sum = 0.0;
+    int mult_count = 0;
+    for (int k = 0; k <= N; ++k) {
+      Node& n = nodes[k];
+      VecX g = e.nodes[k].gradient;
+      g.noalias() += n.A.transpose() * nu.segment(n.offset, n.m);
+      if (k > 0) {
+        const Node& p = nodes[k - 1];
+        g.head(nx).noalias() += e.nodes[k - 1].defect_next.transpose() * nu.segment(p.offset + p.m - nx, nx);
+      }
+      for (std::size_t j = 0; j < n.in.size(); ++j) {
+        const double y = n.zu[j] - n.zl[j];
+        g.noalias() += y * e.nodes[k].c_z.row(n.in[j]).transpose();
+        mult_sum += std::abs(n.zl[j]) + std::abs(n.zu[j]);
+        mult_count += 2;
+      }
+      worst = std::max(worst, g.cwiseAbs().maxCoeff());
+    }
+    mult_sum += nu.cwiseAbs().sum();
+    mult_count += static_cast<int>(nu.size());
+    const double smax = 100.0;
+    const double sd = std::max(smax, mult_sum / std::max(1, mult_count)) / smax;
+    return worst / sd;
+  }
+
+  double complementarity(const OcpEvaluation& e) const {
+    double worst = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      const Node& n = nodes[k];
+      for (std::size_t j = 0; j < n.in.size(); ++j) {
+        const int i = n.in[j];
+        if (std::isfinite(e.nodes[k].lower[i]))
+          worst = std::max(worst, n.zl[j] * (n.s[j] - e.nodes[k].lower[i]));
+        if (std::isfinite(e.nodes[k].upper[i]))
+          worst = std::max(worst, n.zu[j] * (e.nodes[k].upper[i] - n.s[j]));
+      }
+    }
+    return worst;
+  }
+
+  /// Condensed node Hessians and gradients with the barrier terms; their factors.
+  bool condense(const OcpEvaluation& e, double regularization) {
+    for (int k = 0; k <= N; ++k) {
+      Node& n = nodes[k];
+      const NodeEvaluation& ne = e.nodes[k];
+      n.Ht = ne.hessian;
+      n.Ht.diagonal().array() += regularization;
+      n.gt = ne.gradient;
+      for (std::size_t j = 0; j < n.in.size(); ++j) {
+        const int i = n.in[j];
+        const double lo = ne.lower[i], hi = ne.upper[i];
+        double sigma = 0.0, shift = 0.0;
+        if (std::isfinite(lo)) {
+          const double tl = n.s[j] - lo;
+          sigma += n.zl[j] / tl;
+          shift -= mu / tl;
+        }
+        if (std::isfinite(hi)) {
+          const double tu = hi - n.s[j];
+          sigma += n.zu[j] / tu;
+          shift += mu / tu;
+        }
+        const auto ci = ne.c_z.row(i);
+        n.Ht.noalias() += sigma * ci.transpose() * ci;
+        n.gt.noalias() += (shift + sigma * (ne.c[i] - n.s[j])) * ci.transpose();
+      }
+      n.llt.compute(n.Ht);
+      if (n.llt.info() != Eigen::Success) return false;
+      n.X = n.llt.solve(n.A.transpose());
+      if (k > 0) {
+        MatX Bt = MatX::Zero(n.nz, nx);
+        Bt.topRows(nx) = e.nodes[k - 1].defect_next.transpose();
+        n.W = n.llt.solve(Bt);
+      }
+    }
+    return true;
+  }
+
+  /// Builds the CSC pattern of the lower triangle of Y and its symbolic factorisation.
+  void analyse() {
+    freeFactorisation();
+    std::size_t nnz = 0;
+    for (int k = 0; k <= N; ++k) {
+      const int m = nodes[k].m;
+      nnz += static_cast<std::size_t>(m) * (m + 1) / 2;
+      if (k < N) nnz += static_cast<std::size_t>(nx) * nodes[k + 1].m;
+    }
+    const int n = static_cast<int>(nu.size());
+    Y = cholmod_allocate_sparse(n, n, nnz, 1, 1, -1, CHOLMOD_REAL, &cc);
+    auto* p = static_cast<int*>(Y->p);
+    auto* i = static_cast<int*>(Y->i);
+    std::size_t pos = 0;
+    int col = 0;
+    for (int k = 0; k <= N; ++k) {
+      const Node& g = nodes[k];
+      for (int a = 0; a < g.m; ++a, ++col) {
+        p[col] = static_cast<int>(pos);
+        for (int b = a; b < g.m; ++b) i[pos++] = g.offset + b;
+        if (k < N && a >= g.m - nx)
+          for (int b = 0; b < nodes[k + 1].m; ++b) i[pos++] = nodes[k + 1].offset + b;
+      }
+    }
+    p[col] = static_cast<int>(pos);
+    L = cholmod_analyze(Y, &cc);
+    B = cholmod_zeros(n, 1, CHOLMOD_REAL, &cc);
+    structure.clear();
+    for (const auto& g : nodes) structure.push_back(g.m);
+  }
+
+  /// Fills Y's values, factorises and solves for the new equality multipliers.
+  bool solveSchur(const OcpEvaluation& e) {
+    std::vector<int> now;
+    for (const auto& g : nodes) now.push_back(g.m);
+    if (!L || now != structure) analyse();
+    auto* x = static_cast<double*>(Y->x);
+    std::size_t pos = 0;
+    for (int k = 0; k <= N; ++k) {
+      const Node& g = nodes[k];
+      MatX Ykk = g.A * g.X;
+      MatX Ynext;
+      if (k < N) {
+        const Node& h = nodes[k + 1];
+        MatX Bk = MatX::Zero(nx, h.nz);
+        Bk.leftCols(nx) = e.nodes[k].defect_next;
+        Ykk.bottomRightCorner(nx, nx).noalias() += Bk * h.W;
+        Ynext = h.A * h.W;  // rows of group k+1, columns of the dynamics rows of group k
+      }
+      Ykk.diagonal().array() += dual_regularization;
+      for (int a = 0; a < g.m; ++a) {
+        for (int b = a; b < g.m; ++b) x[pos++] = Ykk(b, a);
+        if (k < N && a >= g.m - nx)
+          for (int b = 0; b < nodes[k + 1].m; ++b) x[pos++] = Ynext(b, a - (g.m - nx));
+      }
+    }
+    cholmod_factorize(Y, L, &cc);
+    if (cc.status != CHOLMOD_OK) return false;
+    // Solve, then refine: the barrier terms make Y ill-conditioned, and the linearised
+    // constraints must hold to the tolerance after a full step.
+    std::vector<VecX> g(N + 1), r(N + 1), dz(N + 1);
+    for (int k = 0; k <= N; ++k) {
+      g[k] = nodes[k].gt;
+      r[k] = nodes[k].r;
+    }
+    if (!backsolve(e, g, r, dz, nu_new)) return false;
+    VecX dnu;
+    std::vector<VecX> ddz(N + 1);
+    for (int round = 0; round < 3; ++round) {
+      double worst = 0.0;
+      for (int k = 0; k <= N; ++k) {
+        const Node& n = nodes[k];
+        g[k] = n.Ht * dz[k] + n.gt + n.A.transpose() * nu_new.segment(n.offset, n.m);
+        if (k > 0) {
+          const Node& p = nodes[k - 1];
+          g[k].head(nx).noalias() +=
+              e.nodes[k - 1].defect_next.transpose() * nu_new.segment(p.offset + p.m - nx, nx);
+        }
+        r[k] = n.r + n.A * dz[k];
+        if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * dz[k + 1].head(nx);
+        worst = std::max({worst, r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0, g[k].cwiseAbs().maxCoeff()});
+      }
+      if (worst < 1e-12) break;
+      if (!backsolve(e, g, r, ddz, dnu)) return false;
+      for (int k = 0; k <= N; ++k) dz[k] += ddz[k];
+      nu_new += dnu;
+    }
+    for (int k = 0; k <= N; ++k) nodes[k].dz = dz[k];
+    return true;
+  }
+
+  /// One solve of the condensed KKT system with gradient g and equality residuals r,
+  /// using the node factors and the factorised Y.
+  bool backsolve(const OcpEvaluation& e, const std::vector<VecX>& g, const std::vector<VecX>& r,
+                 std::vector<VecX>& dz, VecX& multipliers) {
+    auto* bx = static_cast<double*>(B->x);
+    std::vector<VecX> u(N + 1);
+    for (int k = 0; k <= N; ++k) u[k] = nodes[k].llt.solve(g[k]);
+    for (int k = 0; k <= N; ++k) {
+      const Node& n = nodes[k];
+      VecX bk = r[k] - n.A * u[k];
+      if (k < N) bk.tail(nx).noalias() -= e.nodes[k].defect_next * u[k + 1].head(nx);
+      for (int a = 0; a < n.m; ++a) bx[n.offset + a] = bk[a];
+    }
+    if (!cholmod_solve2(CHOLMOD_A, L, B, nullptr, &Xsol, nullptr, &Ywork, &Ework, &cc)) return false;
+    multipliers = Eigen::Map<VecX>(static_cast<double*>(Xsol->x), static_cast<Eigen::Index>(nu.size()));
+    if (!multipliers.allFinite()) return false;
+    for (int k = 0; k <= N; ++k) {
+      const Node& n = nodes[k];
+      dz[k] = -u[k] - n.X * multipliers.segment(n.offset, n.m);
+      if (k > 0) {
+        const Node& p = nodes[k - 1];
+        dz[k].noalias() -= n.W * multipliers.segment(p.offset + p.m - nx, nx);
+      }
+    }
+    return true;
+  }
+
+  /// Slack and dual steps from the primal step; the largest steps that keep them interior.
+  void slackSteps(const OcpEvaluation& e, double& alpha_primal, double& alpha_dual) {
+    const double tau = std::max(0.99, 1.0 - mu);
+    alpha_primal = alpha_dual = 1.0;
+    for (int k = 0; k <= N; ++k) {
+      Node& n = nodes[k];
+      const NodeEvaluation& ne = e.nodes[k];
+      const int m = static_cast<int>(n.in.size());
+      n.ds.resize(m);
+      n.dzl.setZero(m);
+      n.dzu.setZero(m);
+      for (int j = 0; j < m; ++j) {
+        const int i = n.in[j];
+        n.ds[j] = ne.c_z.row(i).dot(n.dz) + ne.c[i] - n.s[j];
+        if (std::isfinite(ne.lower[i])) {
+          const double tl = n.s[j] - ne.lower[i];
+          n.dzl[j] = mu / tl - n.zl[j] - n.zl[j] / tl * n.ds[j];
+          if (n.ds[j] < 0) alpha_primal = std::min(alpha_primal, -tau * tl / n.ds[j]);
+          if (n.dzl[j] < 0) alpha_dual = std::min(alpha_dual, -tau * n.zl[j] / n.dzl[j]);
+        }
+        if (std::isfinite(ne.upper[i])) {
+          const double tu = ne.upper[i] - n.s[j];
+          n.dzu[j] = mu / tu - n.zu[j] + n.zu[j] / tu * n.ds[j];
+          if (n.ds[j] > 0) alpha_primal = std::min(alpha_primal, tau * tu / n.ds[j]);
+          if (n.dzu[j] < 0) alpha_dual = std::min(alpha_dual, -tau * n.zu[j] / n.dzu[j]);
+        }
+      }
+    }
+  }
+
+  /// Infeasibility theta (l1 norm of all equality residuals, slack equations included)
+  /// and the barrier objective phi, at slacks s + alpha ds: the two filter measures.
+  void measures(const OcpEvaluation& e, double alpha, double& theta, double& phi) const {
+    phi = e.cost;
+    theta = e.initial_defect.lpNorm<1>();
+    for (int k = 0; k <= N; ++k) {
+      const Node& n = nodes[k];
+      const NodeEvaluation& ne = e.nodes[k];
+      if (ne.defect.size()) theta += ne.defect.lpNorm<1>();
+      for (int i : n.eq) theta += std::abs(ne.c[i] - ne.lower[i]);
+      for (std::size_t j = 0; j < n.in.size(); ++j) {
+        const int i = n.in[j];
+        const double s = n.s[j] + alpha * n.ds[j];
+        theta += std::abs(ne.c[i] - s);
+        if (std::isfinite(ne.lower[i])) phi -= mu * std::log(s - ne.lower[i]);
+        if (std::isfinite(ne.upper[i])) phi -= mu * std::log(ne.upper[i] - s);
+      }
+    }
+  }
+
+  /// Directional derivative of the barrier objective along the step.
+  double barrierSlope(const OcpEvaluation& e) const {
+    double d = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      const Node& n = nodes[k];
+      const NodeEvaluation& ne = e.nodes[k];
+      d += ne.gradient.dot(n.dz);
+      for (std::size_t j = 0; j < n.in.size(); ++j) {
+        const int i = n.in[j];
+        if (std::isfinite(ne.lower[i])) d -= mu * n.ds[j] / (n.s[j] - ne.lower[i]);
+        if (std::isfinite(ne.upper[i])) d += mu * n.ds[j] / (ne.upper[i] - n.s[j]);
+      }
+    }
+    return d;
+  }
+
+  /// Largest new multiplier (equalities and inequalities): the l1 merit is exact above it.
+  double maxMultiplier() const {
+    double v = nu_new.size() ? nu_new.cwiseAbs().maxCoeff() : 0.0;
+    for (const auto& n : nodes)
+      for (int j = 0; j < n.s.size(); ++j) v = std::max(v, std::abs(n.zu[j] + n.dzu[j] - n.zl[j] - n.dzl[j]));
+    return v;
+  }
+
+  void acceptSlacks(double alpha_primal, double alpha_dual) {
+    for (auto& n : nodes) {
+      n.s += alpha_primal * n.ds;
+      n.zl += alpha_dual * n.dzl;
+      n.zu += alpha_dual * n.dzu;
+    }
+    nu += alpha_primal * (nu_new - nu);
+  }
+};
+
+SqpSolver::SqpSolver() : impl_(std::make_unique<Impl>()) {}
+SqpSolver::~SqpSolver() = default;
+
+void SqpSolver::setOptions(const SolverOptions& options) {
+  SqpSettings s = settings_;
+  for (const auto& [key, value] : options) {
+    auto positive = [&](double x) {
+      if (!(x > 0.0)) throw SolverError("sqp option '" + key + "': expected a positive number");
+      return x;
+    };
+    if (key == "tolerance_violation")
+      s.tolerance_violation = positive(optionAs<double>(key, value));
+    else if (key == "tolerance_stationarity")
+      s.tolerance_stationarity = positive(optionAs<double>(key, value));
+    else if (key == "tolerance_complementarity")
+      s.tolerance_complementarity = positive(optionAs<double>(key, value));
+    else if (key == "max_iterations") {
+      s.max_iterations = optionAs<long>(key, value);
+      if (s.max_iterations < 1) throw SolverError("sqp option 'max_iterations': expected an integer >= 1");
+    } else if (key == "mu_initial")
+      s.mu_initial = positive(optionAs<double>(key, value));
+    else if (key == "mu_min")
+      s.mu_min = positive(optionAs<double>(key, value));
+    else if (key == "mu_rti")
+      s.mu_rti = positive(optionAs<double>(key, value));
+    else if (key == "regularization")
+      s.regularization = positive(optionAs<double>(key, value));
+    else if (key == "line_search")
+      s.line_search = optionAs<bool>(key, value);
+    else if (key == "rti_line_search")
+      s.rti_line_search = optionAs<bool>(key, value);
+    else if (key == "print_level")
+      s.print_level = optionAs<long>(key, value);
+    else
+      throw SolverError("sqp: unknown option '" + key +
+                        "' (known: tolerance_violation, tolerance_stationarity, tolerance_complementarity, "
+                        "max_iterations, mu_initial, mu_min, mu_rti, regularization, line_search, "
+                        "rti_line_search, print_level)");
+  }
+  settings_ = s;
+}
+
+void SqpSolver::setup(OcpProblem& problem) {
+  impl_ = std::make_unique<Impl>();
+  impl_->ocp = &problem;
+  impl_->N = problem.horizon();
+  impl_->nx = problem.nx();
+  impl_->nodes.assign(problem.horizon() + 1, Impl::Node());
+  impl_->mu = settings_.mu_initial;
+}
+
+void SqpSolver::resetWarmStart() {
+  if (!impl_->ocp) return;
+  impl_->warm = false;
+  impl_->nu.setZero();
+  impl_->mu = settings_.mu_initial;
+  impl_->rho = 1.0;
+}
+
+SolverStatus SqpSolver::rtiStep(OcpTrajectory& w) {
+  if (!impl_->warm) impl_->mu = settings_.mu_rti;
+  return iterate(w, 1, settings_.rti_line_search, true);
+}
+
+SolverStatus SqpSolver::solve(OcpTrajectory& w) {
+  return iterate(w, static_cast<int>(settings_.max_iterations), settings_.line_search, false);
+}
+
+SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_search, bool rti) {
+  stats_ = SolverStatistics();
+  if (!impl_->ocp) return SolverStatus::NotSetUp;
+  Impl& m = *impl_;
+  OcpProblem& ocp = *m.ocp;
+  const auto t_start = std::chrono::steady_clock::now();
+  SolverStatus status = SolverStatus::MaxIterations;
+  std::vector<VecX> dz(m.N + 1);
+
+  for (int it = 0;; ++it) {
+    const auto t_it = std::chrono::steady_clock::now();
+    ocp.evaluate(w, m.ev);
+    if (!m.ev.ok()) {
+      status = SolverStatus::NumericalError;
+      break;
+    }
+    m.partition(m.ev);
+    m.warm = true;
+    for (int k = 0; k <= m.N; ++k) m.assembleEqualities(k, m.ev);
+    stats_.cost = m.ev.cost;
+    stats_.violation = m.ev.violation();
+    stats_.stationarity = m.stationarity(m.ev);
+    stats_.complementarity = m.complementarity(m.ev);
+    stats_.cost_history.push_back(stats_.cost);
+    stats_.violation_history.push_back(stats_.violation);
+    stats_.stationarity_history.push_back(stats_.stationarity);
+    if (settings_.print_level > 0)
+      std::printf("sqp %3d  cost %.6e  viol %.2e  stat %.2e  compl %.2e  mu %.1e\n", it, stats_.cost,
+                  stats_.violation, stats_.stationarity, stats_.complementarity, m.mu);
+    if (!rti && stats_.violation <= settings_.tolerance_violation &&
+        stats_.stationarity <= settings_.tolerance_stationarity &&
+        stats_.complementarity <= settings_.tolerance_complementarity) {
+      status = SolverStatus::Converged;
+      break;
+    }
+    if (it >= max_iterations) {
+      status = rti ? SolverStatus::StepTaken : SolverStatus::MaxIterations;
+      break;
+    }
+    // Barrier update (monotone): tighten once the barrier problem is solved well enough.
+    if (!rti && std::max({stats_.violation, stats_.stationarity, stats_.complementarity}) <= 10.0 * m.mu)
+      m.mu = std::max(settings_.mu_min, std::min(0.2 * m.mu, std::pow(m.mu, 1.5)));
+
+    if (!m.condense(m.ev, settings_.regularization) || !m.solveSchur(m.ev)) {
+      status = SolverStatus::LinearSolveFailed;
+      break;
+    }
+    if (settings_.print_level > 2) {
+      double lin = 0.0;  // linearised equality residual after the step: accuracy of the solve
+      int worst_k = -1;
+      for (int k = 0; k <= m.N; ++k) {
+        VecX res = m.nodes[k].r + m.nodes[k].A * m.nodes[k].dz;
+        if (k < m.N) res.tail(m.nx) += m.ev.nodes[k].defect_next * m.nodes[k + 1].dz.head(m.nx);
+        if (res.size() && res.cwiseAbs().maxCoeff() > lin) {
+          lin = res.cwiseAbs().maxCoeff();
+          worst_k = k;
+        }
+      }
+      std::printf("      linearised residual %.3e at node %d\n", lin, worst_k);
+      // worst violated path constraint
+      double worst = 0.0;
+      int wk = -1, wi = -1;
+      for (int k = 0; k <= m.N; ++k) {
+        const auto& ne = m.ev.nodes[k];
+        for (int i = 0; i < ne.c.size(); ++i) {
+          const double v = std::max(ne.lower[i] - ne.c[i], ne.c[i] - ne.upper[i]);
+          if (v > worst) {
+            worst = v;
+            wk = k;
+            wi = i;
+          }
+        }
+        if (ne.defect.size() && ne.defect.cwiseAbs().maxCoeff() > worst) {
+          worst = ne.defect.cwiseAbs().maxCoeff();
+          wk = k;
+          wi = -2;
+        }
+      }
+      std::printf("      worst violation %.3e at node %d row %d\n", worst, wk, wi);
+    }
+    double alpha_p = 1.0, alpha_d = 1.0;
+    m.slackSteps(m.ev, alpha_p, alpha_d);
+    for (int k = 0; k <= m.N; ++k) dz[k] = m.nodes[k].dz;
+
+    double alpha = alpha_p;
+    if (line_search) {
+      // Filter-type acceptance (after Waechter and Biegler): a trial point must reduce the
+      // infeasibility or the barrier objective; near feasibility, where the step is a
+      // descent direction, the barrier objective must satisfy Armijo. Unlike an l1 merit
+      // with large multipliers, this accepts full Gauss-Newton steps near the solution.
+      double theta0, phi0;
+      m.measures(m.ev, 0.0, theta0, phi0);
+      if (m.theta_max < 0) m.theta_max = 1e4 * std::max(1.0, theta0);
+      const double theta_min = 1e-4 * std::max(1.0, m.theta_max * 1e-4);
+      const double slope = m.barrierSlope(m.ev);
+      if (settings_.print_level > 1)
+        std::printf("      theta %.3e phi %.6e slope %.3e\n", theta0, phi0, slope);
+      bool accepted = false;
+      for (int ls = 0; ls < 25; ++ls) {
+        OcpTrajectory trial = w;
+        ocp.retract(trial, dz, alpha);
+        ocp.evaluate(trial, m.trial);
+        if (m.trial.ok()) {
+          double theta, phi;
+          m.measures(m.trial, alpha, theta, phi);
+          const bool f_type = theta0 <= theta_min && slope < 0;
+          const bool ok =
+              f_type ? phi <= phi0 + 1e-4 * alpha * slope
+                     : theta <= m.theta_max && (theta <= (1 - 1e-5) * theta0 || phi <= phi0 - 1e-5 * theta0);
+          if (ok) {
+            w = std::move(trial);
+            accepted = true;
+            break;
+          }
+        }
+        alpha *= 0.5;
+      }
+      if (!accepted) {
+        status = SolverStatus::LineSearchFailed;
+        break;
+      }
+    } else {
+      ocp.retract(w, dz, alpha);
+    }
+    if (settings_.print_level > 1)
+      std::printf("      alpha primal %.3e (max %.3e) dual %.3e\n", alpha, alpha_p, alpha_d);
+    m.acceptSlacks(alpha, alpha_d);
+    stats_.iterations = it + 1;
+    stats_.iteration_seconds.push_back(seconds(t_it));
+  }
+  stats_.total_seconds = seconds(t_start);
+  return status;
+}
+
+}  // namespace dwmpc::sqp

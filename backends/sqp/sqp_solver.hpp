@@ -1,0 +1,51 @@
+#pragma once
+// The project's own backend: SQP with a Gauss-Newton Hessian and a primal-dual interior
+// point treatment of the inequalities (slacks and bound duals condensed into each
+// node's Hessian), so that every iteration is one KKT factorisation. The equality-
+// constrained subproblem is reduced to the Schur complement of the dynamics and node
+// equalities, A H^-1 A^T, which is block tridiagonal and positive definite; SuiteSparse
+// CHOLMOD factorises it (supernodal LL^T, natural ordering: symbolic analysis once per
+// structure, numeric factorisation per iteration).
+
+#include <Eigen/Cholesky>
+#include <dwmpc/solver/subsystem_solver.hpp>
+#include <memory>
+
+namespace dwmpc::sqp {
+
+struct SqpSettings {
+  double tolerance_violation = 1e-6;
+  double tolerance_stationarity = 1e-4;
+  double tolerance_complementarity = 1e-6;
+  long max_iterations = 100;
+  double mu_initial = 1e-1;
+  double mu_min = 1e-9;
+  double mu_rti = 1e-3;          // barrier parameter of a cold RTI step
+  double regularization = 1e-8;  // added to each node's Hessian
+  bool line_search = true;
+  bool rti_line_search = false;
+  long print_level = 0;  // 0 silent, 1 one line per iteration
+};
+
+class SqpSolver : public SubsystemSolver {
+ public:
+  SqpSolver();
+  ~SqpSolver() override;
+  std::string name() const override { return "sqp"; }
+  void setOptions(const SolverOptions& options) override;
+  void setup(OcpProblem& problem) override;
+  SolverStatus rtiStep(OcpTrajectory& w) override;
+  SolverStatus solve(OcpTrajectory& w) override;
+  void resetWarmStart() override;
+  const SolverStatistics& statistics() const override { return stats_; }
+  const SqpSettings& settings() const { return settings_; }
+
+ private:
+  struct Impl;
+  SolverStatus iterate(OcpTrajectory& w, int max_iterations, bool line_search, bool rti);
+  SqpSettings settings_;
+  SolverStatistics stats_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dwmpc::sqp

@@ -1,0 +1,69 @@
+#pragma once
+// The interface every NLP backend implements, so that any backend can serve any
+// subsystem (or the whole body). Backends live in shared libraries that the registry
+// loads at run time (solver_registry.hpp); core knows only this header.
+
+#include <dwmpc/ocp/ocp_problem.hpp>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace dwmpc {
+
+/// Outcomes of a solve or an RTI step. Failures are statuses, not exceptions: a control
+/// loop must survive them.
+enum class SolverStatus {
+  Converged,          // tolerances met
+  StepTaken,          // one RTI step done (no convergence claim)
+  MaxIterations,      // iteration limit reached first
+  LineSearchFailed,   // no acceptable step along the search direction
+  LinearSolveFailed,  // KKT system not factorisable (rank-deficient constraints, infeasible QP)
+  NumericalError,     // NaN or Inf in the problem or the iterate
+  NotSetUp,           // setup() missing or failed
+};
+const char* toString(SolverStatus status);
+inline bool isFailure(SolverStatus s) {
+  return s != SolverStatus::Converged && s != SolverStatus::StepTaken && s != SolverStatus::MaxIterations;
+}
+
+/// Per-solve statistics; histories have one entry per iteration.
+struct SolverStatistics {
+  int iterations = 0;
+  double cost = 0.0;
+  double violation = 0.0;     // max constraint violation
+  double stationarity = 0.0;  // scaled max |gradient of the Lagrangian|
+  double complementarity = 0.0;
+  double total_seconds = 0.0;
+  std::vector<double> iteration_seconds, cost_history, violation_history, stationarity_history;
+};
+
+/// Options by name, as read from TOML. Backends reject unknown names and wrong types.
+using SolverOption = std::variant<bool, long, double, std::string>;
+using SolverOptions = std::map<std::string, SolverOption>;
+
+/// Bad options or a backend that cannot handle a problem (raised by setOptions/setup).
+class SolverError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class SubsystemSolver {
+ public:
+  virtual ~SubsystemSolver() = default;
+  virtual std::string name() const = 0;
+  /// Throws SolverError naming the option that is unknown, mistyped or out of range.
+  virtual void setOptions(const SolverOptions& options) = 0;
+  /// Analyses the problem's structure (sizes, sparsity). Call again when it changes.
+  virtual void setup(OcpProblem& problem) = 0;
+  /// One warm-started Newton step on w (real-time iteration).
+  virtual SolverStatus rtiStep(OcpTrajectory& w) = 0;
+  /// Iterates on w to tolerance or the iteration limit.
+  virtual SolverStatus solve(OcpTrajectory& w) = 0;
+  /// Forget multipliers and barrier state (the next call starts cold).
+  virtual void resetWarmStart() = 0;
+  virtual const SolverStatistics& statistics() const = 0;
+};
+
+}  // namespace dwmpc
