@@ -145,9 +145,13 @@ TEST(OcpProblem, ConstraintsHaveTheExpectedRows) {
   s.prepare(ocp, w, rng);
   OcpEvaluation e;
   ocp.evaluate(w, e);
-  // Node 0 has stance {true, true, false, true}: 3 stance feet x (height 1 + slip 3 +
-  // friction 4 + normal force 1) + 1 swing foot x 3 + 18 torque limits + 18 joint limits.
-  EXPECT_EQ(e.nodes[0].c.size(), 3 * 9 + 3 + 18 + 18);
+  // Node 0's state is the measurement: only its forces and torques are constrained. Its
+  // stance {true, true, false, true}: 3 stance feet x (friction 4 + normal force 1) +
+  // 1 swing foot x 3 + 18 torque limits.
+  EXPECT_EQ(e.nodes[0].c.size(), 3 * 5 + 3 + 18);
+  // Node 1, stance {false, true, true, true}: 3 stance feet x (height 1 + slip 3 +
+  // friction 4 + normal 1) + 1 swing foot x 3 + 18 torque limits + 18 joint limits.
+  EXPECT_EQ(e.nodes[1].c.size(), 3 * 9 + 3 + 18 + 18);
   EXPECT_EQ(e.nodes[2].c.size(), 18);  // last node: joint limits only
   // A random trajectory violates the dynamics, and the violation says so.
   double defect = 0.0;
