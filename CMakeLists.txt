@@ -28,7 +28,10 @@ if(DWMPC_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+set(DWMPC_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/plugins)
+include(plugins/cmake/DwmpcPlugin.cmake)
 add_subdirectory(core)
+add_subdirectory(plugins)
 add_subdirectory(backends)
 add_subdirectory(apps)
 

@@ -44,3 +44,16 @@ set_tests_properties(install.consumer_find_package PROPERTIES TIMEOUT 300)
 
 dwmpc_test(test_sqp)
 target_link_libraries(test_sqp PRIVATE dwmpc_sqp)
+
+# Plugins that misbehave, for the registry's error paths (not on the default search path).
+set(DWMPC_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/misbehaving_plugins)
+foreach(bad bad_abi throwing)
+  dwmpc_add_backend(${bad} plugins/${bad}.cpp)
+  set_target_properties(dwmpc_backend_${bad} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DWMPC_TEST_PLUGIN_DIR})
+endforeach()
+add_library(not_a_plugin MODULE plugins/no_entry_points.cpp)
+set_target_properties(not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DWMPC_TEST_PLUGIN_DIR})
+
+dwmpc_test(test_plugins)
+add_dependencies(test_plugins dwmpc_backend_sqp dwmpc_backend_bad_abi dwmpc_backend_throwing not_a_plugin)
+target_compile_definitions(test_plugins PRIVATE DWMPC_TEST_PLUGIN_DIR="${DWMPC_TEST_PLUGIN_DIR}")

@@ -1,0 +1,122 @@
+// Loading backends at run time: the shipped sqp plugin, and each way loading can fail.
+#include <gtest/gtest.h>
+
+#include <dwmpc/ocp/gait.hpp>
+#include <dwmpc/solver/solver_registry.hpp>
+
+#include "test_helpers.hpp"
+
+using namespace dwmpc;
+
+namespace {
+
+const std::string kTestPlugins = DWMPC_TEST_PLUGIN_DIR;
+
+template <typename F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no exception";
+  return "";
+}
+
+struct Stand {
+  Stand() : model(loadUrdf(test::robotPath("quadruped"))) {
+    for (const char* f : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"}) feet.push_back(model.frameId(f));
+    VecX joints(12);
+    joints << 0.2, 0.8, -1.8, -0.2, 0.8, -1.8, 0.2, 0.8, -1.8, -0.2, 0.8, -1.8;
+    q = standingConfiguration(model, feet, joints, 0.0265);
+    ocp = std::make_unique<OcpProblem>(OcpProblem::wholeBody(model, feet, std::vector<double>(8, 0.01)));
+    GaitSettings stand;
+    stand.duty_factor = 1.0;
+    MotionCommand cmd;
+    cmd.base_height = q[2];
+    ocp->setReferences(gaitReferences(stand, cmd, referenceStartAt(model, feet, q), joints, ocp->dt()));
+    ocp->setInitialState(q, VecX::Zero(model.nv));
+  }
+  RobotModel model;
+  std::vector<int> feet;
+  VecX q;
+  std::unique_ptr<OcpProblem> ocp;
+};
+
+}  // namespace
+
+TEST(Plugins, ShippedSqpLoadsByNameAndSolves) {
+  SolverRegistry registry;
+  bool found = false;
+  for (const auto& b : registry.available()) found |= b.name == "sqp";
+  ASSERT_TRUE(found);
+  SolverHandle solver = registry.create("sqp");
+  EXPECT_EQ(solver->name(), "sqp");
+  Stand s;
+  solver->setup(*s.ocp);
+  OcpTrajectory w = s.ocp->constantTrajectory(s.q, VecX::Zero(s.model.nv));
+  EXPECT_EQ(solver->solve(w), SolverStatus::Converged);
+  EXPECT_LE(solver->statistics().violation, 1e-6);
+}
+
+TEST(Plugins, UnknownBackendListsWhatWasFoundAndWhere) {
+  SolverRegistry registry;
+  registry.addSearchPath("/nowhere/plugins");
+  const std::string msg = errorOf([&] { registry.create("ipopt_typo"); });
+  EXPECT_NE(msg.find("unknown backend 'ipopt_typo'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("sqp"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/nowhere/plugins"), std::string::npos) << msg;
+}
+
+TEST(Plugins, MissingFile) {
+  const std::string msg = errorOf([] { SolverRegistry().load("/no/such/libdwmpc_backend_x.so"); });
+  EXPECT_NE(msg.find("/no/such/libdwmpc_backend_x.so: plugin file not found"), std::string::npos) << msg;
+}
+
+TEST(Plugins, NotAPluginHasAMissingSymbol) {
+  const std::string path = kTestPlugins + "/libnot_a_plugin.so";
+  const std::string msg = errorOf([&] { SolverRegistry().load(path); });
+  EXPECT_NE(msg.find(path + ": not a dwmpc backend plugin: missing symbol dwmpc_plugin_abi_version"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(Plugins, AbiMismatchIsRefused) {
+  const std::string path = kTestPlugins + "/libdwmpc_backend_bad_abi.so";
+  const std::string msg = errorOf([&] { SolverRegistry().load(path); });
+  EXPECT_NE(msg.find(path + ": plugin ABI version 42, this dwmpc expects 1"), std::string::npos) << msg;
+}
+
+TEST(Plugins, ThrowingSetupNamesTheFileAndSolveBecomesAStatus) {
+  const std::string path = kTestPlugins + "/libdwmpc_backend_throwing.so";
+  SolverRegistry registry;
+  registry.addSearchPath(kTestPlugins);
+  SolverHandle solver = registry.create("throwing");
+  Stand s;
+  const std::string msg = errorOf([&] { solver->setup(*s.ocp); });
+  EXPECT_NE(msg.find(path + ": setup failed: this backend always fails in setup"), std::string::npos) << msg;
+  OcpTrajectory w = s.ocp->constantTrajectory(s.q, VecX::Zero(s.model.nv));
+  EXPECT_EQ(solver->solve(w), SolverStatus::NumericalError);
+}
+
+TEST(Plugins, SearchPathOrder) {
+  SolverRegistry registry;
+  registry.addSearchPath("/first");
+  ::setenv("DWMPC_PLUGIN_PATH", "/second:/third", 1);
+  const auto path = registry.searchPath();
+  ::unsetenv("DWMPC_PLUGIN_PATH");
+  ASSERT_GE(path.size(), 3u);
+  EXPECT_EQ(path[0], "/first");
+  EXPECT_EQ(path[1], "/second");
+  EXPECT_EQ(path[2], "/third");
+}
+
+TEST(Plugins, BadSqpOptionsNameTheKey) {
+  SolverHandle solver = SolverRegistry().create("sqp");
+  std::string msg = errorOf([&] { solver->setOptions({{"max_iteration", 10L}}); });
+  EXPECT_NE(msg.find("unknown option 'max_iteration'"), std::string::npos) << msg;
+  msg = errorOf([&] { solver->setOptions({{"max_iterations", std::string("ten")}}); });
+  EXPECT_NE(msg.find("'max_iterations': expected an integer"), std::string::npos) << msg;
+  msg = errorOf([&] { solver->setOptions({{"tolerance_violation", -1.0}}); });
+  EXPECT_NE(msg.find("'tolerance_violation': expected a positive number"), std::string::npos) << msg;
+}
