@@ -22,6 +22,7 @@ find_package(urdfdom REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 if(DWMPC_NATIVE)

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "model_commands.hpp"
+#include "solve_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"dwmpc: distributed whole-body model predictive control for legged robots"};
@@ -13,13 +14,11 @@ int main(int argc, char** argv) {
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Log debug messages");
   dwmpc::app::addModelCommands(app);
+  dwmpc::app::addSolveCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
-  } catch (const dwmpc::ModelError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

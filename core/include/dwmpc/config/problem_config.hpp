@@ -1,0 +1,52 @@
+#pragma once
+// A problem file (configs/problems/*.toml): the robot, the horizon, the gait and command
+// that make the references, weights, limits and the solver. Paths are relative to the file.
+//
+//   [robot]    urdf, contacts, nominal_joints, ground_height
+//   [horizon]  nodes, dt (a number, or one per interval)
+//   [gait]     duty_factor, step_frequency, step_height, phase_offsets
+//   [command]  base_velocity, yaw_rate, base_height
+//   [weights]  any field of OcpWeights      [limits] friction, max_normal_force, slip_tolerance
+//   [solver]   backend, plugin_path, [solver.options] passed to the backend by name
+
+#include <dwmpc/model/urdf_loader.hpp>
+#include <dwmpc/ocp/gait.hpp>
+#include <dwmpc/ocp/ocp_problem.hpp>
+#include <dwmpc/solver/subsystem_solver.hpp>
+
+#include <memory>
+
+namespace dwmpc {
+
+struct ProblemConfig {
+  std::string file;
+  std::string urdf;  // resolved against the file's folder
+  std::vector<std::string> contacts;
+  std::vector<double> nominal_joints;
+  double ground_height = 0.0;
+  std::vector<double> dt;
+  GaitSettings gait;
+  MotionCommand command;
+  bool base_height_given = false;
+  OcpWeights weights;
+  OcpLimits limits;
+  std::string backend = "sqp";
+  std::vector<std::string> plugin_path;
+  SolverOptions solver_options;
+};
+
+/// Throws ConfigError naming the file and the key for anything missing, mistyped, out
+/// of range or unknown.
+ProblemConfig loadProblemConfig(const std::string& path);
+
+/// The robot, the OCP with its references and initial state (standing at the nominal
+/// joints), and a constant initial guess.
+struct BuiltProblem {
+  std::unique_ptr<RobotModel> model;
+  std::vector<int> contacts;
+  std::unique_ptr<OcpProblem> ocp;
+  OcpTrajectory initial_guess;
+};
+BuiltProblem buildProblem(const ProblemConfig& config);
+
+}  // namespace dwmpc

@@ -1,0 +1,146 @@
+#include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/model/model_error.hpp>
+#include <dwmpc/util/strings.hpp>
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+
+namespace dwmpc {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+SolverOptions readSolverOptions(const TomlTable& t) {
+  SolverOptions out;
+  const auto* table = static_cast<const toml::table*>(t.raw());
+  if (!table) return out;
+  for (const auto& [k, v] : *table) {
+    const std::string key(k.str());
+    if (auto b = v.value_exact<bool>()) out[key] = *b;
+    else if (auto i = v.value_exact<int64_t>()) out[key] = static_cast<long>(*i);
+    else if (auto d = v.value_exact<double>()) out[key] = *d;
+    else if (auto s = v.value_exact<std::string>()) out[key] = *s;
+    else throw ConfigError(t.where(key) + ": expected a boolean, number or string");
+  }
+  return out;
+}
+
+Vec3 weight3(const TomlTable& t, const std::string& key, const Vec3& fallback) {
+  const Vec3 v = t.vec3(key, fallback);
+  if ((v.array() < 0).any()) throw ConfigError(t.where(key) + ": weights must be >= 0");
+  return v;
+}
+
+}  // namespace
+
+ProblemConfig loadProblemConfig(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    throw ConfigError(path + ":" + std::to_string(src.begin.line) + ":" + std::to_string(src.begin.column) +
+                      ": " + std::string(e.description()));
+  } catch (const std::exception& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+  const TomlTable top(&root, path, "");
+  top.allowOnly({"robot", "horizon", "gait", "command", "weights", "limits", "solver"});
+  ProblemConfig c;
+  c.file = path;
+  const fs::path dir = fs::path(path).parent_path();
+
+  const TomlTable robot = top.table("robot");
+  robot.allowOnly({"urdf", "contacts", "nominal_joints", "ground_height"});
+  c.urdf = (dir / robot.requiredString("urdf")).lexically_normal().string();
+  c.contacts = robot.strings("contacts");
+  c.nominal_joints = robot.numbers("nominal_joints");
+  c.ground_height = robot.number("ground_height", 0.0);
+
+  const TomlTable horizon = top.table("horizon");
+  horizon.allowOnly({"nodes", "dt"});
+  const long nodes = horizon.integer("nodes", 0, 1, 10000);
+  if (nodes == 0) throw ConfigError(horizon.where("nodes") + ": missing (expected an integer >= 1)");
+  const auto* ht = static_cast<const toml::table*>(horizon.raw());
+  if (ht && (*ht)["dt"].is_array()) {
+    c.dt = horizon.numbers("dt", static_cast<std::size_t>(nodes));
+  } else {
+    c.dt.assign(nodes, horizon.number("dt", 0.01, 1e-6, 10.0));
+  }
+  for (double h : c.dt)
+    if (!(h > 0)) throw ConfigError(horizon.where("dt") + ": every interval must be positive");
+
+  const TomlTable gait = top.table("gait");
+  gait.allowOnly({"duty_factor", "step_frequency", "step_height", "phase_offsets"});
+  c.gait.duty_factor = gait.number("duty_factor", 0.65, 0.0, 1.0);
+  c.gait.step_frequency = gait.number("step_frequency", 1.35, 0.0, 20.0);
+  c.gait.step_height = gait.number("step_height", 0.10, 0.0, 1.0);
+  if (gait.has("phase_offsets")) c.gait.phase_offsets = gait.numbers("phase_offsets", c.contacts.size());
+
+  const TomlTable cmd = top.table("command");
+  cmd.allowOnly({"base_velocity", "yaw_rate", "base_height"});
+  c.command.base_velocity = cmd.vec3("base_velocity", Vec3::Zero());
+  c.command.yaw_rate = cmd.number("yaw_rate", 0.0, -10.0, 10.0);
+  c.base_height_given = cmd.has("base_height");
+  c.command.base_height = cmd.number("base_height", 0.0, 0.0, 10.0);
+
+  const TomlTable w = top.table("weights");
+  w.allowOnly({"base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
+               "joint_position", "joint_velocity", "torque", "contact_force", "foot_position", "terminal_scale"});
+  OcpWeights& W = c.weights;
+  W.base_position = weight3(w, "base_position", W.base_position);
+  W.base_orientation = weight3(w, "base_orientation", W.base_orientation);
+  W.base_linear_velocity = weight3(w, "base_linear_velocity", W.base_linear_velocity);
+  W.base_angular_velocity = weight3(w, "base_angular_velocity", W.base_angular_velocity);
+  W.joint_position = w.number("joint_position", W.joint_position, 0.0);
+  W.joint_velocity = w.number("joint_velocity", W.joint_velocity, 0.0);
+  W.torque = w.number("torque", W.torque, 0.0);
+  W.contact_force = w.number("contact_force", W.contact_force, 0.0);
+  W.foot_position = weight3(w, "foot_position", W.foot_position);
+  W.terminal_scale = w.number("terminal_scale", W.terminal_scale, 0.0);
+
+  const TomlTable lim = top.table("limits");
+  lim.allowOnly({"friction", "max_normal_force", "slip_tolerance"});
+  c.limits.friction = lim.number("friction", c.limits.friction, 1e-6, 10.0);
+  c.limits.max_normal_force = lim.number("max_normal_force", c.limits.max_normal_force, 1e-6);
+  c.limits.slip_tolerance = lim.number("slip_tolerance", c.limits.slip_tolerance, 1e-9);
+
+  const TomlTable solver = top.table("solver");
+  solver.allowOnly({"backend", "plugin_path", "options"});
+  c.backend = solver.string("backend", "sqp");
+  if (solver.has("plugin_path"))
+    for (const auto& p : solver.strings("plugin_path")) c.plugin_path.push_back((dir / p).lexically_normal().string());
+  c.solver_options = readSolverOptions(solver.table("options"));
+  return c;
+}
+
+BuiltProblem buildProblem(const ProblemConfig& c) {
+  BuiltProblem b;
+  b.model = std::make_unique<RobotModel>(loadUrdf(c.urdf));
+  const RobotModel& model = *b.model;
+  if (model.base != BaseType::Floating)
+    throw ConfigError(c.file + ": robot.urdf: " + c.urdf + " has a fixed base; the OCP needs a floating base");
+  for (const auto& name : c.contacts) {
+    if (!model.hasFrame(name))
+      throw ConfigError(c.file + ": robot.contacts: no frame '" + name + "' in " + c.urdf +
+                        " (closest: " + closestNames(name, model.frameNames()) + ")");
+    b.contacts.push_back(model.frameId(name));
+  }
+  if (static_cast<int>(c.nominal_joints.size()) != model.nj)
+    throw ConfigError(c.file + ": robot.nominal_joints: expected " + std::to_string(model.nj) + " values (the joints of " +
+                      c.urdf + "), got " + std::to_string(c.nominal_joints.size()));
+  const VecX joints = Eigen::Map<const VecX>(c.nominal_joints.data(), model.nj);
+  const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);
+  MotionCommand cmd = c.command;
+  if (!c.base_height_given) cmd.base_height = q0[2];
+  b.ocp = std::make_unique<OcpProblem>(OcpProblem::wholeBody(model, b.contacts, c.dt, c.weights, c.limits));
+  b.ocp->setReferences(gaitReferences(c.gait, cmd, referenceStartAt(model, b.contacts, q0), joints, c.dt));
+  b.ocp->setInitialState(q0, VecX::Zero(model.nv));
+  b.initial_guess = b.ocp->constantTrajectory(q0, VecX::Zero(model.nv));
+  return b;
+}
+
+}  // namespace dwmpc

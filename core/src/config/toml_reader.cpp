@@ -1,0 +1,118 @@
+#include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/util/strings.hpp>
+
+#include <toml++/toml.h>
+
+namespace dwmpc {
+
+namespace {
+const toml::table* tbl(const void* p) { return static_cast<const toml::table*>(p); }
+}  // namespace
+
+TomlTable::TomlTable(const void* table, std::string file, std::string path)
+    : table_(table), file_(std::move(file)), path_(std::move(path)) {}
+
+
+std::string TomlTable::where(const std::string& key) const {
+  return file_ + ": " + (path_.empty() ? key : path_ + "." + key);
+}
+
+bool TomlTable::has(const std::string& key) const { return table_ && tbl(table_)->contains(key); }
+
+void TomlTable::allowOnly(const std::vector<std::string>& allowed) const {
+  if (!table_) return;
+  for (const auto& [k, v] : *tbl(table_)) {
+    const std::string key(k.str());
+    bool ok = false;
+    for (const auto& a : allowed) ok |= a == key;
+    if (!ok)
+      throw ConfigError(where(key) + ": unknown key (expected one of: " + closestNames(key, allowed, allowed.size()) +
+                        ")");
+  }
+}
+
+TomlTable TomlTable::table(const std::string& key) const {
+  if (!has(key)) return TomlTable(nullptr, file_, path_.empty() ? key : path_ + "." + key);
+  const toml::table* t = (*tbl(table_))[key].as_table();
+  if (!t) throw ConfigError(where(key) + ": expected a table");
+  return TomlTable(t, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+double TomlTable::number(const std::string& key, double fallback, double min, double max) const {
+  if (!has(key)) return fallback;
+  const auto node = (*tbl(table_))[key];
+  double v;
+  if (auto d = node.value_exact<double>()) v = *d;
+  else if (auto i = node.value_exact<int64_t>()) v = static_cast<double>(*i);
+  else throw ConfigError(where(key) + ": expected a number");
+  if (!(v >= min && v <= max))
+    throw ConfigError(where(key) + ": " + std::to_string(v) + " is out of range [" + std::to_string(min) + ", " +
+                      std::to_string(max) + "]");
+  return v;
+}
+
+long TomlTable::integer(const std::string& key, long fallback, long min, long max) const {
+  if (!has(key)) return fallback;
+  const auto v = (*tbl(table_))[key].value_exact<int64_t>();
+  if (!v) throw ConfigError(where(key) + ": expected an integer");
+  if (*v < min || *v > max)
+    throw ConfigError(where(key) + ": " + std::to_string(*v) + " is out of range [" + std::to_string(min) + ", " +
+                      std::to_string(max) + "]");
+  return static_cast<long>(*v);
+}
+
+bool TomlTable::boolean(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const auto v = (*tbl(table_))[key].value_exact<bool>();
+  if (!v) throw ConfigError(where(key) + ": expected true or false");
+  return *v;
+}
+
+std::string TomlTable::string(const std::string& key, const std::string& fallback) const {
+  if (!has(key)) return fallback;
+  const auto v = (*tbl(table_))[key].value_exact<std::string>();
+  if (!v) throw ConfigError(where(key) + ": expected a string");
+  return *v;
+}
+
+std::string TomlTable::requiredString(const std::string& key) const {
+  if (!has(key)) throw ConfigError(where(key) + ": missing (expected a string)");
+  return string(key, "");
+}
+
+std::vector<double> TomlTable::numbers(const std::string& key, std::size_t expected_size) const {
+  if (!has(key)) throw ConfigError(where(key) + ": missing (expected an array of numbers)");
+  const toml::array* a = (*tbl(table_))[key].as_array();
+  if (!a) throw ConfigError(where(key) + ": expected an array of numbers");
+  std::vector<double> out;
+  for (const auto& e : *a) {
+    if (auto d = e.value_exact<double>()) out.push_back(*d);
+    else if (auto i = e.value_exact<int64_t>()) out.push_back(static_cast<double>(*i));
+    else throw ConfigError(where(key) + ": expected an array of numbers");
+  }
+  if (expected_size && out.size() != expected_size)
+    throw ConfigError(where(key) + ": expected " + std::to_string(expected_size) + " numbers, got " +
+                      std::to_string(out.size()));
+  return out;
+}
+
+std::vector<std::string> TomlTable::strings(const std::string& key) const {
+  if (!has(key)) throw ConfigError(where(key) + ": missing (expected an array of strings)");
+  const toml::array* a = (*tbl(table_))[key].as_array();
+  if (!a) throw ConfigError(where(key) + ": expected an array of strings");
+  std::vector<std::string> out;
+  for (const auto& e : *a) {
+    auto s = e.value_exact<std::string>();
+    if (!s) throw ConfigError(where(key) + ": expected an array of strings");
+    out.push_back(*s);
+  }
+  return out;
+}
+
+Vec3 TomlTable::vec3(const std::string& key, const Vec3& fallback) const {
+  if (!has(key)) return fallback;
+  const auto v = numbers(key, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+}  // namespace dwmpc
