@@ -13,8 +13,11 @@ endif()
 option(DWMPC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DWMPC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DWMPC_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+option(DWMPC_AVX2 "Use AVX2 and FMA when the building CPU has them" ON)
 
 include(GNUInstallDirs)
+# Installed programs and plugins find the installed libraries next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../..")
 include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -27,6 +30,24 @@ find_package(tomlplusplus REQUIRED)
 add_compile_options(-Wall -Wextra)
 if(DWMPC_NATIVE)
   add_compile_options(-march=native)
+elseif(DWMPC_AVX2)
+  # AVX2 + FMA roughly halve the dense linear algebra of the solver (Eigen's kernels).
+  # Enabled only when the building CPU runs them; turn off for portable packages.
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                        DWMPC_CPU_HAS_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(DWMPC_CPU_HAS_AVX2)
+    # Eigen's alignment depends on these flags, so they are part of the ABI: core passes
+    # them on to everything that links it (core/CMakeLists.txt), consumers included.
+    set(DWMPC_SIMD_FLAGS -mavx2 -mfma)
+    # GCC 12 reports -Warray-bounds false positives inside Eigen 3.4's AVX packet loads of
+    # 3-vectors (GCC bug 106247 family); the code is correct, so silence only that class.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      add_compile_options(-Wno-array-bounds)
+    endif()
+  endif()
 endif()
 
 set(DWMPC_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/plugins)

@@ -1,10 +1,9 @@
 #include "solve_command.hpp"
 
-#include <dwmpc/config/problem_config.hpp>
-#include <dwmpc/solver/solver_registry.hpp>
-
 #include <algorithm>
 #include <cstdio>
+#include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/solver/solver_registry.hpp>
 #include <memory>
 
 namespace dwmpc::app {
@@ -43,13 +42,15 @@ int runSolve(const SolveArgs& a) {
   if (a.json) {
     std::printf(
         "{\"problem\": \"%s\", \"backend\": \"%s\", \"status\": \"%s\", \"iterations\": %d, \"cost\": %.10e, "
-        "\"violation\": %.3e, \"stationarity\": %.3e, \"complementarity\": %.3e, \"median_iteration_ms\": %.4f, "
+        "\"violation\": %.3e, \"stationarity\": %.3e, \"complementarity\": %.3e, \"median_iteration_ms\": "
+        "%.4f, "
         "\"total_s\": %.4f, \"nodes\": %d, \"nx\": %d, \"nu\": %d}\n",
-        a.problem.c_str(), backend.c_str(), toString(status), s.iterations, s.cost, s.violation, s.stationarity,
-        s.complementarity, med_ms, s.total_seconds, built.ocp->horizon(), built.ocp->nx(), built.ocp->nu());
+        a.problem.c_str(), backend.c_str(), toString(status), s.iterations, s.cost, s.violation,
+        s.stationarity, s.complementarity, med_ms, s.total_seconds, built.ocp->horizon(), built.ocp->nx(),
+        built.ocp->nu());
   } else {
-    std::printf("problem      %s (N = %d, nx = %d, nu = %d per node)\n", a.problem.c_str(), built.ocp->horizon(),
-                built.ocp->nx(), built.ocp->nu());
+    std::printf("problem      %s (N = %d, nx = %d, nu = %d per node)\n", a.problem.c_str(),
+                built.ocp->horizon(), built.ocp->nx(), built.ocp->nu());
     std::printf("backend      %s\n", backend.c_str());
     std::printf("status       %s\n", toString(status));
     std::printf("iterations   %d\n", s.iterations);
@@ -65,8 +66,9 @@ int runSolve(const SolveArgs& a) {
 
 void addSolveCommand(CLI::App& app) {
   auto args = std::make_shared<SolveArgs>();
-  CLI::App* cmd = app.add_subcommand("solve", "Solve an optimal control problem from a TOML file; exits 1 when the "
-                                              "backend reports a failure");
+  CLI::App* cmd = app.add_subcommand("solve",
+                                     "Solve an optimal control problem from a TOML file; exits 1 when the "
+                                     "backend reports a failure");
   cmd->add_option("--problem", args->problem, "Problem file (configs/problems/*.toml)")
       ->required()
       ->check(CLI::ExistingFile);

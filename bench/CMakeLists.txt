@@ -1,3 +1,7 @@
 add_executable(bench_dynamics bench_dynamics.cpp)
 target_link_libraries(bench_dynamics PRIVATE dwmpc_core benchmark::benchmark)
 target_compile_definitions(bench_dynamics PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+
+add_executable(bench_ocp bench_ocp.cpp)
+target_link_libraries(bench_ocp PRIVATE dwmpc_core dwmpc_sqp benchmark::benchmark)
+target_compile_definitions(bench_ocp PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

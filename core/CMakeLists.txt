@@ -21,6 +21,7 @@ add_library(dwmpc_core SHARED
   src/config/problem_config.cpp
 )
 add_library(dwmpc::core ALIAS dwmpc_core)
+target_compile_options(dwmpc_core PUBLIC ${DWMPC_SIMD_FLAGS})
 set_target_properties(dwmpc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME dwmpc_core)
 target_include_directories(dwmpc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -37,10 +37,11 @@ add_test(NAME cli.help COMMAND dwmpc model check --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--samples")
 
 # find_package(dwmpc) from an install, as a consumer project would.
-add_test(NAME install.consumer_find_package
+add_test(NAME install.consumer_and_out_of_tree_plugin
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DPLUGIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}/plugins/example
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(install.consumer_find_package PROPERTIES TIMEOUT 300)
+set_tests_properties(install.consumer_and_out_of_tree_plugin PROPERTIES TIMEOUT 600)
 
 dwmpc_test(test_sqp)
 target_link_libraries(test_sqp PRIVATE dwmpc_sqp)

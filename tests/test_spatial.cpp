@@ -37,10 +37,12 @@ TEST(Spatial, RightJacobianInverse) {
   std::mt19937 rng(6);
   for (int i = 0; i < 20; ++i) {
     const Vec3 w = test::randomVector(rng, 3);
-    EXPECT_LT((rightJacobianInverseSO3(w) * rightJacobianSO3(w) - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((rightJacobianInverseSO3(w) * rightJacobianSO3(w) - Mat3::Identity()).cwiseAbs().maxCoeff(),
+              1e-12);
   }
   const Vec3 tiny(1e-7, -2e-7, 3e-8);
-  EXPECT_LT((rightJacobianInverseSO3(tiny) * rightJacobianSO3(tiny) - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT((rightJacobianInverseSO3(tiny) * rightJacobianSO3(tiny) - Mat3::Identity()).cwiseAbs().maxCoeff(),
+            1e-13);
 }
 
 TEST(Spatial, CrossProductsAreDual) {

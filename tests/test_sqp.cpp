@@ -63,3 +63,112 @@ TEST(Sqp, TrotConverges) {
   EXPECT_LE(solver.statistics().stationarity, 1e-4);
   EXPECT_LE(solver.statistics().iterations, 50);
 }
+
+TEST(Sqp, TrotSolutionObeysFrictionTorqueAndJointLimits) {
+  Quadruped r;
+  MotionCommand cmd;
+  cmd.base_velocity = Vec3(0.3, 0, 0);
+  cmd.base_height = r.q_stand[2];
+  OcpProblem ocp = r.problem(50, 0.01, GaitSettings(), cmd);
+  OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+  sqp::SqpSolver solver;
+  solver.setup(ocp);
+  ASSERT_EQ(solver.solve(w), SolverStatus::Converged);
+  const double mu = ocp.limits().friction, tol = 1e-6;
+  const VecX lo = r.model.lowerLimits(), hi = r.model.upperLimits(), effort = r.model.effortLimits();
+  int stance_nodes = 0;
+  for (int k = 0; k < ocp.horizon(); ++k) {
+    for (int c = 0; c < 4; ++c) {
+      const Vec3 f = w.lambda[k].segment<3>(3 * c);
+      if (!ocp.references()[k].stance[c]) {
+        EXPECT_LT(f.norm(), tol) << "swing foot carries force, node " << k;
+        continue;
+      }
+      ++stance_nodes;
+      EXPECT_GE(f.z(), -tol);
+      EXPECT_LE(std::abs(f.x()), mu * f.z() + tol) << "node " << k << " foot " << c;
+      EXPECT_LE(std::abs(f.y()), mu * f.z() + tol) << "node " << k << " foot " << c;
+    }
+    for (int j = 0; j < r.model.nj; ++j) EXPECT_LE(std::abs(w.tau[k][j]), effort[j] + tol);
+  }
+  for (int k = 1; k <= ocp.horizon(); ++k)
+    for (int j = 0; j < r.model.nj; ++j) {
+      EXPECT_GE(w.q[k][7 + j], lo[j] - tol);
+      EXPECT_LE(w.q[k][7 + j], hi[j] + tol);
+    }
+  EXPECT_GT(stance_nodes, 100);
+  // The feet carry the robot's weight on average.
+  double fz = 0;
+  for (int k = 0; k < ocp.horizon(); ++k)
+    for (int c = 0; c < 4; ++c) fz += w.lambda[k][3 * c + 2] / ocp.horizon();
+  EXPECT_NEAR(fz, 9.81 * r.model.totalMass(), 0.15 * 9.81 * r.model.totalMass());
+}
+
+TEST(Sqp, KktSolveMatchesClosedFormRiccati) {
+  // A vertical slider (mass m, gravity) is linear: x+ = A x + B u + c with
+  // A = [1 dt; 0 1], B = [dt^2/m; dt/m], c = -g [dt^2; dt]. Quadratic cost, no
+  // inequalities: one step of the solver from any guess is the exact optimum, which the
+  // Riccati recursion with affine terms gives in closed form.
+  const double m = 1.7, dt = 0.02, g = 9.81, Wq = 10.0, Wv = 1.0, Wt = 1e-2, ref = 0.5;
+  const RobotModel model = loadUrdfString(
+      "<robot name=\"slider\"><link name=\"world\"/><joint name=\"z\" type=\"prismatic\"><parent "
+      "link=\"world\"/>"
+      "<child link=\"cart\"/><axis xyz=\"0 0 1\"/><limit lower=\"0\" upper=\"0\" effort=\"0\" "
+      "velocity=\"0\"/>"
+      "</joint><link name=\"cart\"><inertial><mass value=\"1.7\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+      "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link></robot>",
+      "slider.urdf");
+  const int N = 30;
+  OcpWeights W;
+  W.joint_position = Wq;
+  W.joint_velocity = Wv;
+  W.torque = Wt;
+  OcpProblem ocp(model, {}, {0}, {}, std::vector<double>(N, dt), W);
+  std::vector<NodeReference> refs(N + 1);
+  for (auto& rf : refs) rf.joint_positions = VecX::Constant(1, ref);
+  ocp.setReferences(refs);
+  VecX q0(1), v0(1);
+  q0 << 0.1;
+  v0 << -0.3;
+  ocp.setInitialState(q0, v0);
+  OcpTrajectory w = ocp.constantTrajectory(VecX::Constant(1, 2.0), VecX::Constant(1, 1.0));
+  sqp::SqpSolver solver;
+  solver.setOptions({{"regularization", 1e-14}, {"mu_rti", 1e-12}});
+  solver.setup(ocp);
+  ASSERT_EQ(solver.rtiStep(w), SolverStatus::StepTaken);
+
+  // Riccati: V_k(x) = 1/2 x^T P x + p^T x.
+  Eigen::Matrix2d A, Q;
+  A << 1, dt, 0, 1;
+  Q << Wq, 0, 0, Wv;
+  Eigen::Vector2d B(dt * dt / m, dt / m), c(-g * dt * dt, -g * dt), xr(ref, 0.0);
+  std::vector<Eigen::Matrix2d> P(N + 1);
+  std::vector<Eigen::Vector2d> p(N + 1);
+  std::vector<Eigen::RowVector2d> K(N);
+  std::vector<double> kff(N);
+  P[N] = Q;
+  p[N] = -Q * xr;
+  for (int k = N - 1; k >= 0; --k) {
+    const double R = Wt + B.dot(P[k + 1] * B);
+    K[k] = -(B.transpose() * P[k + 1] * A) / R;
+    kff[k] = -(B.dot(P[k + 1] * c + p[k + 1])) / R;
+    const Eigen::Matrix2d Acl = A + B * K[k];
+    P[k] = Q + K[k].transpose() * Wt * K[k] + Acl.transpose() * P[k + 1] * Acl;
+    p[k] =
+        -Q * xr + K[k].transpose() * Wt * kff[k] + Acl.transpose() * (P[k + 1] * (B * kff[k] + c) + p[k + 1]);
+  }
+  Eigen::Vector2d x(q0[0], v0[0]);
+  double worst = 0.0;
+  for (int k = 0; k < N; ++k) {
+    const double u = K[k] * x + kff[k];
+    // torques relative to the weight they carry (m g), states absolute
+    worst = std::max(
+        {worst, std::abs(w.q[k][0] - x[0]), std::abs(w.v[k][0] - x[1]), std::abs(w.tau[k][0] - u) / (m * g)});
+    x = A * x + B * u + c;
+  }
+  worst = std::max({worst, std::abs(w.q[N][0] - x[0]), std::abs(w.v[N][0] - x[1])});
+  RecordProperty("worst_deviation", std::to_string(worst));
+  std::printf("one KKT solve against Riccati: worst deviation %.3e\n", worst);
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_GT(std::abs(w.q[N][0] - 2.0), 0.1);  // the step did move the guess
+}

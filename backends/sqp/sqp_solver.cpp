@@ -40,8 +40,13 @@ struct SqpSolver::Impl {
     std::vector<int> eq, in;  // path-constraint rows: equalities, inequalities
     VecX s, zl, zu;           // slacks of the inequalities and their bound duals
     VecX ds, dzl, dzu;
-    MatX Ht, A, X, W;      // condensed Hessian, equality Jacobian on this node,
-    Eigen::LLT<MatX> llt;  // Ht^-1 A^T, Ht^-1 (previous dynamics on this node)^T
+    MatX Ht, A;  // condensed Hessian and equality Jacobian on this node
+    // The same with the variables reordered as (u, x), so that the previous node's
+    // dynamics rows touch only the last block: their Schur factor is then L_xx^-1 D^T.
+    std::vector<int> perm;  // permuted position -> original variable
+    MatX Hp, Ap, V, Ux;     // P Ht P^T, A P^T, V = L^-1 Ap^T, Ux = L_xx^-1 D_{k-1}^T
+    VecX gp;
+    Eigen::LLT<MatX> llt;  // of Hp
     VecX gt, u, dz, r;
     int m = 0, offset = 0;  // equality rows of this group and their offset
     int nz = 0;
@@ -58,6 +63,8 @@ struct SqpSolver::Impl {
   double theta_max = -1.0;     // filter's upper bound on infeasibility, set at the first step  // keeps Y
                                // definite when constraints are nearly dependent
   std::vector<int> structure;  // sizes that the symbolic factorisation was made for
+  std::vector<int> nonzero;    // scratch
+  MatX Ykk, Ynext;             // scratch
 
   cholmod_common cc;
   cholmod_sparse* Y = nullptr;
@@ -217,17 +224,38 @@ struct SqpSolver::Impl {
           sigma += n.zu[j] / tu;
           shift += mu / tu;
         }
+        // Rows are sparse (bounds, friction, one leg's velocity): update only their entries.
         const auto ci = ne.c_z.row(i);
-        n.Ht.noalias() += sigma * ci.transpose() * ci;
-        n.gt.noalias() += (shift + sigma * (ne.c[i] - n.s[j])) * ci.transpose();
+        nonzero.clear();
+        for (int a = 0; a < n.nz; ++a)
+          if (ci[a] != 0.0) nonzero.push_back(a);
+        const double gi = shift + sigma * (ne.c[i] - n.s[j]);
+        for (int a : nonzero) {
+          n.gt[a] += gi * ci[a];
+          for (int b : nonzero) n.Ht(a, b) += sigma * ci[a] * ci[b];
+        }
       }
-      n.llt.compute(n.Ht);
+      // Reorder as (u, x).
+      const int nxo = n.nz - nx;  // where x starts after reordering
+      n.perm.resize(n.nz);
+      for (int i = 0; i < nxo; ++i) n.perm[i] = nx + i;
+      for (int i = 0; i < nx; ++i) n.perm[nxo + i] = i;
+      n.Hp.resize(n.nz, n.nz);
+      n.gp.resize(n.nz);
+      n.Ap.resize(n.m, n.nz);
+      for (int a = 0; a < n.nz; ++a) {
+        n.gp[a] = n.gt[n.perm[a]];
+        n.Ap.col(a) = n.A.col(n.perm[a]);
+        for (int b = 0; b < n.nz; ++b) n.Hp(a, b) = n.Ht(n.perm[a], n.perm[b]);
+      }
+      n.llt.compute(n.Hp);
       if (n.llt.info() != Eigen::Success) return false;
-      n.X = n.llt.solve(n.A.transpose());
+      // With Hp = L L^T the Schur blocks are V^T V, Ux^T Ux and V_x^T Ux.
+      n.V = n.Ap.transpose();
+      n.llt.matrixL().solveInPlace(n.V);
       if (k > 0) {
-        MatX Bt = MatX::Zero(n.nz, nx);
-        Bt.topRows(nx) = e.nodes[k - 1].defect_next.transpose();
-        n.W = n.llt.solve(Bt);
+        n.Ux = e.nodes[k - 1].defect_next.transpose();
+        n.llt.matrixLLT().bottomRightCorner(nx, nx).triangularView<Eigen::Lower>().solveInPlace(n.Ux);
       }
     }
     return true;
@@ -273,14 +301,12 @@ struct SqpSolver::Impl {
     std::size_t pos = 0;
     for (int k = 0; k <= N; ++k) {
       const Node& g = nodes[k];
-      MatX Ykk = g.A * g.X;
-      MatX Ynext;
+      Ykk.noalias() = g.V.transpose() * g.V;
       if (k < N) {
         const Node& h = nodes[k + 1];
-        MatX Bk = MatX::Zero(nx, h.nz);
-        Bk.leftCols(nx) = e.nodes[k].defect_next;
-        Ykk.bottomRightCorner(nx, nx).noalias() += Bk * h.W;
-        Ynext = h.A * h.W;  // rows of group k+1, columns of the dynamics rows of group k
+        Ykk.bottomRightCorner(nx, nx).noalias() += h.Ux.transpose() * h.Ux;
+        // rows of group k+1, columns of group k's dynamics rows
+        Ynext.noalias() = h.V.bottomRows(nx).transpose() * h.Ux;
       }
       Ykk.diagonal().array() += dual_regularization;
       for (int a = 0; a < g.m; ++a) {
@@ -293,9 +319,10 @@ struct SqpSolver::Impl {
     if (cc.status != CHOLMOD_OK) return false;
     // Solve, then refine: the barrier terms make Y ill-conditioned, and the linearised
     // constraints must hold to the tolerance after a full step.
+    // Everything below is in the reordered variables (u, x) of each node.
     std::vector<VecX> g(N + 1), r(N + 1), dz(N + 1);
     for (int k = 0; k <= N; ++k) {
-      g[k] = nodes[k].gt;
+      g[k] = nodes[k].gp;
       r[k] = nodes[k].r;
     }
     if (!backsolve(e, g, r, dz, nu_new)) return false;
@@ -305,14 +332,14 @@ struct SqpSolver::Impl {
       double worst = 0.0;
       for (int k = 0; k <= N; ++k) {
         const Node& n = nodes[k];
-        g[k] = n.Ht * dz[k] + n.gt + n.A.transpose() * nu_new.segment(n.offset, n.m);
+        g[k] = n.Hp * dz[k] + n.gp + n.Ap.transpose() * nu_new.segment(n.offset, n.m);
         if (k > 0) {
           const Node& p = nodes[k - 1];
-          g[k].head(nx).noalias() +=
+          g[k].tail(nx).noalias() +=
               e.nodes[k - 1].defect_next.transpose() * nu_new.segment(p.offset + p.m - nx, nx);
         }
-        r[k] = n.r + n.A * dz[k];
-        if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * dz[k + 1].head(nx);
+        r[k] = n.r + n.Ap * dz[k];
+        if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * dz[k + 1].tail(nx);
         worst = std::max({worst, r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0, g[k].cwiseAbs().maxCoeff()});
       }
       if (worst < 1e-12) break;
@@ -320,7 +347,11 @@ struct SqpSolver::Impl {
       for (int k = 0; k <= N; ++k) dz[k] += ddz[k];
       nu_new += dnu;
     }
-    for (int k = 0; k <= N; ++k) nodes[k].dz = dz[k];
+    for (int k = 0; k <= N; ++k) {
+      Node& n = nodes[k];
+      n.dz.resize(n.nz);
+      for (int a = 0; a < n.nz; ++a) n.dz[n.perm[a]] = dz[k][a];
+    }
     return true;
   }
 
@@ -333,8 +364,8 @@ struct SqpSolver::Impl {
     for (int k = 0; k <= N; ++k) u[k] = nodes[k].llt.solve(g[k]);
     for (int k = 0; k <= N; ++k) {
       const Node& n = nodes[k];
-      VecX bk = r[k] - n.A * u[k];
-      if (k < N) bk.tail(nx).noalias() -= e.nodes[k].defect_next * u[k + 1].head(nx);
+      VecX bk = r[k] - n.Ap * u[k];
+      if (k < N) bk.tail(nx).noalias() -= e.nodes[k].defect_next * u[k + 1].tail(nx);
       for (int a = 0; a < n.m; ++a) bx[n.offset + a] = bk[a];
     }
     if (!cholmod_solve2(CHOLMOD_A, L, B, nullptr, &Xsol, nullptr, &Ywork, &Ework, &cc)) return false;
@@ -342,11 +373,13 @@ struct SqpSolver::Impl {
     if (!multipliers.allFinite()) return false;
     for (int k = 0; k <= N; ++k) {
       const Node& n = nodes[k];
-      dz[k] = -u[k] - n.X * multipliers.segment(n.offset, n.m);
+      VecX rhs_k = g[k] + n.Ap.transpose() * multipliers.segment(n.offset, n.m);
       if (k > 0) {
         const Node& p = nodes[k - 1];
-        dz[k].noalias() -= n.W * multipliers.segment(p.offset + p.m - nx, nx);
+        rhs_k.tail(nx).noalias() +=
+            e.nodes[k - 1].defect_next.transpose() * multipliers.segment(p.offset + p.m - nx, nx);
       }
+      dz[k] = -n.llt.solve(rhs_k);
     }
     return true;
   }

@@ -1,7 +1,8 @@
 // An example third-party backend: Gauss-Newton steps on the whole KKT system assembled
 // densely (fine for short horizons only), equalities exact, inequalities as a quadratic
-// penalty on their violation. It shows the full plugin contract: options with errors,
-// setup, RTI step, solve, statistics, failure statuses.
+// penalty on their violation whose weight grows tenfold whenever the steps have settled
+// but the inequalities are still violated. It shows the full plugin contract: options
+// with errors, setup, RTI step, solve, statistics, failure statuses.
 #include <Eigen/LU>
 #include <chrono>
 #include <cmath>
@@ -44,6 +45,7 @@ class DenseExampleSolver : public SubsystemSolver {
 
  private:
   SolverStatus run(OcpTrajectory& w, long iterations) {
+    last_step_ = 1e9;
     stats_ = SolverStatistics();
     if (!problem_) return SolverStatus::NotSetUp;
     const auto t0 = std::chrono::steady_clock::now();
@@ -53,14 +55,20 @@ class DenseExampleSolver : public SubsystemSolver {
     for (int k = 0; k <= N; ++k) offset[k + 1] = offset[k] + p.nz(k);
     const int nz = offset[N + 1];
     OcpEvaluation e;
+    double penalty = penalty_;
     for (long it = 0;; ++it) {
+      const auto t_it = std::chrono::steady_clock::now();
       p.evaluate(w, e);
       if (!e.ok()) return SolverStatus::NumericalError;
       stats_.cost = e.cost;
       stats_.violation = e.violation();
       stats_.cost_history.push_back(e.cost);
       stats_.violation_history.push_back(stats_.violation);
-      if (iterations > 1 && stats_.violation <= tolerance_ && it > 0 && last_step_ <= tolerance_) break;
+      if (iterations > 1 && it > 0 && last_step_ <= 1e-6) {
+        if (stats_.violation <= tolerance_) break;
+        penalty *= 10.0;  // settled but infeasible: tighten the penalty
+        if (penalty > 1e12) return SolverStatus::LineSearchFailed;
+      }
       if (it >= iterations) return iterations == 1 ? SolverStatus::StepTaken : SolverStatus::MaxIterations;
       // Equalities: initial state, node equalities, dynamics.
       std::vector<Eigen::VectorXd> arows;
@@ -92,8 +100,8 @@ class DenseExampleSolver : public SubsystemSolver {
                                 : n.c[i] < n.lower[i] ? n.c[i] - n.lower[i]
                                                       : 0.0;
           if (excess == 0.0) continue;
-          H.block(offset[k], offset[k], p.nz(k), p.nz(k)) += penalty_ * cz * cz.transpose();
-          g.segment(offset[k], p.nz(k)) += penalty_ * excess * cz;
+          H.block(offset[k], offset[k], p.nz(k), p.nz(k)) += penalty * cz * cz.transpose();
+          g.segment(offset[k], p.nz(k)) += penalty * excess * cz;
         }
         if (k < N) {
           for (int i = 0; i < nx; ++i) {
@@ -121,6 +129,8 @@ class DenseExampleSolver : public SubsystemSolver {
       p.retract(w, dz, 1.0);
       last_step_ = sol.head(nz).cwiseAbs().maxCoeff();
       stats_.iterations = static_cast<int>(it + 1);
+      stats_.iteration_seconds.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_it).count());
     }
     stats_.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return SolverStatus::Converged;
@@ -128,7 +138,7 @@ class DenseExampleSolver : public SubsystemSolver {
 
   OcpProblem* problem_ = nullptr;
   SolverStatistics stats_;
-  long max_iterations_ = 30;
+  long max_iterations_ = 80;
   double penalty_ = 1e4, tolerance_ = 1e-6, last_step_ = 1e9;
 };
 

@@ -1,10 +1,9 @@
+#include <toml++/toml.h>
+
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/util/strings.hpp>
-
-#include <toml++/toml.h>
-
 #include <filesystem>
 
 namespace dwmpc {
@@ -19,11 +18,16 @@ SolverOptions readSolverOptions(const TomlTable& t) {
   if (!table) return out;
   for (const auto& [k, v] : *table) {
     const std::string key(k.str());
-    if (auto b = v.value_exact<bool>()) out[key] = *b;
-    else if (auto i = v.value_exact<int64_t>()) out[key] = static_cast<long>(*i);
-    else if (auto d = v.value_exact<double>()) out[key] = *d;
-    else if (auto s = v.value_exact<std::string>()) out[key] = *s;
-    else throw ConfigError(t.where(key) + ": expected a boolean, number or string");
+    if (auto b = v.value_exact<bool>())
+      out[key] = *b;
+    else if (auto i = v.value_exact<int64_t>())
+      out[key] = static_cast<long>(*i);
+    else if (auto d = v.value_exact<double>())
+      out[key] = *d;
+    else if (auto s = v.value_exact<std::string>())
+      out[key] = *s;
+    else
+      throw ConfigError(t.where(key) + ": expected a boolean, number or string");
   }
   return out;
 }
@@ -89,7 +93,8 @@ ProblemConfig loadProblemConfig(const std::string& path) {
 
   const TomlTable w = top.table("weights");
   w.allowOnly({"base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
-               "joint_position", "joint_velocity", "torque", "contact_force", "foot_position", "terminal_scale"});
+               "joint_position", "joint_velocity", "torque", "contact_force", "foot_position",
+               "terminal_scale"});
   OcpWeights& W = c.weights;
   W.base_position = weight3(w, "base_position", W.base_position);
   W.base_orientation = weight3(w, "base_orientation", W.base_orientation);
@@ -112,7 +117,8 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   solver.allowOnly({"backend", "plugin_path", "options"});
   c.backend = solver.string("backend", "sqp");
   if (solver.has("plugin_path"))
-    for (const auto& p : solver.strings("plugin_path")) c.plugin_path.push_back((dir / p).lexically_normal().string());
+    for (const auto& p : solver.strings("plugin_path"))
+      c.plugin_path.push_back((dir / p).lexically_normal().string());
   c.solver_options = readSolverOptions(solver.table("options"));
   return c;
 }
@@ -122,7 +128,8 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
   b.model = std::make_unique<RobotModel>(loadUrdf(c.urdf));
   const RobotModel& model = *b.model;
   if (model.base != BaseType::Floating)
-    throw ConfigError(c.file + ": robot.urdf: " + c.urdf + " has a fixed base; the OCP needs a floating base");
+    throw ConfigError(c.file + ": robot.urdf: " + c.urdf +
+                      " has a fixed base; the OCP needs a floating base");
   for (const auto& name : c.contacts) {
     if (!model.hasFrame(name))
       throw ConfigError(c.file + ": robot.contacts: no frame '" + name + "' in " + c.urdf +
@@ -130,8 +137,9 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
     b.contacts.push_back(model.frameId(name));
   }
   if (static_cast<int>(c.nominal_joints.size()) != model.nj)
-    throw ConfigError(c.file + ": robot.nominal_joints: expected " + std::to_string(model.nj) + " values (the joints of " +
-                      c.urdf + "), got " + std::to_string(c.nominal_joints.size()));
+    throw ConfigError(c.file + ": robot.nominal_joints: expected " + std::to_string(model.nj) +
+                      " values (the joints of " + c.urdf + "), got " +
+                      std::to_string(c.nominal_joints.size()));
   const VecX joints = Eigen::Map<const VecX>(c.nominal_joints.data(), model.nj);
   const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);
   MotionCommand cmd = c.command;

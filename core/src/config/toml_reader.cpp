@@ -1,7 +1,7 @@
+#include <toml++/toml.h>
+
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/util/strings.hpp>
-
-#include <toml++/toml.h>
 
 namespace dwmpc {
 
@@ -11,7 +11,6 @@ const toml::table* tbl(const void* p) { return static_cast<const toml::table*>(p
 
 TomlTable::TomlTable(const void* table, std::string file, std::string path)
     : table_(table), file_(std::move(file)), path_(std::move(path)) {}
-
 
 std::string TomlTable::where(const std::string& key) const {
   return file_ + ": " + (path_.empty() ? key : path_ + "." + key);
@@ -26,8 +25,8 @@ void TomlTable::allowOnly(const std::vector<std::string>& allowed) const {
     bool ok = false;
     for (const auto& a : allowed) ok |= a == key;
     if (!ok)
-      throw ConfigError(where(key) + ": unknown key (expected one of: " + closestNames(key, allowed, allowed.size()) +
-                        ")");
+      throw ConfigError(
+          where(key) + ": unknown key (expected one of: " + closestNames(key, allowed, allowed.size()) + ")");
   }
 }
 
@@ -42,12 +41,15 @@ double TomlTable::number(const std::string& key, double fallback, double min, do
   if (!has(key)) return fallback;
   const auto node = (*tbl(table_))[key];
   double v;
-  if (auto d = node.value_exact<double>()) v = *d;
-  else if (auto i = node.value_exact<int64_t>()) v = static_cast<double>(*i);
-  else throw ConfigError(where(key) + ": expected a number");
+  if (auto d = node.value_exact<double>())
+    v = *d;
+  else if (auto i = node.value_exact<int64_t>())
+    v = static_cast<double>(*i);
+  else
+    throw ConfigError(where(key) + ": expected a number");
   if (!(v >= min && v <= max))
-    throw ConfigError(where(key) + ": " + std::to_string(v) + " is out of range [" + std::to_string(min) + ", " +
-                      std::to_string(max) + "]");
+    throw ConfigError(where(key) + ": " + std::to_string(v) + " is out of range [" + std::to_string(min) +
+                      ", " + std::to_string(max) + "]");
   return v;
 }
 
@@ -56,8 +58,8 @@ long TomlTable::integer(const std::string& key, long fallback, long min, long ma
   const auto v = (*tbl(table_))[key].value_exact<int64_t>();
   if (!v) throw ConfigError(where(key) + ": expected an integer");
   if (*v < min || *v > max)
-    throw ConfigError(where(key) + ": " + std::to_string(*v) + " is out of range [" + std::to_string(min) + ", " +
-                      std::to_string(max) + "]");
+    throw ConfigError(where(key) + ": " + std::to_string(*v) + " is out of range [" + std::to_string(min) +
+                      ", " + std::to_string(max) + "]");
   return static_cast<long>(*v);
 }
 
@@ -86,9 +88,12 @@ std::vector<double> TomlTable::numbers(const std::string& key, std::size_t expec
   if (!a) throw ConfigError(where(key) + ": expected an array of numbers");
   std::vector<double> out;
   for (const auto& e : *a) {
-    if (auto d = e.value_exact<double>()) out.push_back(*d);
-    else if (auto i = e.value_exact<int64_t>()) out.push_back(static_cast<double>(*i));
-    else throw ConfigError(where(key) + ": expected an array of numbers");
+    if (auto d = e.value_exact<double>())
+      out.push_back(*d);
+    else if (auto i = e.value_exact<int64_t>())
+      out.push_back(static_cast<double>(*i));
+    else
+      throw ConfigError(where(key) + ": expected an array of numbers");
   }
   if (expected_size && out.size() != expected_size)
     throw ConfigError(where(key) + ": expected " + std::to_string(expected_size) + " numbers, got " +

@@ -19,29 +19,29 @@ std::vector<int> range(int n) {
 
 VecX weights3(const Vec3& w, double scale = 1.0) { return scale * w; }
 
-/// Appends constraint rows lower <= c <= upper with Jacobian rows (nz wide).
-struct ConstraintRows {
-  std::vector<double> c, lo, hi;
-  std::vector<VecX> jac;
-  void add(double value, double lower, double upper, VecX row) {
-    c.push_back(value);
-    lo.push_back(lower);
-    hi.push_back(upper);
-    jac.push_back(std::move(row));
+/// Writes constraint rows lower <= c <= upper straight into a node's evaluation; the
+/// number of rows is known in advance, so nothing is allocated once sizes settle.
+class ConstraintRows {
+ public:
+  ConstraintRows(NodeEvaluation& e, int rows, int nz) : e_(e) {
+    e.c.resize(rows);
+    e.lower.resize(rows);
+    e.upper.resize(rows);
+    if (e.c_z.rows() != rows || e.c_z.cols() != nz) e.c_z.resize(rows, nz);
+    e.c_z.setZero();
   }
-  void store(NodeEvaluation& e, int nz) const {
-    const int m = static_cast<int>(c.size());
-    e.c.resize(m);
-    e.lower.resize(m);
-    e.upper.resize(m);
-    e.c_z.setZero(m, nz);
-    for (int i = 0; i < m; ++i) {
-      e.c[i] = c[i];
-      e.lower[i] = lo[i];
-      e.upper[i] = hi[i];
-      e.c_z.row(i) = jac[i].transpose();
-    }
+  /// Adds a row and returns its Jacobian row to fill.
+  Eigen::Block<MatX, 1, Eigen::Dynamic, false> add(double value, double lower, double upper) {
+    e_.c[next_] = value;
+    e_.lower[next_] = lower;
+    e_.upper[next_] = upper;
+    return e_.c_z.row(next_++);
   }
+  int count() const { return next_; }
+
+ private:
+  NodeEvaluation& e_;
+  int next_ = 0;
 };
 
 }  // namespace
@@ -175,22 +175,28 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   e.hessian.setZero(nzk, nzk);
   e.dynamics_ok = true;
   RobotData& d = *data_[k];
-  ConstraintRows rows;
-  auto zrow = [&] { return VecX::Zero(nzk); };
+  const NodeReference& ref = references_[k];
+  int row_count = 0;
+  if (k < N) {
+    for (int c : own_contacts_) row_count += ref.stance[c] ? (k == 0 ? 5 : 9) : 3;
+    for (int t = 0; t < nt; ++t) row_count += model_.bodies[own_joints_[t] + 1].effort < 1e19;
+  }
+  for (int t = 0; t < nt && k > 0; ++t) {
+    const Body& b = model_.bodies[own_joints_[t] + 1];
+    row_count += !(b.lower <= -1e19 && b.upper >= 1e19);
+  }
+  ConstraintRows rows(e, row_count, nzk);
   // Linearised friction pyramid |fx|, |fy| <= mu fz and 0 <= fz <= fmax on the forces at zf.
   auto addFrictionRows = [&](const Vec3& lam, int zf) {
     const double mu = limits_.friction;
     for (int axis = 0; axis < 2; ++axis) {
       for (double sign : {1.0, -1.0}) {
-        VecX r = zrow();
+        auto r = rows.add(sign * lam[axis] - mu * lam.z(), -kInf, 0.0);
         r[zf + axis] = sign;
         r[zf + 2] = -mu;
-        rows.add(sign * lam[axis] - mu * lam.z(), -kInf, 0.0, r);
       }
     }
-    VecX r = zrow();
-    r[zf + 2] = 1.0;
-    rows.add(lam.z(), 0.0, limits_.max_normal_force, r);
+    rows.add(lam.z(), 0.0, limits_.max_normal_force)[zf + 2] = 1.0;
   };
 
   if (k < N) {
@@ -207,22 +213,23 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
       e.defect[i] = dq[dofs_[i]];
       e.defect[n + i] = w.v[k + 1][dofs_[i]] - st.vNext()[dofs_[i]];
     }
-    e.defect_next = MatX::Identity(2 * n, 2 * n);
-    MatX d_df = -MatX::Identity(2 * n, 2 * n);
+    // d defect / d x_{k+1} and d defect / d f: identities but for the base rotation.
+    e.defect_next.setIdentity(2 * n, 2 * n);
+    e.defect_z.resize(2 * n, nzk);
+    e.defect_z.leftCols(2 * n) = -st.Fx();
+    e.defect_z.rightCols(nu()) = -st.Fu();
     if (model_.nbase_v > 0) {
       const Vec3 r = e.defect.segment<3>(3);
       e.defect_next.block<3, 3>(3, 3) = rightJacobianInverseSO3(r);
-      d_df.block<3, 3>(3, 3) = -rightJacobianInverseSO3(-r);
+      const Mat3 jl = rightJacobianInverseSO3(-r);
+      const MatX rows3 = jl * e.defect_z.middleRows(3, 3);
+      e.defect_z.middleRows(3, 3) = rows3;
     }
-    e.defect_z.resize(2 * n, nzk);
-    e.defect_z.leftCols(2 * n) = d_df * st.Fx();
-    e.defect_z.rightCols(nu()) = d_df * st.Fu();
   } else {
     forwardKinematics(model_, d, w.q[k], w.v[k]);
   }
 
   addStateCosts(k, w, e, k < N ? 1.0 : weights_.terminal_scale);
-  const NodeReference& ref = references_[k];
 
   if (k < N) {
     // Control regularisation.
@@ -250,42 +257,32 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
         frameLinearVelocityDerivative(model_, d, f, dvdq_);
         const Vec3 p = framePlacement(model_, d, f).p;
         const Vec3 vel = frameLinearVelocity(model_, d, f);
-        VecX row = zrow();
-        for (int i = 0; i < n; ++i) row[i] = J_(2, dofs_[i]);
-        rows.add(p.z(), ref.foot_positions[c].z(), ref.foot_positions[c].z(), row);
+        auto height = rows.add(p.z(), ref.foot_positions[c].z(), ref.foot_positions[c].z());
+        for (int i = 0; i < n; ++i) height[i] = J_(2, dofs_[i]);
         for (int a = 0; a < 3; ++a) {
-          VecX r = zrow();
+          auto r = rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance);
           for (int i = 0; i < n; ++i) {
             r[i] = dvdq_(a, dofs_[i]);
             r[n + i] = J_(a, dofs_[i]);
           }
-          rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance, r);
         }
         addFrictionRows(lam, zf);
       } else {
-        for (int a = 0; a < 3; ++a) {
-          VecX r = zrow();
-          r[zf + a] = 1.0;
-          rows.add(lam[a], 0.0, 0.0, r);
-        }
+        for (int a = 0; a < 3; ++a) rows.add(lam[a], 0.0, 0.0)[zf + a] = 1.0;
       }
     }
     for (int t = 0; t < nt; ++t) {
       const double e_lim = model_.bodies[own_joints_[t] + 1].effort;
       if (e_lim >= 1e19) continue;
-      VecX r = zrow();
-      r[zt + t] = 1.0;
-      rows.add(w.tau[k][own_joints_[t]], -e_lim, e_lim, r);
+      rows.add(w.tau[k][own_joints_[t]], -e_lim, e_lim)[zt + t] = 1.0;
     }
   }
   for (int t = 0; t < nt && k > 0; ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
     if (b.lower <= -1e19 && b.upper >= 1e19) continue;
-    VecX r = zrow();
-    r[model_.nbase_v + t] = 1.0;
-    rows.add(w.q[k][b.idx_q], b.lower, b.upper, r);
+    rows.add(w.q[k][b.idx_q], b.lower, b.upper)[model_.nbase_v + t] = 1.0;
   }
-  rows.store(e, nzk);
+  if (rows.count() != row_count) throw std::logic_error("OcpProblem: constraint row count mismatch");
 }
 
 void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out) {

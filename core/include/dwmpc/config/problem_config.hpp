@@ -13,7 +13,6 @@
 #include <dwmpc/ocp/gait.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
 #include <dwmpc/solver/subsystem_solver.hpp>
-
 #include <memory>
 
 namespace dwmpc {

@@ -3,7 +3,6 @@
 // errors, and every message names the file and the key (dotted path).
 
 #include <dwmpc/model/spatial.hpp>
-
 #include <stdexcept>
 #include <string>
 #include <vector>
