@@ -12,7 +12,6 @@ using namespace dwmpc;
 
 namespace {
 
-
 /// The options the shipped MJCFs were generated with (see README.md, "Robot models").
 MjcfOptions shippedOptions() {
   MjcfOptions o;
@@ -34,7 +33,8 @@ mjModel* loadMujoco(const std::string& path) {
 
 /// Rotational inertia of body b in its frame, from MuJoCo's principal axes and moments.
 Mat3 bodyInertia(const mjModel* m, int b) {
-  const Quat q(m->body_iquat[4 * b], m->body_iquat[4 * b + 1], m->body_iquat[4 * b + 2], m->body_iquat[4 * b + 3]);
+  const Quat q(m->body_iquat[4 * b], m->body_iquat[4 * b + 1], m->body_iquat[4 * b + 2],
+               m->body_iquat[4 * b + 3]);
   const Vec3 d(m->body_inertia[3 * b], m->body_inertia[3 * b + 1], m->body_inertia[3 * b + 2]);
   const Mat3 R = q.toRotationMatrix();
   return R * d.asDiagonal() * R.transpose();
@@ -53,9 +53,10 @@ TEST_P(ModelFiles, ShippedMjcfIsTheGeneratedOne) {
   mjModel* a = loadMujoco(shipped);
   mjModel* b = loadMujoco(generated);
   ASSERT_TRUE(a && b);
-  const std::string hint = "regenerate with: dwmpc model mjcf configs/robots/" + GetParam() +
-                           ".urdf --feet FL_foot,FR_foot,RL_foot,RR_foot --foot-radius 0.0265 -o configs/robots/" +
-                           GetParam() + ".xml";
+  const std::string hint =
+      "regenerate with: dwmpc model mjcf configs/robots/" + GetParam() +
+      ".urdf --feet FL_foot,FR_foot,RL_foot,RR_foot --foot-radius 0.0265 -o configs/robots/" + GetParam() +
+      ".xml";
   ASSERT_EQ(a->nbody, b->nbody) << hint;
   ASSERT_EQ(a->njnt, b->njnt) << hint;
   ASSERT_EQ(a->nu, b->nu) << hint;

@@ -1,6 +1,7 @@
 #include "sqp_solver.hpp"
 
 #include <cholmod.h>
+#include <dlfcn.h>
 
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,18 @@ namespace dwmpc::sqp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Debian's CHOLMOD runs its supernodal updates on a fixed four OpenMP threads and
+/// OpenBLAS on its own pool; on a small machine, and with subsystems already solved in
+/// parallel, those threads contend (hundreds of futex waits per iteration, about a third
+/// of the wall time). OpenMP's dynamic mode lets the runtime shrink the team to what the
+/// machine has free; BLAS runs single-threaded. The symbols are looked up at run time
+/// because which OpenMP and BLAS CHOLMOD uses is the system's choice.
+void limitLibraryThreads() {
+  using SetInt = void (*)(int);
+  if (auto set = reinterpret_cast<SetInt>(dlsym(RTLD_DEFAULT, "omp_set_dynamic"))) set(1);
+  if (auto set = reinterpret_cast<SetInt>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+}
 
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -72,6 +85,7 @@ struct SqpSolver::Impl {
   cholmod_dense *B = nullptr, *Xsol = nullptr, *Ywork = nullptr, *Ework = nullptr;
 
   Impl() {
+    limitLibraryThreads();
     cholmod_start(&cc);
     cc.nmethods = 1;
     cc.method[0].ordering = CHOLMOD_NATURAL;  // the block-tridiagonal order is already banded
@@ -243,11 +257,14 @@ struct SqpSolver::Impl {
       n.Hp.resize(n.nz, n.nz);
       n.gp.resize(n.nz);
       n.Ap.resize(n.m, n.nz);
-      for (int a = 0; a < n.nz; ++a) {
-        n.gp[a] = n.gt[n.perm[a]];
-        n.Ap.col(a) = n.A.col(n.perm[a]);
-        for (int b = 0; b < n.nz; ++b) n.Hp(a, b) = n.Ht(n.perm[a], n.perm[b]);
-      }
+      const int nuk = nxo;  // controls come first after reordering
+      n.Hp.topLeftCorner(nuk, nuk) = n.Ht.bottomRightCorner(nuk, nuk);
+      n.Hp.topRightCorner(nuk, nx) = n.Ht.bottomLeftCorner(nuk, nx);
+      n.Hp.bottomLeftCorner(nx, nuk) = n.Ht.topRightCorner(nx, nuk);
+      n.Hp.bottomRightCorner(nx, nx) = n.Ht.topLeftCorner(nx, nx);
+      n.gp << n.gt.tail(nuk), n.gt.head(nx);
+      n.Ap.leftCols(nuk) = n.A.rightCols(nuk);
+      n.Ap.rightCols(nx) = n.A.leftCols(nx);
       n.llt.compute(n.Hp);
       if (n.llt.info() != Eigen::Success) return false;
       // With Hp = L L^T the Schur blocks are V^T V, Ux^T Ux and V_x^T Ux.
@@ -328,6 +345,10 @@ struct SqpSolver::Impl {
     if (!backsolve(e, g, r, dz, nu_new)) return false;
     VecX dnu;
     std::vector<VecX> ddz(N + 1);
+    double scale = 1.0;
+    for (int k = 0; k <= N; ++k)
+      scale = std::max(
+          {scale, nodes[k].gp.cwiseAbs().maxCoeff(), r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0});
     for (int round = 0; round < 3; ++round) {
       double worst = 0.0;
       for (int k = 0; k <= N; ++k) {
@@ -342,7 +363,7 @@ struct SqpSolver::Impl {
         if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * dz[k + 1].tail(nx);
         worst = std::max({worst, r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0, g[k].cwiseAbs().maxCoeff()});
       }
-      if (worst < 1e-12) break;
+      if (worst <= 1e-13 * scale) break;
       if (!backsolve(e, g, r, ddz, dnu)) return false;
       for (int k = 0; k <= N; ++k) dz[k] += ddz[k];
       nu_new += dnu;
@@ -539,6 +560,7 @@ SolverStatus SqpSolver::solve(OcpTrajectory& w) {
 SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_search, bool rti) {
   stats_ = SolverStatistics();
   if (!impl_->ocp) return SolverStatus::NotSetUp;
+  limitLibraryThreads();  // OpenMP's dynamic mode is per calling thread
   Impl& m = *impl_;
   OcpProblem& ocp = *m.ocp;
   const auto t_start = std::chrono::steady_clock::now();

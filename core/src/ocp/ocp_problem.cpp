@@ -88,6 +88,7 @@ OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames,
       steps_.push_back(std::make_unique<EulerStep>(model, contact_frames_, own_joints_, own_contacts_));
   }
   J_ = MatX::Zero(6, model.nv);
+  Jq_ = MatX::Zero(3, ndof_);
   dvdq_ = MatX::Zero(3, model.nv);
   q0_ = model.neutral();
   v0_ = VecX::Zero(model.nv);
@@ -129,6 +130,16 @@ void OcpProblem::addResidual(NodeEvaluation& e, const VecX& r, const MatX& J, co
   }
 }
 
+namespace {
+/// cost += 1/2 W r^2 for a residual r = z_i + const (a selection of one variable).
+void addScalarResidual(NodeEvaluation& e, double r, double W, int i) {
+  if (W == 0.0) return;
+  e.cost += 0.5 * W * r * r;
+  e.gradient[i] += W * r;
+  e.hessian(i, i) += W;
+}
+}  // namespace
+
 void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale) {
   const NodeReference& ref = references_[k];
   const VecX& q = w.q[k];
@@ -145,14 +156,11 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
     addResidual(e, v.segment<3>(3) - ref.base_angular_velocity, Mat3::Identity(),
                 weights3(W.base_angular_velocity, scale), n + 3);
   }
-  const VecX one = VecX::Constant(1, 1.0);
-  const MatX I1 = MatX::Identity(1, 1);
   for (std::size_t t = 0; t < own_joints_.size(); ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
     const int zi = model_.nbase_v + static_cast<int>(t);
-    addResidual(e, VecX::Constant(1, q[b.idx_q] - ref.joint_positions[own_joints_[t]]), I1,
-                one * (scale * W.joint_position), zi);
-    addResidual(e, VecX::Constant(1, v[b.idx_v]), I1, one * (scale * W.joint_velocity), n + zi);
+    addScalarResidual(e, q[b.idx_q] - ref.joint_positions[own_joints_[t]], scale * W.joint_position, zi);
+    addScalarResidual(e, v[b.idx_v], scale * W.joint_velocity, n + zi);
   }
   // Swing feet along their trajectories (position Jacobian over the own coordinates).
   RobotData& d = *data_[k];
@@ -160,10 +168,9 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
     if (ref.stance[c]) continue;
     const int f = contact_frames_[c];
     frameJacobian(model_, d, f, J_);
-    MatX Jq(3, n);
-    for (int i = 0; i < n; ++i) Jq.col(i) = J_.block<3, 1>(0, dofs_[i]);
+    for (int i = 0; i < n; ++i) Jq_.col(i) = J_.block<3, 1>(0, dofs_[i]);
     const Vec3 p = framePlacement(model_, d, f).p;
-    addResidual(e, p - ref.foot_positions[c], Jq, weights3(W.foot_position, scale), 0);
+    addResidual(e, p - ref.foot_positions[c], Jq_, weights3(W.foot_position, scale), 0);
   }
 }
 
@@ -234,12 +241,11 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   if (k < N) {
     // Control regularisation.
     const int zt = 2 * n, zl = 2 * n + nt;
-    for (int t = 0; t < nt; ++t)
-      addResidual(e, VecX::Constant(1, w.tau[k][own_joints_[t]]), MatX::Identity(1, 1),
-                  VecX::Constant(1, weights_.torque), zt + t);
+    for (int t = 0; t < nt; ++t) addScalarResidual(e, w.tau[k][own_joints_[t]], weights_.torque, zt + t);
     for (std::size_t c = 0; c < own_contacts_.size(); ++c)
-      addResidual(e, w.lambda[k].segment<3>(3 * own_contacts_[c]), Mat3::Identity(),
-                  VecX::Constant(3, weights_.contact_force), zl + 3 * static_cast<int>(c));
+      for (int a = 0; a < 3; ++a)
+        addScalarResidual(e, w.lambda[k][3 * own_contacts_[c] + a], weights_.contact_force,
+                          zl + 3 * static_cast<int>(c) + a);
 
     // Contacts: stance feet stay at their height, do not slip, push inside the friction
     // pyramid; swing feet carry no force.

@@ -99,7 +99,7 @@ class OcpProblem {
   // per-node workspaces
   std::vector<std::unique_ptr<EulerStep>> steps_;
   std::vector<std::unique_ptr<RobotData>> data_;
-  MatX J_, dvdq_;
+  MatX J_, Jq_, dvdq_;
 };
 
 }  // namespace dwmpc
