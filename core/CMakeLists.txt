@@ -15,6 +15,7 @@ add_library(dwmpc_core SHARED
   src/algorithms/euler_step.cpp
   src/ocp/ocp_problem.cpp
   src/ocp/gait.cpp
+  src/ocp/flat_nlp.cpp
   src/solver/subsystem_solver.cpp
   src/solver/solver_registry.cpp
   src/config/toml_reader.cpp

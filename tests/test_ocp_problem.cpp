@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/ocp/flat_nlp.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
 
 #include "test_helpers.hpp"
@@ -166,4 +167,44 @@ TEST(OcpProblem, BadSetupIsRejected) {
   EXPECT_THROW(OcpProblem::wholeBody(s.model, s.feet, {0.01, -0.01}), std::invalid_argument);
   OcpProblem ocp = OcpProblem::wholeBody(s.model, s.feet, {0.01});
   EXPECT_THROW(ocp.setReferences(std::vector<NodeReference>(1)), std::invalid_argument);
+}
+
+TEST(OcpProblem, FlattenedNlpAgreesWithTheNodeBlocks) {
+  Scenario s;
+  OcpProblem ocp = OcpProblem::wholeBody(s.model, s.feet, {0.01, 0.02, 0.01});
+  std::mt19937 rng(44);
+  OcpTrajectory w;
+  s.prepare(ocp, w, rng);
+  OcpEvaluation e;
+  ocp.evaluate(w, e);
+  FlatNlp nlp;
+  flatten(ocp, e, nlp);
+  const int N = ocp.horizon(), nx = ocp.nx();
+  EXPECT_EQ(nlp.variables, N * (nx + ocp.nu()) + nx);
+  EXPECT_EQ(nlp.jacobian.rows(), nlp.g.size());
+  EXPECT_DOUBLE_EQ(nlp.cost, e.cost);
+  // The flat Jacobian applied to a random step equals the sum of the node blocks.
+  const VecX dw = test::randomVector(rng, nlp.variables);
+  const VecX flat = nlp.jacobian * dw;
+  int row = nx;
+  EXPECT_LT((flat.head(nx) - e.initial_defect_z * dw.head(nx)).cwiseAbs().maxCoeff(), 1e-12);
+  for (int k = 0; k <= N; ++k) {
+    const auto& n = e.nodes[k];
+    const auto zk = dw.segment(nlp.node_offset[k], ocp.nz(k));
+    const int m = static_cast<int>(n.c.size());
+    EXPECT_LT((flat.segment(row, m) - n.c_z * zk).cwiseAbs().maxCoeff(), 1e-10);
+    row += m;
+    if (k < N) {
+      const VecX expect = n.defect_z * zk + n.defect_next * dw.segment(nlp.node_offset[k + 1], nx);
+      EXPECT_LT((flat.segment(row, nx) - expect).cwiseAbs().maxCoeff(), 1e-10);
+      row += nx;
+    }
+  }
+  EXPECT_EQ(row, nlp.g.size());
+  // Same violation measured on either form.
+  double viol = 0;
+  for (int i = 0; i < nlp.g.size(); ++i)
+    viol = std::max({viol, nlp.lower[i] - nlp.g[i], nlp.g[i] - nlp.upper[i]});
+  EXPECT_NEAR(viol, e.violation(), 1e-12);
+  EXPECT_LT((MatX(nlp.hessian) - MatX(nlp.hessian).transpose()).cwiseAbs().maxCoeff(), 1e-12);
 }

@@ -172,3 +172,26 @@ TEST(Sqp, KktSolveMatchesClosedFormRiccati) {
   EXPECT_LT(worst, 1e-8);
   EXPECT_GT(std::abs(w.q[N][0] - 2.0), 0.1);  // the step did move the guess
 }
+
+TEST(Sqp, FailuresAreStatusesNotExceptions) {
+  Quadruped r;
+  GaitSettings stand;
+  stand.duty_factor = 1.0;
+  MotionCommand cmd;
+  cmd.base_height = r.q_stand[2];
+  OcpProblem ocp = r.problem(5, 0.01, stand, cmd);
+  sqp::SqpSolver solver;
+  OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+  EXPECT_EQ(solver.solve(w), SolverStatus::NotSetUp);
+  solver.setup(ocp);
+  OcpTrajectory bad = w;
+  bad.v[2][7] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(solver.solve(bad), SolverStatus::NumericalError);
+  // A limit too small to converge in is reported as such, and the solver stays usable.
+  solver.setOptions({{"max_iterations", 2L}});
+  EXPECT_EQ(solver.solve(w), SolverStatus::MaxIterations);
+  solver.setOptions({{"max_iterations", 100L}});
+  solver.resetWarmStart();
+  OcpTrajectory again = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+  EXPECT_EQ(solver.solve(again), SolverStatus::Converged);
+}
