@@ -24,14 +24,6 @@ struct Fixture {
     for (int k = 0; k < model.nj; ++k) tau[k] = 5.0 * n(rng);
     lambda = VecX::Constant(3 * feet.size(), 60.0);
   }
-  /// Joint indices whose name starts with one of the prefixes.
-  std::vector<int> joints(std::initializer_list<const char*> prefixes) const {
-    std::vector<int> out;
-    for (int j = 0; j < model.nj; ++j)
-      for (const char* p : prefixes)
-        if (model.bodies[j + 1].joint_name.rfind(p, 0) == 0) out.push_back(j);
-    return out;
-  }
   RobotModel model;
   RobotData data;
   std::vector<int> feet;
@@ -90,7 +82,7 @@ void BM_StepDerivativesFiniteDifferences(benchmark::State& state, const char* ro
 /// One subsystem of the paper's split: the base plus the given limbs, own contacts only.
 void BM_SubsystemStepDerivatives(benchmark::State& state, const char* robot, bool front) {
   Fixture fx(robot);
-  const auto own = front ? fx.joints({"FL_", "FR_"}) : fx.joints({"arm_"});
+  const auto own = front ? fx.model.jointsWithPrefix({"FL_", "FR_"}) : fx.model.jointsWithPrefix({"arm_"});
   const std::vector<int> own_contacts = front ? std::vector<int>{0, 1} : std::vector<int>{};
   EulerStep step(fx.model, fx.feet, own, own_contacts);
   const VecX tau = VecX::Constant(static_cast<int>(own.size()), 2.0);

@@ -18,13 +18,6 @@ struct Robot {
   explicit Robot(const std::string& name) : model(loadUrdf(test::robotPath(name))), data(model) {
     for (const char* f : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"}) feet.push_back(model.frameId(f));
   }
-  std::vector<int> jointsWithPrefix(std::initializer_list<const char*> prefixes) const {
-    std::vector<int> out;
-    for (int j = 0; j < model.nj; ++j)
-      for (const char* p : prefixes)
-        if (model.bodies[j + 1].joint_name.rfind(p, 0) == 0) out.push_back(j);
-    return out;
-  }
   RobotModel model;
   RobotData data;
   std::vector<int> feet;
@@ -121,7 +114,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedModels, Derivatives, ::testing::Values("quadrupe
 
 TEST(SubsystemStep, DerivativesMatchFiniteDifferencesOverOwnVariables) {
   Robot r("quadruped_arm");
-  const std::vector<int> own = r.jointsWithPrefix({"FL_", "FR_"});
+  const std::vector<int> own = r.model.jointsWithPrefix({"FL_", "FR_"});
   const std::vector<int> own_contacts = {0, 1};  // FL_foot, FR_foot
   EulerStep step(r.model, r.feet, own, own_contacts);
   ASSERT_EQ(step.ndof(), 12);
@@ -192,9 +185,9 @@ TEST(SubsystemStep, TrueCouplingReproducesTheWholeBody) {
   struct Part {
     std::vector<int> joints, contacts;
   };
-  for (const Part& p :
-       {Part{r.jointsWithPrefix({"FL_", "FR_"}), {0, 1}}, Part{r.jointsWithPrefix({"RL_", "RR_"}), {2, 3}},
-        Part{r.jointsWithPrefix({"arm_"}), {}}}) {
+  for (const Part& p : {Part{r.model.jointsWithPrefix({"FL_", "FR_"}), {0, 1}},
+                        Part{r.model.jointsWithPrefix({"RL_", "RR_"}), {2, 3}},
+                        Part{r.model.jointsWithPrefix({"arm_"}), {}}}) {
     EulerStep sub(r.model, r.feet, p.joints, p.contacts);
     VecX tau_own(p.joints.size());
     for (std::size_t j = 0; j < p.joints.size(); ++j) tau_own[j] = tau[p.joints[j]];

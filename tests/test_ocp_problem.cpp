@@ -17,13 +17,6 @@ struct Scenario {
   Scenario() : model(loadUrdf(test::robotPath("quadruped_arm"))) {
     for (const char* f : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"}) feet.push_back(model.frameId(f));
   }
-  std::vector<int> joints(std::initializer_list<const char*> prefixes) const {
-    std::vector<int> out;
-    for (int j = 0; j < model.nj; ++j)
-      for (const char* p : prefixes)
-        if (model.bodies[j + 1].joint_name.rfind(p, 0) == 0) out.push_back(j);
-    return out;
-  }
   /// References with a mixed contact schedule and a trajectory near them, randomised.
   void prepare(OcpProblem& ocp, OcpTrajectory& w, std::mt19937& rng) const {
     const int N = ocp.horizon();
@@ -125,14 +118,14 @@ TEST(OcpProblem, WholeBodyDerivativesMatchFiniteDifferences) {
 
 TEST(OcpProblem, SubsystemDerivativesMatchFiniteDifferences) {
   Scenario s;
-  OcpProblem front(s.model, s.feet, s.joints({"FL_", "FR_"}), {0, 1}, {0.01, 0.03, 0.03});
+  OcpProblem front(s.model, s.feet, s.model.jointsWithPrefix({"FL_", "FR_"}), {0, 1}, {0.01, 0.03, 0.03});
   EXPECT_EQ(front.nx(), 24);
   EXPECT_EQ(front.nu(), 12);
   std::mt19937 rng(42);
   OcpTrajectory w;
   s.prepare(front, w, rng);
   checkDerivatives(front, w);
-  OcpProblem arm(s.model, s.feet, s.joints({"arm_"}), {}, {0.01, 0.01});
+  OcpProblem arm(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, {0.01, 0.01});
   EXPECT_EQ(arm.nu(), 6);
   s.prepare(arm, w, rng);
   checkDerivatives(arm, w);

@@ -47,7 +47,8 @@ TEST(Sqp, StandConverges) {
   EXPECT_LE(solver.statistics().violation, 1e-6);
 }
 
-TEST(Sqp, TrotConverges) {
+TEST(Sqp, TrotConvergesWithinTheLimits) {
+  // The acceptance problem: N = 50, dt = 0.01 s, trot at 0.3 m/s from standing.
   Quadruped r;
   MotionCommand cmd;
   cmd.base_velocity = Vec3(0.3, 0, 0);
@@ -55,25 +56,13 @@ TEST(Sqp, TrotConverges) {
   OcpProblem ocp = r.problem(50, 0.01, GaitSettings(), cmd);
   OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
   sqp::SqpSolver solver;
-  solver.setOptions({{"print_level", 0L}});
   solver.setup(ocp);
   const SolverStatus status = solver.solve(w);
-  EXPECT_EQ(status, SolverStatus::Converged) << toString(status);
+  ASSERT_EQ(status, SolverStatus::Converged) << toString(status);
   EXPECT_LE(solver.statistics().violation, 1e-6);
   EXPECT_LE(solver.statistics().stationarity, 1e-4);
   EXPECT_LE(solver.statistics().iterations, 50);
-}
 
-TEST(Sqp, TrotSolutionObeysFrictionTorqueAndJointLimits) {
-  Quadruped r;
-  MotionCommand cmd;
-  cmd.base_velocity = Vec3(0.3, 0, 0);
-  cmd.base_height = r.q_stand[2];
-  OcpProblem ocp = r.problem(50, 0.01, GaitSettings(), cmd);
-  OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
-  sqp::SqpSolver solver;
-  solver.setup(ocp);
-  ASSERT_EQ(solver.solve(w), SolverStatus::Converged);
   const double mu = ocp.limits().friction, tol = 1e-6;
   const VecX lo = r.model.lowerLimits(), hi = r.model.upperLimits(), effort = r.model.effortLimits();
   int stance_nodes = 0;

@@ -56,6 +56,17 @@ std::vector<std::string> RobotModel::jointNames() const {
   return out;
 }
 
+std::vector<int> RobotModel::jointsWithPrefix(const std::vector<std::string>& prefixes) const {
+  std::vector<int> out;
+  for (int j = 0; j < nj; ++j)
+    for (const auto& p : prefixes)
+      if (bodies[j + 1].joint_name.rfind(p, 0) == 0) {
+        out.push_back(j);
+        break;
+      }
+  return out;
+}
+
 std::vector<std::string> RobotModel::frameNames() const {
   std::vector<std::string> out;
   for (const auto& f : frames) out.push_back(f.name);

@@ -66,6 +66,8 @@ class RobotModel {
   int jointIndex(const std::string& joint_name) const;  // 0..nj-1, throws ModelError
   bool hasFrame(const std::string& frame_name) const;
   std::vector<std::string> jointNames() const;
+  /// Indices (0..nj-1) of the joints whose name starts with one of the prefixes.
+  std::vector<int> jointsWithPrefix(const std::vector<std::string>& prefixes) const;
   std::vector<std::string> frameNames() const;
 
   bool isAncestorOrSelf(int ancestor, int body) const {
