@@ -4,6 +4,7 @@
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
+#include <dwmpc/ocp/tangent_nlp.hpp>
 
 namespace dwmpc::ipopt {
 
@@ -12,34 +13,22 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-/// The OCP as Ipopt sees it. Structure: dense node blocks (rows of a node's path
-/// constraints and defects against that node's, and the next node's state, variables).
+/// The OCP as Ipopt sees it: the tangent-space NLP with its dense node blocks as the
+/// sparsity structure (row-major within each block).
 class OcpTnlp : public Ipopt::TNLP {
  public:
   OcpTnlp(OcpProblem& ocp, const OcpTrajectory& start, SolverStatistics& stats)
-      : ocp_(ocp), start_(start), current_(start), stats_(stats) {
-    const int N = ocp.horizon();
-    offset_.assign(N + 2, 0);
-    for (int k = 0; k <= N; ++k) offset_[k + 1] = offset_[k] + ocp.nz(k);
-    ocp_.evaluate(start_, eval_);  // row counts of the path constraints (fixed for this solve)
-    rows_.assign(N + 1, 0);
-    for (int k = 0; k <= N; ++k) rows_[k] = static_cast<int>(eval_.nodes[k].c.size());
-    dz_.resize(N + 1);
-    for (int k = 0; k <= N; ++k) dz_[k] = VecX::Zero(ocp.nz(k));
-  }
+      : nlp_(ocp, start), stats_(stats) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
-    const int N = ocp_.horizon(), nx = ocp_.nx();
-    n = offset_[N + 1];
-    m = nx;
-    nnz_jac = nx * nx;
+    n = nlp_.variables();
+    m = nlp_.constraints();
+    nnz_jac = 0;
+    nlp_.forEachJacobianBlock([&](int, int, const MatX& B) { nnz_jac += static_cast<Index>(B.size()); },
+                              false);
     nnz_h = 0;
-    for (int k = 0; k <= N; ++k) {
-      const int nz = ocp_.nz(k);
-      m += rows_[k] + (k < N ? nx : 0);
-      nnz_jac += rows_[k] * nz + (k < N ? nx * (nz + nx) : 0);
-      nnz_h += nz * (nz + 1) / 2;
-    }
+    nlp_.forEachHessianBlock(
+        [&](int, const MatX& B) { nnz_h += static_cast<Index>(B.rows() * (B.rows() + 1) / 2); }, false);
     style = TNLP::C_STYLE;
     return true;
   }
@@ -49,16 +38,10 @@ class OcpTnlp : public Ipopt::TNLP {
       xl[i] = -2e19;
       xu[i] = 2e19;
     }
-    const int N = ocp_.horizon(), nx = ocp_.nx();
-    int row = 0;
-    for (int i = 0; i < nx; ++i, ++row) gl[row] = gu[row] = 0.0;
-    for (int k = 0; k <= N; ++k) {
-      for (int i = 0; i < rows_[k]; ++i, ++row) {
-        gl[row] = std::isfinite(eval_.nodes[k].lower[i]) ? eval_.nodes[k].lower[i] : -2e19;
-        gu[row] = std::isfinite(eval_.nodes[k].upper[i]) ? eval_.nodes[k].upper[i] : 2e19;
-      }
-      if (k < N)
-        for (int i = 0; i < nx; ++i, ++row) gl[row] = gu[row] = 0.0;
+    nlp_.bounds(gl, gu);
+    for (int i = 0; i < nlp_.constraints(); ++i) {
+      if (!std::isfinite(gl[i])) gl[i] = -2e19;
+      if (!std::isfinite(gu[i])) gu[i] = 2e19;
     }
     return true;
   }
@@ -68,97 +51,67 @@ class OcpTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_f(Index n, const Number* x, bool new_x, Number& f) override {
-    if (!update(n, x, new_x)) return false;
-    f = eval_.cost;
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    if (!nlp_.at(x)) return false;
+    f = nlp_.cost();
     return true;
   }
 
-  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad) override {
-    if (!update(n, x, new_x)) return false;
-    for (int k = 0; k <= ocp_.horizon(); ++k) {
-      const VecX g = chain(k).transpose() * eval_.nodes[k].gradient;
-      for (int i = 0; i < g.size(); ++i) grad[offset_[k] + i] = g[i];
-    }
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+    if (!nlp_.at(x)) return false;
+    nlp_.gradient(grad);
     return true;
   }
 
-  bool eval_g(Index n, const Number* x, bool new_x, Index, Number* g) override {
-    if (!update(n, x, new_x)) return false;
-    const int N = ocp_.horizon(), nx = ocp_.nx();
-    int row = 0;
-    for (int i = 0; i < nx; ++i) g[row++] = eval_.initial_defect[i];
-    for (int k = 0; k <= N; ++k) {
-      for (int i = 0; i < rows_[k]; ++i) g[row++] = eval_.nodes[k].c[i];
-      if (k < N)
-        for (int i = 0; i < nx; ++i) g[row++] = eval_.nodes[k].defect[i];
-    }
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    if (!nlp_.at(x)) return false;
+    nlp_.values(g);
     return true;
   }
 
-  bool eval_jac_g(Index n, const Number* x, bool new_x, Index, Index, Index* iRow, Index* jCol,
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
                   Number* values) override {
-    const int N = ocp_.horizon(), nx = ocp_.nx();
-    if (!values) {  // structure: dense node blocks, row-major within each block
-      Index pos = 0, row = 0;
-      auto block = [&](int r0, int rows, int c0, int cols) {
-        for (int i = 0; i < rows; ++i)
-          for (int j = 0; j < cols; ++j, ++pos) {
-            iRow[pos] = r0 + i;
-            jCol[pos] = c0 + j;
-          }
-      };
-      block(0, nx, 0, nx);
-      row = nx;
-      for (int k = 0; k <= N; ++k) {
-        block(row, rows_[k], offset_[k], ocp_.nz(k));
-        row += rows_[k];
-        if (k < N) {
-          block(row, nx, offset_[k], ocp_.nz(k));
-          block(row, nx, offset_[k + 1], nx);
-          row += nx;
-        }
-      }
-      return true;
-    }
-    if (!update(n, x, new_x)) return false;
-    Index pos = 0;
-    auto block = [&](const MatX& B) {
-      for (int i = 0; i < B.rows(); ++i)
-        for (int j = 0; j < B.cols(); ++j) values[pos++] = B(i, j);
-    };
-    block(eval_.initial_defect_z * chain(0).topLeftCorner(nx, nx));
-    for (int k = 0; k <= N; ++k) {
-      const MatX T = chain(k);
-      block(eval_.nodes[k].c_z * T);
-      if (k < N) {
-        block(eval_.nodes[k].defect_z * T);
-        block(eval_.nodes[k].defect_next * chain(k + 1).topLeftCorner(nx, nx));
-      }
-    }
-    return true;
-  }
-
-  bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number*, bool, Index,
-              Index* iRow, Index* jCol, Number* values) override {
-    const int N = ocp_.horizon();
     Index pos = 0;
     if (!values) {
-      for (int k = 0; k <= N; ++k)
-        for (int i = 0; i < ocp_.nz(k); ++i)
-          for (int j = 0; j <= i; ++j, ++pos) {
-            iRow[pos] = offset_[k] + i;
-            jCol[pos] = offset_[k] + j;
-          }
+      nlp_.forEachJacobianBlock(
+          [&](int r, int c, const MatX& B) {
+            for (int i = 0; i < B.rows(); ++i)
+              for (int j = 0; j < B.cols(); ++j, ++pos) {
+                iRow[pos] = r + i;
+                jCol[pos] = c + j;
+              }
+          },
+          false);
       return true;
     }
-    if (!update(n, x, new_x)) return false;
-    for (int k = 0; k <= N; ++k) {
-      const MatX T = chain(k);
-      const MatX H = obj_factor * (T.transpose() * eval_.nodes[k].hessian * T);
-      for (int i = 0; i < H.rows(); ++i)
-        for (int j = 0; j <= i; ++j) values[pos++] = H(i, j);
+    if (!nlp_.at(x)) return false;
+    nlp_.forEachJacobianBlock([&](int, int, const MatX& B) {
+      for (int i = 0; i < B.rows(); ++i)
+        for (int j = 0; j < B.cols(); ++j) values[pos++] = B(i, j);
+    });
+    return true;
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number*, bool, Index, Index* iRow,
+              Index* jCol, Number* values) override {
+    Index pos = 0;
+    if (!values) {
+      nlp_.forEachHessianBlock(
+          [&](int off, const MatX& B) {
+            for (int i = 0; i < B.rows(); ++i)
+              for (int j = 0; j <= i; ++j, ++pos) {
+                iRow[pos] = off + i;
+                jCol[pos] = off + j;
+              }
+          },
+          false);
+      return true;
     }
+    if (!nlp_.at(x)) return false;
+    nlp_.forEachHessianBlock([&](int, const MatX& B) {
+      for (int i = 0; i < B.rows(); ++i)
+        for (int j = 0; j <= i; ++j) values[pos++] = obj_factor * B(i, j);
+    });
     return true;
   }
 
@@ -176,44 +129,19 @@ class OcpTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
-    update(n, x, true);
-    stats_.cost = eval_.cost;
-    stats_.violation = eval_.violation();
+    nlp_.at(x);
+    stats_.cost = nlp_.cost();
+    stats_.violation = nlp_.evaluation().violation();
   }
 
-  const OcpTrajectory& result() const { return current_; }
+  const OcpTrajectory& result() const { return nlp_.trajectory(); }
 
  private:
-  /// The trajectory at offsets x from the start, evaluated.
-  bool update(Index, const Number* x, bool new_x) {
-    if (!new_x && evaluated_) return eval_.ok();
-    for (int k = 0; k <= ocp_.horizon(); ++k)
-      for (int i = 0; i < ocp_.nz(k); ++i) dz_[k][i] = x[offset_[k] + i];
-    current_ = start_;
-    ocp_.retract(current_, dz_, 1.0);
-    ocp_.evaluate(current_, eval_);
-    evaluated_ = true;
-    return eval_.ok();
-  }
-
-  /// d(local tangent at the current point) / d(offset from the start) for node k: the
-  /// identity but for the base rotation, where it is the right Jacobian of SO(3).
-  MatX chain(int k) const {
-    MatX T = MatX::Identity(ocp_.nz(k), ocp_.nz(k));
-    if (ocp_.model().nbase_v > 0) T.block<3, 3>(3, 3) = rightJacobianSO3(dz_[k].segment<3>(3));
-    return T;
-  }
-
-  OcpProblem& ocp_;
-  OcpTrajectory start_, current_;
+  TangentNlp nlp_;
   SolverStatistics& stats_;
-  OcpEvaluation eval_;
-  std::vector<int> offset_, rows_;
-  std::vector<VecX> dz_;
-  bool evaluated_ = false;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
