@@ -1,4 +1,4 @@
 add_executable(dwmpc main.cpp model_commands.cpp solve_command.cpp)
-add_dependencies(dwmpc dwmpc_backend_sqp dwmpc_backend_ipopt)  # backends are plugins
+add_dependencies(dwmpc dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)  # backends are plugins
 target_link_libraries(dwmpc PRIVATE dwmpc_core dwmpc_mujoco CLI11::CLI11 spdlog::spdlog)
 install(TARGETS dwmpc EXPORT dwmpcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -56,7 +56,10 @@ int runSolve(const SolveArgs& a) {
     std::printf("iterations   %d\n", s.iterations);
     std::printf("cost         %.10e\n", s.cost);
     std::printf("violation    %.3e\n", s.violation);
-    std::printf("stationarity %.3e (scaled)\n", s.stationarity);
+    if (s.stationarity >= 0)
+      std::printf("stationarity %.3e (scaled)\n", s.stationarity);
+    else
+      std::printf("stationarity n/a (not reported by this backend)\n");
     std::printf("time         %.3f ms median per iteration, %.3f s total\n", med_ms, s.total_seconds);
   }
   return isFailure(status) ? 1 : 0;

@@ -2,3 +2,4 @@
 # that the registry loads at run time.
 add_subdirectory(sqp)
 add_subdirectory(ipopt)
+add_subdirectory(nlopt)

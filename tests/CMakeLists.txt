@@ -61,3 +61,6 @@ target_compile_definitions(test_plugins PRIVATE DWMPC_TEST_PLUGIN_DIR="${DWMPC_T
 
 dwmpc_test(test_ipopt)
 target_link_libraries(test_ipopt PRIVATE dwmpc_ipopt dwmpc_sqp)
+
+dwmpc_test(test_backends_agree)
+add_dependencies(test_backends_agree dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)
