@@ -5,6 +5,7 @@
 #include <dwmpc/model/model_error.hpp>
 #include <iostream>
 
+#include "compare_command.hpp"
 #include "model_commands.hpp"
 #include "solve_command.hpp"
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "Log debug messages");
   dwmpc::app::addModelCommands(app);
   dwmpc::app::addSolveCommand(app);
+  dwmpc::app::addCompareCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
   libmujoco-dev libqhull-dev libspdlog-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libsuitesparse-dev libopenblas-dev coinor-libipopt-dev libnlopt-dev
+  libsuitesparse-dev libopenblas-dev coinor-libipopt-dev libnlopt-dev python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -64,3 +64,9 @@ target_link_libraries(test_ipopt PRIVATE dwmpc_ipopt dwmpc_sqp)
 
 dwmpc_test(test_backends_agree)
 add_dependencies(test_backends_agree dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)
+
+# The smoke comparison suite end to end: every backend, tables and plots.
+add_test(NAME cli.compare_smoke_suite
+  COMMAND dwmpc compare --suite ${PROJECT_SOURCE_DIR}/configs/suites/smoke.toml --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_suite)
+set_tests_properties(cli.compare_smoke_suite PROPERTIES
+  PASS_REGULAR_EXPRESSION "wrote .*time_per_backend.png" FAIL_REGULAR_EXPRESSION "failed|warning: plots not made")

@@ -12,7 +12,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-SolverOptions readSolverOptions(const TomlTable& t) {
+toml::table parseToml(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    throw ConfigError(path + ":" + std::to_string(src.begin.line) + ":" + std::to_string(src.begin.column) +
+                      ": " + std::string(e.description()));
+  } catch (const std::exception& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+SolverOptions solverOptionsFrom(const TomlTable& t) {
   SolverOptions out;
   const auto* table = static_cast<const toml::table*>(t.raw());
   if (!table) return out;
@@ -32,6 +46,8 @@ SolverOptions readSolverOptions(const TomlTable& t) {
   return out;
 }
 
+namespace {
+
 Vec3 weight3(const TomlTable& t, const std::string& key, const Vec3& fallback) {
   const Vec3 v = t.vec3(key, fallback);
   if ((v.array() < 0).any()) throw ConfigError(t.where(key) + ": weights must be >= 0");
@@ -41,16 +57,7 @@ Vec3 weight3(const TomlTable& t, const std::string& key, const Vec3& fallback) {
 }  // namespace
 
 ProblemConfig loadProblemConfig(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& src = e.source();
-    throw ConfigError(path + ":" + std::to_string(src.begin.line) + ":" + std::to_string(src.begin.column) +
-                      ": " + std::string(e.description()));
-  } catch (const std::exception& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
+  const toml::table root = parseToml(path);
   const TomlTable top(&root, path, "");
   top.allowOnly({"robot", "horizon", "gait", "command", "weights", "limits", "solver"});
   ProblemConfig c;
@@ -119,7 +126,7 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   if (solver.has("plugin_path"))
     for (const auto& p : solver.strings("plugin_path"))
       c.plugin_path.push_back((dir / p).lexically_normal().string());
-  c.solver_options = readSolverOptions(solver.table("options"));
+  c.solver_options = solverOptionsFrom(solver.table("options"));
   return c;
 }
 
@@ -149,6 +156,42 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
   b.ocp->setInitialState(q0, VecX::Zero(model.nv));
   b.initial_guess = b.ocp->constantTrajectory(q0, VecX::Zero(model.nv));
   return b;
+}
+
+}  // namespace dwmpc
+
+namespace dwmpc {
+
+SuiteConfig loadSuiteConfig(const std::string& path) {
+  const toml::table root = parseToml(path);
+  const TomlTable top(&root, path, "");
+  top.allowOnly({"suite", "case"});
+  SuiteConfig s;
+  s.file = path;
+  const TomlTable suite = top.table("suite");
+  suite.allowOnly({"name"});
+  s.name = suite.string("name", fs::path(path).stem().string());
+  const toml::array* cases = root["case"].as_array();
+  if (!cases || cases->empty()) throw ConfigError(path + ": case: expected at least one [[case]] table");
+  const fs::path dir = fs::path(path).parent_path();
+  for (std::size_t i = 0; i < cases->size(); ++i) {
+    const toml::table* t = (*cases)[i].as_table();
+    const std::string where = "case[" + std::to_string(i) + "]";
+    if (!t) throw ConfigError(path + ": " + where + ": expected a table");
+    const TomlTable c(t, path, where);
+    c.allowOnly({"problem", "nodes", "backends", "options"});
+    SuiteCase sc;
+    sc.problem = (dir / c.requiredString("problem")).lexically_normal().string();
+    sc.nodes = static_cast<int>(c.integer("nodes", 0, 1, 10000));
+    sc.backends = c.strings("backends");
+    if (sc.backends.empty()) throw ConfigError(c.where("backends") + ": expected at least one backend");
+    const TomlTable opts = c.table("options");
+    if (const auto* ot = static_cast<const toml::table*>(opts.raw()))
+      for (const auto& [k, v] : *ot)
+        sc.options[std::string(k.str())] = solverOptionsFrom(opts.table(std::string(k.str())));
+    s.cases.push_back(std::move(sc));
+  }
+  return s;
 }
 
 }  // namespace dwmpc

@@ -48,4 +48,23 @@ struct BuiltProblem {
 };
 BuiltProblem buildProblem(const ProblemConfig& config);
 
+class TomlTable;
+/// Every key of a TOML table as a solver option (bool, integer, number or string).
+SolverOptions solverOptionsFrom(const TomlTable& table);
+
+/// A solver comparison suite (configs/suites/*.toml): cases of a problem file (paths
+/// relative to the suite), an optional horizon length override, backends, and options
+/// per backend ([case.options.NAME]).
+struct SuiteCase {
+  std::string problem;
+  int nodes = 0;  // 0: the problem's own
+  std::vector<std::string> backends;
+  std::map<std::string, SolverOptions> options;
+};
+struct SuiteConfig {
+  std::string file, name;
+  std::vector<SuiteCase> cases;
+};
+SuiteConfig loadSuiteConfig(const std::string& path);
+
 }  // namespace dwmpc
