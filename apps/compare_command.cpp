@@ -48,8 +48,16 @@ Row runCase(const SuiteCase& c, const std::string& backend, const SolverRegistry
     if (c.nodes) config.dt.assign(c.nodes, config.dt.front());
     BuiltProblem b = buildProblem(config);
     SolverHandle solver = registry.create(backend);
-    if (backend == config.backend) solver->setOptions(config.solver_options);
-    if (auto it = c.options.find(backend); it != c.options.end()) solver->setOptions(it->second);
+    try {
+      if (backend == config.backend) solver->setOptions(config.solver_options);
+    } catch (const SolverError& e) {
+      throw SolverError(config.file + ": solver.options: " + e.what());
+    }
+    try {
+      if (auto it = c.options.find(backend); it != c.options.end()) solver->setOptions(it->second);
+    } catch (const SolverError& e) {
+      throw SolverError(c.suite_file + ": case.options." + backend + ": " + e.what());
+    }
     solver->setup(*b.ocp);
     OcpTrajectory w = b.initial_guess;
     const SolverStatus status = solver->solve(w);

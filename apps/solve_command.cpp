@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
 #include <memory>
 
@@ -33,7 +34,11 @@ int runSolve(const SolveArgs& a) {
   for (const auto& d : config.plugin_path) registry.addSearchPath(d);
   const std::string backend = a.backend.empty() ? config.backend : a.backend;
   SolverHandle solver = registry.create(backend);
-  solver->setOptions(config.solver_options);
+  try {
+    solver->setOptions(config.solver_options);
+  } catch (const SolverError& e) {
+    throw ConfigError(config.file + ": solver.options: " + e.what());
+  }
   solver->setup(*built.ocp);
   OcpTrajectory w = built.initial_guess;
   const SolverStatus status = a.rti ? solver->rtiStep(w) : solver->solve(w);

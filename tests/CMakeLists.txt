@@ -16,6 +16,7 @@ dwmpc_test(test_against_mujoco)
 dwmpc_test(test_model_files)
 dwmpc_test(test_no_allocation)
 dwmpc_test(test_ocp_problem)
+dwmpc_test(test_config)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 
 # The command line as a user runs it.
@@ -70,3 +71,9 @@ add_test(NAME cli.compare_smoke_suite
   COMMAND dwmpc compare --suite ${PROJECT_SOURCE_DIR}/configs/suites/smoke.toml --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_suite)
 set_tests_properties(cli.compare_smoke_suite PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*time_per_backend.png" FAIL_REGULAR_EXPRESSION "failed|warning: plots not made")
+
+# A bad backend option in a problem file names the file and the key.
+add_test(NAME cli.bad_solver_option
+  COMMAND dwmpc solve --problem ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_solver_option.toml)
+set_tests_properties(cli.bad_solver_option PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_solver_option.toml: solver.options: .*unknown option 'max_iteration'")

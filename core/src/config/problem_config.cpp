@@ -181,6 +181,7 @@ SuiteConfig loadSuiteConfig(const std::string& path) {
     const TomlTable c(t, path, where);
     c.allowOnly({"problem", "nodes", "backends", "options"});
     SuiteCase sc;
+    sc.suite_file = path;
     sc.problem = (dir / c.requiredString("problem")).lexically_normal().string();
     sc.nodes = static_cast<int>(c.integer("nodes", 0, 1, 10000));
     sc.backends = c.strings("backends");

@@ -56,6 +56,7 @@ SolverOptions solverOptionsFrom(const TomlTable& table);
 /// relative to the suite), an optional horizon length override, backends, and options
 /// per backend ([case.options.NAME]).
 struct SuiteCase {
+  std::string suite_file;  // for messages
   std::string problem;
   int nodes = 0;  // 0: the problem's own
   std::vector<std::string> backends;
