@@ -164,8 +164,9 @@ int runCompare(const CompareArgs& a) {
       std::fprintf(stderr, "warning: plots not made (needs %s and Debian's python3-matplotlib)\n",
                    script.c_str());
   }
-  for (const auto& r : rows)
-    if (r.status == "failed" || r.status == "numerical error") return 1;
+  // Failures are results of a comparison, not of the command: they are in the tables.
+  const auto converged = std::count_if(rows.begin(), rows.end(), [](const Row& r) { return r.status == "converged"; });
+  std::printf("%ld of %zu cases converged\n", static_cast<long>(converged), rows.size());
   return 0;
 }
 

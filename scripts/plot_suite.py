@@ -34,7 +34,7 @@ def main(out):
         for i, r in enumerate(rows):
             ax.text(i, times[i], r["status"], ha="center", va="bottom", fontsize=7)
     fig.suptitle("time per backend (green: converged, red: not)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
     fig.savefig(os.path.join(out, "time_per_backend.png"), dpi=120)
 
     for key, label, name in (("cost", "cost", "cost_vs_iteration.png"),
