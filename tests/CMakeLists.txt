@@ -77,3 +77,9 @@ add_test(NAME cli.bad_solver_option
   COMMAND dwmpc solve --problem ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_solver_option.toml)
 set_tests_properties(cli.bad_solver_option PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_solver_option.toml: solver.options: .*unknown option 'max_iteration'")
+
+# An infeasible problem: each backend reports a failure, the suite records it and finishes.
+add_test(NAME cli.compare_records_infeasible
+  COMMAND dwmpc compare --suite ${CMAKE_CURRENT_SOURCE_DIR}/data/infeasible_suite.toml --no-plots
+          --out ${CMAKE_CURRENT_BINARY_DIR}/infeasible_suite)
+set_tests_properties(cli.compare_records_infeasible PROPERTIES PASS_REGULAR_EXPRESSION "0 of 2 cases converged")
