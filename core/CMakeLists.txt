@@ -21,6 +21,7 @@ add_library(dwmpc_core SHARED
   src/solver/solver_registry.cpp
   src/config/toml_reader.cpp
   src/config/problem_config.cpp
+  src/config/split_config.cpp
 )
 add_library(dwmpc::core ALIAS dwmpc_core)
 target_compile_options(dwmpc_core PUBLIC ${DWMPC_SIMD_FLAGS})

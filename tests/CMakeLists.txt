@@ -17,6 +17,7 @@ dwmpc_test(test_model_files)
 dwmpc_test(test_no_allocation)
 dwmpc_test(test_ocp_problem)
 dwmpc_test(test_config)
+dwmpc_test(test_split_config)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 
 # The command line as a user runs it.

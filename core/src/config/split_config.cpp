@@ -1,0 +1,107 @@
+#include <toml++/toml.h>
+
+#include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/config/split_config.hpp>
+#include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/util/strings.hpp>
+#include <map>
+
+namespace dwmpc {
+
+namespace {
+const std::string kPrefixMarker = "\x01prefix:";  // joint_prefixes entries until resolved
+}
+
+SplitConfig loadSplitConfig(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(path + ":" + std::to_string(e.source().begin.line) + ": " +
+                      std::string(e.description()));
+  } catch (const std::exception& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+  const TomlTable top(&root, path, "");
+  top.allowOnly({"subsystems"});
+  const toml::table* subs = root["subsystems"].as_table();
+  if (!subs || subs->empty())
+    throw ConfigError(path + ": subsystems: expected at least one [subsystems.NAME] table");
+  SplitConfig split;
+  split.file = path;
+  const TomlTable subsystems = top.table("subsystems");
+  for (const auto& [k, v] : *subs) {
+    const std::string name(k.str());
+    const TomlTable t = subsystems.table(name);
+    t.allowOnly({"joints", "joint_prefixes", "contacts", "backend", "options"});
+    SubsystemSpec s;
+    s.name = name;
+    if (t.has("joints")) s.joints = t.strings("joints");
+    if (t.has("joint_prefixes"))
+      for (const auto& p : t.strings("joint_prefixes")) s.joints.push_back(kPrefixMarker + p);
+    if (t.has("contacts")) s.contacts = t.strings("contacts");
+    s.backend = t.string("backend", "sqp");
+    s.options = solverOptionsFrom(t.table("options"));
+    split.subsystems.push_back(std::move(s));
+  }
+  return split;
+}
+
+void resolveSplit(SplitConfig& split, const RobotModel& model,
+                  const std::vector<std::string>& contact_frames) {
+  const std::vector<std::string> joint_names = model.jointNames();
+  std::map<int, std::string> joint_owner, contact_owner;
+  for (auto& s : split.subsystems) {
+    const std::string where = split.file + ": subsystems." + s.name;
+    s.joint_indices.clear();
+    s.contact_indices.clear();
+    std::vector<std::string> expanded;
+    for (const auto& j : s.joints) {
+      if (j.rfind(kPrefixMarker, 0) == 0) {
+        const std::string prefix = j.substr(kPrefixMarker.size());
+        const auto found = model.jointsWithPrefix({prefix});
+        if (found.empty())
+          throw ConfigError(where + ".joint_prefixes: no joint starts with '" + prefix +
+                            "' (joints: " + closestNames(prefix, joint_names, 4) + ", ...)");
+        for (int idx : found) expanded.push_back(joint_names[idx]);
+      } else {
+        expanded.push_back(j);
+      }
+    }
+    s.joints = expanded;
+    for (const auto& j : s.joints) {
+      int idx = -1;
+      for (int i = 0; i < model.nj; ++i)
+        if (joint_names[i] == j) idx = i;
+      if (idx < 0)
+        throw ConfigError(where + ".joints: no moving joint '" + j + "' in " + model.source +
+                          " (closest: " + closestNames(j, joint_names) + ")");
+      if (auto it = joint_owner.find(idx); it != joint_owner.end())
+        throw ConfigError(where + ".joints: '" + j + "' is already in subsystem '" + it->second +
+                          "'; every joint belongs to exactly one subsystem");
+      joint_owner[idx] = s.name;
+      s.joint_indices.push_back(idx);
+    }
+    for (const auto& c : s.contacts) {
+      int idx = -1;
+      for (std::size_t i = 0; i < contact_frames.size(); ++i)
+        if (contact_frames[i] == c) idx = static_cast<int>(i);
+      if (idx < 0)
+        throw ConfigError(where + ".contacts: '" + c + "' is not a contact frame of the problem (closest: " +
+                          closestNames(c, contact_frames) + ")");
+      if (auto it = contact_owner.find(idx); it != contact_owner.end())
+        throw ConfigError(where + ".contacts: '" + c + "' is already in subsystem '" + it->second + "'");
+      contact_owner[idx] = s.name;
+      s.contact_indices.push_back(idx);
+    }
+  }
+  for (int i = 0; i < model.nj; ++i)
+    if (!joint_owner.count(i))
+      throw ConfigError(split.file + ": joint '" + joint_names[i] + "' is in no subsystem; every joint of " +
+                        model.source + " belongs to exactly one");
+  for (std::size_t i = 0; i < contact_frames.size(); ++i)
+    if (!contact_owner.count(static_cast<int>(i)))
+      throw ConfigError(split.file + ": contact '" + contact_frames[i] + "' is in no subsystem");
+}
+
+}  // namespace dwmpc

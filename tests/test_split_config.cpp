@@ -1,0 +1,86 @@
+// Split definitions: the shipped splits resolve, and every mistake names the file, the
+// subsystem and the name.
+#include <gtest/gtest.h>
+
+#include <dwmpc/config/split_config.hpp>
+#include <dwmpc/config/toml_reader.hpp>
+
+#include "test_helpers.hpp"
+
+using namespace dwmpc;
+
+namespace {
+
+const std::vector<std::string> kFeet = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
+
+std::string splitPath(const std::string& name) {
+  return std::string(DWMPC_CONFIG_DIR) + "/splits/" + name + ".toml";
+}
+
+std::string errorOf(const std::string& text, const RobotModel& model) {
+  const std::string path = test::writeTemp("split_case.toml", text);
+  try {
+    SplitConfig s = loadSplitConfig(path);
+    resolveSplit(s, model, kFeet);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return "";
+}
+
+}  // namespace
+
+TEST(SplitConfig, ShippedSplitsResolve) {
+  const RobotModel quad = loadUrdf(test::robotPath("quadruped"));
+  const RobotModel arm = loadUrdf(test::robotPath("quadruped_arm"));
+  SplitConfig fb = loadSplitConfig(splitPath("quadruped_front_back"));
+  resolveSplit(fb, quad, kFeet);
+  ASSERT_EQ(fb.subsystems.size(), 2u);
+  EXPECT_EQ(fb.subsystems[0].name, "front");
+  EXPECT_EQ(fb.subsystems[0].joint_indices, quad.jointsWithPrefix({"FL_", "FR_"}));
+  EXPECT_EQ(fb.subsystems[1].contact_indices, (std::vector<int>{2, 3}));
+  SplitConfig three = loadSplitConfig(splitPath("quadruped_arm_three"));
+  resolveSplit(three, arm, kFeet);
+  ASSERT_EQ(three.subsystems.size(), 3u);
+  EXPECT_EQ(three.subsystems[0].name, "arm");
+  EXPECT_EQ(three.subsystems[0].joint_indices.size(), 6u);
+  EXPECT_TRUE(three.subsystems[0].contact_indices.empty());
+  for (const RobotModel* m : {&quad, &arm}) {
+    SplitConfig c = loadSplitConfig(splitPath("centralized"));
+    resolveSplit(c, *m, kFeet);
+    ASSERT_EQ(c.subsystems.size(), 1u);
+    EXPECT_EQ(static_cast<int>(c.subsystems[0].joint_indices.size()), m->nj);
+  }
+}
+
+TEST(SplitConfig, MistakesAreNamed) {
+  const RobotModel quad = loadUrdf(test::robotPath("quadruped"));
+  const std::string hind =
+      "[subsystems.hind]\njoint_prefixes = [\"RL_\", \"RR_\"]\ncontacts = [\"RL_foot\", \"RR_foot\"]\n";
+  // A joint left out.
+  std::string msg = errorOf(
+      "[subsystems.front]\njoint_prefixes = [\"FL_\"]\ncontacts = [\"FL_foot\", \"FR_foot\"]\n" + hind, quad);
+  EXPECT_NE(msg.find("joint 'FR_hip_joint' is in no subsystem"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("split_case.toml"), std::string::npos) << msg;
+  // A joint twice.
+  msg = errorOf(
+      "[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\", \"RL_\"]\ncontacts = [\"FL_foot\", "
+      "\"FR_foot\"]\n" +
+          hind,
+      quad);
+  EXPECT_NE(msg.find("'RL_hip_joint' is already in subsystem"), std::string::npos) << msg;
+  // An unknown joint, with a suggestion.
+  msg = errorOf("[subsystems.front]\njoints = [\"FL_hip_jont\"]\njoint_prefixes = [\"FR_\"]\n" + hind, quad);
+  EXPECT_NE(msg.find("subsystems.front.joints: no moving joint 'FL_hip_jont'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'FL_hip_joint'"), std::string::npos) << msg;
+  // An unknown contact, a prefix that matches nothing, an unknown key.
+  msg = errorOf("[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\ncontacts = [\"FL_fot\"]\n" + hind,
+                quad);
+  EXPECT_NE(msg.find("subsystems.front.contacts: 'FL_fot' is not a contact frame"), std::string::npos) << msg;
+  msg = errorOf("[subsystems.front]\njoint_prefixes = [\"XX_\"]\n" + hind, quad);
+  EXPECT_NE(msg.find("subsystems.front.joint_prefixes: no joint starts with 'XX_'"), std::string::npos)
+      << msg;
+  msg = errorOf("[subsystems.front]\njoint_prefix = [\"FL_\"]\n" + hind, quad);
+  EXPECT_NE(msg.find("subsystems.front.joint_prefix: unknown key"), std::string::npos) << msg;
+}
