@@ -60,7 +60,7 @@ struct SqpSolver::Impl {
     MatX Hp, Ap, V, Ux;     // P Ht P^T, A P^T, V = L^-1 Ap^T, Ux = L_xx^-1 D_{k-1}^T
     VecX gp;
     Eigen::LLT<MatX> llt;  // of Hp
-    VecX gt, u, dz, r;
+    VecX gt, dz, r;
     int m = 0, offset = 0;  // equality rows of this group and their offset
     int nz = 0;
   };
@@ -71,7 +71,7 @@ struct SqpSolver::Impl {
   OcpEvaluation ev, trial;
   VecX nu, nu_new, rhs;
   bool warm = false;
-  double mu = 0.1, rho = 1.0;
+  double mu = 0.1;
   double dual_regularization = 1e-13;
   double theta_max = -1.0;     // filter's upper bound on infeasibility, set at the first step  // keeps Y
                                // definite when constraints are nearly dependent
@@ -471,14 +471,6 @@ struct SqpSolver::Impl {
     return d;
   }
 
-  /// Largest new multiplier (equalities and inequalities): the l1 merit is exact above it.
-  double maxMultiplier() const {
-    double v = nu_new.size() ? nu_new.cwiseAbs().maxCoeff() : 0.0;
-    for (const auto& n : nodes)
-      for (int j = 0; j < n.s.size(); ++j) v = std::max(v, std::abs(n.zu[j] + n.dzu[j] - n.zl[j] - n.dzl[j]));
-    return v;
-  }
-
   void acceptSlacks(double alpha_primal, double alpha_dual) {
     for (auto& n : nodes) {
       n.s += alpha_primal * n.ds;
@@ -545,7 +537,7 @@ void SqpSolver::resetWarmStart() {
   impl_->warm = false;
   impl_->nu.setZero();
   impl_->mu = settings_.mu_initial;
-  impl_->rho = 1.0;
+  impl_->theta_max = -1.0;
 }
 
 SolverStatus SqpSolver::rtiStep(OcpTrajectory& w) {
