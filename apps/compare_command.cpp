@@ -9,6 +9,8 @@
 #include <fstream>
 #include <memory>
 
+#include "solver_setup.hpp"
+
 #ifndef DWMPC_PLOT_SCRIPT
 #define DWMPC_PLOT_SCRIPT ""
 #endif
@@ -33,12 +35,6 @@ struct Row {
   std::vector<double> cost_history, violation_history;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 Row runCase(const SuiteCase& c, const std::string& backend, const SolverRegistry& registry) {
   Row row;
   row.problem = fs::path(c.problem).stem().string() + (c.nodes ? " (N=" + std::to_string(c.nodes) + ")" : "");
@@ -47,17 +43,9 @@ Row runCase(const SuiteCase& c, const std::string& backend, const SolverRegistry
     ProblemConfig config = loadProblemConfig(c.problem);
     if (c.nodes) config.dt.assign(c.nodes, config.dt.front());
     BuiltProblem b = buildProblem(config);
-    SolverHandle solver = registry.create(backend);
-    try {
-      if (backend == config.backend) solver->setOptions(config.solver_options);
-    } catch (const SolverError& e) {
-      throw SolverError(config.file + ": solver.options: " + e.what());
-    }
-    try {
-      if (auto it = c.options.find(backend); it != c.options.end()) solver->setOptions(it->second);
-    } catch (const SolverError& e) {
-      throw SolverError(c.suite_file + ": case.options." + backend + ": " + e.what());
-    }
+    const auto it = c.options.find(backend);
+    SolverHandle solver = makeSolver(registry, backend, config, it == c.options.end() ? nullptr : &it->second,
+                                     c.suite_file + ": case.options." + backend);
     solver->setup(*b.ocp);
     OcpTrajectory w = b.initial_guess;
     const SolverStatus status = solver->solve(w);
@@ -165,7 +153,8 @@ int runCompare(const CompareArgs& a) {
                    script.c_str());
   }
   // Failures are results of a comparison, not of the command: they are in the tables.
-  const auto converged = std::count_if(rows.begin(), rows.end(), [](const Row& r) { return r.status == "converged"; });
+  const auto converged =
+      std::count_if(rows.begin(), rows.end(), [](const Row& r) { return r.status == "converged"; });
   std::printf("%ld of %zu cases converged\n", static_cast<long>(converged), rows.size());
   return 0;
 }

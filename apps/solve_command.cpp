@@ -7,6 +7,8 @@
 #include <dwmpc/solver/solver_registry.hpp>
 #include <memory>
 
+#include "solver_setup.hpp"
+
 namespace dwmpc::app {
 
 namespace {
@@ -19,13 +21,6 @@ struct SolveArgs {
   bool rti = false;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 int runSolve(const SolveArgs& a) {
   const ProblemConfig config = loadProblemConfig(a.problem);
   BuiltProblem built = buildProblem(config);
@@ -33,12 +28,7 @@ int runSolve(const SolveArgs& a) {
   for (const auto& d : a.plugin_path) registry.addSearchPath(d);
   for (const auto& d : config.plugin_path) registry.addSearchPath(d);
   const std::string backend = a.backend.empty() ? config.backend : a.backend;
-  SolverHandle solver = registry.create(backend);
-  try {
-    solver->setOptions(config.solver_options);
-  } catch (const SolverError& e) {
-    throw ConfigError(config.file + ": solver.options: " + e.what());
-  }
+  SolverHandle solver = makeSolver(registry, backend, config);
   solver->setup(*built.ocp);
   OcpTrajectory w = built.initial_guess;
   const SolverStatus status = a.rti ? solver->rtiStep(w) : solver->solve(w);

@@ -25,8 +25,9 @@ double solveCost(SubsystemSolver& solver, BuiltProblem& b, SolverStatus& status)
 
 }  // namespace
 
-TEST(Ipopt, AgreesWithSqpOnStand) {
-  BuiltProblem b = problem("quadruped_stand");
+/// Both backends converge on the problem and agree on the optimal cost within rel_tol.
+void expectAgreement(const std::string& name, double rel_tol) {
+  BuiltProblem b = problem(name);
   ipopt::IpoptSolver ip;
   sqp::SqpSolver sq;
   SolverStatus s1, s2;
@@ -34,22 +35,15 @@ TEST(Ipopt, AgreesWithSqpOnStand) {
   ASSERT_EQ(s1, SolverStatus::Converged) << toString(s1);
   ASSERT_EQ(s2, SolverStatus::Converged) << toString(s2);
   EXPECT_LE(ip.statistics().violation, 1e-6);
-  EXPECT_LT(std::abs(c_ip - c_sq) / std::abs(c_sq), 1e-4) << c_ip << " vs " << c_sq;
+  EXPECT_LT(std::abs(c_ip - c_sq) / std::abs(c_sq), rel_tol) << c_ip << " vs " << c_sq;
+  std::printf("%s: ipopt %.3f s, sqp %.3f s, sqp / ipopt = %.3f\n", name.c_str(),
+              ip.statistics().total_seconds, sq.statistics().total_seconds,
+              sq.statistics().total_seconds / ip.statistics().total_seconds);
 }
 
-TEST(Ipopt, AgreesWithSqpOnTrot) {
-  BuiltProblem b = problem("quadruped_trot");
-  ipopt::IpoptSolver ip;
-  sqp::SqpSolver sq;
-  SolverStatus s1, s2;
-  const double c_ip = solveCost(ip, b, s1), c_sq = solveCost(sq, b, s2);
-  ASSERT_EQ(s1, SolverStatus::Converged) << toString(s1);
-  ASSERT_EQ(s2, SolverStatus::Converged) << toString(s2);
-  EXPECT_LE(ip.statistics().violation, 1e-6);
-  EXPECT_LT(std::abs(c_ip - c_sq) / std::abs(c_sq), 1e-3) << c_ip << " vs " << c_sq;
-  std::printf("trot: ipopt %.3f s, sqp %.3f s, sqp / ipopt = %.3f\n", ip.statistics().total_seconds,
-              sq.statistics().total_seconds, sq.statistics().total_seconds / ip.statistics().total_seconds);
-}
+TEST(Ipopt, AgreesWithSqpOnStand) { expectAgreement("quadruped_stand", 1e-4); }
+
+TEST(Ipopt, AgreesWithSqpOnTrot) { expectAgreement("quadruped_trot", 1e-3); }
 
 TEST(Ipopt, OptionsAreCheckedByName) {
   ipopt::IpoptSolver ip;
