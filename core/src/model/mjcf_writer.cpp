@@ -145,6 +145,12 @@ std::string mjcfFromUrdfString(const std::string& xml, const std::string& source
   return MjcfBuilder(tree, options, model.base).build();
 }
 
+std::string mjcfFromLoadedUrdf(const std::string& urdf_path, const MjcfOptions& options, BaseType base) {
+  const detail::UrdfTree tree =
+      detail::parseUrdfTree(detail::readTextFile(urdf_path, "URDF"), urdf_path, options.urdf);
+  return MjcfBuilder(tree, options, base).build();
+}
+
 std::string mjcfFromUrdf(const std::string& urdf_path, const MjcfOptions& options) {
   return mjcfFromUrdfString(detail::readTextFile(urdf_path, "URDF"), urdf_path, options);
 }

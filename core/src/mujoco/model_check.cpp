@@ -105,7 +105,7 @@ ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urd
   // load them and change M by far less than the 1e-9 relative bound.
   mjcf_options.min_body_mass = 1e-12;
   mjcf_options.min_body_inertia = 1e-14;
-  const auto m = loadMujoco(mjcfFromUrdf(urdf_path, mjcf_options), urdf_path);
+  const auto m = loadMujoco(mjcfFromLoadedUrdf(urdf_path, mjcf_options, model.base), urdf_path);
   std::unique_ptr<mjData, MjDataDeleter> d(mj_makeData(m.get()));
   if (m->nv != model.nv || m->nq != model.nq)
     throw ModelError(urdf_path + ": MuJoCo built nq=" + std::to_string(m->nq) +

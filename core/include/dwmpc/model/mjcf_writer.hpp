@@ -31,5 +31,8 @@ struct MjcfOptions {
 std::string mjcfFromUrdf(const std::string& urdf_path, const MjcfOptions& options = {});
 std::string mjcfFromUrdfString(const std::string& xml, const std::string& source,
                                const MjcfOptions& options = {});
+/// For a URDF the caller has already loaded (and so validated) with options.urdf: skips
+/// the second load, and its warnings.
+std::string mjcfFromLoadedUrdf(const std::string& urdf_path, const MjcfOptions& options, BaseType base);
 
 }  // namespace dwmpc
