@@ -22,21 +22,19 @@ void expectPasses(const ModelCheckResult& r) {
 
 }  // namespace
 
-TEST(AgainstMujoco, ShippedQuadruped1000Samples) {
+class ShippedModels : public ::testing::TestWithParam<std::pair<const char*, int>> {};
+
+TEST_P(ShippedModels, Pass1000Samples) {
   ModelCheckOptions o;
   o.samples = 1000;
-  const ModelCheckResult r = checkModel(test::robotPath("quadruped"), {}, o);
-  EXPECT_EQ(r.nv, 18);
+  const ModelCheckResult r = checkModel(test::robotPath(GetParam().first), {}, o);
+  EXPECT_EQ(r.nv, GetParam().second);
   expectPasses(r);
 }
 
-TEST(AgainstMujoco, ShippedQuadrupedWithArm1000Samples) {
-  ModelCheckOptions o;
-  o.samples = 1000;
-  const ModelCheckResult r = checkModel(test::robotPath("quadruped_arm"), {}, o);
-  EXPECT_EQ(r.nv, 24);
-  expectPasses(r);
-}
+INSTANTIATE_TEST_SUITE_P(AgainstMujoco, ShippedModels,
+                         ::testing::Values(std::make_pair("quadruped", 18),
+                                           std::make_pair("quadruped_arm", 24)));
 
 TEST(AgainstMujoco, QuirkyUrdfWithRotatedFrames) {
   ModelCheckOptions o;

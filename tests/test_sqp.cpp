@@ -24,6 +24,14 @@ struct Quadruped {
     ocp.setInitialState(q_stand, VecX::Zero(model.nv));
     return ocp;
   }
+  /// All feet in stance, base held at the standing height.
+  OcpProblem stand(int N) const {
+    GaitSettings gait;
+    gait.duty_factor = 1.0;
+    MotionCommand cmd;
+    cmd.base_height = q_stand[2];
+    return problem(N, 0.01, gait, cmd);
+  }
   RobotModel model;
   std::vector<int> feet;
   VecX joints, q_stand;
@@ -33,11 +41,7 @@ struct Quadruped {
 
 TEST(Sqp, StandConverges) {
   Quadruped r;
-  GaitSettings stand;
-  stand.duty_factor = 1.0;
-  MotionCommand cmd;
-  cmd.base_height = r.q_stand[2];
-  OcpProblem ocp = r.problem(10, 0.01, stand, cmd);
+  OcpProblem ocp = r.stand(10);
   OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
   sqp::SqpSolver solver;
   solver.setOptions({{"print_level", 0L}});
@@ -164,11 +168,7 @@ TEST(Sqp, KktSolveMatchesClosedFormRiccati) {
 
 TEST(Sqp, FailuresAreStatusesNotExceptions) {
   Quadruped r;
-  GaitSettings stand;
-  stand.duty_factor = 1.0;
-  MotionCommand cmd;
-  cmd.base_height = r.q_stand[2];
-  OcpProblem ocp = r.problem(5, 0.01, stand, cmd);
+  OcpProblem ocp = r.stand(5);
   sqp::SqpSolver solver;
   OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
   EXPECT_EQ(solver.solve(w), SolverStatus::NotSetUp);
