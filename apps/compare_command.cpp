@@ -9,11 +9,8 @@
 #include <fstream>
 #include <memory>
 
+#include "plot_script.hpp"
 #include "solver_setup.hpp"
-
-#ifndef DWMPC_PLOT_SCRIPT
-#define DWMPC_PLOT_SCRIPT ""
-#endif
 
 namespace dwmpc::app {
 
@@ -142,15 +139,9 @@ int runCompare(const CompareArgs& a) {
   writeResults(out, suite.name, rows);
   std::printf("wrote %s/results.csv, results.md, history.csv\n", out.c_str());
   if (a.plots) {
-    std::string script = DWMPC_PLOT_SCRIPT;
-    if (script.empty() || !fs::exists(script)) script = "scripts/plot_suite.py";
-    const std::string cmd = "/usr/bin/python3 " + script + " " + out;
-    if (fs::exists(script) && std::system(cmd.c_str()) == 0)
+    if (runPlotScript("plot_suite.py", out))
       std::printf("wrote %s/time_per_backend.png, cost_vs_iteration.png, violation_vs_iteration.png\n",
                   out.c_str());
-    else
-      std::fprintf(stderr, "warning: plots not made (needs %s and Debian's python3-matplotlib)\n",
-                   script.c_str());
   }
   // Failures are results of a comparison, not of the command: they are in the tables.
   const auto converged =

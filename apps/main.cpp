@@ -8,6 +8,7 @@
 #include "compare_command.hpp"
 #include "model_commands.hpp"
 #include "solve_command.hpp"
+#include "study_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"dwmpc: distributed whole-body model predictive control for legged robots"};
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   dwmpc::app::addModelCommands(app);
   dwmpc::app::addSolveCommand(app);
   dwmpc::app::addCompareCommand(app);
+  dwmpc::app::addStudyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,11 +1,14 @@
 #include "solve_command.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
+#include <dwmpc/subsystems/distributed_problem.hpp>
 #include <memory>
+#include <string>
 
 #include "solver_setup.hpp"
 
@@ -17,11 +20,18 @@ struct SolveArgs {
   std::string problem;
   std::string backend;
   std::vector<std::string> plugin_path;
+  std::string split;
   bool json = false;
   bool rti = false;
+  bool compare_centralized = false;
 };
 
-int runSolve(const SolveArgs& a) {
+int runCentralized(const SolveArgs& a);
+int runDistributed(const SolveArgs& a);
+
+int runSolve(const SolveArgs& a) { return a.split.empty() ? runCentralized(a) : runDistributed(a); }
+
+int runCentralized(const SolveArgs& a) {
   const ProblemConfig config = loadProblemConfig(a.problem);
   BuiltProblem built = buildProblem(config);
   SolverRegistry registry;
@@ -60,6 +70,91 @@ int runSolve(const SolveArgs& a) {
   return isFailure(status) ? 1 : 0;
 }
 
+int runDistributed(const SolveArgs& a) {
+  const ProblemConfig config = loadProblemConfig(a.problem);
+  BuiltProblem built = buildProblem(config);
+  SplitConfig split = loadSplitConfig(a.split);
+  resolveSplit(split, *built.model, config.contacts);
+  SolverRegistry registry;
+  for (const auto& d : a.plugin_path) registry.addSearchPath(d);
+  for (const auto& d : config.plugin_path) registry.addSearchPath(d);
+  DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
+  ConsensusEngine& engine = *dist.engine;
+  engine.setTrajectory(built.initial_guess);
+  const ConsensusReport report = a.rti ? engine.iterate() : engine.solve();
+  const OcpTrajectory& w = engine.trajectory();
+
+  // The centralised solution of the same problem, for the deviation.
+  double dev_base = std::nan(""), dev_joint = std::nan("");
+  std::string central_status;
+  double central_ms = std::nan("");
+  if (a.compare_centralized) {
+    SolverHandle solver = makeSolver(registry, config.backend, config);
+    solver->setup(*built.ocp);
+    OcpTrajectory wc = built.initial_guess;
+    central_status = toString(solver->solve(wc));
+    central_ms = 1e3 * median(solver->statistics().iteration_seconds);
+    dev_base = dev_joint = 0.0;
+    const RobotModel& m = *built.model;
+    for (std::size_t k = 0; k < w.q.size(); ++k) {
+      if (m.nbase_v == 6) dev_base = std::max(dev_base, (w.q[k].head<3>() - wc.q[k].head<3>()).norm());
+      if (m.nj > 0)
+        dev_joint = std::max(dev_joint, (w.q[k].tail(m.nj) - wc.q[k].tail(m.nj)).cwiseAbs().maxCoeff());
+    }
+  }
+  std::vector<double> slowest, wall;
+  for (const auto& r : report.history) {
+    slowest.push_back(r.slowest_seconds);
+    wall.push_back(r.wall_seconds);
+  }
+  const double res = report.history.empty() ? std::nan("") : report.history.back().residual;
+  if (a.json) {
+    std::printf(
+        "{\"problem\": \"%s\", \"split\": \"%s\", \"status\": \"%s\", \"iterations\": %d, "
+        "\"residual\": %.4e, \"median_slowest_subsystem_ms\": %.4f, \"median_wall_ms\": %.4f",
+        a.problem.c_str(), a.split.c_str(), toString(report.status), report.iterations, res,
+        1e3 * median(slowest), 1e3 * median(wall));
+    if (!report.failed_subsystem.empty())
+      std::printf(", \"failed_subsystem\": \"%s\", \"failure\": \"%s\"", report.failed_subsystem.c_str(),
+                  report.failure.c_str());
+    std::printf(", \"residual_history\": [");
+    for (std::size_t i = 0; i < report.history.size(); ++i)
+      std::printf("%s%.4e", i ? ", " : "", report.history[i].residual);
+    std::printf("]");
+    if (a.compare_centralized)
+      std::printf(
+          ", \"centralized_status\": \"%s\", \"centralized_median_iteration_ms\": %.4f, "
+          "\"max_base_position_deviation_m\": %.4e, \"max_joint_deviation_rad\": %.4e",
+          central_status.c_str(), central_ms, dev_base, dev_joint);
+    std::printf("}\n");
+  } else {
+    std::printf("problem      %s (N = %d)\n", a.problem.c_str(), built.ocp->horizon());
+    std::printf("split        %s:", a.split.c_str());
+    for (std::size_t i = 0; i < split.subsystems.size(); ++i)
+      std::printf(" %s (%s, nx %d, nu %d)", split.subsystems[i].name.c_str(),
+                  split.subsystems[i].backend.c_str(), dist.problems[i]->nx(), dist.problems[i]->nu());
+    std::printf("\n\n  iter   ||r||_2      max local viol   slowest [ms]   wall [ms]\n");
+    for (std::size_t i = 0; i < report.history.size(); ++i) {
+      const ConsensusIteration& r = report.history[i];
+      double viol = 0.0;
+      for (double v : r.subsystem_violation) viol = std::max(viol, v);
+      std::printf("  %4zu   %.4e   %.3e        %9.3f   %9.3f\n", i + 1, r.residual, viol,
+                  1e3 * r.slowest_seconds, 1e3 * r.wall_seconds);
+    }
+    std::printf("\nstatus       %s after %d iterations\n", toString(report.status), report.iterations);
+    if (!report.failed_subsystem.empty()) std::printf("failed       %s\n", report.failure.c_str());
+    std::printf("time         %.3f ms median slowest subsystem, %.3f ms median wall per iteration\n",
+                1e3 * median(slowest), 1e3 * median(wall));
+    if (a.compare_centralized) {
+      std::printf("centralised  %s (%s), %.3f ms median per iteration\n", central_status.c_str(),
+                  config.backend.c_str(), central_ms);
+      std::printf("deviation    base position %.3e m, joints %.3e rad (max over the horizon)\n", dev_base,
+                  dev_joint);
+    }
+  }
+  return report.status == ConsensusStatus::SubsystemFailed ? 1 : 0;
+}
+
 }  // namespace
 
 void addSolveCommand(CLI::App& app) {
@@ -72,7 +167,12 @@ void addSolveCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--backend", args->backend, "Backend name (default: the problem's solver.backend)");
   cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
-  cmd->add_flag("--rti", args->rti, "One real-time iteration instead of a full solve");
+  cmd->add_option("--split", args->split,
+                  "Split definition (configs/splits/*.toml): solve distributed with consensus ADMM")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--compare-centralized", args->compare_centralized,
+                "With --split: also solve centralised and report the deviation");
+  cmd->add_flag("--rti", args->rti, "One real-time iteration (with --split: one ADMM iteration)");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->callback([args] {
     const int code = runSolve(*args);

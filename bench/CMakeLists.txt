@@ -5,3 +5,8 @@ target_compile_definitions(bench_dynamics PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SO
 add_executable(bench_ocp bench_ocp.cpp)
 target_link_libraries(bench_ocp PRIVATE dwmpc_core dwmpc_sqp benchmark::benchmark)
 target_compile_definitions(bench_ocp PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+
+add_executable(bench_consensus bench_consensus.cpp)
+target_link_libraries(bench_consensus PRIVATE dwmpc_core dwmpc_subsystems dwmpc_sqp benchmark::benchmark)
+target_compile_definitions(bench_consensus PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_dependencies(bench_consensus dwmpc_backend_sqp)

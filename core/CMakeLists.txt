@@ -22,6 +22,8 @@ add_library(dwmpc_core SHARED
   src/config/toml_reader.cpp
   src/config/problem_config.cpp
   src/config/split_config.cpp
+  src/consensus/worker_pool.cpp
+  src/consensus/consensus_engine.cpp
 )
 add_library(dwmpc::core ALIAS dwmpc_core)
 target_compile_options(dwmpc_core PUBLIC ${DWMPC_SIMD_FLAGS})
@@ -29,7 +31,8 @@ set_target_properties(dwmpc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME dwmpc_c
 target_include_directories(dwmpc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(dwmpc_core PUBLIC Eigen3::Eigen PRIVATE spdlog::spdlog tomlplusplus::tomlplusplus ${urdfdom_LIBRARIES} ${CMAKE_DL_LIBS})
+find_package(Threads REQUIRED)
+target_link_libraries(dwmpc_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE spdlog::spdlog tomlplusplus::tomlplusplus ${urdfdom_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(dwmpc_core PRIVATE
   DWMPC_BUILD_PLUGIN_DIR="${DWMPC_PLUGIN_OUTPUT_DIR}"
   DWMPC_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/dwmpc/plugins")

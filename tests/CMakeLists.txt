@@ -47,6 +47,9 @@ set_tests_properties(install.consumer_and_out_of_tree_plugin PROPERTIES TIMEOUT 
 
 dwmpc_test(test_sqp)
 target_link_libraries(test_sqp PRIVATE dwmpc_sqp)
+dwmpc_test(test_consensus)
+target_link_libraries(test_consensus PRIVATE dwmpc_sqp dwmpc_subsystems)
+add_dependencies(test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt)  # loaded by the registry
 
 # Plugins that misbehave, for the registry's error paths (not on the default search path).
 set(DWMPC_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/misbehaving_plugins)
@@ -84,3 +87,16 @@ add_test(NAME cli.compare_records_infeasible
   COMMAND dwmpc compare --suite ${CMAKE_CURRENT_SOURCE_DIR}/data/infeasible_suite.toml --no-plots
           --out ${CMAKE_CURRENT_BINARY_DIR}/infeasible_suite)
 set_tests_properties(cli.compare_records_infeasible PROPERTIES PASS_REGULAR_EXPRESSION "0 of 2 cases converged")
+
+# Distributed solves from the command line.
+add_test(NAME cli.solve_split_json
+  COMMAND dwmpc solve --problem ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_stand.toml
+          --split ${PROJECT_SOURCE_DIR}/configs/splits/quadruped_front_back.toml --json --compare-centralized)
+set_tests_properties(cli.solve_split_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"residual_history\": \\[[0-9].*\"max_joint_deviation_rad\"")
+add_test(NAME cli.study_convergence
+  COMMAND dwmpc study convergence --problem ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_stand.toml
+          --split ${PROJECT_SOURCE_DIR}/configs/splits/quadruped_front_back.toml --runs 3 --iterations 10
+          --out ${CMAKE_CURRENT_BINARY_DIR}/study_convergence)
+set_tests_properties(cli.study_convergence PROPERTIES
+  PASS_REGULAR_EXPRESSION "wrote .*residual_convergence.png")

@@ -131,6 +131,51 @@ TEST(OcpProblem, SubsystemDerivativesMatchFiniteDifferences) {
   checkDerivatives(arm, w);
 }
 
+TEST(OcpProblem, ConsensusTermsMatchFiniteDifferences) {
+  Scenario s;
+  OcpProblem hind(s.model, s.feet, s.model.jointsWithPrefix({"RL_", "RR_"}), {2, 3}, {0.01, 0.02, 0.02});
+  std::mt19937 rng(43);
+  OcpTrajectory w;
+  s.prepare(hind, w, rng);
+  OcpEvaluation plain;
+  hind.evaluate(w, plain);
+  ConsensusTerms& ct = hind.consensusTerms();
+  ct.active = true;
+  ct.rho << 300, 200, 100, 30, 20, 10;
+  ct.sigma = 7.0;
+  for (int k = 0; k <= hind.horizon(); ++k) {
+    ct.base_twist_target.push_back(test::randomVector(rng, 6));
+    ct.proximal_q.push_back(s.model.randomConfiguration(rng));
+    ct.proximal_v.push_back(test::randomVector(rng, s.model.nv));
+  }
+  checkDerivatives(hind, w);
+  // The terms add cost from node 1 on, none at node 0 (fixed by the measurement).
+  OcpEvaluation with;
+  hind.evaluate(w, with);
+  EXPECT_DOUBLE_EQ(with.nodes[0].cost, plain.nodes[0].cost);
+  EXPECT_GT(with.nodes[1].cost, plain.nodes[1].cost);
+}
+
+TEST(OcpProblem, SubsystemWithTheBaseAsParameterMatchesFiniteDifferences) {
+  Scenario s;
+  OcpProblem arm(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, {0.01, 0.02}, {}, {}, false);
+  EXPECT_FALSE(arm.ownsBase());
+  EXPECT_EQ(arm.nx(), 12);
+  EXPECT_EQ(arm.nu(), 6);
+  std::mt19937 rng(44);
+  OcpTrajectory w;
+  s.prepare(arm, w, rng);
+  checkDerivatives(arm, w);
+  // The base moves as the trajectory's accelerations say: retracting the arm's variables
+  // leaves it alone.
+  std::vector<VecX> dz;
+  for (int k = 0; k <= arm.horizon(); ++k) dz.push_back(VecX::Ones(arm.nz(k)));
+  OcpTrajectory moved = w;
+  arm.retract(moved, dz, 0.1);
+  EXPECT_EQ(moved.q[1].head<7>(), w.q[1].head<7>());
+  EXPECT_NE(moved.q[1].tail(6), w.q[1].tail(6));
+}
+
 TEST(OcpProblem, ConstraintsHaveTheExpectedRows) {
   Scenario s;
   OcpProblem ocp = OcpProblem::wholeBody(s.model, s.feet, {0.01, 0.01});

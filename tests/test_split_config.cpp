@@ -81,6 +81,13 @@ TEST(SplitConfig, MistakesAreNamed) {
   msg = errorOf("[subsystems.front]\njoint_prefixes = [\"XX_\"]\n" + hind, quad);
   EXPECT_NE(msg.find("subsystems.front.joint_prefixes: no joint starts with 'XX_'"), std::string::npos)
       << msg;
+  msg = errorOf("[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\n" + hind +
+                    "[consensus]\nlocal = \"newton\"\n",
+                quad);
+  EXPECT_NE(msg.find("consensus.local: expected \"newton_step\""), std::string::npos) << msg;
+  msg = errorOf(
+      "[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\n" + hind + "[consensus]\nrho = -1\n", quad);
+  EXPECT_NE(msg.find("consensus.rho"), std::string::npos) << msg;
   msg = errorOf("[subsystems.front]\njoint_prefix = [\"FL_\"]\n" + hind, quad);
   EXPECT_NE(msg.find("subsystems.front.joint_prefix: unknown key"), std::string::npos) << msg;
 }

@@ -13,12 +13,21 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+/// Multipliers of the last run, the dual part of a warm start. The primal part is the
+/// trajectory itself: every run's variables are offsets from it.
+struct WarmStart {
+  std::vector<Number> z_l, z_u, lambda;
+  bool valid(Index n, Index m) const {
+    return static_cast<Index>(z_l.size()) == n && static_cast<Index>(lambda.size()) == m;
+  }
+};
+
 /// The OCP as Ipopt sees it: the tangent-space NLP with its dense node blocks as the
 /// sparsity structure (row-major within each block).
 class OcpTnlp : public Ipopt::TNLP {
  public:
-  OcpTnlp(OcpProblem& ocp, const OcpTrajectory& start, SolverStatistics& stats)
-      : nlp_(ocp, start), stats_(stats) {}
+  OcpTnlp(OcpProblem& ocp, const OcpTrajectory& start, SolverStatistics& stats, WarmStart& warm)
+      : nlp_(ocp, start), stats_(stats), warm_(warm) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = nlp_.variables();
@@ -46,8 +55,15 @@ class OcpTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+  bool get_starting_point(Index n, bool, Number* x, bool init_z, Number* z_l, Number* z_u, Index m,
+                          bool init_lambda, Number* lambda) override {
     for (Index i = 0; i < n; ++i) x[i] = 0.0;
+    if ((init_z || init_lambda) && !warm_.valid(n, m)) return false;  // run() asks only when valid
+    if (init_z) {
+      std::copy(warm_.z_l.begin(), warm_.z_l.end(), z_l);
+      std::copy(warm_.z_u.begin(), warm_.z_u.end(), z_u);
+    }
+    if (init_lambda) std::copy(warm_.lambda.begin(), warm_.lambda.end(), lambda);
     return true;
   }
 
@@ -129,9 +145,12 @@ class OcpTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l, const Number* z_u,
+                         Index m, const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
+    warm_.z_l.assign(z_l, z_l + n);
+    warm_.z_u.assign(z_u, z_u + n);
+    warm_.lambda.assign(lambda, lambda + m);
     nlp_.at(x);
     stats_.cost = nlp_.cost();
     stats_.violation = nlp_.evaluation().violation();
@@ -142,6 +161,7 @@ class OcpTnlp : public Ipopt::TNLP {
  private:
   TangentNlp nlp_;
   SolverStatistics& stats_;
+  WarmStart& warm_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
@@ -151,6 +171,10 @@ struct IpoptSolver::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   OcpProblem* ocp = nullptr;
   long max_iterations = 200;
+  bool warm_start = true;  // reuse the last run's multipliers when the structure is the same
+  double warm_mu = 1e-4;   // barrier parameter of a warm-started run
+  WarmStart warm;
+  bool have_warm = false;
 };
 
 IpoptSolver::IpoptSolver() : impl_(std::make_unique<Impl>()) {
@@ -169,6 +193,18 @@ void IpoptSolver::setOptions(const SolverOptions& options) {
   auto& o = *impl_->app->Options();
   for (const auto& [key, value] : options) {
     const std::string name = key == "tolerance" ? "tol" : key == "max_iterations" ? "max_iter" : key;
+    if (key == "warm_start") {
+      const bool* b = std::get_if<bool>(&value);
+      if (!b) throw SolverError("ipopt option 'warm_start': expected true or false");
+      impl_->warm_start = *b;
+      continue;
+    }
+    if (key == "warm_mu") {
+      const double* d = std::get_if<double>(&value);
+      if (!d || !(*d > 0)) throw SolverError("ipopt option 'warm_mu': expected a number > 0");
+      impl_->warm_mu = *d;
+      continue;
+    }
     if (name == "max_iter") {
       const long* l = std::get_if<long>(&value);
       if (!l || *l < 1) throw SolverError("ipopt option 'max_iterations': expected an integer >= 1");
@@ -193,6 +229,7 @@ void IpoptSolver::setOptions(const SolverOptions& options) {
 
 void IpoptSolver::setup(OcpProblem& problem) {
   impl_->ocp = &problem;
+  resetWarmStart();
   if (impl_->app->Initialize() != Ipopt::Solve_Succeeded) throw SolverError("ipopt: initialisation failed");
 }
 
@@ -203,8 +240,22 @@ SolverStatus IpoptSolver::run(OcpTrajectory& w, long max_iterations) {
   stats_ = SolverStatistics();
   if (!impl_->ocp) return SolverStatus::NotSetUp;
   const auto t0 = std::chrono::steady_clock::now();
-  impl_->app->Options()->SetIntegerValue("max_iter", static_cast<Index>(max_iterations));
-  Ipopt::SmartPtr<OcpTnlp> nlp = new OcpTnlp(*impl_->ocp, w, stats_);
+  auto& o = *impl_->app->Options();
+  o.SetIntegerValue("max_iter", static_cast<Index>(max_iterations));
+  Ipopt::SmartPtr<OcpTnlp> nlp = new OcpTnlp(*impl_->ocp, w, stats_, impl_->warm);
+  {
+    // Warm: the last run's multipliers, a small barrier and small pushes off the bounds, so
+    // that a run near the solution (an RTI step, a consensus iteration) starts near it.
+    Index n, m, nj, nh;
+    Ipopt::TNLP::IndexStyleEnum style;
+    nlp->get_nlp_info(n, m, nj, nh, style);
+    const bool warm = impl_->warm_start && impl_->have_warm && impl_->warm.valid(n, m);
+    o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    o.SetNumericValue("mu_init", warm ? impl_->warm_mu : 0.1);
+    for (const char* push :
+         {"warm_start_bound_push", "warm_start_mult_bound_push", "warm_start_slack_bound_push"})
+      o.SetNumericValue(push, warm ? 1e-6 : 1e-3);
+  }
   Ipopt::ApplicationReturnStatus r;
   try {
     r = impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
@@ -212,6 +263,8 @@ SolverStatus IpoptSolver::run(OcpTrajectory& w, long max_iterations) {
     return SolverStatus::NumericalError;
   }
   stats_.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  impl_->have_warm = r == Ipopt::Solve_Succeeded || r == Ipopt::Solved_To_Acceptable_Level ||
+                     r == Ipopt::Maximum_Iterations_Exceeded;
   switch (r) {
     case Ipopt::Solve_Succeeded:
     case Ipopt::Solved_To_Acceptable_Level:
@@ -230,6 +283,11 @@ SolverStatus IpoptSolver::run(OcpTrajectory& w, long max_iterations) {
     default:
       return SolverStatus::LinearSolveFailed;
   }
+}
+
+void IpoptSolver::resetWarmStart() {
+  impl_->have_warm = false;
+  impl_->warm = WarmStart();
 }
 
 }  // namespace dwmpc::ipopt

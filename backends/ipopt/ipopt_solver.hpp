@@ -15,12 +15,14 @@ class IpoptSolver : public SubsystemSolver {
   ~IpoptSolver() override;
   std::string name() const override { return "ipopt"; }
   /// tolerance, max_iterations, linear_solver, print_level, and any Ipopt option by its
-  /// own name (an option Ipopt does not know is an error naming it).
+  /// own name (an option Ipopt does not know is an error naming it). Ours: warm_start
+  /// (default true: a run reuses the last run's multipliers when the problem's structure
+  /// is the same) and warm_mu (1e-4: mu_init of a warm run; mu_init applies to cold runs).
   void setOptions(const SolverOptions& options) override;
   void setup(OcpProblem& problem) override;
   SolverStatus rtiStep(OcpTrajectory& w) override;
   SolverStatus solve(OcpTrajectory& w) override;
-  void resetWarmStart() override {}
+  void resetWarmStart() override;
   const SolverStatistics& statistics() const override { return stats_; }
 
  private:

@@ -22,7 +22,7 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames)
     : EulerStep(model, contact_frames, range(model.nj), range(static_cast<int>(contact_frames.size()))) {}
 
 EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
-                     std::vector<int> own_contacts)
+                     std::vector<int> own_contacts, bool own_base)
     : model_(model),
       contact_frames_(std::move(contact_frames)),
       own_joints_(std::move(own_joints)),
@@ -32,7 +32,8 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, s
   for (int c : own_contacts_)
     if (c < 0 || c >= static_cast<int>(contact_frames_.size()))
       throw ModelError(model.source + ": contact index out of range in subsystem");
-  for (int k = 0; k < model.nbase_v; ++k) dofs_.push_back(k);
+  nbase_ = own_base ? model.nbase_v : 0;
+  for (int k = 0; k < nbase_; ++k) dofs_.push_back(k);
   for (int j : own_joints_) dofs_.push_back(model.nbase_v + j);
   const int n = ndof();
   q_next_ = VecX::Zero(model.nq);
@@ -56,7 +57,7 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, s
 bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau, const VecX& lambda,
                         const VecX& a_other, double dt, bool with_derivatives) {
   const int n = ndof();
-  const int nbv = model_.nbase_v;
+  const int nbv = nbase_;
   forwardKinematics(model_, data, q, v);
   detail::crbaPass(model_, data);
 

@@ -101,8 +101,12 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   const TomlTable w = top.table("weights");
   w.allowOnly({"base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
                "joint_position", "joint_velocity", "torque", "contact_force", "foot_position",
-               "terminal_scale"});
+               "terminal_scale", "joint_position_by_prefix"});
   OcpWeights& W = c.weights;
+  const TomlTable by_prefix = w.table("joint_position_by_prefix");
+  if (const auto* t = static_cast<const toml::table*>(by_prefix.raw()))
+    for (const auto& [k, v] : *t)
+      c.joint_position_by_prefix[std::string(k.str())] = by_prefix.number(std::string(k.str()), 0.0, 0.0);
   W.base_position = weight3(w, "base_position", W.base_position);
   W.base_orientation = weight3(w, "base_orientation", W.base_orientation);
   W.base_linear_velocity = weight3(w, "base_linear_velocity", W.base_linear_velocity);
@@ -151,7 +155,18 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
   const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);
   MotionCommand cmd = c.command;
   if (!c.base_height_given) cmd.base_height = q0[2];
-  b.ocp = std::make_unique<OcpProblem>(OcpProblem::wholeBody(model, b.contacts, c.dt, c.weights, c.limits));
+  OcpWeights weights = c.weights;
+  if (!c.joint_position_by_prefix.empty()) {
+    weights.joint_position_per_joint = VecX::Constant(model.nj, weights.joint_position);
+    for (const auto& [prefix, value] : c.joint_position_by_prefix) {
+      const auto joints = model.jointsWithPrefix({prefix});
+      if (joints.empty())
+        throw ConfigError(c.file + ": weights.joint_position_by_prefix: no joint of " + model.source +
+                          " starts with '" + prefix + "'");
+      for (int j : joints) weights.joint_position_per_joint[j] = value;
+    }
+  }
+  b.ocp = std::make_unique<OcpProblem>(OcpProblem::wholeBody(model, b.contacts, c.dt, weights, c.limits));
   b.ocp->setReferences(gaitReferences(c.gait, cmd, referenceStartAt(model, b.contacts, q0), joints, c.dt));
   b.ocp->setInitialState(q0, VecX::Zero(model.nv));
   b.initial_guess = b.ocp->constantTrajectory(q0, VecX::Zero(model.nv));

@@ -23,7 +23,7 @@ SplitConfig loadSplitConfig(const std::string& path) {
     throw ConfigError(path + ": " + e.what());
   }
   const TomlTable top(&root, path, "");
-  top.allowOnly({"subsystems"});
+  top.allowOnly({"subsystems", "consensus"});
   const toml::table* subs = root["subsystems"].as_table();
   if (!subs || subs->empty())
     throw ConfigError(path + ": subsystems: expected at least one [subsystems.NAME] table");
@@ -33,7 +33,7 @@ SplitConfig loadSplitConfig(const std::string& path) {
   for (const auto& [k, v] : *subs) {
     const std::string name(k.str());
     const TomlTable t = subsystems.table(name);
-    t.allowOnly({"joints", "joint_prefixes", "contacts", "backend", "options"});
+    t.allowOnly({"joints", "joint_prefixes", "contacts", "backend", "options", "owns_base"});
     SubsystemSpec s;
     s.name = name;
     if (t.has("joints")) s.joints = t.strings("joints");
@@ -41,9 +41,34 @@ SplitConfig loadSplitConfig(const std::string& path) {
       for (const auto& p : t.strings("joint_prefixes")) s.joints.push_back(kPrefixMarker + p);
     if (t.has("contacts")) s.contacts = t.strings("contacts");
     s.backend = t.string("backend", "sqp");
+    s.owns_base = t.boolean("owns_base", true);
     s.options = solverOptionsFrom(t.table("options"));
     split.subsystems.push_back(std::move(s));
   }
+  bool any_base = false;
+  for (const auto& s : split.subsystems) any_base = any_base || s.owns_base;
+  if (!any_base)
+    throw ConfigError(path + ": no subsystem has owns_base = true; one must carry the floating base");
+  const TomlTable c = top.table("consensus");
+  c.allowOnly({"rho", "rho_linear", "rho_angular", "sigma", "tolerance", "local_violation_tolerance",
+               "max_iterations", "local", "parallel", "pin_threads"});
+  ConsensusSettings& cs = split.consensus;
+  const double rho = c.number("rho", cs.rho_linear, 0.0);
+  cs.rho_linear = c.number("rho_linear", rho, 0.0);
+  cs.rho_angular = c.number("rho_angular", rho, 0.0);
+  cs.sigma = c.number("sigma", cs.sigma, 0.0);
+  cs.tolerance = c.number("tolerance", cs.tolerance, 0.0);
+  cs.local_violation_tolerance = c.number("local_violation_tolerance", cs.local_violation_tolerance, 0.0);
+  cs.max_iterations = static_cast<int>(c.integer("max_iterations", cs.max_iterations, 1, 100000));
+  const std::string local = c.string("local", "newton_step");
+  if (local != "newton_step" && local != "solve")
+    throw ConfigError(c.where("local") +
+                      ": expected \"newton_step\" (one Newton step per iteration, the "
+                      "paper's scheme) or \"solve\" (solve each local problem), got \"" +
+                      local + "\"");
+  cs.local_solve = local == "solve";
+  cs.parallel = c.boolean("parallel", cs.parallel);
+  cs.pin_threads = c.boolean("pin_threads", cs.pin_threads);
   return split;
 }
 

@@ -126,6 +126,12 @@ void RobotModel::integrate(const VecX& q, const VecX& v, VecX& out) const {
 
 VecX RobotModel::difference(const VecX& q0, const VecX& q1) const {
   VecX d(nv);
+  difference(q0, q1, d);
+  return d;
+}
+
+void RobotModel::difference(const VecX& q0, const VecX& q1, VecX& d) const {
+  d.resize(nv);
   if (base == BaseType::Floating) {
     d.head<3>() = q1.head<3>() - q0.head<3>();
     const Quat a(q0[3], q0[4], q0[5], q0[6]);
@@ -134,7 +140,6 @@ VecX RobotModel::difference(const VecX& q0, const VecX& q1) const {
         logSO3((a.normalized().toRotationMatrix().transpose() * b.normalized().toRotationMatrix()));
   }
   d.tail(nj) = q1.tail(nj) - q0.tail(nj);
-  return d;
 }
 
 VecX RobotModel::randomConfiguration(std::mt19937& rng) const {

@@ -63,7 +63,7 @@ bool OcpEvaluation::ok() const {
 
 OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
                        std::vector<int> own_contacts, std::vector<double> dt, OcpWeights weights,
-                       OcpLimits limits)
+                       OcpLimits limits, bool own_base)
     : model_(model),
       contact_frames_(std::move(contact_frames)),
       own_joints_(std::move(own_joints)),
@@ -74,7 +74,10 @@ OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames,
   if (dt_.empty()) throw std::invalid_argument("OcpProblem: the horizon needs at least one interval");
   for (double h : dt_)
     if (!(h > 0.0)) throw std::invalid_argument("OcpProblem: every dt must be positive");
-  for (int k = 0; k < model.nbase_v; ++k) dofs_.push_back(k);
+  if (weights_.joint_position_per_joint.size() && weights_.joint_position_per_joint.size() != model.nj)
+    throw std::invalid_argument("OcpProblem: joint_position_per_joint needs one weight per joint");
+  nbase_ = own_base ? model.nbase_v : 0;
+  for (int k = 0; k < nbase_; ++k) dofs_.push_back(k);
   own_joint_slot_.assign(model.nj, -1);
   for (std::size_t t = 0; t < own_joints_.size(); ++t) {
     own_joint_slot_.at(own_joints_[t]) = static_cast<int>(t);
@@ -85,7 +88,8 @@ OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames,
   for (int k = 0; k <= N; ++k) {
     data_.push_back(std::make_unique<RobotData>(model));
     if (k < N)
-      steps_.push_back(std::make_unique<EulerStep>(model, contact_frames_, own_joints_, own_contacts_));
+      steps_.push_back(
+          std::make_unique<EulerStep>(model, contact_frames_, own_joints_, own_contacts_, own_base));
   }
   J_ = MatX::Zero(6, model.nv);
   Jq_ = MatX::Zero(3, ndof_);
@@ -98,7 +102,7 @@ OcpProblem OcpProblem::wholeBody(const RobotModel& model, std::vector<int> conta
                                  std::vector<double> dt, OcpWeights weights, OcpLimits limits) {
   const int nc = static_cast<int>(contact_frames.size());
   return OcpProblem(model, std::move(contact_frames), range(model.nj), range(nc), std::move(dt), weights,
-                    limits);
+                    limits, true);
 }
 
 void OcpProblem::setReferences(std::vector<NodeReference> references) {
@@ -146,7 +150,7 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
   const VecX& v = w.v[k];
   const int n = ndof_;
   const OcpWeights& W = weights_;
-  if (model_.nbase_v > 0) {
+  if (nbase_ > 0) {
     const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
     addResidual(e, q.head<3>() - ref.base_position, Mat3::Identity(), weights3(W.base_position, scale), 0);
     const Vec3 r_ori = logSO3(ref.base_orientation.normalized().toRotationMatrix().transpose() * R);
@@ -158,8 +162,10 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
   }
   for (std::size_t t = 0; t < own_joints_.size(); ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
-    const int zi = model_.nbase_v + static_cast<int>(t);
-    addScalarResidual(e, q[b.idx_q] - ref.joint_positions[own_joints_[t]], scale * W.joint_position, zi);
+    const int zi = nbase_ + static_cast<int>(t);
+    const double wq =
+        W.joint_position_per_joint.size() ? W.joint_position_per_joint[own_joints_[t]] : W.joint_position;
+    addScalarResidual(e, q[b.idx_q] - ref.joint_positions[own_joints_[t]], scale * wq, zi);
     addScalarResidual(e, v[b.idx_v], scale * W.joint_velocity, n + zi);
   }
   // Swing feet along their trajectories (position Jacobian over the own coordinates).
@@ -171,6 +177,29 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
     for (int i = 0; i < n; ++i) Jq_.col(i) = J_.block<3, 1>(0, dofs_[i]);
     const Vec3 p = framePlacement(model_, d, f).p;
     addResidual(e, p - ref.foot_positions[c], Jq_, weights3(W.foot_position, scale), 0);
+  }
+}
+
+void OcpProblem::addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+  const ConsensusTerms& ct = consensus_;
+  if (!ct.active || k == 0) return;
+  const int n = ndof_;
+  if (nbase_ == 6) {
+    const Vec6& target = ct.base_twist_target.at(k);
+    for (int i = 0; i < 6; ++i) addScalarResidual(e, w.v[k][i] - target[i], ct.rho[i], n + i);
+  }
+  if (ct.sigma > 0.0 && !ct.proximal_q.empty()) {
+    model_.difference(ct.proximal_q.at(k), w.q[k], dq_prox_);
+    for (int i = 0; i < n; ++i) {
+      const int d = dofs_[i];
+      addScalarResidual(e, w.v[k][d] - ct.proximal_v.at(k)[d], ct.sigma, n + i);
+      if (nbase_ > 0 && i >= 3 && i < 6) continue;  // rotation below
+      addScalarResidual(e, dq_prox_[d], ct.sigma, i);
+    }
+    if (nbase_ > 0) {
+      const Vec3 r = dq_prox_.segment<3>(3);
+      addResidual(e, r, rightJacobianInverseSO3(r), VecX::Constant(3, ct.sigma), 3);
+    }
   }
 }
 
@@ -225,7 +254,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     e.defect_z.resize(2 * n, nzk);
     e.defect_z.leftCols(2 * n) = -st.Fx();
     e.defect_z.rightCols(nu()) = -st.Fu();
-    if (model_.nbase_v > 0) {
+    if (nbase_ > 0) {
       const Vec3 r = e.defect.segment<3>(3);
       e.defect_next.block<3, 3>(3, 3) = rightJacobianInverseSO3(r);
       const Mat3 jl = rightJacobianInverseSO3(-r);
@@ -237,6 +266,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   }
 
   addStateCosts(k, w, e, k < N ? 1.0 : weights_.terminal_scale);
+  addConsensusCosts(k, w, e);
 
   if (k < N) {
     // Control regularisation.
@@ -286,7 +316,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   for (int t = 0; t < nt && k > 0; ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
     if (b.lower <= -1e19 && b.upper >= 1e19) continue;
-    rows.add(w.q[k][b.idx_q], b.lower, b.upper)[model_.nbase_v + t] = 1.0;
+    rows.add(w.q[k][b.idx_q], b.lower, b.upper)[nbase_ + t] = 1.0;
   }
   if (rows.count() != row_count) throw std::logic_error("OcpProblem: constraint row count mismatch");
 }
@@ -307,7 +337,7 @@ void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out) {
     out.initial_defect[n + i] = w.v[0][dofs_[i]] - v0_[dofs_[i]];
   }
   out.initial_defect_z = MatX::Identity(2 * n, 2 * n);
-  if (model_.nbase_v > 0)
+  if (nbase_ > 0)
     out.initial_defect_z.block<3, 3>(3, 3) = rightJacobianInverseSO3(out.initial_defect.segment<3>(3));
 }
 

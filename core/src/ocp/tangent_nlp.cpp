@@ -47,7 +47,7 @@ bool TangentNlp::at(const double* x) {
 
 MatX TangentNlp::chain(int k) const {
   MatX T = MatX::Identity(ocp_.nz(k), ocp_.nz(k));
-  if (ocp_.model().nbase_v > 0) T.block<3, 3>(3, 3) = rightJacobianSO3(dz_[k].segment<3>(3));
+  if (ocp_.ownsBase()) T.block<3, 3>(3, 3) = rightJacobianSO3(dz_[k].segment<3>(3));
   return T;
 }
 

@@ -19,9 +19,11 @@ class EulerStep {
   /// The whole body: every joint and every contact.
   EulerStep(const RobotModel& model, std::vector<int> contact_frames);
   /// A subsystem: own_joints are indices 0..nj-1 of its joints, own_contacts indices into
-  /// contact_frames of the forces it owns (an arm owns none).
+  /// contact_frames of the forces it owns (an arm owns none). Without own_base the base
+  /// moves with its accelerations in a_other, like the other joints: a manipulator on a
+  /// prescribed moving base.
   EulerStep(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
-            std::vector<int> own_contacts);
+            std::vector<int> own_contacts, bool own_base = true);
 
   /// q (nq) and v (nv) are full; tau holds the own joints' torques; lambda all contacts'
   /// forces (3 per contact, world frame; the others' act as parameters); a_other (nv)
@@ -32,6 +34,7 @@ class EulerStep {
                const VecX& a_other, double dt, bool with_derivatives);
 
   int ndof() const { return static_cast<int>(dofs_.size()); }
+  int nbase() const { return nbase_; }  // own base coordinates: 6 (floating, own) or 0
   int nu() const { return static_cast<int>(own_joints_.size() + 3 * own_contacts_.size()); }
   const std::vector<int>& dofs() const { return dofs_; }
   const std::vector<int>& ownJoints() const { return own_joints_; }
@@ -49,6 +52,7 @@ class EulerStep {
  private:
   const RobotModel& model_;
   std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_;
+  int nbase_ = 0;
   VecX q_next_, v_next_, dq_, a_, rhs_, a_dd_;
   MatX M_dd_, Minv_, L_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_;
   Eigen::LLT<MatX> llt_;

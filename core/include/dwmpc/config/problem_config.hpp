@@ -6,13 +6,15 @@
 //   [horizon]  nodes, dt (a number, or one per interval)
 //   [gait]     duty_factor, step_frequency, step_height, phase_offsets
 //   [command]  base_velocity, yaw_rate, base_height
-//   [weights]  any field of OcpWeights      [limits] friction, max_normal_force, slip_tolerance
+//   [weights]  any field of OcpWeights; [weights.joint_position_by_prefix] "arm_" = 1e3
+//   [limits] friction, max_normal_force, slip_tolerance
 //   [solver]   backend, plugin_path, [solver.options] passed to the backend by name
 
 #include <dwmpc/model/urdf_loader.hpp>
 #include <dwmpc/ocp/gait.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
 #include <dwmpc/solver/subsystem_solver.hpp>
+#include <map>
 #include <memory>
 
 namespace dwmpc {
@@ -28,6 +30,7 @@ struct ProblemConfig {
   MotionCommand command;
   bool base_height_given = false;
   OcpWeights weights;
+  std::map<std::string, double> joint_position_by_prefix;  // resolved by buildProblem
   OcpLimits limits;
   std::string backend = "sqp";
   std::vector<std::string> plugin_path;

@@ -7,9 +7,13 @@
 //   joints = ["FL_hip_joint", ...]      # or joint_prefixes = ["FL_", "FR_"]
 //   contacts = ["FL_foot", "FR_foot"]
 //   backend = "sqp"
+//   owns_base = true                    # false: base motion from the consensus (an arm)
 //   [subsystems.front.options]          # passed to the backend by name
 //   max_iterations = 50
+//   [consensus]                         # ConsensusSettings, all optional
+//   rho = 2.0, sigma = 1.0, tolerance = 1e-3, max_iterations = 50, local = "newton_step"
 
+#include <dwmpc/consensus/consensus_settings.hpp>
 #include <dwmpc/model/robot_model.hpp>
 #include <dwmpc/solver/subsystem_solver.hpp>
 #include <string>
@@ -22,6 +26,7 @@ struct SubsystemSpec {
   std::vector<std::string> joints, contacts;  // URDF names, as written
   std::string backend = "sqp";
   SolverOptions options;
+  bool owns_base = true;  // false: the base motion is a parameter (OcpProblem, own_base)
   // Resolved against a model by resolveSplit():
   std::vector<int> joint_indices;    // 0..nj-1
   std::vector<int> contact_indices;  // into the problem's contact frames
@@ -30,6 +35,7 @@ struct SubsystemSpec {
 struct SplitConfig {
   std::string file;
   std::vector<SubsystemSpec> subsystems;  // in name order
+  ConsensusSettings consensus;
 };
 
 /// Reads the file; joint_prefixes are kept to be expanded by resolveSplit.

@@ -87,6 +87,8 @@ class RobotModel {
   void integrate(const VecX& q, const VecX& v, VecX& out) const;
   /// The tangent vector d with q0 (+) d = q1.
   VecX difference(const VecX& q0, const VecX& q1) const;
+  /// The same into out (resized to nv once).
+  void difference(const VecX& q0, const VecX& q1, VecX& out) const;
   /// Uniform joints within limits (within +-pi where unbounded), random unit quaternion,
   /// base position in a unit box.
   VecX randomConfiguration(std::mt19937& rng) const;

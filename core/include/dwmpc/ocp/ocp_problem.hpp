@@ -15,6 +15,7 @@
 // with their Jacobian. Solvers exploit this stage structure.
 
 #include <dwmpc/algorithms/euler_step.hpp>
+#include <dwmpc/ocp/consensus_terms.hpp>
 #include <dwmpc/ocp/ocp_types.hpp>
 #include <memory>
 
@@ -46,9 +47,12 @@ class OcpProblem {
  public:
   /// dt has one entry per interval (N entries). own_joints index 0..nj-1, own_contacts
   /// index contact_frames.
+  /// own_base = false: the base is a parameter like the other subsystems' joints (its
+  /// motion, accelerations included, read from the trajectory), for a subsystem that cannot
+  /// push it (an arm without contacts).
   OcpProblem(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
              std::vector<int> own_contacts, std::vector<double> dt, OcpWeights weights = {},
-             OcpLimits limits = {});
+             OcpLimits limits = {}, bool own_base = true);
   /// The centralised problem: every joint and contact.
   static OcpProblem wholeBody(const RobotModel& model, std::vector<int> contact_frames,
                               std::vector<double> dt, OcpWeights weights = {}, OcpLimits limits = {});
@@ -58,6 +62,9 @@ class OcpProblem {
   int nu() const { return static_cast<int>(own_joints_.size() + 3 * own_contacts_.size()); }
   int nz(int k) const { return k < horizon() ? nx() + nu() : nx(); }
   int ndof() const { return ndof_; }
+  /// Own base coordinates at the front of dq and dv: 6 (floating base, own) or 0.
+  int nbase() const { return nbase_; }
+  bool ownsBase() const { return nbase_ > 0; }
   const std::vector<int>& dofs() const { return dofs_; }
   const std::vector<int>& ownJoints() const { return own_joints_; }
   const std::vector<int>& ownContacts() const { return own_contacts_; }
@@ -73,6 +80,10 @@ class OcpProblem {
   void setInitialState(const VecX& q0, const VecX& v0);
   const VecX& initialConfiguration() const { return q0_; }
   const VecX& initialVelocity() const { return v0_; }
+  /// The consensus ADMM terms of this subsystem's cost (inactive by default). The engine
+  /// rewrites them in place every iteration, so nothing is allocated once sizes settle.
+  ConsensusTerms& consensusTerms() { return consensus_; }
+  const ConsensusTerms& consensusTerms() const { return consensus_; }
 
   /// Evaluates everything at w. Not thread-safe (uses per-node workspaces).
   void evaluate(const OcpTrajectory& w, OcpEvaluation& out);
@@ -84,6 +95,7 @@ class OcpProblem {
  private:
   void evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
+  void addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   /// cost += 1/2 r^T diag(W) r with dr/dz = J on the columns [offset, offset + J.cols()).
   static void addResidual(NodeEvaluation& e, const VecX& r, const MatX& J, const VecX& W, int offset);
 
@@ -94,12 +106,15 @@ class OcpProblem {
   OcpWeights weights_;
   OcpLimits limits_;
   int ndof_ = 0;
+  int nbase_ = 0;
   std::vector<NodeReference> references_;
   VecX q0_, v0_;
+  ConsensusTerms consensus_;
   // per-node workspaces
   std::vector<std::unique_ptr<EulerStep>> steps_;
   std::vector<std::unique_ptr<RobotData>> data_;
   MatX J_, Jq_, dvdq_;
+  VecX dq_prox_;
 };
 
 }  // namespace dwmpc

@@ -15,6 +15,7 @@ struct OcpWeights {
   Vec3 base_linear_velocity = Vec3(1e3, 1e3, 1e3);
   Vec3 base_angular_velocity = Vec3(1e2, 1e2, 2e2);
   double joint_position = 10.0;
+  VecX joint_position_per_joint;  // nj entries overriding joint_position; empty: uniform
   double joint_velocity = 1.0;
   double torque = 1e-2;
   double contact_force = 2e-2;

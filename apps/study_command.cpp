@@ -1,0 +1,293 @@
+#include "study_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/subsystems/distributed_problem.hpp>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "plot_script.hpp"
+#include "solver_setup.hpp"
+
+namespace dwmpc::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct StudyArgs {
+  std::string problem, split, out = "study_convergence";
+  std::vector<std::string> plugin_path;
+  int runs = 100, iterations = 30, within = 20;
+  unsigned seed = 1;
+  double state_noise = 0.3;  // scales the perturbations below
+  double max_base_deviation = 5e-3, max_joint_deviation = 0.02;
+  bool plots = true;
+};
+
+/// A perturbed measured state that a robot standing on its feet could have: base pose,
+/// joints and velocities perturbed (standard deviations 1 cm, 0.03 rad, 0.03 rad; 0.05 m/s,
+/// 0.1 rad/s, 0.2 rad/s; times scale), then the joints corrected (least squares) so that
+/// the feet stay where they were and do not move: stance feet that float or slide would
+/// make the problem infeasible, not harder.
+void perturbState(const RobotModel& m, const std::vector<int>& feet, std::mt19937& rng, double scale, VecX& q,
+                  VecX& v) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  RobotData data(m);
+  forwardKinematics(m, data, q);
+  std::vector<Vec3> target;
+  for (int f : feet) target.push_back(framePlacement(m, data, f).p);
+  VecX dq = VecX::Zero(m.nv);
+  for (int i = 0; i < m.nv; ++i) {
+    const bool base = i < m.nbase_v;
+    dq[i] = scale * n(rng) * (base ? (i < 3 ? 0.01 : 0.03) : 0.03);
+    v[i] += scale * n(rng) * (base ? (i < 3 ? 0.05 : 0.1) : 0.2);
+  }
+  q = m.integrate(q, dq);
+  const int nf = static_cast<int>(feet.size());
+  MatX J(6, m.nv), Jf(3 * nf, m.nv);
+  VecX r(3 * nf);
+  for (int it = 0; it < 20; ++it) {
+    forwardKinematics(m, data, q);
+    for (int c = 0; c < nf; ++c) {
+      frameJacobian(m, data, feet[c], J);
+      Jf.middleRows(3 * c, 3) = J.topRows(3);
+      r.segment<3>(3 * c) = framePlacement(m, data, feet[c]).p - target[c];
+    }
+    const MatX Jj = Jf.rightCols(m.nj);
+    VecX step = VecX::Zero(m.nv);
+    step.tail(m.nj) = -Jj.completeOrthogonalDecomposition().solve(r);
+    q = m.integrate(q, step);
+    if (r.norm() < 1e-12) break;
+  }
+  // Feet at rest: remove the joint-rate part that moves them.
+  forwardKinematics(m, data, q);
+  for (int c = 0; c < nf; ++c) {
+    frameJacobian(m, data, feet[c], J);
+    Jf.middleRows(3 * c, 3) = J.topRows(3);
+  }
+  const VecX foot_velocity = Jf * v;
+  v.tail(m.nj) -= Jf.rightCols(m.nj).completeOrthogonalDecomposition().solve(foot_velocity);
+}
+
+/// The warm start: the nominal solution moved by the same state perturbation at every node
+/// (so that it starts at the new measured state, as a shifted MPC solution would), with
+/// joint noise of 0.01 rad along the horizon and forces off by 5 % (times scale).
+OcpTrajectory perturbedWarmStart(const RobotModel& m, const OcpTrajectory& nominal, const VecX& q0,
+                                 const VecX& v0, std::mt19937& rng, double scale) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  OcpTrajectory w = nominal;
+  const VecX dq = m.difference(nominal.q[0], q0), dv = v0 - nominal.v[0];
+  for (std::size_t k = 0; k < w.q.size(); ++k) {
+    w.q[k] = m.integrate(nominal.q[k], dq);
+    w.v[k] += dv;
+    if (k > 0)
+      for (int j = 0; j < m.nj; ++j) w.q[k][m.nbase_q + j] += scale * 0.01 * n(rng);
+  }
+  w.q[0] = q0;
+  w.v[0] = v0;
+  for (auto& l : w.lambda) l *= 1.0 + scale * 0.05 * n(rng);
+  return w;
+}
+
+struct RunResult {
+  std::vector<double> residual, slowest_ms, wall_ms;
+  int converged_at = -1;  // first iteration (1-based) with ||r|| < tol and feasible local iterates
+  double base_dev = NAN, joint_dev = NAN;
+  std::string status;
+};
+
+int runConvergence(const StudyArgs& a) {
+  const ProblemConfig config = loadProblemConfig(a.problem);
+  BuiltProblem built = buildProblem(config);
+  const RobotModel& m = *built.model;
+  SplitConfig split = loadSplitConfig(a.split);
+  resolveSplit(split, m, config.contacts);
+  SolverRegistry registry;
+  for (const auto& d : a.plugin_path) registry.addSearchPath(d);
+  for (const auto& d : config.plugin_path) registry.addSearchPath(d);
+
+  // The nominal centralised solution: the warm starts are perturbations of it.
+  SolverHandle central = makeSolver(registry, config.backend, config);
+  central->setup(*built.ocp);
+  OcpTrajectory nominal = built.initial_guess;
+  const SolverStatus s0 = central->solve(nominal);
+  if (isFailure(s0)) {
+    std::fprintf(stderr, "error: the nominal centralised solve of %s failed (%s)\n", a.problem.c_str(),
+                 toString(s0));
+    return 1;
+  }
+  const VecX q_nom = built.ocp->initialConfiguration(), v_nom = built.ocp->initialVelocity();
+  DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
+  ConsensusEngine& engine = *dist.engine;
+  const double tol = split.consensus.tolerance, viol_tol = split.consensus.local_violation_tolerance;
+  std::printf("study convergence: %s on %s, %d runs x %d iterations (tolerance %.1e)\n", a.split.c_str(),
+              a.problem.c_str(), a.runs, a.iterations, tol);
+  // The nominal distributed solution and its duals: what a receding-horizon run carries
+  // from tick to tick, and what every run's warm start perturbs.
+  engine.setTrajectory(nominal);
+  int nominal_iterations = 0;
+  for (; nominal_iterations < 50 * a.iterations; ++nominal_iterations) {
+    const ConsensusReport rep = engine.iterate();
+    if (rep.status == ConsensusStatus::SubsystemFailed) {
+      std::fprintf(stderr, "error: the nominal distributed solve failed: %s\n", rep.failure.c_str());
+      return 1;
+    }
+    if (rep.history.front().residual < 0.01 * tol) break;
+  }
+  const OcpTrajectory nominal_distributed = engine.trajectory();
+  const auto nominal_duals = engine.duals();
+  std::printf("nominal distributed solution: ||r|| < %.1e after %d iterations\n", 0.01 * tol,
+              nominal_iterations + 1);
+
+  std::vector<RunResult> results;
+  for (int r = 0; r < a.runs; ++r) {
+    std::mt19937 rng(a.seed + static_cast<unsigned>(r));
+    VecX q0 = q_nom, v0 = v_nom;
+    perturbState(m, built.contacts, rng, a.state_noise, q0, v0);
+    const OcpTrajectory warm = perturbedWarmStart(m, nominal_distributed, q0, v0, rng, a.state_noise);
+    RunResult res;
+    // Centralised reference for this run.
+    built.ocp->setInitialState(q0, v0);
+    central->resetWarmStart();
+    OcpTrajectory wc = perturbedWarmStart(m, nominal, q0, v0, rng, 0.0);
+    const SolverStatus sc = central->solve(wc);
+    // Distributed: perturbed warm start, nominal duals, cold local solvers.
+    for (auto& s : dist.solvers) s->resetWarmStart();
+    engine.setInitialState(q0, v0);
+    engine.setTrajectory(warm);
+    engine.setDuals(nominal_duals);
+    res.status = "max iterations";
+    for (int it = 0; it < a.iterations; ++it) {
+      const ConsensusReport rep = engine.iterate();
+      const ConsensusIteration& rec = rep.history.front();
+      res.residual.push_back(rec.residual);
+      res.slowest_ms.push_back(1e3 * rec.slowest_seconds);
+      res.wall_ms.push_back(1e3 * rec.wall_seconds);
+      if (rep.status == ConsensusStatus::SubsystemFailed) {
+        res.status = "failed: " + rep.failure;
+        break;
+      }
+      double viol = 0.0;
+      for (double v : rec.subsystem_violation) viol = std::max(viol, v);
+      if (res.converged_at < 0 && rec.residual < tol && viol <= viol_tol) res.converged_at = it + 1;
+    }
+    if (!isFailure(sc)) {
+      const OcpTrajectory& w = engine.trajectory();
+      res.base_dev = res.joint_dev = 0.0;
+      for (std::size_t k = 0; k < w.q.size(); ++k) {
+        if (m.nbase_v == 6)
+          res.base_dev = std::max(res.base_dev, (w.q[k].head<3>() - wc.q[k].head<3>()).norm());
+        res.joint_dev =
+            std::max(res.joint_dev, (w.q[k].tail(m.nj) - wc.q[k].tail(m.nj)).cwiseAbs().maxCoeff());
+      }
+    } else {
+      res.status += " (centralised reference " + std::string(toString(sc)) + ")";
+    }
+    if (res.converged_at > 0 && res.status == "max iterations") res.status = "converged";
+    results.push_back(res);
+    const int width = 30, filled = width * (r + 1) / a.runs;
+    std::printf("\r[%s%s] %d/%d  last: ||r|| %.2e, %s", std::string(filled, '#').c_str(),
+                std::string(width - filled, ' ').c_str(), r + 1, a.runs,
+                res.residual.empty() ? NAN : res.residual.back(), res.status.c_str());
+    std::fflush(stdout);
+  }
+  std::printf("\n");
+
+  // Tables.
+  fs::create_directories(a.out);
+  std::ofstream per_it(fs::path(a.out) / "residuals.csv"), runs(fs::path(a.out) / "runs.csv"),
+      summary(fs::path(a.out) / "summary.csv");
+  per_it << "run,iteration,residual,slowest_subsystem_ms,wall_ms\n";
+  runs << "run,status,converged_at,final_residual,max_base_position_deviation_m,max_joint_deviation_rad\n";
+  summary << "iteration,mean,std,min,max,runs\n";
+  int ok = 0;
+  double worst_base = 0.0, worst_joint = 0.0;
+  for (std::size_t r = 0; r < results.size(); ++r) {
+    const RunResult& x = results[r];
+    for (std::size_t i = 0; i < x.residual.size(); ++i)
+      per_it << r << ',' << i + 1 << ',' << x.residual[i] << ',' << x.slowest_ms[i] << ',' << x.wall_ms[i]
+             << '\n';
+    runs << r << ',' << x.status << ',' << x.converged_at << ','
+         << (x.residual.empty() ? NAN : x.residual.back()) << ',' << x.base_dev << ',' << x.joint_dev << '\n';
+    const bool matches = x.base_dev <= a.max_base_deviation && x.joint_dev <= a.max_joint_deviation;
+    if (x.converged_at > 0 && x.converged_at <= a.within && matches) ++ok;
+    if (std::isfinite(x.base_dev)) worst_base = std::max(worst_base, x.base_dev);
+    if (std::isfinite(x.joint_dev)) worst_joint = std::max(worst_joint, x.joint_dev);
+  }
+  double mean_within = NAN;
+  for (int i = 0; i < a.iterations; ++i) {
+    double sum = 0, sq = 0, lo = INFINITY, hi = 0;
+    int n = 0;
+    for (const auto& x : results) {
+      if (i >= static_cast<int>(x.residual.size()) || !std::isfinite(x.residual[i])) continue;
+      sum += x.residual[i];
+      sq += x.residual[i] * x.residual[i];
+      lo = std::min(lo, x.residual[i]);
+      hi = std::max(hi, x.residual[i]);
+      ++n;
+    }
+    if (!n) continue;
+    const double mean = sum / n, var = std::max(0.0, sq / n - mean * mean);
+    summary << i + 1 << ',' << mean << ',' << std::sqrt(var) << ',' << lo << ',' << hi << ',' << n << '\n';
+    if (i + 1 == a.within) mean_within = mean;
+  }
+  per_it.close();
+  runs.close();
+  summary.close();
+  std::printf("mean ||r||_2 at iteration %d: %.3e (tolerance %.1e)\n", a.within, mean_within, tol);
+  std::printf(
+      "runs converged within %d iterations and matching the centralised solution "
+      "(base <= %.0f mm, joints <= %.3f rad): %d of %d\n",
+      a.within, 1e3 * a.max_base_deviation, a.max_joint_deviation, ok, a.runs);
+  std::printf("largest deviation from the centralised solution: base position %.2e m, joints %.2e rad\n",
+              worst_base, worst_joint);
+  std::printf("wrote %s/residuals.csv, runs.csv, summary.csv\n", a.out.c_str());
+  if (a.plots && runPlotScript("plot_convergence.py", a.out))
+    std::printf("wrote %s/residual_convergence.png\n", a.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addStudyCommand(CLI::App& app) {
+  CLI::App* study = app.add_subcommand("study", "Studies of the distributed solver");
+  study->require_subcommand(1);
+  auto args = std::make_shared<StudyArgs>();
+  CLI::App* cmd = study->add_subcommand(
+      "convergence",
+      "Consensus residual against ADMM iteration over randomized initial states and warm starts (the "
+      "paper's residual figure): CSV tables and a PNG with the mean and a one-sigma band");
+  cmd->add_option("--problem", args->problem, "Problem file (configs/problems/*.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--split", args->split, "Split definition (configs/splits/*.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--runs", args->runs, "Randomized runs")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--iterations", args->iterations, "ADMM iterations per run")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--within", args->within,
+                  "A run converges when ||r|| < tolerance within this many iterations")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the first run (run r uses seed + r)")->capture_default_str();
+  cmd->add_option("--noise", args->state_noise, "Scale of the initial-state and warm-start perturbations")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
+  cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
+  cmd->add_flag("!--no-plots", args->plots, "Skip the PNG");
+  cmd->callback([args] {
+    const int code = runConvergence(*args);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace dwmpc::app

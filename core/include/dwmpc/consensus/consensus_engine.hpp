@@ -1,0 +1,105 @@
+#pragma once
+// Consensus ADMM over subsystems (design-notes section 1). Each subsystem is an
+// OcpProblem that owns the floating base plus some joints and contacts, served by any
+// SubsystemSolver. One iteration:
+//   1. in parallel, every subsystem takes the others' joints, accelerations and contact
+//      forces from the consensus trajectory of iterate n as parameters, gets its
+//      consensus and proximal terms, and takes one Newton step (or solves, by setting);
+//   2. the consensus base twist is the average over subsystems; each subsystem's
+//      residual r_i = v_base,i - vbar along the horizon updates its scaled dual y_i += r_i.
+// Stop when ||r||_2 < tolerance (and the local problems are feasible), or at the
+// iteration limit. The centralised problem is the one-subsystem case of the same code.
+//
+// A subsystem that does not own the base (OcpProblem::ownsBase(), e.g. an arm) takes the
+// consensus base motion as a parameter and has no residual of its own.
+//
+// A subsystem whose solver fails (failure status, exception, NaN) is reported by name;
+// the engine then keeps the last good iterate of every subsystem.
+
+#include <dwmpc/consensus/consensus_settings.hpp>
+#include <dwmpc/consensus/worker_pool.hpp>
+#include <dwmpc/solver/subsystem_solver.hpp>
+#include <memory>
+#include <string>
+
+namespace dwmpc {
+
+struct ConsensusSubsystem {
+  std::string name;
+  OcpProblem* problem = nullptr;      // not owned
+  SubsystemSolver* solver = nullptr;  // not owned, set up on problem
+};
+
+enum class ConsensusStatus { Converged, IterationTaken, MaxIterations, SubsystemFailed };
+const char* toString(ConsensusStatus status);
+
+/// One ADMM iteration's record.
+struct ConsensusIteration {
+  double residual = 0.0;       // ||r||_2 over subsystems and nodes
+  double dual_residual = 0.0;  // rho ||vbar^{n+1} - vbar^n||_2, times sqrt(subsystems)
+  double wall_seconds = 0.0;   // the whole iteration: parallel solves, exchange, duals
+  double slowest_seconds = 0.0;
+  std::vector<double> subsystem_seconds;
+  std::vector<double> subsystem_violation;  // after the local step
+  std::vector<SolverStatus> subsystem_status;
+};
+
+struct ConsensusReport {
+  ConsensusStatus status = ConsensusStatus::MaxIterations;
+  int iterations = 0;
+  std::vector<ConsensusIteration> history;
+  std::string failed_subsystem;  // names, comma separated, when status is SubsystemFailed
+  std::string failure;           // what went wrong there
+};
+
+class ConsensusEngine {
+ public:
+  ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, ConsensusSettings settings = {});
+  ~ConsensusEngine();
+
+  const std::vector<ConsensusSubsystem>& subsystems() const { return subsystems_; }
+  const ConsensusSettings& settings() const { return settings_; }
+
+  /// Initial guess of every subsystem and of the consensus; duals to zero unless kept.
+  void setTrajectory(const OcpTrajectory& w, bool keep_duals = false);
+  /// The consensus trajectory: base averaged, everything else from its owner.
+  const OcpTrajectory& trajectory() const { return consensus_; }
+  /// One subsystem's own iterate (its base is its own, not the average).
+  const OcpTrajectory& localTrajectory(int i) const { return local_[i]; }
+
+  void setInitialState(const VecX& q0, const VecX& v0);
+  void setReferences(const std::vector<NodeReference>& references);
+
+  /// One ADMM iteration (the receding-horizon tick).
+  ConsensusReport iterate();
+  /// Iterates until converged, failed or at max_iterations.
+  ConsensusReport solve();
+  /// Receding horizon: drops node 0, repeats the last node, shifts the duals.
+  void shift();
+  /// Duals to zero (e.g. after a failure).
+  void resetDuals();
+  /// The scaled duals y_i (per subsystem, N + 1 base twists; node 0 unused). Setting them
+  /// warm-starts the prices as a receding-horizon run carries them from tick to tick.
+  const std::vector<std::vector<Vec6>>& duals() const { return duals_; }
+  void setDuals(const std::vector<std::vector<Vec6>>& duals);
+
+ private:
+  struct Worker;
+  void runLocal(int i);
+  void combine();
+  double updateDuals();
+  double dualResidual() const;
+
+  std::vector<ConsensusSubsystem> subsystems_;
+  ConsensusSettings settings_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::vector<OcpTrajectory> local_, last_good_;
+  std::vector<std::vector<Vec6>> duals_;  // per subsystem, N + 1
+  OcpTrajectory consensus_;
+  std::vector<int> joint_owner_, contact_owner_;
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<Vec6> previous_twist_;
+  std::vector<int> base_owners_;  // consensus base twist of the last iterate
+};
+
+}  // namespace dwmpc

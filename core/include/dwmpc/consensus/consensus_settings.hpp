@@ -1,0 +1,20 @@
+#pragma once
+// How the consensus engine iterates; read from a split file's [consensus] table.
+
+namespace dwmpc {
+
+struct ConsensusSettings {
+  // Defaults tuned on the quadruped trot (dwmpc study convergence, docs/benchmarks.md);
+  // relative to the cost weights (base velocity 1e3), not the paper's acados scaling.
+  double rho_linear = 300.0;                // consensus weight on the base linear velocity
+  double rho_angular = 300.0;               // ... and angular velocity
+  double sigma = 10.0;                      // proximal weight towards the last iterate (states)
+  double tolerance = 1e-3;                  // on ||r||_2 over the horizon
+  double local_violation_tolerance = 1e-4;  // solve() also waits for feasible local iterates
+  int max_iterations = 50;
+  bool local_solve = false;  // false: one Newton step per iteration (the paper); true: solve
+  bool parallel = true;      // one worker thread per subsystem
+  bool pin_threads = false;  // worker i on CPU i
+};
+
+}  // namespace dwmpc

@@ -1,0 +1,332 @@
+#include <chrono>
+#include <cmath>
+#include <dwmpc/consensus/consensus_engine.hpp>
+#include <stdexcept>
+
+namespace dwmpc {
+
+const char* toString(ConsensusStatus status) {
+  switch (status) {
+    case ConsensusStatus::Converged:
+      return "converged";
+    case ConsensusStatus::IterationTaken:
+      return "iteration taken";
+    case ConsensusStatus::MaxIterations:
+      return "max iterations";
+    case ConsensusStatus::SubsystemFailed:
+      return "subsystem failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool finite(const OcpTrajectory& w) {
+  for (const auto* set : {&w.q, &w.v, &w.tau, &w.lambda})
+    for (const VecX& x : *set)
+      if (!x.allFinite()) return false;
+  return true;
+}
+
+template <class T>
+void shiftVector(std::vector<T>& x) {
+  if (x.size() < 2) return;
+  for (std::size_t k = 0; k + 1 < x.size(); ++k) x[k] = x[k + 1];
+}
+
+void shiftTrajectory(OcpTrajectory& w) {
+  shiftVector(w.q);
+  shiftVector(w.v);
+  shiftVector(w.tau);
+  shiftVector(w.lambda);
+  shiftVector(w.a);
+}
+
+}  // namespace
+
+/// What one subsystem's task reports back from its worker thread.
+struct ConsensusEngine::Worker {
+  SolverStatus status = SolverStatus::NotSetUp;
+  double seconds = 0.0;
+  double violation = 0.0;
+  std::string failure;
+};
+
+ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, ConsensusSettings settings)
+    : subsystems_(std::move(subsystems)), settings_(settings) {
+  if (subsystems_.empty()) throw std::invalid_argument("ConsensusEngine: no subsystems");
+  const OcpProblem& first = *subsystems_.front().problem;
+  const RobotModel& model = first.model();
+  joint_owner_.assign(model.nj, -1);
+  contact_owner_.assign(first.contactFrames().size(), -1);
+  for (std::size_t i = 0; i < subsystems_.size(); ++i) {
+    const ConsensusSubsystem& s = subsystems_[i];
+    if (!s.problem || !s.solver)
+      throw std::invalid_argument("ConsensusEngine: subsystem '" + s.name + "' is incomplete");
+    if (&s.problem->model() != &model || s.problem->horizon() != first.horizon() ||
+        s.problem->contactFrames() != first.contactFrames())
+      throw std::invalid_argument("ConsensusEngine: subsystem '" + s.name +
+                                  "' is not built on the same model, horizon and contacts");
+    for (int j : s.problem->ownJoints()) {
+      if (joint_owner_[j] >= 0)
+        throw std::invalid_argument("ConsensusEngine: joint " + model.bodies[j + 1].joint_name +
+                                    " is in two subsystems");
+      joint_owner_[j] = static_cast<int>(i);
+    }
+    for (int c : s.problem->ownContacts()) {
+      if (contact_owner_[c] >= 0)
+        throw std::invalid_argument("ConsensusEngine: a contact is in two subsystems");
+      contact_owner_[c] = static_cast<int>(i);
+    }
+    workers_.push_back(std::make_unique<Worker>());
+    if (s.problem->ownsBase() || model.nbase_v == 0) base_owners_.push_back(static_cast<int>(i));
+  }
+  if (base_owners_.empty())
+    throw std::invalid_argument("ConsensusEngine: no subsystem owns the floating base");
+  for (std::size_t j = 0; j < joint_owner_.size(); ++j)
+    if (joint_owner_[j] < 0)
+      throw std::invalid_argument("ConsensusEngine: joint " + model.bodies[j + 1].joint_name +
+                                  " is in no subsystem");
+  for (int owner : contact_owner_)
+    if (owner < 0) throw std::invalid_argument("ConsensusEngine: a contact is in no subsystem");
+  const int n = static_cast<int>(subsystems_.size());
+  pool_ = std::make_unique<WorkerPool>(settings_.parallel ? n : 1, settings_.pin_threads);
+  local_.resize(n);
+  last_good_.resize(n);
+  duals_.assign(n, std::vector<Vec6>(first.horizon() + 1, Vec6::Zero()));
+}
+
+ConsensusEngine::~ConsensusEngine() = default;
+
+void ConsensusEngine::setTrajectory(const OcpTrajectory& w, bool keep_duals) {
+  consensus_ = w;
+  const int N = subsystems_.front().problem->horizon();
+  // Accelerations (the others' parameters) consistent with the velocities.
+  consensus_.a.resize(N);
+  for (int k = 0; k < N; ++k)
+    consensus_.a[k] = (consensus_.v[k + 1] - consensus_.v[k]) / subsystems_.front().problem->dt()[k];
+  for (auto& l : local_) l = consensus_;
+  last_good_ = local_;
+  if (!keep_duals) resetDuals();
+}
+
+void ConsensusEngine::resetDuals() {
+  for (auto& y : duals_)
+    for (auto& yk : y) yk.setZero();
+}
+
+void ConsensusEngine::setDuals(const std::vector<std::vector<Vec6>>& duals) {
+  if (duals.size() != duals_.size() || duals.front().size() != duals_.front().size())
+    throw std::invalid_argument("ConsensusEngine::setDuals: expected one dual per subsystem and node");
+  duals_ = duals;
+}
+
+double ConsensusEngine::dualResidual() const {
+  const int N = subsystems_.front().problem->horizon();
+  const Vec6 rho =
+      (Vec6() << Vec3::Constant(settings_.rho_linear), Vec3::Constant(settings_.rho_angular)).finished();
+  double change = 0.0;
+  for (int k = 1; k <= N; ++k)
+    change += rho.cwiseProduct(consensus_.v[k].head<6>() - previous_twist_[k]).squaredNorm();
+  return std::sqrt(change * base_owners_.size());
+}
+
+void ConsensusEngine::setInitialState(const VecX& q0, const VecX& v0) {
+  for (auto& s : subsystems_) s.problem->setInitialState(q0, v0);
+}
+
+void ConsensusEngine::setReferences(const std::vector<NodeReference>& references) {
+  for (auto& s : subsystems_) s.problem->setReferences(references);
+}
+
+void ConsensusEngine::runLocal(int i) {
+  Worker& wk = *workers_[i];
+  const auto t0 = std::chrono::steady_clock::now();
+  ConsensusSubsystem& s = subsystems_[i];
+  OcpProblem& p = *s.problem;
+  OcpTrajectory& w = local_[i];
+  const RobotModel& model = p.model();
+  const int N = p.horizon();
+  last_good_[i] = w;  // before anything changes, so that a failure restores it exactly
+  // Parameters from iterate n: the other subsystems' joints, accelerations and forces.
+  const int nbq = model.nbase_q, nbv = model.nbase_v;
+  for (int k = 0; k <= N; ++k) {
+    if (!p.ownsBase()) {  // the base moves as the consensus says
+      w.q[k].head(nbq) = consensus_.q[k].head(nbq);
+      w.v[k].head(nbv) = consensus_.v[k].head(nbv);
+      if (k < N) w.a[k].head(nbv) = consensus_.a[k].head(nbv);
+    }
+    for (int j = 0; j < model.nj; ++j) {
+      if (joint_owner_[j] == i) continue;
+      const Body& b = model.bodies[j + 1];
+      w.q[k][b.idx_q] = consensus_.q[k][b.idx_q];
+      w.v[k][b.idx_v] = consensus_.v[k][b.idx_v];
+      if (k < N) {
+        w.a[k][b.idx_v] = consensus_.a[k][b.idx_v];
+        w.tau[k][j] = consensus_.tau[k][j];
+      }
+    }
+    if (k < N)
+      for (std::size_t c = 0; c < contact_owner_.size(); ++c)
+        if (contact_owner_[c] != i) w.lambda[k].segment<3>(3 * c) = consensus_.lambda[k].segment<3>(3 * c);
+  }
+  // Consensus and proximal terms.
+  ConsensusTerms& ct = p.consensusTerms();
+  ct.active = subsystems_.size() > 1 || settings_.sigma > 0.0;
+  ct.rho << Vec3::Constant(settings_.rho_linear), Vec3::Constant(settings_.rho_angular);
+  if (base_owners_.size() == 1) ct.rho.setZero();  // the base has a single owner  ct.sigma = settings_.sigma;
+  ct.base_twist_target.resize(N + 1);
+  for (int k = 0; k <= N; ++k) ct.base_twist_target[k] = consensus_.v[k].head<6>() - duals_[i][k];
+  ct.proximal_q = w.q;
+  ct.proximal_v = w.v;
+
+  wk.failure.clear();
+  try {
+    wk.status = settings_.local_solve ? s.solver->solve(w) : s.solver->rtiStep(w);
+    wk.violation = s.solver->statistics().violation;
+    if (isFailure(wk.status))
+      wk.failure = toString(wk.status);
+    else if (!finite(w)) {
+      wk.status = SolverStatus::NumericalError;
+      wk.failure = "the solver returned a non-finite iterate";
+    }
+  } catch (const std::exception& e) {
+    wk.status = SolverStatus::NumericalError;
+    wk.failure = std::string("exception: ") + e.what();
+  }
+  if (!wk.failure.empty()) w = last_good_[i];
+  wk.seconds = secondsSince(t0);
+}
+
+void ConsensusEngine::combine() {
+  const OcpProblem& p0 = *subsystems_.front().problem;
+  const RobotModel& model = p0.model();
+  const int N = p0.horizon();
+  const int nb = model.nbase_v;
+  for (int k = 0; k <= N; ++k) {
+    if (nb == 6) {
+      // The consensus is the average over the base owners (the ADMM z-update once the
+      // scaled duals sum to zero).
+      Vec3 p = Vec3::Zero();
+      Vec6 twist = Vec6::Zero();
+      Eigen::Vector4d quat = Eigen::Vector4d::Zero();
+      const Eigen::Vector4d ref = local_[base_owners_.front()].q[k].segment<4>(3);
+      const double wi = 1.0 / base_owners_.size();
+      for (int i : base_owners_) {
+        const OcpTrajectory& l = local_[i];
+        p += wi * l.q[k].head<3>();
+        twist += wi * l.v[k].head<6>();
+        const Eigen::Vector4d qi = l.q[k].segment<4>(3);
+        quat += wi * (qi.dot(ref) < 0 ? -qi : qi);  // same hemisphere before averaging
+      }
+      consensus_.q[k].head<3>() = p;
+      consensus_.q[k].segment<4>(3) = quat.normalized();
+      consensus_.v[k].head<6>() = twist;
+    }
+    for (int j = 0; j < model.nj; ++j) {
+      const Body& b = model.bodies[j + 1];
+      const OcpTrajectory& owner = local_[joint_owner_[j]];
+      consensus_.q[k][b.idx_q] = owner.q[k][b.idx_q];
+      consensus_.v[k][b.idx_v] = owner.v[k][b.idx_v];
+      if (k < N) consensus_.tau[k][j] = owner.tau[k][j];
+    }
+    if (k < N)
+      for (std::size_t c = 0; c < contact_owner_.size(); ++c)
+        consensus_.lambda[k].segment<3>(3 * c) = local_[contact_owner_[c]].lambda[k].segment<3>(3 * c);
+  }
+  for (int k = 0; k < N; ++k) consensus_.a[k] = (consensus_.v[k + 1] - consensus_.v[k]) / p0.dt()[k];
+}
+
+double ConsensusEngine::updateDuals() {
+  const int N = subsystems_.front().problem->horizon();
+  double sum = 0.0;
+  if (subsystems_.front().problem->model().nbase_v != 6) return 0.0;
+  for (int i : base_owners_) {
+    for (int k = 1; k <= N; ++k) {
+      const Vec6 r = local_[i].v[k].head<6>() - consensus_.v[k].head<6>();
+      duals_[i][k] += r;
+      sum += r.squaredNorm();
+    }
+  }
+  return std::sqrt(sum);
+}
+
+ConsensusReport ConsensusEngine::iterate() {
+  ConsensusReport report;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (consensus_.q.empty()) throw std::logic_error("ConsensusEngine::iterate: call setTrajectory first");
+  pool_->run([this](int i) {
+    if (pool_->size() == 1)
+      for (std::size_t s = 0; s < subsystems_.size(); ++s) runLocal(static_cast<int>(s));
+    else
+      runLocal(i);
+  });
+  ConsensusIteration rec;
+  for (std::size_t i = 0; i < subsystems_.size(); ++i) {
+    const Worker& wk = *workers_[i];
+    rec.subsystem_seconds.push_back(wk.seconds);
+    rec.subsystem_violation.push_back(wk.violation);
+    rec.subsystem_status.push_back(wk.status);
+    rec.slowest_seconds = std::max(rec.slowest_seconds, wk.seconds);
+    if (!wk.failure.empty()) {
+      report.failed_subsystem += (report.failed_subsystem.empty() ? "" : ", ") + subsystems_[i].name;
+      report.failure += (report.failure.empty() ? "" : "; ") + subsystems_[i].name + ": " + wk.failure;
+    }
+  }
+  if (!report.failed_subsystem.empty()) {
+    // Keep the last good iterate everywhere: a half-updated consensus would mix iterates.
+    local_ = last_good_;
+    report.status = ConsensusStatus::SubsystemFailed;
+  } else {
+    previous_twist_.resize(consensus_.v.size());
+    for (std::size_t k = 0; k < consensus_.v.size(); ++k) previous_twist_[k] = consensus_.v[k].head<6>();
+    combine();
+    report.status = ConsensusStatus::IterationTaken;
+  }
+  if (report.status == ConsensusStatus::SubsystemFailed) {
+    rec.residual = std::nan("");
+  } else {
+    rec.residual = updateDuals();
+    if (subsystems_.front().problem->model().nbase_v == 6) rec.dual_residual = dualResidual();
+  }
+  rec.wall_seconds = secondsSince(t0);
+  report.history.push_back(rec);
+  report.iterations = 1;
+  return report;
+}
+
+ConsensusReport ConsensusEngine::solve() {
+  ConsensusReport total;
+  for (int it = 0; it < settings_.max_iterations; ++it) {
+    ConsensusReport one = iterate();
+    total.history.push_back(one.history.front());
+    total.iterations = it + 1;
+    if (one.status == ConsensusStatus::SubsystemFailed) {
+      total.status = one.status;
+      total.failed_subsystem = one.failed_subsystem;
+      total.failure = one.failure;
+      return total;
+    }
+    const ConsensusIteration& rec = total.history.back();
+    double violation = 0.0;
+    for (double v : rec.subsystem_violation) violation = std::max(violation, v);
+    if (rec.residual < settings_.tolerance && violation <= settings_.local_violation_tolerance) {
+      total.status = ConsensusStatus::Converged;
+      return total;
+    }
+  }
+  total.status = ConsensusStatus::MaxIterations;
+  return total;
+}
+
+void ConsensusEngine::shift() {
+  shiftTrajectory(consensus_);
+  for (auto& l : local_) shiftTrajectory(l);
+  for (auto& y : duals_) shiftVector(y);
+}
+
+}  // namespace dwmpc

@@ -1,0 +1,30 @@
+#pragma once
+// A whole-body problem plus a split definition, made runnable: one local OcpProblem per
+// subsystem (floating base, own joints and contacts; the others' joints, accelerations
+// and contact forces are parameters), the backend each subsystem asked for, and the
+// consensus engine over them.
+
+#include <dwmpc/config/split_config.hpp>
+#include <dwmpc/consensus/consensus_engine.hpp>
+#include <dwmpc/solver/solver_registry.hpp>
+#include <memory>
+
+namespace dwmpc {
+
+/// The local problem of one subsystem: the whole-body problem's horizon, weights, limits,
+/// references and initial state on the subsystem's own coordinates.
+std::unique_ptr<OcpProblem> makeLocalProblem(const OcpProblem& whole, const SubsystemSpec& spec);
+
+struct DistributedProblem {
+  std::vector<std::unique_ptr<OcpProblem>> problems;
+  std::vector<SolverHandle> solvers;
+  std::unique_ptr<ConsensusEngine> engine;
+};
+
+/// split must be resolved (resolveSplit). Backends come from the registry (an unknown name
+/// is a PluginError listing what was found where); bad backend options are ConfigErrors
+/// naming the split file and the subsystem's options table.
+DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& split,
+                                   const SolverRegistry& registry);
+
+}  // namespace dwmpc

@@ -1,0 +1,44 @@
+#include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/subsystems/distributed_problem.hpp>
+
+namespace dwmpc {
+
+std::unique_ptr<OcpProblem> makeLocalProblem(const OcpProblem& whole, const SubsystemSpec& spec) {
+  auto p = std::make_unique<OcpProblem>(whole.model(), whole.contactFrames(), spec.joint_indices,
+                                        spec.contact_indices, whole.dt(), whole.weights(), whole.limits(),
+                                        spec.owns_base);
+  if (!whole.references().empty()) p->setReferences(whole.references());
+  p->setInitialState(whole.initialConfiguration(), whole.initialVelocity());
+  return p;
+}
+
+DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& split,
+                                   const SolverRegistry& registry) {
+  DistributedProblem d;
+  std::vector<ConsensusSubsystem> subsystems;
+  for (const SubsystemSpec& spec : split.subsystems) {
+    d.problems.push_back(makeLocalProblem(whole, spec));
+    SolverHandle solver = registry.create(spec.backend);
+    try {
+      solver->setOptions(spec.options);
+    } catch (const SolverError& e) {
+      throw ConfigError(split.file + ": subsystems." + spec.name + ".options: " + e.what());
+    }
+    try {
+      solver->setup(*d.problems.back());
+    } catch (const SolverError& e) {
+      throw ConfigError(split.file + ": subsystems." + spec.name + ": backend '" + spec.backend +
+                        "' cannot serve this subsystem: " + e.what());
+    }
+    subsystems.push_back({
+        spec.name,
+        d.problems.back().get(),
+        solver.get(),
+    });
+    d.solvers.push_back(std::move(solver));
+  }
+  d.engine = std::make_unique<ConsensusEngine>(std::move(subsystems), split.consensus);
+  return d;
+}
+
+}  // namespace dwmpc

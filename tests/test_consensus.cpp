@@ -1,0 +1,216 @@
+// The consensus engine: its one-subsystem case is the centralised RTI step, the front/back
+// split converges near the centralised solution, backends can be mixed, and a failing
+// subsystem is reported by name while the last good iterate is kept.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/consensus/worker_pool.hpp>
+#include <dwmpc/subsystems/distributed_problem.hpp>
+#include <limits>
+#include <set>
+#include <sqp_solver.hpp>
+
+#include "test_helpers.hpp"
+
+using namespace dwmpc;
+
+namespace {
+
+std::string configPath(const std::string& rel) { return std::string(DWMPC_CONFIG_DIR) + "/" + rel; }
+
+struct Case {
+  explicit Case(const std::string& problem, const std::string& split_file)
+      : config(loadProblemConfig(configPath(problem))), built(buildProblem(config)) {
+    split = loadSplitConfig(configPath(split_file));
+    resolveSplit(split, *built.model, config.contacts);
+  }
+  OcpTrajectory centralSolution() {
+    sqp::SqpSolver s;
+    s.setup(*built.ocp);
+    OcpTrajectory w = built.initial_guess;
+    EXPECT_EQ(s.solve(w), SolverStatus::Converged);
+    return w;
+  }
+  ProblemConfig config;
+  BuiltProblem built;
+  SplitConfig split;
+};
+
+void maxDeviation(const RobotModel& m, const OcpTrajectory& a, const OcpTrajectory& b, double& base,
+                  double& joints) {
+  base = joints = 0.0;
+  for (std::size_t k = 0; k < a.q.size(); ++k) {
+    base = std::max(base, (a.q[k].head<3>() - b.q[k].head<3>()).norm());
+    joints = std::max(joints, (a.q[k].tail(m.nj) - b.q[k].tail(m.nj)).cwiseAbs().maxCoeff());
+  }
+}
+
+/// A backend that misbehaves in a chosen way after a number of good steps.
+class FaultySolver : public SubsystemSolver {
+ public:
+  enum class Fault { NaN, Status, Throw };
+  FaultySolver(Fault fault, int good_steps) : fault_(fault), good_(good_steps) {}
+  std::string name() const override { return "faulty"; }
+  void setOptions(const SolverOptions&) override {}
+  void setup(OcpProblem& p) override { inner_.setup(p); }
+  SolverStatus rtiStep(OcpTrajectory& w) override {
+    if (good_-- > 0) return inner_.rtiStep(w);
+    switch (fault_) {
+      case Fault::NaN:
+        w.q[3][7] = std::numeric_limits<double>::quiet_NaN();
+        return SolverStatus::StepTaken;
+      case Fault::Status:
+        w.v[2].setConstant(1e9);  // garbage that must not leak into the consensus
+        return SolverStatus::LinearSolveFailed;
+      case Fault::Throw:
+        throw std::runtime_error("out of memory (pretend)");
+    }
+    return SolverStatus::NumericalError;
+  }
+  SolverStatus solve(OcpTrajectory& w) override { return rtiStep(w); }
+  void resetWarmStart() override { inner_.resetWarmStart(); }
+  const SolverStatistics& statistics() const override { return inner_.statistics(); }
+
+ private:
+  Fault fault_;
+  int good_;
+  sqp::SqpSolver inner_;
+};
+
+}  // namespace
+
+TEST(WorkerPool, RunsEveryTaskOnceAndInParallel) {
+  for (int workers : {1, 3}) {
+    WorkerPool pool(workers, false);
+    std::atomic<int> calls{0};
+    std::vector<std::thread::id> ids(workers);
+    for (int round = 0; round < 50; ++round)
+      pool.run([&](int i) {
+        ids[i] = std::this_thread::get_id();
+        ++calls;
+      });
+    EXPECT_EQ(calls.load(), 50 * workers);
+    EXPECT_EQ(std::set<std::thread::id>(ids.begin(), ids.end()).size(), static_cast<std::size_t>(workers));
+  }
+}
+
+TEST(ConsensusEngine, OneSubsystemIsTheCentralisedRtiStep) {
+  Case s("problems/quadruped_stand.toml", "splits/centralized.toml");
+  OcpProblem& whole = *s.built.ocp;
+  sqp::SqpSolver direct;
+  direct.setup(whole);
+  OcpTrajectory w_direct = s.built.initial_guess;
+
+  auto local = makeLocalProblem(whole, s.split.subsystems.front());
+  sqp::SqpSolver via_engine;
+  via_engine.setup(*local);
+  ConsensusSettings settings;
+  settings.sigma = 0.0;  // no proximal term: the plain Newton step
+  ConsensusEngine engine({ConsensusSubsystem{"whole_body", local.get(), &via_engine}}, settings);
+  engine.setTrajectory(s.built.initial_guess);
+  for (int it = 0; it < 3; ++it) {
+    ASSERT_EQ(direct.rtiStep(w_direct), SolverStatus::StepTaken);
+    const ConsensusReport r = engine.iterate();
+    ASSERT_EQ(r.status, ConsensusStatus::IterationTaken);
+    EXPECT_EQ(r.history.front().residual, 0.0);  // nobody to disagree with
+    double base, joints;
+    maxDeviation(*s.built.model, engine.trajectory(), w_direct, base, joints);
+    EXPECT_LT(base, 1e-12);
+    EXPECT_LT(joints, 1e-12);
+  }
+}
+
+TEST(ConsensusEngine, FrontBackConvergesNearTheCentralisedSolution) {
+  Case s("problems/quadruped_trot.toml", "splits/quadruped_front_back.toml");
+  const OcpTrajectory central = s.centralSolution();
+  SolverRegistry registry;
+  DistributedProblem d = makeDistributed(*s.built.ocp, s.split, registry);
+  d.engine->setTrajectory(central);
+  const ConsensusReport r = d.engine->solve();
+  ASSERT_EQ(r.status, ConsensusStatus::Converged) << r.iterations << " iterations";
+  EXPECT_LT(r.history.back().residual, 1e-3);
+  // The fixed point of the decomposition is not exactly the centralised optimum (the
+  // subsystems do not see how the base affects each other's costs); at the nominal state
+  // it stays within the bounds.
+  double base, joints;
+  maxDeviation(*s.built.model, d.engine->trajectory(), central, base, joints);
+  EXPECT_LT(base, 5e-3);
+  EXPECT_LT(joints, 0.02);
+  // Every local iterate is dynamically consistent with the consensus it was given.
+  for (const auto& rec : r.history.back().subsystem_violation) EXPECT_LT(rec, 1e-4);
+}
+
+TEST(ConsensusEngine, BackendsCanBeMixed) {
+  Case s("problems/quadruped_stand.toml", "splits/quadruped_front_back.toml");
+  s.split.subsystems[1].backend = "ipopt";
+  s.split.subsystems[1].options.clear();
+  const OcpTrajectory central = s.centralSolution();
+  SolverRegistry registry;
+  DistributedProblem d = makeDistributed(*s.built.ocp, s.split, registry);
+  EXPECT_EQ(d.solvers[0]->name(), "sqp");
+  EXPECT_EQ(d.solvers[1]->name(), "ipopt");
+  d.engine->setTrajectory(central);
+  const ConsensusReport r = d.engine->solve();
+  EXPECT_EQ(r.status, ConsensusStatus::Converged)
+      << r.iterations << " iterations, residual " << r.history.back().residual;
+  double base, joints;
+  maxDeviation(*s.built.model, d.engine->trajectory(), central, base, joints);
+  EXPECT_LT(base, 5e-3);
+  EXPECT_LT(joints, 0.02);
+}
+
+TEST(ConsensusEngine, AFailingSubsystemIsNamedAndTheLastGoodIterateKept) {
+  for (auto fault : {FaultySolver::Fault::NaN, FaultySolver::Fault::Status, FaultySolver::Fault::Throw}) {
+    Case s("problems/quadruped_stand.toml", "splits/quadruped_front_back.toml");
+    auto front = makeLocalProblem(*s.built.ocp, s.split.subsystems[0]);
+    auto hind = makeLocalProblem(*s.built.ocp, s.split.subsystems[1]);
+    sqp::SqpSolver good;
+    FaultySolver bad(fault, 2);
+    good.setup(*front);
+    bad.setup(*hind);
+    ConsensusEngine engine(
+        {ConsensusSubsystem{"front", front.get(), &good}, ConsensusSubsystem{"hind", hind.get(), &bad}});
+    engine.setTrajectory(s.built.initial_guess);
+    for (int it = 0; it < 2; ++it) ASSERT_EQ(engine.iterate().status, ConsensusStatus::IterationTaken);
+    const OcpTrajectory before = engine.trajectory();
+    const OcpTrajectory front_before = engine.localTrajectory(0);
+    const ConsensusReport r = engine.solve();  // must return, not hang or crash
+    EXPECT_EQ(r.status, ConsensusStatus::SubsystemFailed);
+    EXPECT_EQ(r.failed_subsystem, "hind");
+    EXPECT_NE(r.failure.find("hind: "), std::string::npos) << r.failure;
+    if (fault == FaultySolver::Fault::Throw) {
+      EXPECT_NE(r.failure.find("out of memory"), std::string::npos);
+    }
+    if (fault == FaultySolver::Fault::Status) {
+      EXPECT_NE(r.failure.find("linear solve failed"), std::string::npos);
+    }
+    double base, joints;
+    maxDeviation(*s.built.model, engine.trajectory(), before, base, joints);
+    EXPECT_EQ(base, 0.0);
+    EXPECT_EQ(joints, 0.0);
+    maxDeviation(*s.built.model, engine.localTrajectory(0), front_before, base, joints);
+    EXPECT_EQ(base + joints, 0.0) << "the good subsystem's step is rolled back too";
+    for (const auto& v : engine.trajectory().v) EXPECT_TRUE(v.allFinite());
+  }
+}
+
+TEST(ConsensusEngine, RecedingHorizonShiftMovesEveryNodeForward) {
+  Case s("problems/quadruped_stand.toml", "splits/quadruped_front_back.toml");
+  SolverRegistry registry;
+  DistributedProblem d = makeDistributed(*s.built.ocp, s.split, registry);
+  OcpTrajectory w = s.built.initial_guess;
+  for (std::size_t k = 0; k < w.q.size(); ++k) w.q[k][0] = 0.01 * k;
+  d.engine->setTrajectory(w);
+  d.engine->iterate();
+  const OcpTrajectory before = d.engine->trajectory();
+  const auto duals = d.engine->duals();
+  d.engine->shift();
+  const OcpTrajectory& after = d.engine->trajectory();
+  const std::size_t N = before.q.size() - 1;
+  for (std::size_t k = 0; k < N; ++k) {
+    EXPECT_EQ(after.q[k], before.q[k + 1]);
+    EXPECT_EQ(d.engine->duals()[0][k], duals[0][k + 1]);
+  }
+  EXPECT_EQ(after.q[N], before.q[N]);
+}
