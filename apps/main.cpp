@@ -7,6 +7,7 @@
 
 #include "compare_command.hpp"
 #include "model_commands.hpp"
+#include "sim_command.hpp"
 #include "solve_command.hpp"
 #include "study_command.hpp"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   dwmpc::app::addSolveCommand(app);
   dwmpc::app::addCompareCommand(app);
   dwmpc::app::addStudyCommand(app);
+  dwmpc::app::addSimCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

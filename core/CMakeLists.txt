@@ -22,8 +22,10 @@ add_library(dwmpc_core SHARED
   src/config/toml_reader.cpp
   src/config/problem_config.cpp
   src/config/split_config.cpp
+  src/config/scenario_config.cpp
   src/consensus/worker_pool.cpp
   src/consensus/consensus_engine.cpp
+  src/control/mpc_controller.cpp
 )
 add_library(dwmpc::core ALIAS dwmpc_core)
 target_compile_options(dwmpc_core PUBLIC ${DWMPC_SIMD_FLAGS})
@@ -39,7 +41,7 @@ target_compile_definitions(dwmpc_core PRIVATE
 target_include_directories(dwmpc_core PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 # dwmpc_mujoco: comparisons against MuJoCo (model check); the simulator lives here later.
-add_library(dwmpc_mujoco SHARED src/mujoco/model_check.cpp)
+add_library(dwmpc_mujoco SHARED src/mujoco/model_check.cpp src/mujoco/simulator.cpp)
 add_library(dwmpc::mujoco ALIAS dwmpc_mujoco)
 set_target_properties(dwmpc_mujoco PROPERTIES EXPORT_NAME mujoco OUTPUT_NAME dwmpc_mujoco)
 target_link_libraries(dwmpc_mujoco PUBLIC dwmpc_core PRIVATE mujoco::mujoco spdlog::spdlog)

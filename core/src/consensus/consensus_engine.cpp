@@ -119,6 +119,10 @@ void ConsensusEngine::resetDuals() {
     for (auto& yk : y) yk.setZero();
 }
 
+void ConsensusEngine::resetSolverWarmStarts() {
+  for (auto& s : subsystems_) s.solver->resetWarmStart();
+}
+
 void ConsensusEngine::setDuals(const std::vector<std::vector<Vec6>>& duals) {
   if (duals.size() != duals_.size() || duals.front().size() != duals_.front().size())
     throw std::invalid_argument("ConsensusEngine::setDuals: expected one dual per subsystem and node");

@@ -78,6 +78,8 @@ class ConsensusEngine {
   void shift();
   /// Duals to zero (e.g. after a failure).
   void resetDuals();
+  /// Every subsystem solver forgets its internal warm start (multipliers, slacks).
+  void resetSolverWarmStarts();
   /// The scaled duals y_i (per subsystem, N + 1 base twists; node 0 unused). Setting them
   /// warm-starts the prices as a receding-horizon run carries them from tick to tick.
   const std::vector<std::vector<Vec6>>& duals() const { return duals_; }

@@ -1,0 +1,162 @@
+#include "closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/control/mpc_controller.hpp>
+#include <dwmpc/mujoco/simulator.hpp>
+#include <dwmpc/subsystems/distributed_problem.hpp>
+#include <fstream>
+#include <random>
+
+#include "solver_setup.hpp"
+
+namespace dwmpc::app {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  if (i + 1 >= v.size()) return v.back();
+  return v[i] + (pos - i) * (v[i + 1] - v[i]);
+}
+
+namespace {
+
+/// Seeded pushes: one per interval at a random time within it, uniform magnitude in
+/// [0, max], random horizontal direction.
+struct PushSchedule {
+  PushSchedule(const PushSettings& s, double duration, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (double t0 = s.start; t0 + s.duration <= duration; t0 += s.interval) {
+      const double t = t0 + u(rng) * (s.interval - s.duration);
+      const double a = 2 * M_PI * u(rng), f = s.max_force * u(rng);
+      pushes.push_back({t, t + s.duration, Vec3(f * std::cos(a), f * std::sin(a), 0.0)});
+    }
+  }
+  Vec3 at(double t) const {
+    for (const auto& p : pushes)
+      if (t >= p.begin && t < p.end) return p.force;
+    return Vec3::Zero();
+  }
+  struct Push {
+    double begin, end;
+    Vec3 force;
+  };
+  std::vector<Push> pushes;
+};
+
+}  // namespace
+
+ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions& o) {
+  const ProblemConfig config = loadProblemConfig(sc.problem);
+  BuiltProblem built = buildProblem(config);
+  const RobotModel& model = *built.model;
+  ClosedLoopResult res;
+  res.split = o.split.empty() ? sc.split : o.split;
+  SplitConfig split = loadSplitConfig(res.split);
+  resolveSplit(split, model, config.contacts);
+  for (const auto& s : split.subsystems) res.subsystems.push_back(s.name);
+  SolverRegistry registry;
+  for (const auto& d : o.plugin_path) registry.addSearchPath(d);
+  for (const auto& d : config.plugin_path) registry.addSearchPath(d);
+  DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
+
+  const VecX q_nom = built.ocp->initialConfiguration();
+  const VecX joints_nom = q_nom.tail(model.nj);
+  MotionCommand command = config.command;
+  if (!config.base_height_given) command.base_height = q_nom[2];
+  MpcController mpc(model, *dist.engine, config.gait, command, joints_nom,
+                    referenceStartAt(model, built.contacts, q_nom), config.dt, sc.iterations_per_tick);
+  Simulator sim(model, sc.mjcf, config.contacts);
+  sim.setState(q_nom, VecX::Zero(model.nv));
+  // The robot stands still before the clock runs: the first plan is a full solve of the
+  // whole-body problem (the problem's own backend), then the split's ADMM iterations from it.
+  OcpTrajectory first_plan = built.initial_guess;
+  {
+    SolverHandle central = makeSolver(registry, config.backend, config);
+    central->setup(*built.ocp);
+    const SolverStatus s = central->solve(first_plan);
+    if (isFailure(s))
+      throw std::runtime_error(sc.problem + ": the first plan did not solve (" + std::string(toString(s)) +
+                               ")");
+  }
+  mpc.start(q_nom, VecX::Zero(model.nv), first_plan, sc.startup_iterations);
+
+  const double duration = o.duration > 0 ? o.duration : sc.duration;
+  const PushSchedule pushes(sc.pushes, duration, o.seed);
+  res.pushes = static_cast<int>(pushes.pushes.size());
+  res.commanded_velocity = command.base_velocity.x();
+  const double h = sim.timestep(), period = 1.0 / sc.mpc_rate;
+  const int steps = static_cast<int>(std::round(duration / h));
+  const int steps_per_tick = std::max(1, static_cast<int>(std::round(period / h)));
+  const double nominal_height = q_nom[2];
+
+  std::ofstream log;
+  if (!o.log_csv.empty()) {
+    log.open(o.log_csv);
+    log << "time,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz";
+    for (int j = 0; j < model.nj; ++j) log << ",q_" << model.bodies[j + 1].joint_name;
+    for (int j = 0; j < model.nj; ++j) log << ",dq_" << model.bodies[j + 1].joint_name;
+    for (int j = 0; j < model.nj; ++j) log << ",tau_" << model.bodies[j + 1].joint_name;
+    for (const auto& c : config.contacts) log << ",contact_" << c;
+    log << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,residual,status\n";
+  }
+  VecX q, v, tau(model.nj);
+  double vx_sum = 0.0, err_sq = 0.0;
+  int vel_samples = 0;
+  MpcTick tick;
+  for (int i = 0; i < steps; ++i) {
+    const double t = i * h;
+    sim.state(q, v);
+    const bool is_tick = i % steps_per_tick == 0;
+    if (is_tick && i > 0) {  // the first plan was made before the clock ran
+      tick = mpc.update(t, q, v);
+      res.slowest_ms.push_back(1e3 * tick.slowest_seconds);
+      res.wall_ms.push_back(1e3 * tick.wall_seconds);
+      res.residual.push_back(tick.residual);
+      ++res.ticks;
+      if (tick.status == ConsensusStatus::SubsystemFailed) ++res.failed_ticks;
+    }
+    const MpcCommand& cmd = mpc.commandAt(t);
+    tau = cmd.tau_ff + sc.kp * (cmd.q_des - q.tail(model.nj)) + sc.kd * (cmd.v_des - v.tail(model.nj));
+    const Vec3 push = pushes.at(t);
+    sim.setJointTorques(tau);
+    sim.setTrunkForce(push);
+    if (log.is_open()) {
+      log << t;
+      for (int k = 0; k < 7; ++k) log << ',' << q[k];
+      for (int k = 0; k < 6; ++k) log << ',' << v[k];
+      for (int j = 0; j < model.nj; ++j) log << ',' << q[7 + j];
+      for (int j = 0; j < model.nj; ++j) log << ',' << v[6 + j];
+      for (int j = 0; j < model.nj; ++j) log << ',' << tau[j];
+      for (bool c : sim.footContacts()) log << ',' << c;
+      log << ',' << push.x() << ',' << push.y() << ',' << push.z() << ',' << is_tick << ','
+          << (is_tick && i > 0 ? res.slowest_ms.back() : NAN) << ','
+          << (is_tick && i > 0 ? res.wall_ms.back() : NAN) << ','
+          << (is_tick && i > 0 ? res.residual.back() : NAN) << ','
+          << (is_tick && i > 0 ? toString(tick.status) : "") << '\n';
+    }
+    sim.step();
+    // Fallen: trunk below half its nominal height, or tipped over.
+    const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+    if (q[2] < 0.5 * nominal_height || R(2, 2) < std::cos(1.0) || !q.allFinite()) {
+      res.fell = true;
+      res.fell_at = t;
+      break;
+    }
+    if (t >= 1.0) {
+      vx_sum += v[0];
+      err_sq += std::pow(v[0] - command.base_velocity.x(), 2) + std::pow(v[1] - command.base_velocity.y(), 2);
+      ++vel_samples;
+    }
+  }
+  res.simulated_seconds = res.fell ? res.fell_at : duration;
+  res.mean_forward_velocity = vel_samples ? vx_sum / vel_samples : NAN;
+  res.velocity_rms_error = vel_samples ? std::sqrt(err_sq / vel_samples) : NAN;
+  return res;
+}
+
+}  // namespace dwmpc::app

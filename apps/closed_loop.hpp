@@ -1,0 +1,36 @@
+#pragma once
+// One closed-loop run: MuJoCo physics at the MJCF's rate, the MPC at the scenario's rate
+// on the consensus engine, joint PD around the prediction, seeded pushes. Simulated time
+// does not depend on compute time; every solve time is recorded.
+#include <dwmpc/config/scenario_config.hpp>
+#include <string>
+#include <vector>
+
+namespace dwmpc::app {
+
+struct ClosedLoopOptions {
+  std::string split;     // empty: the scenario's
+  double duration = -1;  // < 0: the scenario's
+  unsigned seed = 1;
+  std::string log_csv;  // empty: no log
+  std::vector<std::string> plugin_path;
+};
+
+struct ClosedLoopResult {
+  bool fell = false;
+  double fell_at = -1.0;
+  double mean_forward_velocity = 0.0, commanded_velocity = 0.0;
+  double velocity_rms_error = 0.0;  // base (vx, vy) against the command, after the first second
+  std::vector<double> slowest_ms, wall_ms, residual;  // per MPC tick
+  int ticks = 0, failed_ticks = 0, pushes = 0;
+  double simulated_seconds = 0.0;
+  std::string split;
+  std::vector<std::string> subsystems;
+};
+
+ClosedLoopResult runClosedLoop(const ScenarioConfig& scenario, const ClosedLoopOptions& options);
+
+/// q-th quantile (0..1) of values, linear interpolation; NaN when empty.
+double quantile(std::vector<double> values, double q);
+
+}  // namespace dwmpc::app

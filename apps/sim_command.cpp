@@ -1,0 +1,83 @@
+#include "sim_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "closed_loop.hpp"
+
+namespace dwmpc::app {
+
+namespace {
+
+struct SimArgs {
+  std::string scenario, split, out = "sim_out";
+  double duration = -1;
+  unsigned seed = 1;
+  bool json = false;
+  std::vector<std::string> plugin_path;
+};
+
+int runSim(const SimArgs& a) {
+  const ScenarioConfig sc = loadScenarioConfig(a.scenario);
+  std::filesystem::create_directories(a.out);
+  ClosedLoopOptions o;
+  o.split = a.split;
+  o.duration = a.duration;
+  o.seed = a.seed;
+  o.plugin_path = a.plugin_path;
+  o.log_csv = (std::filesystem::path(a.out) / "log.csv").string();
+  if (!a.json) std::printf("sim %s (seed %u) ...\n", a.scenario.c_str(), a.seed);
+  const ClosedLoopResult r = runClosedLoop(sc, o);
+  const double res_med = quantile(r.residual, 0.5);
+  if (a.json) {
+    std::printf(
+        "{\"scenario\": \"%s\", \"split\": \"%s\", \"seed\": %u, \"fell\": %s, \"simulated_s\": %.3f, "
+        "\"mean_forward_velocity\": %.4f, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %.4f, "
+        "\"solve_ms\": {\"min\": %.3f, \"median\": %.3f, \"p95\": %.3f, \"max\": %.3f}, "
+        "\"wall_ms_median\": %.3f, \"residual_median\": %.3e, \"ticks\": %d, \"failed_ticks\": %d, "
+        "\"pushes\": %d, \"log\": \"%s\"}\n",
+        a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
+        r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error, quantile(r.slowest_ms, 0),
+        quantile(r.slowest_ms, 0.5), quantile(r.slowest_ms, 0.95), quantile(r.slowest_ms, 1),
+        quantile(r.wall_ms, 0.5), res_med, r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str());
+  } else {
+    std::printf("split          %s (%zu subsystems)\n", r.split.c_str(), r.subsystems.size());
+    std::printf("result         %s after %.2f s simulated, %d pushes\n", r.fell ? "FELL" : "did not fall",
+                r.simulated_seconds, r.pushes);
+    std::printf("velocity       mean forward %.3f m/s (command %.3f), rms error %.3f m/s (after 1 s)\n",
+                r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error);
+    std::printf(
+        "solve time     slowest subsystem min %.2f / median %.2f / p95 %.2f / max %.2f ms; wall median "
+        "%.2f ms\n",
+        quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5), quantile(r.slowest_ms, 0.95),
+        quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5));
+    std::printf("residual       median %.2e over %d MPC ticks (%d with a failed subsystem)\n", res_med,
+                r.ticks, r.failed_ticks);
+    std::printf("log            %s\n", o.log_csv.c_str());
+  }
+  return r.fell ? 1 : 0;
+}
+
+}  // namespace
+
+void addSimCommand(CLI::App& app) {
+  auto args = std::make_shared<SimArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "sim", "Closed-loop MPC in MuJoCo: one run of a scenario; exits 1 when the robot falls");
+  cmd->add_option("--scenario", args->scenario, "Scenario file (configs/scenarios/*.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--split", args->split, "Split definition (default: the scenario's)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--duration", args->duration, "Simulated seconds (default: the scenario's)");
+  cmd->add_option("--seed", args->seed, "Seed of the pushes")->capture_default_str();
+  cmd->add_option("--out", args->out, "Output directory (log.csv)")->capture_default_str();
+  cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
+  cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->callback([args] {
+    const int code = runSim(*args);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace dwmpc::app

@@ -1,0 +1,63 @@
+#pragma once
+// Receding-horizon MPC on the consensus engine (design-notes section 1): at every control
+// tick, shift the last solution by the time since the previous tick, rebuild the gait
+// references from the measured state, take one ADMM iteration (one Newton step per
+// subsystem, in parallel), and hand the low level the first torques and the node-1 state.
+// The centralised MPC is the same controller over the one-subsystem split.
+
+#include <dwmpc/consensus/consensus_engine.hpp>
+#include <dwmpc/ocp/gait.hpp>
+
+namespace dwmpc {
+
+struct MpcCommand {
+  VecX tau_ff;        // nj: torques of node 0
+  VecX q_des, v_des;  // nj: joint positions and rates of node 1
+};
+
+struct MpcTick {
+  ConsensusStatus status = ConsensusStatus::IterationTaken;
+  std::string failure;
+  double slowest_seconds = 0.0, wall_seconds = 0.0, residual = 0.0;
+  double violation = 0.0;  // largest local constraint violation after the tick's iterations
+};
+
+class MpcController {
+ public:
+  /// nominal: the references' start at the nominal standing pose (feet relative to the
+  /// base, ground height); engine: over problems whose horizon is dt.
+  MpcController(const RobotModel& model, ConsensusEngine& engine, GaitSettings gait, MotionCommand command,
+                VecX nominal_joints, ReferenceStart nominal, std::vector<double> dt,
+                int iterations_per_tick = 1);
+
+  /// The first solve, before the clock runs: iterates the engine from a standing guess.
+  ConsensusReport start(const VecX& q, const VecX& v, const OcpTrajectory& guess, int iterations);
+  /// One control tick at time t with the measured state.
+  MpcTick update(double t, const VecX& q, const VecX& v);
+  const MpcCommand& command() const { return command_; }
+  /// The plan at time t since the last tick: node k = (t - t_tick) / dt's torques and node
+  /// k + 1's joint state (zero-order hold per node, so a tick slower than the nodes still
+  /// plays the plan as computed).
+  const MpcCommand& commandAt(double t);
+  const ConsensusEngine& engine() const { return engine_; }
+  void setCommand(const MotionCommand& command) { motion_ = command; }
+
+ private:
+  void prepare(double t, const VecX& q, const VecX& v);
+  void extractCommand(int node);
+  const RobotModel& model_;
+  ConsensusEngine& engine_;
+  GaitSettings gait_;
+  MotionCommand motion_;
+  VecX nominal_joints_;
+  ReferenceStart nominal_;
+  std::vector<double> dt_;
+  int iterations_per_tick_;
+  std::vector<int> contacts_;
+  RobotData data_;
+  double last_time_ = 0.0, carried_ = 0.0;
+  int command_node_ = 0;
+  MpcCommand command_;
+};
+
+}  // namespace dwmpc

@@ -1,0 +1,54 @@
+#include <toml++/toml.h>
+
+#include <dwmpc/config/scenario_config.hpp>
+#include <dwmpc/config/toml_reader.hpp>
+#include <filesystem>
+
+namespace dwmpc {
+
+ScenarioConfig loadScenarioConfig(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(path + ":" + std::to_string(e.source().begin.line) + ": " +
+                      std::string(e.description()));
+  } catch (const std::exception& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+  const TomlTable top(&root, path, "");
+  top.allowOnly({"scenario", "low_level", "pushes"});
+  ScenarioConfig c;
+  c.file = path;
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  auto resolve = [&](const std::string& p) { return (dir / p).lexically_normal().string(); };
+  const TomlTable s = top.table("scenario");
+  s.allowOnly(
+      {"problem", "split", "mjcf", "duration", "mpc_rate", "startup_iterations", "iterations_per_tick"});
+  c.problem = resolve(s.requiredString("problem"));
+  c.split = resolve(s.requiredString("split"));
+  c.mjcf = resolve(s.requiredString("mjcf"));
+  for (const auto& [key, file] : {std::pair<const char*, const std::string*>{"problem", &c.problem},
+                                  {"split", &c.split},
+                                  {"mjcf", &c.mjcf}})
+    if (!std::filesystem::exists(*file)) throw ConfigError(s.where(key) + ": no file " + *file);
+  c.iterations_per_tick = static_cast<int>(s.integer("iterations_per_tick", 1, 1, 1000));
+  c.duration = s.number("duration", c.duration, 1e-3, 1e5);
+  c.mpc_rate = s.number("mpc_rate", c.mpc_rate, 1.0, 1e4);
+  c.startup_iterations = static_cast<int>(s.integer("startup_iterations", c.startup_iterations, 1, 100000));
+  const TomlTable ll = top.table("low_level");
+  ll.allowOnly({"kp", "kd"});
+  c.kp = ll.number("kp", c.kp, 0.0);
+  c.kd = ll.number("kd", c.kd, 0.0);
+  const TomlTable p = top.table("pushes");
+  p.allowOnly({"max_force", "duration", "interval", "start"});
+  c.pushes.max_force = p.number("max_force", c.pushes.max_force, 0.0);
+  c.pushes.duration = p.number("duration", c.pushes.duration, 0.0);
+  c.pushes.interval = p.number("interval", c.pushes.interval, 1e-3);
+  c.pushes.start = p.number("start", c.pushes.start, 0.0);
+  if (c.pushes.duration > c.pushes.interval)
+    throw ConfigError(p.where("duration") + ": a push lasts longer than the interval between pushes");
+  return c;
+}
+
+}  // namespace dwmpc

@@ -1,0 +1,114 @@
+#include <chrono>
+#include <cmath>
+#include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/control/mpc_controller.hpp>
+
+namespace dwmpc {
+
+MpcController::MpcController(const RobotModel& model, ConsensusEngine& engine, GaitSettings gait,
+                             MotionCommand command, VecX nominal_joints, ReferenceStart nominal,
+                             std::vector<double> dt, int iterations_per_tick)
+    : model_(model),
+      engine_(engine),
+      gait_(std::move(gait)),
+      motion_(command),
+      nominal_joints_(std::move(nominal_joints)),
+      nominal_(std::move(nominal)),
+      dt_(std::move(dt)),
+      iterations_per_tick_(std::max(1, iterations_per_tick)),
+      contacts_(engine.subsystems().front().problem->contactFrames()),
+      data_(model) {}
+
+void MpcController::prepare(double t, const VecX& q, const VecX& v) {
+  // References restart at the measured base position and yaw: the MPC tracks the
+  // commanded velocity, not a position it fell behind.
+  ReferenceStart start = nominal_;
+  start.time = t;
+  start.base_position = q.head<3>();
+  const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  start.yaw = std::atan2(R(1, 0), R(0, 0));
+  std::vector<NodeReference> refs = gaitReferences(gait_, motion_, start, nominal_joints_, dt_);
+  // A foot standing now stays where it stands until it lifts off: the height constraint of
+  // its stance takes the measured height, not the nominal ground. (A simulated contact sinks
+  // a little; with the nominal height and the no-slip bound the first nodes are infeasible.)
+  forwardKinematics(model_, data_, q);
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    if (!refs[0].stance[c]) continue;
+    const double z = framePlacement(model_, data_, contacts_[c]).p.z();
+    for (std::size_t k = 0; k < refs.size() && refs[k].stance[c]; ++k) refs[k].foot_positions[c].z() = z;
+  }
+  engine_.setReferences(refs);
+  engine_.setInitialState(q, v);
+}
+
+void MpcController::extractCommand(int k) {
+  const OcpTrajectory& w = engine_.trajectory();
+  const int nj = model_.nj;
+  command_node_ = k;
+  command_.tau_ff = w.tau[k];
+  command_.q_des = w.q[k + 1].tail(nj);
+  command_.v_des = w.v[k + 1].tail(nj);
+}
+
+const MpcCommand& MpcController::commandAt(double t) {
+  double elapsed = t - last_time_;
+  int k = 0;
+  while (k + 1 < static_cast<int>(dt_.size()) && elapsed >= dt_[k] - 1e-9) elapsed -= dt_[k++];
+  if (k != command_node_) extractCommand(k);
+  return command_;
+}
+
+ConsensusReport MpcController::start(const VecX& q, const VecX& v, const OcpTrajectory& guess,
+                                     int iterations) {
+  prepare(0.0, q, v);
+  OcpTrajectory w = guess;
+  w.q[0] = q;
+  w.v[0] = v;
+  engine_.setTrajectory(w);
+  ConsensusReport total;
+  for (int i = 0; i < iterations; ++i) {
+    ConsensusReport r = engine_.iterate();
+    total.history.push_back(r.history.front());
+    total.status = r.status;
+    total.iterations = i + 1;
+    if (r.status == ConsensusStatus::SubsystemFailed) {
+      total.failed_subsystem = r.failed_subsystem;
+      total.failure = r.failure;
+      break;
+    }
+  }
+  last_time_ = 0.0;
+  carried_ = 0.0;
+  extractCommand(0);
+  return total;
+}
+
+MpcTick MpcController::update(double t, const VecX& q, const VecX& v) {
+  // Shift by the whole nodes that elapsed since the last tick (node intervals from the front).
+  carried_ += t - last_time_;
+  last_time_ = t;
+  for (std::size_t k = 0; k < dt_.size() && carried_ >= dt_[0] - 1e-9; ++k) {
+    engine_.shift();
+    carried_ -= dt_[0];
+  }
+  prepare(t, q, v);
+  MpcTick tick;
+  for (int i = 0; i < iterations_per_tick_; ++i) {
+    const ConsensusReport r = engine_.iterate();
+    const ConsensusIteration& rec = r.history.front();
+    tick.slowest_seconds += rec.slowest_seconds;
+    tick.wall_seconds += rec.wall_seconds;
+    tick.residual = rec.residual;
+    tick.status = r.status;
+    tick.violation = 0.0;
+    for (double v : rec.subsystem_violation) tick.violation = std::max(tick.violation, v);
+    if (r.status == ConsensusStatus::SubsystemFailed) {
+      tick.failure = r.failure;
+      break;
+    }
+  }
+  extractCommand(0);
+  return tick;
+}
+
+}  // namespace dwmpc
