@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job on the shipped defaults: validate the shipped quadruped's dynamics and
-# derivatives against MuJoCo and finite differences (1000 random states), then solve the
-# paper's trot problem (N = 50, dt = 0.01 s, 0.3 m/s) with the sqp backend.
+# derivatives against MuJoCo and finite differences (1000 random states), solve the
+# paper's trot problem (N = 50, dt = 0.01 s, 0.3 m/s) centralised and split front/back,
+# study the consensus residual over 20 randomized starts (out/study_fb), and run 5 s of the
+# MuJoCo closed loop with the centralised MPC under pushes (out/sim).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/setup.sh
@@ -10,3 +12,12 @@ echo
 ./build/apps/dwmpc model check configs/robots/quadruped.urdf --samples 1000
 echo
 ./build/apps/dwmpc solve --problem configs/problems/quadruped_trot.toml
+echo
+./build/apps/dwmpc solve --problem configs/problems/quadruped_trot.toml \
+  --split configs/splits/quadruped_front_back.toml --compare-centralized
+echo
+./build/apps/dwmpc study convergence --problem configs/problems/quadruped_trot.toml \
+  --split configs/splits/quadruped_front_back.toml --runs 20 --out out/study_fb
+echo
+./build/apps/dwmpc sim --scenario configs/scenarios/quadruped_trot_push.toml \
+  --split configs/splits/centralized.toml --out out/sim
