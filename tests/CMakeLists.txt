@@ -110,3 +110,8 @@ set_tests_properties(cli.sim_short PROPERTIES PASS_REGULAR_EXPRESSION "\"fell\":
 add_test(NAME cli.sim_bad_scenario COMMAND dwmpc sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario.toml)
 set_tests_properties(cli.sim_bad_scenario PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_scenario.toml: low_level.kp: expected a number")
+add_test(NAME cli.split_unknown_backend
+  COMMAND dwmpc solve --problem ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_stand.toml
+          --split ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_backend_split.toml)
+set_tests_properties(cli.split_unknown_backend PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown_backend_split.toml: subsystems.front.backend: unknown backend 'ipot'; found: .*ipopt.*searched")

@@ -18,7 +18,12 @@ DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& s
   std::vector<ConsensusSubsystem> subsystems;
   for (const SubsystemSpec& spec : split.subsystems) {
     d.problems.push_back(makeLocalProblem(whole, spec));
-    SolverHandle solver = registry.create(spec.backend);
+    SolverHandle solver;
+    try {
+      solver = registry.create(spec.backend);
+    } catch (const PluginError& e) {
+      throw PluginError(split.file + ": subsystems." + spec.name + ".backend: " + e.what());
+    }
     try {
       solver->setOptions(spec.options);
     } catch (const SolverError& e) {
