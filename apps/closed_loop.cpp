@@ -137,7 +137,9 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
           << (is_tick && i > 0 ? res.slowest_ms.back() : NAN) << ','
           << (is_tick && i > 0 ? res.wall_ms.back() : NAN) << ','
           << (is_tick && i > 0 ? res.residual.back() : NAN) << ','
-          << (is_tick && i > 0 ? toString(tick.status) : "") << '\n';
+          << (is_tick && i > 0 ? (tick.failure.empty() ? std::string(toString(tick.status)) : tick.failure)
+                               : std::string())
+          << '\n';
     }
     sim.step();
     // Fallen: trunk below half its nominal height, or tipped over.

@@ -68,7 +68,7 @@ struct SqpSolver::Impl {
   OcpProblem* ocp = nullptr;
   int N = 0, nx = 0;
   std::vector<Node> nodes;
-  OcpEvaluation ev, trial;
+  OcpEvaluation ev, trial, qp;
   VecX nu, nu_new, rhs;
   bool warm = false;
   double mu = 0.1;
@@ -471,6 +471,37 @@ struct SqpSolver::Impl {
     return d;
   }
 
+  /// Interior-point iterations on the QP of linearisation e. On entry the nodes hold the
+  /// first step (dz, ds, dzl, dzu) and its step lengths; on exit dz is the accumulated QP
+  /// step and slacks and multipliers are those of the QP iterate.
+  void solveQp(const OcpEvaluation& e, std::vector<VecX>& dz_total, double& alpha_p, double& alpha_d,
+               int iterations, double regularization) {
+    OcpEvaluation& lin = qp;
+    lin = e;
+    for (int k = 0; k <= N; ++k) dz_total[k] = VecX::Zero(nodes[k].nz);
+    for (int inner = 0;; ++inner) {
+      for (int k = 0; k <= N; ++k) dz_total[k] += alpha_p * nodes[k].dz;
+      acceptSlacks(alpha_p, alpha_d);
+      if (inner + 1 >= iterations) break;
+      // The linear model at the accumulated step.
+      for (int k = 0; k <= N; ++k) {
+        const NodeEvaluation& ne = e.nodes[k];
+        NodeEvaluation& nl = lin.nodes[k];
+        nl.gradient = ne.gradient + ne.hessian * dz_total[k];
+        if (ne.c.size()) nl.c = ne.c + ne.c_z * dz_total[k];
+        if (k < N)
+          nl.defect = ne.defect + ne.defect_z * dz_total[k] + ne.defect_next * dz_total[k + 1].head(nx);
+      }
+      lin.initial_defect = e.initial_defect + e.initial_defect_z * dz_total[0].head(nx);
+      for (int k = 0; k <= N; ++k) assembleEqualities(k, lin);
+      if (!condense(lin, regularization) || !solveSchur(lin)) break;  // keep what we have
+      slackSteps(lin, alpha_p, alpha_d);
+      double step = 0.0;
+      for (int k = 0; k <= N; ++k) step = std::max(step, nodes[k].dz.cwiseAbs().maxCoeff());
+      if (alpha_p * step < 1e-9) break;
+    }
+  }
+
   void acceptSlacks(double alpha_primal, double alpha_dual) {
     for (auto& n : nodes) {
       n.s += alpha_primal * n.ds;
@@ -512,13 +543,17 @@ void SqpSolver::setOptions(const SolverOptions& options) {
       s.line_search = optionAs<bool>(key, value);
     else if (key == "rti_line_search")
       s.rti_line_search = optionAs<bool>(key, value);
-    else if (key == "print_level")
+    else if (key == "rti_qp_iterations") {
+      s.rti_qp_iterations = optionAs<long>(key, value);
+      if (s.rti_qp_iterations < 1)
+        throw SolverError("sqp option 'rti_qp_iterations': expected an integer >= 1");
+    } else if (key == "print_level")
       s.print_level = optionAs<long>(key, value);
     else
       throw SolverError("sqp: unknown option '" + key +
                         "' (known: tolerance_violation, tolerance_stationarity, tolerance_complementarity, "
                         "max_iterations, mu_initial, mu_min, mu_rti, regularization, line_search, "
-                        "rti_line_search, print_level)");
+                        "rti_line_search, rti_qp_iterations, print_level)");
   }
   settings_ = s;
 }
@@ -635,6 +670,21 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
     for (int k = 0; k <= m.N; ++k) dz[k] = m.nodes[k].dz;
 
     double alpha = alpha_p;
+    if (rti && settings_.rti_qp_iterations > 1) {
+      // Solve the QP of this linearisation further before moving: more interior-point
+      // iterations on the linear model (cost gradient g + H dz, constraints c + C dz,
+      // defects d + D dz), then one full step. One IP iteration alone is cut short by the
+      // fraction to the boundary whenever the active set changes (a contact switch, a
+      // push), and the plan would lag the robot.
+      m.solveQp(m.ev, dz, alpha_p, alpha_d, static_cast<int>(settings_.rti_qp_iterations),
+                settings_.regularization);
+      ocp.retract(w, dz, 1.0);
+      if (settings_.print_level > 1)
+        std::printf("      QP: last alpha primal %.3e dual %.3e\n", alpha_p, alpha_d);
+      stats_.iterations = it + 1;
+      stats_.iteration_seconds.push_back(seconds(t_it));
+      continue;
+    }
     if (line_search) {
       // Filter-type acceptance (after Waechter and Biegler): a trial point must reduce the
       // infeasibility or the barrier objective; near feasibility, where the step is a

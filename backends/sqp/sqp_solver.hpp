@@ -24,7 +24,8 @@ struct SqpSettings {
   double regularization = 1e-8;  // added to each node's Hessian
   bool line_search = true;
   bool rti_line_search = false;
-  long print_level = 0;  // 0 silent, 1 a line per iteration, 2 + line search, 3 + KKT accuracy
+  long rti_qp_iterations = 1;  // interior-point iterations on the QP of one RTI step
+  long print_level = 0;        // 0 silent, 1 a line per iteration, 2 + line search, 3 + KKT accuracy
 };
 
 class SqpSolver : public SubsystemSolver {

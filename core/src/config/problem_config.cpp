@@ -101,7 +101,7 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   const TomlTable w = top.table("weights");
   w.allowOnly({"base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
                "joint_position", "joint_velocity", "torque", "contact_force", "foot_position",
-               "terminal_scale", "joint_position_by_prefix"});
+               "terminal_scale", "joint_position_by_prefix", "stance_foot_velocity"});
   OcpWeights& W = c.weights;
   const TomlTable by_prefix = w.table("joint_position_by_prefix");
   if (const auto* t = static_cast<const toml::table*>(by_prefix.raw()))
@@ -117,6 +117,7 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   W.contact_force = w.number("contact_force", W.contact_force, 0.0);
   W.foot_position = weight3(w, "foot_position", W.foot_position);
   W.terminal_scale = w.number("terminal_scale", W.terminal_scale, 0.0);
+  W.stance_foot_velocity = w.number("stance_foot_velocity", W.stance_foot_velocity, 0.0);
 
   const TomlTable lim = top.table("limits");
   lim.allowOnly({"friction", "max_normal_force", "slip_tolerance"});

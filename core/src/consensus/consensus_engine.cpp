@@ -182,7 +182,8 @@ void ConsensusEngine::runLocal(int i) {
   ConsensusTerms& ct = p.consensusTerms();
   ct.active = subsystems_.size() > 1 || settings_.sigma > 0.0;
   ct.rho << Vec3::Constant(settings_.rho_linear), Vec3::Constant(settings_.rho_angular);
-  if (base_owners_.size() == 1) ct.rho.setZero();  // the base has a single owner  ct.sigma = settings_.sigma;
+  if (base_owners_.size() == 1) ct.rho.setZero();  // the base has a single owner
+  ct.sigma = settings_.sigma;
   ct.base_twist_target.resize(N + 1);
   for (int k = 0; k <= N; ++k) ct.base_twist_target[k] = consensus_.v[k].head<6>() - duals_[i][k];
   ct.proximal_q = w.q;
@@ -329,7 +330,22 @@ ConsensusReport ConsensusEngine::solve() {
 
 void ConsensusEngine::shift() {
   shiftTrajectory(consensus_);
-  for (auto& l : local_) shiftTrajectory(l);
+  const int N = subsystems_.front().problem->horizon();
+  // The repeated last node is not dynamically consistent with the repeated last control:
+  // each subsystem rolls its own coordinates forward over the last interval, so that one
+  // bad node does not cut the next Newton step short.
+  for (std::size_t i = 0; i < local_.size(); ++i) {
+    shiftTrajectory(local_[i]);
+    subsystems_[i].problem->rollout(local_[i], N - 1);
+  }
+  combine();
+  // The subsystems' rollouts of the base differ; they start the next iteration from the
+  // consensus base at the new node instead of a disagreement the duals never saw.
+  const RobotModel& model = subsystems_.front().problem->model();
+  for (int i : base_owners_) {
+    local_[i].q[N].head(model.nbase_q) = consensus_.q[N].head(model.nbase_q);
+    local_[i].v[N].head(model.nbase_v) = consensus_.v[N].head(model.nbase_v);
+  }
   for (auto& y : duals_) shiftVector(y);
 }
 

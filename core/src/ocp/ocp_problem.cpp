@@ -214,7 +214,8 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   const NodeReference& ref = references_[k];
   int row_count = 0;
   if (k < N) {
-    for (int c : own_contacts_) row_count += ref.stance[c] ? (k == 0 ? 5 : 9) : 3;
+    const int slip_rows = weights_.stance_foot_velocity > 0.0 ? 0 : 3;
+    for (int c : own_contacts_) row_count += ref.stance[c] ? (k == 0 ? 5 : 6 + slip_rows) : 3;
     for (int t = 0; t < nt; ++t) row_count += model_.bodies[own_joints_[t] + 1].effort < 1e19;
   }
   for (int t = 0; t < nt && k > 0; ++t) {
@@ -295,11 +296,20 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
         const Vec3 vel = frameLinearVelocity(model_, d, f);
         auto height = rows.add(p.z(), ref.foot_positions[c].z(), ref.foot_positions[c].z());
         for (int i = 0; i < n; ++i) height[i] = J_(2, dofs_[i]);
-        for (int a = 0; a < 3; ++a) {
-          auto r = rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance);
+        if (weights_.stance_foot_velocity > 0.0) {
+          Jslip_.setZero(3, nzk);
           for (int i = 0; i < n; ++i) {
-            r[i] = dvdq_(a, dofs_[i]);
-            r[n + i] = J_(a, dofs_[i]);
+            Jslip_.col(i) = dvdq_.col(dofs_[i]);
+            Jslip_.col(n + i) = J_.block<3, 1>(0, dofs_[i]);
+          }
+          addResidual(e, vel, Jslip_, VecX::Constant(3, weights_.stance_foot_velocity), 0);
+        } else {
+          for (int a = 0; a < 3; ++a) {
+            auto r = rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance);
+            for (int i = 0; i < n; ++i) {
+              r[i] = dvdq_(a, dofs_[i]);
+              r[n + i] = J_(a, dofs_[i]);
+            }
           }
         }
         addFrictionRows(lam, zf);
@@ -355,6 +365,26 @@ void OcpProblem::retract(OcpTrajectory& w, const std::vector<VecX>& dz, double a
     for (int t = 0; t < nt; ++t) w.tau[k][own_joints_[t]] += alpha * dz[k][2 * n + t];
     for (std::size_t c = 0; c < own_contacts_.size(); ++c)
       w.lambda[k].segment<3>(3 * own_contacts_[c]) += alpha * dz[k].segment<3>(2 * n + nt + 3 * c);
+  }
+}
+
+void OcpProblem::rollout(OcpTrajectory& w, int from) {
+  const int N = horizon(), nt = static_cast<int>(own_joints_.size());
+  VecX tau_own(nt);
+  const VecX none;
+  for (int k = std::max(0, from); k < N; ++k) {
+    for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
+    EulerStep& st = *steps_[k];
+    if (!st.compute(*data_[k], w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k],
+                    false))
+      return;  // leave the rest as it is: the solver will see the defect
+    const VecX dq = model_.difference(w.q[k + 1], st.qNext());
+    VecX dq_own = VecX::Zero(model_.nv);
+    for (int d : dofs_) {
+      dq_own[d] = dq[d];
+      w.v[k + 1][d] = st.vNext()[d];
+    }
+    w.q[k + 1] = model_.integrate(w.q[k + 1], dq_own);
   }
 }
 

@@ -6,9 +6,12 @@ namespace dwmpc {
 struct ConsensusSettings {
   // Defaults tuned on the quadruped trot (dwmpc study convergence, docs/benchmarks.md);
   // relative to the cost weights (base velocity 1e3), not the paper's acados scaling.
-  double rho_linear = 300.0;                // consensus weight on the base linear velocity
-  double rho_angular = 300.0;               // ... and angular velocity
-  double sigma = 10.0;                      // proximal weight towards the last iterate (states)
+  double rho_linear = 300.0;   // consensus weight on the base linear velocity
+  double rho_angular = 300.0;  // ... and angular velocity
+  // The proximal term is off by default: measured here it barely speeds the convergence
+  // study (docs/benchmarks.md), and in closed loop it breaks the real-time iteration after
+  // a receding-horizon shift (linear solve failures within 0.2 s, even for one subsystem).
+  double sigma = 0.0;                       // proximal weight towards the last iterate (states)
   double tolerance = 1e-3;                  // on ||r||_2 over the horizon
   double local_violation_tolerance = 1e-4;  // solve() also waits for feasible local iterates
   int max_iterations = 50;

@@ -89,6 +89,10 @@ class OcpProblem {
   void evaluate(const OcpTrajectory& w, OcpEvaluation& out);
   /// w <- w (+) alpha dz on the own variables (dz: one vector per node, nz(k) each).
   void retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const;
+  /// Recomputes the own state of nodes from + 1 .. N by the dynamics from node `from` on,
+  /// with the trajectory's controls (and parameters): a dynamically consistent tail after a
+  /// receding-horizon shift. Not thread-safe (per-node workspaces).
+  void rollout(OcpTrajectory& w, int from);
   /// A trajectory that holds x0 at every node with the weight shared by stance feet.
   OcpTrajectory constantTrajectory(const VecX& q, const VecX& v) const;
 
@@ -113,7 +117,7 @@ class OcpProblem {
   // per-node workspaces
   std::vector<std::unique_ptr<EulerStep>> steps_;
   std::vector<std::unique_ptr<RobotData>> data_;
-  MatX J_, Jq_, dvdq_;
+  MatX J_, Jq_, dvdq_, Jslip_;
   VecX dq_prox_;
 };
 

@@ -21,6 +21,10 @@ struct OcpWeights {
   double contact_force = 2e-2;
   Vec3 foot_position = Vec3(1e4, 1e4, 1e5);  // swing feet along their trajectories
   double terminal_scale = 1.0;               // state terms at the last node
+  /// > 0: stance feet do not slip by an L2 penalty on their velocity with this weight,
+  /// instead of the hard bound OcpLimits::slip_tolerance (the authors slacked theirs). Soft,
+  /// a landing or a push cannot make the first nodes infeasible.
+  double stance_foot_velocity = 0.0;
 };
 
 struct OcpLimits {
