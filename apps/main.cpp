@@ -10,6 +10,7 @@
 #include "sim_command.hpp"
 #include "solve_command.hpp"
 #include "study_command.hpp"
+#include "suite_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"dwmpc: distributed whole-body model predictive control for legged robots"};
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   dwmpc::app::addCompareCommand(app);
   dwmpc::app::addStudyCommand(app);
   dwmpc::app::addSimCommand(app);
+  dwmpc::app::addSuiteCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

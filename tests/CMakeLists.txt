@@ -115,3 +115,8 @@ add_test(NAME cli.split_unknown_backend
           --split ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_backend_split.toml)
 set_tests_properties(cli.split_unknown_backend PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown_backend_split.toml: subsystems.front.backend: unknown backend 'ipot'; found: .*ipopt.*searched")
+add_test(NAME cli.suite_short
+  COMMAND dwmpc suite --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
+          --baseline ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml --runs 1 --duration 0.4
+          --out ${CMAKE_CURRENT_BINARY_DIR}/suite_short)
+set_tests_properties(cli.suite_short PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*phase_plots.png")

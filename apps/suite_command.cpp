@@ -1,0 +1,141 @@
+#include "suite_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "closed_loop.hpp"
+#include "plot_script.hpp"
+
+namespace dwmpc::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SuiteArgs {
+  std::string scenario, split, baseline, out = "suite_out";
+  int runs = 100;
+  unsigned seed = 1;
+  double duration = -1;
+  bool plots = true;
+  std::vector<std::string> plugin_path;
+};
+
+struct SplitSummary {
+  std::string label, split;
+  int runs = 0, falls = 0;
+  std::vector<double> mean_velocity, velocity_error, slowest_ms, wall_ms, residual;
+};
+
+int runSuite(const SuiteArgs& a) {
+  const ScenarioConfig sc = loadScenarioConfig(a.scenario);
+  fs::create_directories(a.out);
+  std::vector<SplitSummary> splits(2);
+  splits[0].label = "distributed";
+  splits[0].split = a.split.empty() ? sc.split : a.split;
+  splits[1].label = "centralised";
+  splits[1].split = a.baseline;
+  std::ofstream runs_csv(fs::path(a.out) / "runs.csv"), ticks_csv(fs::path(a.out) / "ticks.csv");
+  runs_csv
+      << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
+         "median_residual,failed_ticks\n";
+  ticks_csv << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
+  const int total = 2 * a.runs;
+  int done = 0;
+  for (int r = 0; r < a.runs; ++r) {
+    const unsigned seed = a.seed + static_cast<unsigned>(r);
+    for (auto& s : splits) {
+      ClosedLoopOptions o;
+      o.split = s.split;
+      o.duration = a.duration;
+      o.seed = seed;
+      o.plugin_path = a.plugin_path;
+      if (r == 0) o.log_csv = (fs::path(a.out) / ("log_" + s.label + ".csv")).string();
+      const ClosedLoopResult res = runClosedLoop(sc, o);
+      ++s.runs;
+      s.falls += res.fell;
+      if (!res.fell) {
+        s.mean_velocity.push_back(res.mean_forward_velocity);
+        s.velocity_error.push_back(res.velocity_rms_error);
+      }
+      s.slowest_ms.insert(s.slowest_ms.end(), res.slowest_ms.begin(), res.slowest_ms.end());
+      s.wall_ms.insert(s.wall_ms.end(), res.wall_ms.begin(), res.wall_ms.end());
+      s.residual.insert(s.residual.end(), res.residual.begin(), res.residual.end());
+      runs_csv << s.label << ',' << seed << ',' << res.fell << ',' << res.fell_at << ','
+               << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
+               << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
+               << quantile(res.residual, 0.5) << ',' << res.failed_ticks << '\n';
+      for (std::size_t t = 0; t < res.slowest_ms.size(); ++t)
+        ticks_csv << s.label << ',' << seed << ',' << t + 1 << ',' << (t + 1) / sc.mpc_rate << ','
+                  << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
+      ++done;
+      const int width = 30, filled = width * done / total;
+      std::printf("\r[%s%s] %d/%d  seed %u %s: %s", std::string(filled, '#').c_str(),
+                  std::string(width - filled, ' ').c_str(), done, total, seed, s.label.c_str(),
+                  res.fell ? "fell" : "ok  ");
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\n");
+  runs_csv.close();
+  ticks_csv.close();
+
+  auto mean = [](const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v) m += x;
+    return v.empty() ? NAN : m / v.size();
+  };
+  std::ofstream md(fs::path(a.out) / "summary.md");
+  md << "# " << fs::path(a.scenario).filename().string() << ": " << a.runs << " seeded runs\n\n"
+     << "| MPC | split | runs without a fall | mean forward velocity [m/s] | velocity rms error [m/s] | "
+        "solve "
+        "median [ms] | solve p95 [ms] | wall median [ms] | residual median |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& s : splits) {
+    char line[600];
+    std::snprintf(line, sizeof(line), "| %s | %s | %d / %d | %.3f | %.3f | %.2f | %.2f | %.2f | %.2e |\n",
+                  s.label.c_str(), fs::path(s.split).filename().c_str(), s.runs - s.falls, s.runs,
+                  mean(s.mean_velocity), mean(s.velocity_error), quantile(s.slowest_ms, 0.5),
+                  quantile(s.slowest_ms, 0.95), quantile(s.wall_ms, 0.5), quantile(s.residual, 0.5));
+    md << line;
+    std::printf("%s", line);
+  }
+  const double ratio = quantile(splits[1].slowest_ms, 0.5) / quantile(splits[0].slowest_ms, 0.5);
+  md << "\nMedian solve time, centralised / distributed (slowest subsystem): " << ratio << "\n";
+  std::printf("median solve time centralised / distributed (slowest subsystem): %.2f\n", ratio);
+  md.close();
+  std::printf("wrote %s/summary.md, runs.csv, ticks.csv, log_distributed.csv, log_centralised.csv\n",
+              a.out.c_str());
+  if (a.plots && runPlotScript("plot_closed_loop.py", a.out))
+    std::printf("wrote %s/solve_time_histogram.png, residual_over_time.png, phase_plots.png\n",
+                a.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addSuiteCommand(CLI::App& app) {
+  auto args = std::make_shared<SuiteArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "suite",
+      "Seeded Monte Carlo of a closed-loop scenario: the scenario's (distributed) split against the "
+      "centralised MPC, summary table and PNG figures");
+  cmd->add_option("--scenario", args->scenario, "Scenario file (configs/scenarios/*.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--split", args->split, "Split of the distributed MPC (default: the scenario's)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--baseline", args->baseline, "Split of the centralised MPC")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--runs", args->runs, "Seeds per MPC")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--seed", args->seed, "First seed")->capture_default_str();
+  cmd->add_option("--duration", args->duration, "Simulated seconds per run (default: the scenario's)");
+  cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
+  cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
+  cmd->add_flag("!--no-plots", args->plots, "Skip the PNG figures");
+  cmd->callback([args] { runSuite(*args); });
+}
+
+}  // namespace dwmpc::app
