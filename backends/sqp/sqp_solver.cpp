@@ -628,7 +628,13 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
     if (!rti && std::max({stats_.violation, stats_.stationarity, stats_.complementarity}) <= 10.0 * m.mu)
       m.mu = std::max(settings_.mu_min, std::min(0.2 * m.mu, std::pow(m.mu, 1.5)));
 
-    if (!m.condense(m.ev, settings_.regularization) || !m.solveSchur(m.ev)) {
+    if (!m.condense(m.ev, settings_.regularization)) {
+      if (settings_.print_level > 0) std::printf("sqp: a node Hessian is not positive definite\n");
+      status = SolverStatus::LinearSolveFailed;
+      break;
+    }
+    if (!m.solveSchur(m.ev)) {
+      if (settings_.print_level > 0) std::printf("sqp: the Schur complement is not positive definite\n");
       status = SolverStatus::LinearSolveFailed;
       break;
     }
