@@ -212,13 +212,9 @@ TEST(ConsensusEngine, RecedingHorizonShiftMovesEveryNodeForward) {
     EXPECT_EQ(after.q[k], before.q[k + 1]);
     EXPECT_EQ(d.engine->duals()[0][k], duals[0][k + 1]);
   }
-  // The new last node's own joints follow from the dynamics over the last interval (not a
-  // copy that the repeated last control would contradict); its base is the consensus.
+  // The new last node follows from the dynamics over the last interval (not a copy that
+  // the repeated last control would contradict).
   OcpEvaluation e;
   d.problems[0]->evaluate(d.engine->localTrajectory(0), e);
-  const VecX& defect = e.nodes[N - 1].defect;
-  const int n = d.problems[0]->ndof();
-  EXPECT_LT(defect.segment(6, n - 6).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT(defect.segment(n + 6, n - 6).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_EQ(d.engine->localTrajectory(0).q[N].head<7>(), after.q[N].head<7>());
+  EXPECT_LT(e.nodes[N - 1].defect.cwiseAbs().maxCoeff(), 1e-9);
 }

@@ -339,13 +339,6 @@ void ConsensusEngine::shift() {
     subsystems_[i].problem->rollout(local_[i], N - 1);
   }
   combine();
-  // The subsystems' rollouts of the base differ; they start the next iteration from the
-  // consensus base at the new node instead of a disagreement the duals never saw.
-  const RobotModel& model = subsystems_.front().problem->model();
-  for (int i : base_owners_) {
-    local_[i].q[N].head(model.nbase_q) = consensus_.q[N].head(model.nbase_q);
-    local_[i].v[N].head(model.nbase_v) = consensus_.v[N].head(model.nbase_v);
-  }
   for (auto& y : duals_) shiftVector(y);
 }
 
