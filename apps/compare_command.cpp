@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "plot_script.hpp"
+#include "progress_bar.hpp"
 #include "solver_setup.hpp"
 
 namespace dwmpc::app {
@@ -124,9 +125,7 @@ int runCompare(const CompareArgs& a) {
   std::vector<Row> rows;
   for (const auto& c : suite.cases) {
     for (const auto& backend : c.backends) {
-      const int width = 20, filled = width * done / total;
-      std::printf("[%s%s] %d/%d  %s / %s ...\n", std::string(filled, '#').c_str(),
-                  std::string(width - filled, ' ').c_str(), done + 1, total,
+      std::printf("%s  %s / %s ...\n", progressBar(done + 1, total, 20).c_str(),
                   fs::path(c.problem).stem().c_str(), backend.c_str());
       std::fflush(stdout);
       rows.push_back(runCase(c, backend, registry));

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "plot_script.hpp"
+#include "progress_bar.hpp"
 #include "solver_setup.hpp"
 
 namespace dwmpc::app {
@@ -189,9 +190,7 @@ int runConvergence(const StudyArgs& a) {
     }
     if (res.converged_at > 0 && res.status == "max iterations") res.status = "converged";
     results.push_back(res);
-    const int width = 30, filled = width * (r + 1) / a.runs;
-    std::printf("\r[%s%s] %d/%d  last: ||r|| %.2e, %s", std::string(filled, '#').c_str(),
-                std::string(width - filled, ' ').c_str(), r + 1, a.runs,
+    std::printf("\r%s  last: ||r|| %.2e, %s", progressBar(r + 1, a.runs).c_str(),
                 res.residual.empty() ? NAN : res.residual.back(), res.status.c_str());
     std::fflush(stdout);
   }

@@ -6,6 +6,7 @@
 
 #include "closed_loop.hpp"
 #include "plot_script.hpp"
+#include "progress_bar.hpp"
 
 namespace dwmpc::app {
 
@@ -70,9 +71,7 @@ int runSuite(const SuiteArgs& a) {
         ticks_csv << s.label << ',' << seed << ',' << t + 1 << ',' << (t + 1) / sc.mpc_rate << ','
                   << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
       ++done;
-      const int width = 30, filled = width * done / total;
-      std::printf("\r[%s%s] %d/%d  seed %u %s: %s", std::string(filled, '#').c_str(),
-                  std::string(width - filled, ' ').c_str(), done, total, seed, s.label.c_str(),
+      std::printf("\r%s  seed %u %s: %s", progressBar(done, total).c_str(), seed, s.label.c_str(),
                   res.fell ? "fell" : "ok  ");
       std::fflush(stdout);
     }
