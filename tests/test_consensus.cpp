@@ -212,6 +212,15 @@ TEST(ConsensusEngine, RecedingHorizonShiftMovesEveryNodeForward) {
     EXPECT_EQ(after.q[k], before.q[k + 1]);
     EXPECT_EQ(d.engine->duals()[0][k], duals[0][k + 1]);
   }
+  // A new measurement is node 0 of every trajectory: the others' joints there are
+  // parameters of each local problem.
+  VecX q_meas = after.q[0], v_meas = after.v[0];
+  q_meas[7] += 0.05;
+  v_meas[6] += 0.1;
+  d.engine->setInitialState(q_meas, v_meas);
+  EXPECT_EQ(d.engine->trajectory().q[0], q_meas);
+  EXPECT_EQ(d.engine->localTrajectory(1).q[0], q_meas);  // hind sees the measured front joints
+  EXPECT_EQ(d.engine->localTrajectory(1).v[0], v_meas);
   // The new last node follows from the dynamics over the last interval (not a copy that
   // the repeated last control would contradict).
   OcpEvaluation e;

@@ -141,6 +141,16 @@ double ConsensusEngine::dualResidual() const {
 
 void ConsensusEngine::setInitialState(const VecX& q0, const VecX& v0) {
   for (auto& s : subsystems_) s.problem->setInitialState(q0, v0);
+  // Node 0 is the measured state for everyone: the other subsystems' joints there are
+  // parameters of each local problem and must be the measurement, not last tick's
+  // prediction of it.
+  if (consensus_.q.empty()) return;
+  consensus_.q[0] = q0;
+  consensus_.v[0] = v0;
+  for (auto& l : local_) {
+    l.q[0] = q0;
+    l.v[0] = v0;
+  }
 }
 
 void ConsensusEngine::setReferences(const std::vector<NodeReference>& references) {

@@ -67,6 +67,7 @@ class ConsensusEngine {
   /// One subsystem's own iterate (its base is its own, not the average).
   const OcpTrajectory& localTrajectory(int i) const { return local_[i]; }
 
+  /// The measured state: every local problem's x0, and node 0 of every trajectory.
   void setInitialState(const VecX& q0, const VecX& v0);
   void setReferences(const std::vector<NodeReference>& references);
 
