@@ -24,6 +24,7 @@ struct SolveArgs {
   bool json = false;
   bool rti = false;
   bool compare_centralized = false;
+  bool from_centralized = false;
 };
 
 int runCentralized(const SolveArgs& a);
@@ -80,20 +81,24 @@ int runDistributed(const SolveArgs& a) {
   for (const auto& d : config.plugin_path) registry.addSearchPath(d);
   DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
   ConsensusEngine& engine = *dist.engine;
-  engine.setTrajectory(built.initial_guess);
+
+  // The centralised solution of the same problem: the reference for the deviation, and the
+  // start of the ADMM with --from-centralized.
+  std::string central_status;
+  double central_ms = std::nan("");
+  OcpTrajectory wc = built.initial_guess;
+  if (a.compare_centralized || a.from_centralized) {
+    SolverHandle solver = makeSolver(registry, config.backend, config);
+    solver->setup(*built.ocp);
+    central_status = toString(solver->solve(wc));
+    central_ms = 1e3 * median(solver->statistics().iteration_seconds);
+  }
+  engine.setTrajectory(a.from_centralized ? wc : built.initial_guess);
   const ConsensusReport report = a.rti ? engine.iterate() : engine.solve();
   const OcpTrajectory& w = engine.trajectory();
 
-  // The centralised solution of the same problem, for the deviation.
   double dev_base = std::nan(""), dev_joint = std::nan("");
-  std::string central_status;
-  double central_ms = std::nan("");
   if (a.compare_centralized) {
-    SolverHandle solver = makeSolver(registry, config.backend, config);
-    solver->setup(*built.ocp);
-    OcpTrajectory wc = built.initial_guess;
-    central_status = toString(solver->solve(wc));
-    central_ms = 1e3 * median(solver->statistics().iteration_seconds);
     dev_base = dev_joint = 0.0;
     const RobotModel& m = *built.model;
     for (std::size_t k = 0; k < w.q.size(); ++k) {
@@ -170,6 +175,9 @@ void addSolveCommand(CLI::App& app) {
   cmd->add_option("--split", args->split,
                   "Split definition (configs/splits/*.toml): solve distributed with consensus ADMM")
       ->check(CLI::ExistingFile);
+  cmd->add_flag("--from-centralized", args->from_centralized,
+                "With --split: start the ADMM from the centralised solution (where a receding-horizon "
+                "MPC starts each tick: near a solution), not from the problem's standing guess");
   cmd->add_flag("--compare-centralized", args->compare_centralized,
                 "With --split: also solve centralised and report the deviation");
   cmd->add_flag("--rti", args->rti, "One real-time iteration (with --split: one ADMM iteration)");

@@ -14,7 +14,7 @@ echo
 ./build/apps/dwmpc solve --problem configs/problems/quadruped_trot.toml
 echo
 ./build/apps/dwmpc solve --problem configs/problems/quadruped_trot.toml \
-  --split configs/splits/quadruped_front_back.toml --compare-centralized
+  --split configs/splits/quadruped_front_back.toml --from-centralized --compare-centralized
 echo
 ./build/apps/dwmpc study convergence --problem configs/problems/quadruped_trot.toml \
   --split configs/splits/quadruped_front_back.toml --runs 20 --out out/study_fb
