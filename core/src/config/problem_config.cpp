@@ -1,28 +1,16 @@
-#include <toml++/toml.h>
-
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <filesystem>
 
+#include "toml_file.hpp"
+
 namespace dwmpc {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-toml::table parseToml(const std::string& path) {
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& src = e.source();
-    throw ConfigError(path + ":" + std::to_string(src.begin.line) + ":" + std::to_string(src.begin.column) +
-                      ": " + std::string(e.description()));
-  } catch (const std::exception& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
-}
 
 }  // namespace
 
@@ -57,16 +45,15 @@ Vec3 weight3(const TomlTable& t, const std::string& key, const Vec3& fallback) {
 }  // namespace
 
 ProblemConfig loadProblemConfig(const std::string& path) {
-  const toml::table root = parseToml(path);
+  const toml::table root = parseTomlFile(path);
   const TomlTable top(&root, path, "");
   top.allowOnly({"robot", "horizon", "gait", "command", "weights", "limits", "solver"});
   ProblemConfig c;
   c.file = path;
-  const fs::path dir = fs::path(path).parent_path();
 
   const TomlTable robot = top.table("robot");
   robot.allowOnly({"urdf", "contacts", "nominal_joints", "ground_height"});
-  c.urdf = (dir / robot.requiredString("urdf")).lexically_normal().string();
+  c.urdf = pathBeside(path, robot.requiredString("urdf"));
   c.contacts = robot.strings("contacts");
   c.nominal_joints = robot.numbers("nominal_joints");
   c.ground_height = robot.number("ground_height", 0.0);
@@ -129,8 +116,7 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   solver.allowOnly({"backend", "plugin_path", "options"});
   c.backend = solver.string("backend", "sqp");
   if (solver.has("plugin_path"))
-    for (const auto& p : solver.strings("plugin_path"))
-      c.plugin_path.push_back((dir / p).lexically_normal().string());
+    for (const auto& p : solver.strings("plugin_path")) c.plugin_path.push_back(pathBeside(path, p));
   c.solver_options = solverOptionsFrom(solver.table("options"));
   return c;
 }
@@ -179,7 +165,7 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
 namespace dwmpc {
 
 SuiteConfig loadSuiteConfig(const std::string& path) {
-  const toml::table root = parseToml(path);
+  const toml::table root = parseTomlFile(path);
   const TomlTable top(&root, path, "");
   top.allowOnly({"suite", "case"});
   SuiteConfig s;
@@ -189,7 +175,6 @@ SuiteConfig loadSuiteConfig(const std::string& path) {
   s.name = suite.string("name", fs::path(path).stem().string());
   const toml::array* cases = root["case"].as_array();
   if (!cases || cases->empty()) throw ConfigError(path + ": case: expected at least one [[case]] table");
-  const fs::path dir = fs::path(path).parent_path();
   for (std::size_t i = 0; i < cases->size(); ++i) {
     const toml::table* t = (*cases)[i].as_table();
     const std::string where = "case[" + std::to_string(i) + "]";
@@ -198,7 +183,7 @@ SuiteConfig loadSuiteConfig(const std::string& path) {
     c.allowOnly({"problem", "nodes", "backends", "options"});
     SuiteCase sc;
     sc.suite_file = path;
-    sc.problem = (dir / c.requiredString("problem")).lexically_normal().string();
+    sc.problem = pathBeside(path, c.requiredString("problem"));
     sc.nodes = static_cast<int>(c.integer("nodes", 0, 1, 10000));
     sc.backends = c.strings("backends");
     if (sc.backends.empty()) throw ConfigError(c.where("backends") + ": expected at least one backend");

@@ -1,27 +1,18 @@
-#include <toml++/toml.h>
-
 #include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <filesystem>
 
+#include "toml_file.hpp"
+
 namespace dwmpc {
 
 ScenarioConfig loadScenarioConfig(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(path + ":" + std::to_string(e.source().begin.line) + ": " +
-                      std::string(e.description()));
-  } catch (const std::exception& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
+  const toml::table root = parseTomlFile(path);
   const TomlTable top(&root, path, "");
   top.allowOnly({"scenario", "low_level", "pushes"});
   ScenarioConfig c;
   c.file = path;
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  auto resolve = [&](const std::string& p) { return (dir / p).lexically_normal().string(); };
+  auto resolve = [&](const std::string& p) { return pathBeside(path, p); };
   const TomlTable s = top.table("scenario");
   s.allowOnly(
       {"problem", "split", "mjcf", "duration", "mpc_rate", "startup_iterations", "iterations_per_tick"});

@@ -1,10 +1,10 @@
-#include <toml++/toml.h>
-
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/split_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <map>
+
+#include "toml_file.hpp"
 
 namespace dwmpc {
 
@@ -13,15 +13,7 @@ const std::string kPrefixMarker = "\x01prefix:";  // joint_prefixes entries unti
 }
 
 SplitConfig loadSplitConfig(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(path + ":" + std::to_string(e.source().begin.line) + ": " +
-                      std::string(e.description()));
-  } catch (const std::exception& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
+  const toml::table root = parseTomlFile(path);
   const TomlTable top(&root, path, "");
   top.allowOnly({"subsystems", "consensus"});
   const toml::table* subs = root["subsystems"].as_table();

@@ -1,13 +1,30 @@
-#include <toml++/toml.h>
-
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/util/strings.hpp>
+#include <filesystem>
+
+#include "toml_file.hpp"
 
 namespace dwmpc {
 
 namespace {
 const toml::table* tbl(const void* p) { return static_cast<const toml::table*>(p); }
 }  // namespace
+
+toml::table parseTomlFile(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    throw ConfigError(path + ":" + std::to_string(src.begin.line) + ":" + std::to_string(src.begin.column) +
+                      ": " + std::string(e.description()));
+  } catch (const std::exception& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+}
+
+std::string pathBeside(const std::string& file, const std::string& relative) {
+  return (std::filesystem::path(file).parent_path() / relative).lexically_normal().string();
+}
 
 TomlTable::TomlTable(const void* table, std::string file, std::string path)
     : table_(table), file_(std::move(file)), path_(std::move(path)) {}
