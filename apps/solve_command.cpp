@@ -141,9 +141,7 @@ int runDistributed(const SolveArgs& a) {
     std::printf("\n\n  iter   ||r||_2      max local viol   slowest [ms]   wall [ms]\n");
     for (std::size_t i = 0; i < report.history.size(); ++i) {
       const ConsensusIteration& r = report.history[i];
-      double viol = 0.0;
-      for (double v : r.subsystem_violation) viol = std::max(viol, v);
-      std::printf("  %4zu   %.4e   %.3e        %9.3f   %9.3f\n", i + 1, r.residual, viol,
+      std::printf("  %4zu   %.4e   %.3e        %9.3f   %9.3f\n", i + 1, r.residual, r.worstViolation(),
                   1e3 * r.slowest_seconds, 1e3 * r.wall_seconds);
     }
     std::printf("\nstatus       %s after %d iterations\n", toString(report.status), report.iterations);

@@ -172,9 +172,8 @@ int runConvergence(const StudyArgs& a) {
         res.status = "failed: " + rep.failure;
         break;
       }
-      double viol = 0.0;
-      for (double v : rec.subsystem_violation) viol = std::max(viol, v);
-      if (res.converged_at < 0 && rec.residual < tol && viol <= viol_tol) res.converged_at = it + 1;
+      if (res.converged_at < 0 && rec.residual < tol && rec.worstViolation() <= viol_tol)
+        res.converged_at = it + 1;
     }
     if (!isFailure(sc)) {
       const OcpTrajectory& w = engine.trajectory();

@@ -104,11 +104,7 @@ ConsensusEngine::~ConsensusEngine() = default;
 
 void ConsensusEngine::setTrajectory(const OcpTrajectory& w, bool keep_duals) {
   consensus_ = w;
-  const int N = subsystems_.front().problem->horizon();
-  // Accelerations (the others' parameters) consistent with the velocities.
-  consensus_.a.resize(N);
-  for (int k = 0; k < N; ++k)
-    consensus_.a[k] = (consensus_.v[k + 1] - consensus_.v[k]) / subsystems_.front().problem->dt()[k];
+  accelerationsFromVelocities();
   for (auto& l : local_) l = consensus_;
   last_good_ = local_;
   if (!keep_duals) resetDuals();
@@ -127,16 +123,6 @@ void ConsensusEngine::setDuals(const std::vector<std::vector<Vec6>>& duals) {
   if (duals.size() != duals_.size() || duals.front().size() != duals_.front().size())
     throw std::invalid_argument("ConsensusEngine::setDuals: expected one dual per subsystem and node");
   duals_ = duals;
-}
-
-double ConsensusEngine::dualResidual() const {
-  const int N = subsystems_.front().problem->horizon();
-  const Vec6 rho =
-      (Vec6() << Vec3::Constant(settings_.rho_linear), Vec3::Constant(settings_.rho_angular)).finished();
-  double change = 0.0;
-  for (int k = 1; k <= N; ++k)
-    change += rho.cwiseProduct(consensus_.v[k].head<6>() - previous_twist_[k]).squaredNorm();
-  return std::sqrt(change * base_owners_.size());
 }
 
 void ConsensusEngine::setInitialState(const VecX& q0, const VecX& v0) {
@@ -253,6 +239,15 @@ void ConsensusEngine::combine() {
       for (std::size_t c = 0; c < contact_owner_.size(); ++c)
         consensus_.lambda[k].segment<3>(3 * c) = local_[contact_owner_[c]].lambda[k].segment<3>(3 * c);
   }
+  accelerationsFromVelocities();
+}
+
+void ConsensusEngine::accelerationsFromVelocities() {
+  // The others' accelerations are parameters of each local problem: consistent with the
+  // velocities of the consensus.
+  const OcpProblem& p0 = *subsystems_.front().problem;
+  const int N = p0.horizon();
+  consensus_.a.resize(N);
   for (int k = 0; k < N; ++k) consensus_.a[k] = (consensus_.v[k + 1] - consensus_.v[k]) / p0.dt()[k];
 }
 
@@ -296,17 +291,11 @@ ConsensusReport ConsensusEngine::iterate() {
     // Keep the last good iterate everywhere: a half-updated consensus would mix iterates.
     local_ = last_good_;
     report.status = ConsensusStatus::SubsystemFailed;
-  } else {
-    previous_twist_.resize(consensus_.v.size());
-    for (std::size_t k = 0; k < consensus_.v.size(); ++k) previous_twist_[k] = consensus_.v[k].head<6>();
-    combine();
-    report.status = ConsensusStatus::IterationTaken;
-  }
-  if (report.status == ConsensusStatus::SubsystemFailed) {
     rec.residual = std::nan("");
   } else {
+    combine();
+    report.status = ConsensusStatus::IterationTaken;
     rec.residual = updateDuals();
-    if (subsystems_.front().problem->model().nbase_v == 6) rec.dual_residual = dualResidual();
   }
   rec.wall_seconds = secondsSince(t0);
   report.history.push_back(rec);
@@ -327,9 +316,7 @@ ConsensusReport ConsensusEngine::solve() {
       return total;
     }
     const ConsensusIteration& rec = total.history.back();
-    double violation = 0.0;
-    for (double v : rec.subsystem_violation) violation = std::max(violation, v);
-    if (rec.residual < settings_.tolerance && violation <= settings_.local_violation_tolerance) {
+    if (rec.residual < settings_.tolerance && rec.worstViolation() <= settings_.local_violation_tolerance) {
       total.status = ConsensusStatus::Converged;
       return total;
     }
@@ -339,7 +326,6 @@ ConsensusReport ConsensusEngine::solve() {
 }
 
 void ConsensusEngine::shift() {
-  shiftTrajectory(consensus_);
   const int N = subsystems_.front().problem->horizon();
   // The repeated last node is not dynamically consistent with the repeated last control:
   // each subsystem rolls its own coordinates forward over the last interval, so that one
@@ -348,7 +334,7 @@ void ConsensusEngine::shift() {
     shiftTrajectory(local_[i]);
     subsystems_[i].problem->rollout(local_[i], N - 1);
   }
-  combine();
+  combine();  // the consensus follows from the shifted local iterates
   for (auto& y : duals_) shiftVector(y);
 }
 

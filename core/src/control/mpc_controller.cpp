@@ -1,4 +1,3 @@
-#include <chrono>
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/control/mpc_controller.hpp>
@@ -100,8 +99,7 @@ MpcTick MpcController::update(double t, const VecX& q, const VecX& v) {
     tick.wall_seconds += rec.wall_seconds;
     tick.residual = rec.residual;
     tick.status = r.status;
-    tick.violation = 0.0;
-    for (double v : rec.subsystem_violation) tick.violation = std::max(tick.violation, v);
+    tick.violation = rec.worstViolation();
     if (r.status == ConsensusStatus::SubsystemFailed) {
       tick.failure = r.failure;
       break;

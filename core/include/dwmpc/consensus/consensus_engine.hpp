@@ -16,6 +16,7 @@
 // A subsystem whose solver fails (failure status, exception, NaN) is reported by name;
 // the engine then keeps the last good iterate of every subsystem.
 
+#include <algorithm>
 #include <dwmpc/consensus/consensus_settings.hpp>
 #include <dwmpc/consensus/worker_pool.hpp>
 #include <dwmpc/solver/subsystem_solver.hpp>
@@ -35,13 +36,18 @@ const char* toString(ConsensusStatus status);
 
 /// One ADMM iteration's record.
 struct ConsensusIteration {
-  double residual = 0.0;       // ||r||_2 over subsystems and nodes
-  double dual_residual = 0.0;  // rho ||vbar^{n+1} - vbar^n||_2, times sqrt(subsystems)
-  double wall_seconds = 0.0;   // the whole iteration: parallel solves, exchange, duals
+  double residual = 0.0;      // ||r||_2 over subsystems and nodes
+  double wall_seconds = 0.0;  // the whole iteration: parallel solves, exchange, duals
   double slowest_seconds = 0.0;
   std::vector<double> subsystem_seconds;
   std::vector<double> subsystem_violation;  // after the local step
   std::vector<SolverStatus> subsystem_status;
+  /// The largest local constraint violation.
+  double worstViolation() const {
+    double worst = 0.0;
+    for (double v : subsystem_violation) worst = std::max(worst, v);
+    return worst;
+  }
 };
 
 struct ConsensusReport {
@@ -91,7 +97,7 @@ class ConsensusEngine {
   void runLocal(int i);
   void combine();
   double updateDuals();
-  double dualResidual() const;
+  void accelerationsFromVelocities();
 
   std::vector<ConsensusSubsystem> subsystems_;
   ConsensusSettings settings_;
