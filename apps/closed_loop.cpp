@@ -13,15 +13,6 @@
 
 namespace dwmpc::app {
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(pos);
-  if (i + 1 >= v.size()) return v.back();
-  return v[i] + (pos - i) * (v[i + 1] - v[i]);
-}
-
 namespace {
 
 /// Seeded pushes: one per interval at a random time within it, uniform magnitude in
@@ -66,8 +57,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
 
   const VecX q_nom = built.ocp->initialConfiguration();
   const VecX joints_nom = q_nom.tail(model.nj);
-  MotionCommand command = config.command;
-  if (!config.base_height_given) command.base_height = q_nom[2];
+  const MotionCommand& command = built.command;
   MpcController mpc(model, *dist.engine, config.gait, command, joints_nom,
                     referenceStartAt(model, built.contacts, q_nom), config.dt, sc.iterations_per_tick);
   Simulator sim(model, sc.mjcf, config.contacts);

@@ -30,7 +30,4 @@ struct ClosedLoopResult {
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& scenario, const ClosedLoopOptions& options);
 
-/// q-th quantile (0..1) of values, linear interpolation; NaN when empty.
-double quantile(std::vector<double> values, double q);
-
 }  // namespace dwmpc::app

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "closed_loop.hpp"
+#include "solver_setup.hpp"
 
 namespace dwmpc::app {
 

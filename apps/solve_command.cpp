@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/ocp/trajectory_deviation.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
 #include <memory>
@@ -99,13 +100,9 @@ int runDistributed(const SolveArgs& a) {
 
   double dev_base = std::nan(""), dev_joint = std::nan("");
   if (a.compare_centralized) {
-    dev_base = dev_joint = 0.0;
-    const RobotModel& m = *built.model;
-    for (std::size_t k = 0; k < w.q.size(); ++k) {
-      if (m.nbase_v == 6) dev_base = std::max(dev_base, (w.q[k].head<3>() - wc.q[k].head<3>()).norm());
-      if (m.nj > 0)
-        dev_joint = std::max(dev_joint, (w.q[k].tail(m.nj) - wc.q[k].tail(m.nj)).cwiseAbs().maxCoeff());
-    }
+    const TrajectoryDeviation d = maxDeviation(*built.model, w, wc);
+    dev_base = d.base_position;
+    dev_joint = d.joints;
   }
   std::vector<double> slowest, wall;
   for (const auto& r : report.history) {

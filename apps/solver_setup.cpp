@@ -1,6 +1,7 @@
 #include "solver_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <dwmpc/config/toml_reader.hpp>
 
 namespace dwmpc::app {
@@ -22,11 +23,15 @@ SolverHandle makeSolver(const SolverRegistry& registry, const std::string& backe
   return solver;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  const double pos = q * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  if (i + 1 >= v.size()) return v.back();
+  return v[i] + (pos - i) * (v[i + 1] - v[i]);
 }
+
+double median(const std::vector<double>& values) { return values.empty() ? 0.0 : quantile(values, 0.5); }
 
 }  // namespace dwmpc::app

@@ -1,6 +1,6 @@
 #pragma once
-// What `dwmpc solve` and `dwmpc compare` share: making a configured backend for a problem
-// file, and the median of per-iteration times.
+// What the commands share: making a configured backend for a problem file, and the
+// statistics of recorded times (median, quantiles).
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
 
@@ -13,6 +13,9 @@ SolverHandle makeSolver(const SolverRegistry& registry, const std::string& backe
                         const ProblemConfig& config, const SolverOptions* extra = nullptr,
                         const std::string& extra_where = "");
 
-double median(std::vector<double> values);
+/// q-th quantile (0..1) of values, linear interpolation; NaN when empty.
+double quantile(std::vector<double> values, double q);
+/// The 0.5 quantile; 0 when empty (a solve that failed before its first iteration).
+double median(const std::vector<double>& values);
 
 }  // namespace dwmpc::app

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/ocp/trajectory_deviation.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
 #include <filesystem>
 #include <fstream>
@@ -176,14 +177,9 @@ int runConvergence(const StudyArgs& a) {
         res.converged_at = it + 1;
     }
     if (!isFailure(sc)) {
-      const OcpTrajectory& w = engine.trajectory();
-      res.base_dev = res.joint_dev = 0.0;
-      for (std::size_t k = 0; k < w.q.size(); ++k) {
-        if (m.nbase_v == 6)
-          res.base_dev = std::max(res.base_dev, (w.q[k].head<3>() - wc.q[k].head<3>()).norm());
-        res.joint_dev =
-            std::max(res.joint_dev, (w.q[k].tail(m.nj) - wc.q[k].tail(m.nj)).cwiseAbs().maxCoeff());
-      }
+      const TrajectoryDeviation d = maxDeviation(m, engine.trajectory(), wc);
+      res.base_dev = d.base_position;
+      res.joint_dev = d.joints;
     } else {
       res.status += " (centralised reference " + std::string(toString(sc)) + ")";
     }

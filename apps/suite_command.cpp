@@ -7,6 +7,7 @@
 #include "closed_loop.hpp"
 #include "plot_script.hpp"
 #include "progress_bar.hpp"
+#include "solver_setup.hpp"
 
 namespace dwmpc::app {
 

@@ -17,6 +17,7 @@ add_library(dwmpc_core SHARED
   src/ocp/gait.cpp
   src/ocp/flat_nlp.cpp
   src/ocp/tangent_nlp.cpp
+  src/ocp/trajectory_deviation.cpp
   src/solver/subsystem_solver.cpp
   src/solver/solver_registry.cpp
   src/config/toml_reader.cpp

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/consensus/worker_pool.hpp>
+#include <dwmpc/ocp/trajectory_deviation.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
 #include <limits>
 #include <set>
@@ -36,15 +37,6 @@ struct Case {
   BuiltProblem built;
   SplitConfig split;
 };
-
-void maxDeviation(const RobotModel& m, const OcpTrajectory& a, const OcpTrajectory& b, double& base,
-                  double& joints) {
-  base = joints = 0.0;
-  for (std::size_t k = 0; k < a.q.size(); ++k) {
-    base = std::max(base, (a.q[k].head<3>() - b.q[k].head<3>()).norm());
-    joints = std::max(joints, (a.q[k].tail(m.nj) - b.q[k].tail(m.nj)).cwiseAbs().maxCoeff());
-  }
-}
 
 /// A backend that misbehaves in a chosen way after a number of good steps.
 class FaultySolver : public SubsystemSolver {
@@ -114,10 +106,9 @@ TEST(ConsensusEngine, OneSubsystemIsTheCentralisedRtiStep) {
     const ConsensusReport r = engine.iterate();
     ASSERT_EQ(r.status, ConsensusStatus::IterationTaken);
     EXPECT_EQ(r.history.front().residual, 0.0);  // nobody to disagree with
-    double base, joints;
-    maxDeviation(*s.built.model, engine.trajectory(), w_direct, base, joints);
-    EXPECT_LT(base, 1e-12);
-    EXPECT_LT(joints, 1e-12);
+    const TrajectoryDeviation dev = maxDeviation(*s.built.model, engine.trajectory(), w_direct);
+    EXPECT_LT(dev.base_position, 1e-12);
+    EXPECT_LT(dev.joints, 1e-12);
   }
 }
 
@@ -133,10 +124,9 @@ TEST(ConsensusEngine, FrontBackConvergesNearTheCentralisedSolution) {
   // The fixed point of the decomposition is not exactly the centralised optimum (the
   // subsystems do not see how the base affects each other's costs); at the nominal state
   // it stays within the bounds.
-  double base, joints;
-  maxDeviation(*s.built.model, d.engine->trajectory(), central, base, joints);
-  EXPECT_LT(base, 5e-3);
-  EXPECT_LT(joints, 0.02);
+  const TrajectoryDeviation dev = maxDeviation(*s.built.model, d.engine->trajectory(), central);
+  EXPECT_LT(dev.base_position, 5e-3);
+  EXPECT_LT(dev.joints, 0.02);
   // Every local iterate is dynamically consistent with the consensus it was given.
   for (const auto& rec : r.history.back().subsystem_violation) EXPECT_LT(rec, 1e-4);
 }
@@ -154,10 +144,9 @@ TEST(ConsensusEngine, BackendsCanBeMixed) {
   const ConsensusReport r = d.engine->solve();
   EXPECT_EQ(r.status, ConsensusStatus::Converged)
       << r.iterations << " iterations, residual " << r.history.back().residual;
-  double base, joints;
-  maxDeviation(*s.built.model, d.engine->trajectory(), central, base, joints);
-  EXPECT_LT(base, 5e-3);
-  EXPECT_LT(joints, 0.02);
+  const TrajectoryDeviation dev = maxDeviation(*s.built.model, d.engine->trajectory(), central);
+  EXPECT_LT(dev.base_position, 5e-3);
+  EXPECT_LT(dev.joints, 0.02);
 }
 
 TEST(ConsensusEngine, AFailingSubsystemIsNamedAndTheLastGoodIterateKept) {
@@ -185,12 +174,13 @@ TEST(ConsensusEngine, AFailingSubsystemIsNamedAndTheLastGoodIterateKept) {
     if (fault == FaultySolver::Fault::Status) {
       EXPECT_NE(r.failure.find("linear solve failed"), std::string::npos);
     }
-    double base, joints;
-    maxDeviation(*s.built.model, engine.trajectory(), before, base, joints);
-    EXPECT_EQ(base, 0.0);
-    EXPECT_EQ(joints, 0.0);
-    maxDeviation(*s.built.model, engine.localTrajectory(0), front_before, base, joints);
-    EXPECT_EQ(base + joints, 0.0) << "the good subsystem's step is rolled back too";
+    const TrajectoryDeviation kept = maxDeviation(*s.built.model, engine.trajectory(), before);
+    EXPECT_EQ(kept.base_position, 0.0);
+    EXPECT_EQ(kept.joints, 0.0);
+    const TrajectoryDeviation rolled_back =
+        maxDeviation(*s.built.model, engine.localTrajectory(0), front_before);
+    EXPECT_EQ(rolled_back.base_position + rolled_back.joints, 0.0)
+        << "the good subsystem's step is rolled back too";
     for (const auto& v : engine.trajectory().v) EXPECT_TRUE(v.allFinite());
   }
 }

@@ -140,8 +140,9 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
                       std::to_string(c.nominal_joints.size()));
   const VecX joints = Eigen::Map<const VecX>(c.nominal_joints.data(), model.nj);
   const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);
-  MotionCommand cmd = c.command;
-  if (!c.base_height_given) cmd.base_height = q0[2];
+  b.command = c.command;
+  if (!c.base_height_given) b.command.base_height = q0[2];
+  const MotionCommand& cmd = b.command;
   OcpWeights weights = c.weights;
   if (!c.joint_position_by_prefix.empty()) {
     weights.joint_position_per_joint = VecX::Constant(model.nj, weights.joint_position);

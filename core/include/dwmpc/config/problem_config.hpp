@@ -48,6 +48,7 @@ struct BuiltProblem {
   std::vector<int> contacts;
   std::unique_ptr<OcpProblem> ocp;
   OcpTrajectory initial_guess;
+  MotionCommand command;  // the file's, with the standing height when it gives none
 };
 BuiltProblem buildProblem(const ProblemConfig& config);
 
