@@ -157,6 +157,8 @@ class OcpTnlp : public Ipopt::TNLP {
   }
 
   const OcpTrajectory& result() const { return nlp_.trajectory(); }
+  Index variables() const { return nlp_.variables(); }
+  Index constraints() const { return nlp_.constraints(); }
 
  private:
   TangentNlp nlp_;
@@ -246,10 +248,8 @@ SolverStatus IpoptSolver::run(OcpTrajectory& w, long max_iterations) {
   {
     // Warm: the last run's multipliers, a small barrier and small pushes off the bounds, so
     // that a run near the solution (an RTI step, a consensus iteration) starts near it.
-    Index n, m, nj, nh;
-    Ipopt::TNLP::IndexStyleEnum style;
-    nlp->get_nlp_info(n, m, nj, nh, style);
-    const bool warm = impl_->warm_start && impl_->have_warm && impl_->warm.valid(n, m);
+    const bool warm =
+        impl_->warm_start && impl_->have_warm && impl_->warm.valid(nlp->variables(), nlp->constraints());
     o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
     o.SetNumericValue("mu_init", warm ? impl_->warm_mu : 0.1);
     for (const char* push :
