@@ -17,7 +17,7 @@ std::vector<int> range(int n) {
   return r;
 }
 
-VecX weights3(const Vec3& w, double scale = 1.0) { return scale * w; }
+Vec3 weights3(const Vec3& w, double scale = 1.0) { return scale * w; }
 
 /// Writes constraint rows lower <= c <= upper straight into a node's evaluation; the
 /// number of rows is known in advance, so nothing is allocated once sizes settle.
@@ -124,7 +124,8 @@ void OcpProblem::setInitialState(const VecX& q0, const VecX& v0) {
   v0_ = v0;
 }
 
-void OcpProblem::addResidual(NodeEvaluation& e, const VecX& r, const MatX& J, const VecX& W, int offset) {
+void OcpProblem::addResidual(NodeEvaluation& e, const Vec3& r, const Eigen::Ref<const MatX>& J, const Vec3& W,
+                             int offset) {
   const int m = static_cast<int>(r.size()), w = static_cast<int>(J.cols());
   for (int i = 0; i < m; ++i) {
     if (W[i] == 0.0) continue;
@@ -198,7 +199,7 @@ void OcpProblem::addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation
     }
     if (nbase_ > 0) {
       const Vec3 r = dq_prox_.segment<3>(3);
-      addResidual(e, r, rightJacobianInverseSO3(r), VecX::Constant(3, ct.sigma), 3);
+      addResidual(e, r, rightJacobianInverseSO3(r), Vec3::Constant(ct.sigma), 3);
     }
   }
 }
@@ -302,7 +303,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
             Jslip_.col(i) = dvdq_.col(dofs_[i]);
             Jslip_.col(n + i) = J_.block<3, 1>(0, dofs_[i]);
           }
-          addResidual(e, vel, Jslip_, VecX::Constant(3, weights_.stance_foot_velocity), 0);
+          addResidual(e, vel, Jslip_, Vec3::Constant(weights_.stance_foot_velocity), 0);
         } else {
           for (int a = 0; a < 3; ++a) {
             auto r = rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance);

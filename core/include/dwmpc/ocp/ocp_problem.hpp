@@ -101,7 +101,9 @@ class OcpProblem {
   void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
   void addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   /// cost += 1/2 r^T diag(W) r with dr/dz = J on the columns [offset, offset + J.cols()).
-  static void addResidual(NodeEvaluation& e, const VecX& r, const MatX& J, const VecX& W, int offset);
+  /// Every residual is a 3-vector: fixed sizes keep the evaluation free of allocations.
+  static void addResidual(NodeEvaluation& e, const Vec3& r, const Eigen::Ref<const MatX>& J, const Vec3& W,
+                          int offset);
 
   const RobotModel& model_;
   std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_;
