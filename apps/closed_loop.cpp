@@ -50,9 +50,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   SplitConfig split = loadSplitConfig(res.split);
   resolveSplit(split, model, config.contacts);
   for (const auto& s : split.subsystems) res.subsystems.push_back(s.name);
-  SolverRegistry registry;
-  for (const auto& d : o.plugin_path) registry.addSearchPath(d);
-  for (const auto& d : config.plugin_path) registry.addSearchPath(d);
+  const SolverRegistry registry = makeRegistry(o.plugin_path, config);
   DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
 
   const VecX q_nom = built.ocp->initialConfiguration();
@@ -102,7 +100,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     const double t = i * h;
     sim.state(q, v);
     const bool is_tick = i % steps_per_tick == 0;
-    if (is_tick && i > 0) {  // the first plan was made before the clock ran
+    const bool solved = is_tick && i > 0;  // the first plan was made before the clock ran
+    if (solved) {
       tick = mpc.update(t, q, v);
       res.slowest_ms.push_back(1e3 * tick.slowest_seconds);
       res.wall_ms.push_back(1e3 * tick.wall_seconds);
@@ -124,11 +123,10 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       for (int j = 0; j < model.nj; ++j) log << ',' << tau[j];
       for (bool c : sim.footContacts()) log << ',' << c;
       log << ',' << push.x() << ',' << push.y() << ',' << push.z() << ',' << is_tick << ','
-          << (is_tick && i > 0 ? res.slowest_ms.back() : NAN) << ','
-          << (is_tick && i > 0 ? res.wall_ms.back() : NAN) << ','
-          << (is_tick && i > 0 ? res.residual.back() : NAN) << ','
-          << (is_tick && i > 0 ? (tick.failure.empty() ? std::string(toString(tick.status)) : tick.failure)
-                               : std::string())
+          << (solved ? res.slowest_ms.back() : NAN) << ',' << (solved ? res.wall_ms.back() : NAN) << ','
+          << (solved ? res.residual.back() : NAN) << ','
+          << (solved ? (tick.failure.empty() ? std::string(toString(tick.status)) : tick.failure)
+                     : std::string())
           << '\n';
     }
     sim.step();

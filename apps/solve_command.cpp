@@ -36,9 +36,7 @@ int runSolve(const SolveArgs& a) { return a.split.empty() ? runCentralized(a) : 
 int runCentralized(const SolveArgs& a) {
   const ProblemConfig config = loadProblemConfig(a.problem);
   BuiltProblem built = buildProblem(config);
-  SolverRegistry registry;
-  for (const auto& d : a.plugin_path) registry.addSearchPath(d);
-  for (const auto& d : config.plugin_path) registry.addSearchPath(d);
+  const SolverRegistry registry = makeRegistry(a.plugin_path, config);
   const std::string backend = a.backend.empty() ? config.backend : a.backend;
   SolverHandle solver = makeSolver(registry, backend, config);
   solver->setup(*built.ocp);
@@ -77,9 +75,7 @@ int runDistributed(const SolveArgs& a) {
   BuiltProblem built = buildProblem(config);
   SplitConfig split = loadSplitConfig(a.split);
   resolveSplit(split, *built.model, config.contacts);
-  SolverRegistry registry;
-  for (const auto& d : a.plugin_path) registry.addSearchPath(d);
-  for (const auto& d : config.plugin_path) registry.addSearchPath(d);
+  const SolverRegistry registry = makeRegistry(a.plugin_path, config);
   DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
   ConsensusEngine& engine = *dist.engine;
 

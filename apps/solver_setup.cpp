@@ -23,6 +23,13 @@ SolverHandle makeSolver(const SolverRegistry& registry, const std::string& backe
   return solver;
 }
 
+SolverRegistry makeRegistry(const std::vector<std::string>& plugin_path, const ProblemConfig& config) {
+  SolverRegistry registry;
+  for (const auto& d : plugin_path) registry.addSearchPath(d);
+  for (const auto& d : config.plugin_path) registry.addSearchPath(d);
+  return registry;
+}
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());

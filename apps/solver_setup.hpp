@@ -13,6 +13,9 @@ SolverHandle makeSolver(const SolverRegistry& registry, const std::string& backe
                         const ProblemConfig& config, const SolverOptions* extra = nullptr,
                         const std::string& extra_where = "");
 
+/// The registry searching the command line's plugin directories, then the problem's.
+SolverRegistry makeRegistry(const std::vector<std::string>& plugin_path, const ProblemConfig& config);
+
 /// q-th quantile (0..1) of values, linear interpolation; NaN when empty.
 double quantile(std::vector<double> values, double q);
 /// The 0.5 quantile; 0 when empty (a solve that failed before its first iteration).

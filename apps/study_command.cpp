@@ -108,9 +108,7 @@ int runConvergence(const StudyArgs& a) {
   const RobotModel& m = *built.model;
   SplitConfig split = loadSplitConfig(a.split);
   resolveSplit(split, m, config.contacts);
-  SolverRegistry registry;
-  for (const auto& d : a.plugin_path) registry.addSearchPath(d);
-  for (const auto& d : config.plugin_path) registry.addSearchPath(d);
+  const SolverRegistry registry = makeRegistry(a.plugin_path, config);
 
   // The nominal centralised solution: the warm starts are perturbations of it.
   SolverHandle central = makeSolver(registry, config.backend, config);
