@@ -49,6 +49,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   res.split = o.split.empty() ? sc.split : o.split;
   SplitConfig split = loadSplitConfig(res.split);
   resolveSplit(split, model, config.contacts);
+  applyScenarioConsensus(sc, split.consensus);
   for (const auto& s : split.subsystems) res.subsystems.push_back(s.name);
   const SolverRegistry registry = makeRegistry(o.plugin_path, config);
   DistributedProblem dist = makeDistributed(*built.ocp, split, registry);

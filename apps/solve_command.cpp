@@ -118,6 +118,9 @@ int runDistributed(const SolveArgs& a) {
     std::printf(", \"residual_history\": [");
     for (std::size_t i = 0; i < report.history.size(); ++i)
       std::printf("%s%.4e", i ? ", " : "", report.history[i].residual);
+    std::printf("], \"force_residual_history\": [");
+    for (std::size_t i = 0; i < report.history.size(); ++i)
+      std::printf("%s%.4e", i ? ", " : "", report.history[i].force_residual);
     std::printf("]");
     if (a.compare_centralized)
       std::printf(
@@ -131,11 +134,11 @@ int runDistributed(const SolveArgs& a) {
     for (std::size_t i = 0; i < split.subsystems.size(); ++i)
       std::printf(" %s (%s, nx %d, nu %d)", split.subsystems[i].name.c_str(),
                   split.subsystems[i].backend.c_str(), dist.problems[i]->nx(), dist.problems[i]->nu());
-    std::printf("\n\n  iter   ||r||_2      max local viol   slowest [ms]   wall [ms]\n");
+    std::printf("\n\n  iter   ||r||_2      ||r_force|| [N]   max local viol   slowest [ms]   wall [ms]\n");
     for (std::size_t i = 0; i < report.history.size(); ++i) {
       const ConsensusIteration& r = report.history[i];
-      std::printf("  %4zu   %.4e   %.3e        %9.3f   %9.3f\n", i + 1, r.residual, r.worstViolation(),
-                  1e3 * r.slowest_seconds, 1e3 * r.wall_seconds);
+      std::printf("  %4zu   %.4e   %.4e        %.3e        %9.3f   %9.3f\n", i + 1, r.residual,
+                  r.force_residual, r.worstViolation(), 1e3 * r.slowest_seconds, 1e3 * r.wall_seconds);
     }
     std::printf("\nstatus       %s after %d iterations\n", toString(report.status), report.iterations);
     if (!report.failed_subsystem.empty()) std::printf("failed       %s\n", report.failure.c_str());

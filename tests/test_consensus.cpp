@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/consensus/worker_pool.hpp>
+#include <dwmpc/control/mpc_controller.hpp>
 #include <dwmpc/ocp/trajectory_deviation.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
 #include <limits>
@@ -121,11 +124,11 @@ TEST(ConsensusEngine, FrontBackConvergesNearTheCentralisedSolution) {
   const ConsensusReport r = d.engine->solve();
   ASSERT_EQ(r.status, ConsensusStatus::Converged) << r.iterations << " iterations";
   EXPECT_LT(r.history.back().residual, 1e-3);
-  // The fixed point of the decomposition is not exactly the centralised optimum (the
-  // subsystems do not see how the base affects each other's costs); at the nominal state
-  // it stays within the bounds.
+  // With shared contact forces and shared costs the local costs add up to the centralised
+  // one; what remains is the coupling through the parameters (the others' joints in the
+  // base rows): measured 1.0 mm and 0.014 rad.
   const TrajectoryDeviation dev = maxDeviation(*s.built.model, d.engine->trajectory(), central);
-  EXPECT_LT(dev.base_position, 5e-3);
+  EXPECT_LT(dev.base_position, 2e-3);
   EXPECT_LT(dev.joints, 0.02);
   // Every local iterate is dynamically consistent with the consensus it was given.
   for (const auto& rec : r.history.back().subsystem_violation) EXPECT_LT(rec, 1e-4);
@@ -216,4 +219,39 @@ TEST(ConsensusEngine, RecedingHorizonShiftMovesEveryNodeForward) {
   OcpEvaluation e;
   d.problems[0]->evaluate(d.engine->localTrajectory(0), e);
   EXPECT_LT(e.nodes[N - 1].defect.cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(ConsensusEngine, RecedingHorizonMpcOnItsOwnPredictionStaysBounded) {
+  // The shipped closed-loop scenario on a perfect plant: every tick measures the plan's own
+  // prediction. One ADMM iteration per tick must neither fail nor run away (with a strong
+  // consensus pull it did within 1 s), and the robot must speed up towards the command.
+  const ScenarioConfig sc = loadScenarioConfig(configPath("scenarios/quadruped_trot_push.toml"));
+  const ProblemConfig config = loadProblemConfig(sc.problem);
+  BuiltProblem built = buildProblem(config);
+  const RobotModel& model = *built.model;
+  SplitConfig split = loadSplitConfig(sc.split);
+  resolveSplit(split, model, config.contacts);
+  applyScenarioConsensus(sc, split.consensus);
+  SolverRegistry registry;
+  DistributedProblem d = makeDistributed(*built.ocp, split, registry);
+  const VecX q_nom = built.ocp->initialConfiguration();
+  MpcController mpc(model, *d.engine, config.gait, built.command, q_nom.tail(model.nj),
+                    referenceStartAt(model, built.contacts, q_nom), config.dt);
+  OcpTrajectory first = built.initial_guess;
+  sqp::SqpSolver central;
+  central.setup(*built.ocp);
+  ASSERT_EQ(central.solve(first), SolverStatus::Converged);
+  mpc.start(q_nom, VecX::Zero(model.nv), first, sc.startup_iterations);
+  const double period = 1.0 / sc.mpc_rate;
+  const int nodes_per_tick = static_cast<int>(std::round(period / config.dt.front()));
+  double worst = 0.0, vx = 0.0;
+  for (int i = 1; i <= 40; ++i) {
+    const VecX q = d.engine->trajectory().q[nodes_per_tick], v = d.engine->trajectory().v[nodes_per_tick];
+    const MpcTick tick = mpc.update(i * period, q, v);
+    ASSERT_NE(tick.status, ConsensusStatus::SubsystemFailed) << "tick " << i << ": " << tick.failure;
+    worst = std::max(worst, tick.residual);
+    vx = v[0];
+  }
+  EXPECT_LT(worst, 2.0);
+  EXPECT_GT(vx, 0.2);
 }

@@ -156,6 +156,60 @@ TEST(OcpProblem, ConsensusTermsMatchFiniteDifferences) {
   EXPECT_GT(with.nodes[1].cost, plain.nodes[1].cost);
 }
 
+TEST(OcpProblem, SharedContactForcesMatchFiniteDifferences) {
+  Scenario s;
+  // The front pair with copies of the hind feet's forces, their consensus and shares.
+  OcpProblem front(s.model, s.feet, s.model.jointsWithPrefix({"FL_", "FR_"}), {0, 1}, {0.01, 0.02, 0.02}, {},
+                   {}, true, {2, 3});
+  EXPECT_EQ(front.nu(), 6 + 3 * 4);
+  EXPECT_EQ(front.forceContacts(), (std::vector<int>{0, 1, 2, 3}));
+  std::mt19937 rng(45);
+  OcpTrajectory w;
+  s.prepare(front, w, rng);
+  checkDerivatives(front, w);
+  ConsensusTerms& ct = front.consensusTerms();
+  ct.active = true;
+  ct.rho.setConstant(50.0);
+  ct.rho_force = 0.3;
+  ct.base_share = 0.5;
+  ct.force_share = {0.5, 0.5, 0.25, 0.25};
+  for (int k = 0; k <= front.horizon(); ++k) {
+    ct.base_twist_target.push_back(test::randomVector(rng, 6));
+    if (k < front.horizon()) ct.force_target.push_back(test::randomVector(rng, 12, 40.0));
+  }
+  checkDerivatives(front, w);
+  // A copy gets the friction pyramid when its foot stands and zero rows when it swings,
+  // nothing of the foot's kinematics: node 0 has stance {true, true, false, true}.
+  OcpEvaluation with_copies;
+  front.evaluate(w, with_copies);
+  OcpProblem alone(s.model, s.feet, s.model.jointsWithPrefix({"FL_", "FR_"}), {0, 1}, {0.01, 0.02, 0.02});
+  OcpTrajectory w2;
+  std::mt19937 rng2(45);
+  s.prepare(alone, w2, rng2);
+  OcpEvaluation without;
+  alone.evaluate(w2, without);
+  EXPECT_EQ(with_copies.nodes[0].c.size() - without.nodes[0].c.size(), 3 + 5);
+  // Moving a copy moves the base: the copied forces act on it.
+  std::vector<VecX> dz;
+  for (int k = 0; k <= front.horizon(); ++k) dz.push_back(VecX::Zero(front.nz(k)));
+  dz[0][2 * front.ndof() + 6 + 3 * 2 + 2] = 1.0;  // RL_foot's fz copy at node 0
+  OcpTrajectory pushed = w;
+  front.retract(pushed, dz, 10.0);
+  EXPECT_DOUBLE_EQ(pushed.lambda[0][3 * 2 + 2], w.lambda[0][3 * 2 + 2] + 10.0);
+  OcpEvaluation after;
+  front.evaluate(pushed, after);
+  EXPECT_GT(
+      (after.nodes[0].defect.segment(front.ndof(), 6) - with_copies.nodes[0].defect.segment(front.ndof(), 6))
+          .norm(),
+      1e-3);
+  // Copies act through the base: a subsystem without it cannot hold any.
+  EXPECT_THROW(
+      OcpProblem(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, {0.01}, {}, {}, false, {0}),
+      std::invalid_argument);
+  EXPECT_THROW(OcpProblem(s.model, s.feet, s.model.jointsWithPrefix({"FL_"}), {0}, {0.01}, {}, {}, true, {0}),
+               std::invalid_argument);
+}
+
 TEST(OcpProblem, SubsystemWithTheBaseAsParameterMatchesFiniteDifferences) {
   Scenario s;
   OcpProblem arm(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, {0.01, 0.02}, {}, {}, false);

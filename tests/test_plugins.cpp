@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <dwmpc/ocp/gait.hpp>
+#include <dwmpc/plugin.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
 
 #include "test_helpers.hpp"
@@ -84,7 +85,11 @@ TEST(Plugins, NotAPluginHasAMissingSymbol) {
 TEST(Plugins, AbiMismatchIsRefused) {
   const std::string path = kTestPlugins + "/libdwmpc_backend_bad_abi.so";
   const std::string msg = errorOf([&] { SolverRegistry().load(path); });
-  EXPECT_NE(msg.find(path + ": plugin ABI version 42, this dwmpc expects 1"), std::string::npos) << msg;
+  // bad_abi.cpp reports the SDK's version + 41.
+  const std::string expected = path + ": plugin ABI version " +
+                               std::to_string(DWMPC_PLUGIN_ABI_VERSION + 41) + ", this dwmpc expects " +
+                               std::to_string(DWMPC_PLUGIN_ABI_VERSION);
+  EXPECT_NE(msg.find(expected), std::string::npos) << msg;
 }
 
 TEST(Plugins, ThrowingSetupNamesTheFileAndSolveBecomesAStatus) {

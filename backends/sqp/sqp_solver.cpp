@@ -575,6 +575,30 @@ void SqpSolver::resetWarmStart() {
   impl_->theta_max = -1.0;
 }
 
+void SqpSolver::shiftWarmStart(int nodes) {
+  if (!impl_ || !impl_->ocp || !impl_->warm) return;
+  Impl& m = *impl_;
+  // Slacks, bound duals and equality multipliers move with their nodes; the last control
+  // node repeats like the trajectory does, and node N (state only) keeps its own. Where a
+  // node's rows change with the new references, partition() starts its slacks afresh.
+  std::vector<VecX> segment(m.N + 1);
+  for (int k = 0; k <= m.N; ++k) segment[k] = m.nu.segment(m.nodes[k].offset, m.nodes[k].m);
+  for (int shift = 0; shift < nodes; ++shift) {
+    for (int k = 0; k + 1 < m.N; ++k) {
+      Impl::Node& to = m.nodes[k];
+      const Impl::Node& from = m.nodes[k + 1];
+      to.eq = from.eq;
+      to.in = from.in;
+      to.s = from.s;
+      to.zl = from.zl;
+      to.zu = from.zu;
+      // Node 0 also carries the initial-state rows: its multipliers keep their size.
+      if (segment[k + 1].size() == segment[k].size()) segment[k] = segment[k + 1];
+    }
+  }
+  for (int k = 0; k <= m.N; ++k) m.nu.segment(m.nodes[k].offset, m.nodes[k].m) = segment[k];
+}
+
 SolverStatus SqpSolver::rtiStep(OcpTrajectory& w) {
   if (!impl_->warm) impl_->mu = settings_.mu_rti;
   return iterate(w, 1, settings_.rti_line_search, true);

@@ -38,6 +38,7 @@ class SqpSolver : public SubsystemSolver {
   SolverStatus rtiStep(OcpTrajectory& w) override;
   SolverStatus solve(OcpTrajectory& w) override;
   void resetWarmStart() override;
+  void shiftWarmStart(int nodes) override;
   const SolverStatistics& statistics() const override { return stats_; }
   const SqpSettings& settings() const { return settings_; }
 

@@ -1,12 +1,20 @@
+#include <algorithm>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
 
 namespace dwmpc {
 
-std::unique_ptr<OcpProblem> makeLocalProblem(const OcpProblem& whole, const SubsystemSpec& spec) {
+std::unique_ptr<OcpProblem> makeLocalProblem(const OcpProblem& whole, const SubsystemSpec& spec,
+                                             bool share_contact_forces) {
+  std::vector<int> shared;
+  if (share_contact_forces && spec.owns_base)
+    for (int c = 0; c < static_cast<int>(whole.contactFrames().size()); ++c)
+      if (std::find(spec.contact_indices.begin(), spec.contact_indices.end(), c) ==
+          spec.contact_indices.end())
+        shared.push_back(c);
   auto p = std::make_unique<OcpProblem>(whole.model(), whole.contactFrames(), spec.joint_indices,
                                         spec.contact_indices, whole.dt(), whole.weights(), whole.limits(),
-                                        spec.owns_base);
+                                        spec.owns_base, shared);
   if (!whole.references().empty()) p->setReferences(whole.references());
   p->setInitialState(whole.initialConfiguration(), whole.initialVelocity());
   return p;
@@ -17,7 +25,7 @@ DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& s
   DistributedProblem d;
   std::vector<ConsensusSubsystem> subsystems;
   for (const SubsystemSpec& spec : split.subsystems) {
-    d.problems.push_back(makeLocalProblem(whole, spec));
+    d.problems.push_back(makeLocalProblem(whole, spec, split.consensus.share_contact_forces));
     SolverHandle solver;
     try {
       solver = registry.create(spec.backend);

@@ -2,6 +2,7 @@
 #include <dwmpc/config/toml_reader.hpp>
 #include <filesystem>
 
+#include "consensus_table.hpp"
 #include "toml_file.hpp"
 
 namespace dwmpc {
@@ -9,7 +10,7 @@ namespace dwmpc {
 ScenarioConfig loadScenarioConfig(const std::string& path) {
   const toml::table root = parseTomlFile(path);
   const TomlTable top(&root, path, "");
-  top.allowOnly({"scenario", "low_level", "pushes"});
+  top.allowOnly({"scenario", "low_level", "pushes", "consensus"});
   ScenarioConfig c;
   c.file = path;
   auto resolve = [&](const std::string& p) { return pathBeside(path, p); };
@@ -39,7 +40,14 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   c.pushes.start = p.number("start", c.pushes.start, 0.0);
   if (c.pushes.duration > c.pushes.interval)
     throw ConfigError(p.where("duration") + ": a push lasts longer than the interval between pushes");
+  ConsensusSettings check;  // the MPC's consensus overrides, validated now, applied later
+  readConsensusTable(top.table("consensus"), check);
   return c;
+}
+
+void applyScenarioConsensus(const ScenarioConfig& scenario, ConsensusSettings& settings) {
+  const toml::table root = parseTomlFile(scenario.file);
+  readConsensusTable(TomlTable(&root, scenario.file, "").table("consensus"), settings);
 }
 
 }  // namespace dwmpc

@@ -4,12 +4,39 @@
 #include <dwmpc/util/strings.hpp>
 #include <map>
 
+#include "consensus_table.hpp"
 #include "toml_file.hpp"
 
 namespace dwmpc {
 
 namespace {
 const std::string kPrefixMarker = "\x01prefix:";  // joint_prefixes entries until resolved
+}
+
+void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
+  c.allowOnly({"rho", "rho_linear", "rho_angular", "sigma", "tolerance", "local_violation_tolerance",
+               "max_iterations", "local", "parallel", "pin_threads", "share_contact_forces", "rho_force",
+               "share_costs", "force_tolerance"});
+  const double rho = c.number("rho", cs.rho_linear, 0.0);
+  cs.rho_linear = c.number("rho_linear", rho, 0.0);
+  cs.rho_angular = c.number("rho_angular", rho, 0.0);
+  cs.sigma = c.number("sigma", cs.sigma, 0.0);
+  cs.share_contact_forces = c.boolean("share_contact_forces", cs.share_contact_forces);
+  cs.rho_force = c.number("rho_force", cs.rho_force, 0.0);
+  cs.share_costs = c.boolean("share_costs", cs.share_costs);
+  cs.force_tolerance = c.number("force_tolerance", cs.force_tolerance, 0.0);
+  cs.tolerance = c.number("tolerance", cs.tolerance, 0.0);
+  cs.local_violation_tolerance = c.number("local_violation_tolerance", cs.local_violation_tolerance, 0.0);
+  cs.max_iterations = static_cast<int>(c.integer("max_iterations", cs.max_iterations, 1, 100000));
+  const std::string local = c.string("local", cs.local_solve ? "solve" : "newton_step");
+  if (local != "newton_step" && local != "solve")
+    throw ConfigError(c.where("local") +
+                      ": expected \"newton_step\" (one Newton step per iteration, the "
+                      "paper's scheme) or \"solve\" (solve each local problem), got \"" +
+                      local + "\"");
+  cs.local_solve = local == "solve";
+  cs.parallel = c.boolean("parallel", cs.parallel);
+  cs.pin_threads = c.boolean("pin_threads", cs.pin_threads);
 }
 
 SplitConfig loadSplitConfig(const std::string& path) {
@@ -41,26 +68,7 @@ SplitConfig loadSplitConfig(const std::string& path) {
   for (const auto& s : split.subsystems) any_base = any_base || s.owns_base;
   if (!any_base)
     throw ConfigError(path + ": no subsystem has owns_base = true; one must carry the floating base");
-  const TomlTable c = top.table("consensus");
-  c.allowOnly({"rho", "rho_linear", "rho_angular", "sigma", "tolerance", "local_violation_tolerance",
-               "max_iterations", "local", "parallel", "pin_threads"});
-  ConsensusSettings& cs = split.consensus;
-  const double rho = c.number("rho", cs.rho_linear, 0.0);
-  cs.rho_linear = c.number("rho_linear", rho, 0.0);
-  cs.rho_angular = c.number("rho_angular", rho, 0.0);
-  cs.sigma = c.number("sigma", cs.sigma, 0.0);
-  cs.tolerance = c.number("tolerance", cs.tolerance, 0.0);
-  cs.local_violation_tolerance = c.number("local_violation_tolerance", cs.local_violation_tolerance, 0.0);
-  cs.max_iterations = static_cast<int>(c.integer("max_iterations", cs.max_iterations, 1, 100000));
-  const std::string local = c.string("local", "newton_step");
-  if (local != "newton_step" && local != "solve")
-    throw ConfigError(c.where("local") +
-                      ": expected \"newton_step\" (one Newton step per iteration, the "
-                      "paper's scheme) or \"solve\" (solve each local problem), got \"" +
-                      local + "\"");
-  cs.local_solve = local == "solve";
-  cs.parallel = c.boolean("parallel", cs.parallel);
-  cs.pin_threads = c.boolean("pin_threads", cs.pin_threads);
+  readConsensusTable(top.table("consensus"), split.consensus);
   return split;
 }
 

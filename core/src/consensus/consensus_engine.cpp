@@ -82,6 +82,8 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
         throw std::invalid_argument("ConsensusEngine: a contact is in two subsystems");
       contact_owner_[c] = static_cast<int>(i);
     }
+    contact_copies_.resize(contact_owner_.size());
+    for (int c : s.problem->forceContacts()) contact_copies_[c].push_back(static_cast<int>(i));
     workers_.push_back(std::make_unique<Worker>());
     if (s.problem->ownsBase() || model.nbase_v == 0) base_owners_.push_back(static_cast<int>(i));
   }
@@ -98,6 +100,7 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
   local_.resize(n);
   last_good_.resize(n);
   duals_.assign(n, std::vector<Vec6>(first.horizon() + 1, Vec6::Zero()));
+  force_duals_.assign(n, std::vector<VecX>(first.horizon(), VecX::Zero(3 * contact_owner_.size())));
 }
 
 ConsensusEngine::~ConsensusEngine() = default;
@@ -112,6 +115,8 @@ void ConsensusEngine::setTrajectory(const OcpTrajectory& w, bool keep_duals) {
 
 void ConsensusEngine::resetDuals() {
   for (auto& y : duals_)
+    for (auto& yk : y) yk.setZero();
+  for (auto& y : force_duals_)
     for (auto& yk : y) yk.setZero();
 }
 
@@ -172,7 +177,7 @@ void ConsensusEngine::runLocal(int i) {
     }
     if (k < N)
       for (std::size_t c = 0; c < contact_owner_.size(); ++c)
-        if (contact_owner_[c] != i) w.lambda[k].segment<3>(3 * c) = consensus_.lambda[k].segment<3>(3 * c);
+        if (!hasCopy(c, i)) w.lambda[k].segment<3>(3 * c) = consensus_.lambda[k].segment<3>(3 * c);
   }
   // Consensus and proximal terms.
   ConsensusTerms& ct = p.consensusTerms();
@@ -184,6 +189,15 @@ void ConsensusEngine::runLocal(int i) {
   for (int k = 0; k <= N; ++k) ct.base_twist_target[k] = consensus_.v[k].head<6>() - duals_[i][k];
   ct.proximal_q = w.q;
   ct.proximal_v = w.v;
+  // Shared forces: every copy towards the average of the copies; shared costs split.
+  ct.rho_force = settings_.rho_force;
+  ct.force_target.resize(N);
+  for (int k = 0; k < N; ++k) ct.force_target[k] = consensus_.lambda[k] - force_duals_[i][k];
+  const bool share = settings_.share_costs && ct.active;
+  ct.base_share = share && p.ownsBase() ? 1.0 / base_owners_.size() : 1.0;
+  ct.force_share.resize(contact_copies_.size());
+  for (std::size_t c = 0; c < contact_copies_.size(); ++c)
+    ct.force_share[c] = share ? 1.0 / contact_copies_[c].size() : 1.0;
 
   wk.failure.clear();
   try {
@@ -194,6 +208,9 @@ void ConsensusEngine::runLocal(int i) {
     else if (!finite(w)) {
       wk.status = SolverStatus::NumericalError;
       wk.failure = "the solver returned a non-finite iterate";
+    } else if (!p.updateAccelerations(w)) {
+      wk.status = SolverStatus::NumericalError;
+      wk.failure = "the dynamics are undefined at the new iterate";
     }
   } catch (const std::exception& e) {
     wk.status = SolverStatus::NumericalError;
@@ -227,19 +244,30 @@ void ConsensusEngine::combine() {
       consensus_.q[k].head<3>() = p;
       consensus_.q[k].segment<4>(3) = quat.normalized();
       consensus_.v[k].head<6>() = twist;
+      if (k < N) {
+        Vec6 acc = Vec6::Zero();
+        for (int i : base_owners_) acc += wi * local_[i].a[k].head<6>();
+        consensus_.a[k].head<6>() = acc;
+      }
     }
     for (int j = 0; j < model.nj; ++j) {
       const Body& b = model.bodies[j + 1];
       const OcpTrajectory& owner = local_[joint_owner_[j]];
       consensus_.q[k][b.idx_q] = owner.q[k][b.idx_q];
       consensus_.v[k][b.idx_v] = owner.v[k][b.idx_v];
-      if (k < N) consensus_.tau[k][j] = owner.tau[k][j];
+      if (k < N) {
+        consensus_.tau[k][j] = owner.tau[k][j];
+        consensus_.a[k][b.idx_v] = owner.a[k][b.idx_v];
+      }
     }
-    if (k < N)
-      for (std::size_t c = 0; c < contact_owner_.size(); ++c)
-        consensus_.lambda[k].segment<3>(3 * c) = local_[contact_owner_[c]].lambda[k].segment<3>(3 * c);
+    if (k < N) {
+      for (std::size_t c = 0; c < contact_copies_.size(); ++c) {
+        Vec3 f = Vec3::Zero();
+        for (int i : contact_copies_[c]) f += local_[i].lambda[k].segment<3>(3 * c);
+        consensus_.lambda[k].segment<3>(3 * c) = f / static_cast<double>(contact_copies_[c].size());
+      }
+    }
   }
-  accelerationsFromVelocities();
 }
 
 void ConsensusEngine::accelerationsFromVelocities() {
@@ -249,6 +277,27 @@ void ConsensusEngine::accelerationsFromVelocities() {
   const int N = p0.horizon();
   consensus_.a.resize(N);
   for (int k = 0; k < N; ++k) consensus_.a[k] = (consensus_.v[k + 1] - consensus_.v[k]) / p0.dt()[k];
+}
+
+double ConsensusEngine::updateForceDuals() {
+  const int N = subsystems_.front().problem->horizon();
+  double sum = 0.0;
+  for (std::size_t c = 0; c < contact_copies_.size(); ++c) {
+    if (contact_copies_[c].size() < 2) continue;
+    for (int i : contact_copies_[c]) {
+      for (int k = 0; k < N; ++k) {
+        const Vec3 r = local_[i].lambda[k].segment<3>(3 * c) - consensus_.lambda[k].segment<3>(3 * c);
+        force_duals_[i][k].segment<3>(3 * c) += r;
+        sum += r.squaredNorm();
+      }
+    }
+  }
+  return std::sqrt(sum);
+}
+
+bool ConsensusEngine::hasCopy(std::size_t contact, int subsystem) const {
+  const auto& copies = contact_copies_[contact];
+  return std::find(copies.begin(), copies.end(), subsystem) != copies.end();
 }
 
 double ConsensusEngine::updateDuals() {
@@ -296,6 +345,7 @@ ConsensusReport ConsensusEngine::iterate() {
     combine();
     report.status = ConsensusStatus::IterationTaken;
     rec.residual = updateDuals();
+    rec.force_residual = updateForceDuals();
   }
   rec.wall_seconds = secondsSince(t0);
   report.history.push_back(rec);
@@ -316,7 +366,9 @@ ConsensusReport ConsensusEngine::solve() {
       return total;
     }
     const ConsensusIteration& rec = total.history.back();
-    if (rec.residual < settings_.tolerance && rec.worstViolation() <= settings_.local_violation_tolerance) {
+    const bool forces_agree = settings_.rho_force == 0.0 || rec.force_residual < settings_.force_tolerance;
+    if (rec.residual < settings_.tolerance && forces_agree &&
+        rec.worstViolation() <= settings_.local_violation_tolerance) {
       total.status = ConsensusStatus::Converged;
       return total;
     }
@@ -333,9 +385,11 @@ void ConsensusEngine::shift() {
   for (std::size_t i = 0; i < local_.size(); ++i) {
     shiftTrajectory(local_[i]);
     subsystems_[i].problem->rollout(local_[i], N - 1);
+    subsystems_[i].solver->shiftWarmStart(1);
   }
   combine();  // the consensus follows from the shifted local iterates
   for (auto& y : duals_) shiftVector(y);
+  for (auto& y : force_duals_) shiftVector(y);
 }
 
 }  // namespace dwmpc

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
@@ -63,11 +64,12 @@ bool OcpEvaluation::ok() const {
 
 OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
                        std::vector<int> own_contacts, std::vector<double> dt, OcpWeights weights,
-                       OcpLimits limits, bool own_base)
+                       OcpLimits limits, bool own_base, std::vector<int> shared_contacts)
     : model_(model),
       contact_frames_(std::move(contact_frames)),
       own_joints_(std::move(own_joints)),
       own_contacts_(std::move(own_contacts)),
+      shared_contacts_(std::move(shared_contacts)),
       dt_(std::move(dt)),
       weights_(weights),
       limits_(limits) {
@@ -77,6 +79,13 @@ OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames,
   if (weights_.joint_position_per_joint.size() && weights_.joint_position_per_joint.size() != model.nj)
     throw std::invalid_argument("OcpProblem: joint_position_per_joint needs one weight per joint");
   nbase_ = own_base ? model.nbase_v : 0;
+  for (int c : shared_contacts_)
+    if (std::find(own_contacts_.begin(), own_contacts_.end(), c) != own_contacts_.end())
+      throw std::invalid_argument("OcpProblem: a contact is both own and shared");
+  if (!shared_contacts_.empty() && nbase_ == 0)
+    throw std::invalid_argument("OcpProblem: shared contact forces act on the base; this subsystem has none");
+  force_contacts_ = own_contacts_;
+  force_contacts_.insert(force_contacts_.end(), shared_contacts_.begin(), shared_contacts_.end());
   for (int k = 0; k < nbase_; ++k) dofs_.push_back(k);
   own_joint_slot_.assign(model.nj, -1);
   for (std::size_t t = 0; t < own_joints_.size(); ++t) {
@@ -89,7 +98,7 @@ OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames,
     data_.push_back(std::make_unique<RobotData>(model));
     if (k < N)
       steps_.push_back(
-          std::make_unique<EulerStep>(model, contact_frames_, own_joints_, own_contacts_, own_base));
+          std::make_unique<EulerStep>(model, contact_frames_, own_joints_, force_contacts_, own_base));
   }
   J_ = MatX::Zero(6, model.nv);
   Jq_ = MatX::Zero(3, ndof_);
@@ -152,14 +161,16 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
   const int n = ndof_;
   const OcpWeights& W = weights_;
   if (nbase_ > 0) {
+    // Subsystems that share the base share its cost (ConsensusTerms::base_share).
+    const double bs = scale * consensus_.base_share;
     const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-    addResidual(e, q.head<3>() - ref.base_position, Mat3::Identity(), weights3(W.base_position, scale), 0);
+    addResidual(e, q.head<3>() - ref.base_position, Mat3::Identity(), weights3(W.base_position, bs), 0);
     const Vec3 r_ori = logSO3(ref.base_orientation.normalized().toRotationMatrix().transpose() * R);
-    addResidual(e, r_ori, rightJacobianInverseSO3(r_ori), weights3(W.base_orientation, scale), 3);
+    addResidual(e, r_ori, rightJacobianInverseSO3(r_ori), weights3(W.base_orientation, bs), 3);
     addResidual(e, v.head<3>() - ref.base_linear_velocity, Mat3::Identity(),
-                weights3(W.base_linear_velocity, scale), n);
+                weights3(W.base_linear_velocity, bs), n);
     addResidual(e, v.segment<3>(3) - ref.base_angular_velocity, Mat3::Identity(),
-                weights3(W.base_angular_velocity, scale), n + 3);
+                weights3(W.base_angular_velocity, bs), n + 3);
   }
   for (std::size_t t = 0; t < own_joints_.size(); ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
@@ -204,6 +215,22 @@ void OcpProblem::addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation
   }
 }
 
+void OcpProblem::addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+  const ConsensusTerms& ct = consensus_;
+  const int zl = 2 * ndof_ + static_cast<int>(own_joints_.size());
+  const bool consensus = ct.active && ct.rho_force > 0.0 && !ct.force_target.empty();
+  for (std::size_t cc = 0; cc < force_contacts_.size(); ++cc) {
+    const int c = force_contacts_[cc];
+    const double share = ct.force_share.empty() ? 1.0 : ct.force_share[c];
+    for (int a = 0; a < 3; ++a) {
+      const int zi = zl + 3 * static_cast<int>(cc) + a;
+      const double lam = w.lambda[k][3 * c + a];
+      addScalarResidual(e, lam, share * weights_.contact_force, zi);
+      if (consensus) addScalarResidual(e, lam - ct.force_target.at(k)[3 * c + a], ct.rho_force, zi);
+    }
+  }
+}
+
 void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) {
   const int N = horizon(), n = ndof_, nzk = nz(k);
   const int nt = static_cast<int>(own_joints_.size());
@@ -217,6 +244,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   if (k < N) {
     const int slip_rows = weights_.stance_foot_velocity > 0.0 ? 0 : 3;
     for (int c : own_contacts_) row_count += ref.stance[c] ? (k == 0 ? 5 : 6 + slip_rows) : 3;
+    for (int c : shared_contacts_) row_count += ref.stance[c] ? 5 : 3;
     for (int t = 0; t < nt; ++t) row_count += model_.bodies[own_joints_[t] + 1].effort < 1e19;
   }
   for (int t = 0; t < nt && k > 0; ++t) {
@@ -274,10 +302,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     // Control regularisation.
     const int zt = 2 * n, zl = 2 * n + nt;
     for (int t = 0; t < nt; ++t) addScalarResidual(e, w.tau[k][own_joints_[t]], weights_.torque, zt + t);
-    for (std::size_t c = 0; c < own_contacts_.size(); ++c)
-      for (int a = 0; a < 3; ++a)
-        addScalarResidual(e, w.lambda[k][3 * own_contacts_[c] + a], weights_.contact_force,
-                          zl + 3 * static_cast<int>(c) + a);
+    addForceCosts(k, w, e);
 
     // Contacts: stance feet stay at their height, do not slip, push inside the friction
     // pyramid; swing feet carry no force.
@@ -317,6 +342,16 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
       } else {
         for (int a = 0; a < 3; ++a) rows.add(lam[a], 0.0, 0.0)[zf + a] = 1.0;
       }
+    }
+    // Shared contacts: their owner keeps the feet in place; here only the forces' pyramid.
+    for (std::size_t cc = 0; cc < shared_contacts_.size(); ++cc) {
+      const int c = shared_contacts_[cc];
+      const int zf = zl + 3 * static_cast<int>(own_contacts_.size() + cc);
+      const Vec3 lam = w.lambda[k].segment<3>(3 * c);
+      if (ref.stance[c])
+        addFrictionRows(lam, zf);
+      else
+        for (int a = 0; a < 3; ++a) rows.add(lam[a], 0.0, 0.0)[zf + a] = 1.0;
     }
     for (int t = 0; t < nt; ++t) {
       const double e_lim = model_.bodies[own_joints_[t] + 1].effort;
@@ -364,8 +399,8 @@ void OcpProblem::retract(OcpTrajectory& w, const std::vector<VecX>& dz, double a
     w.q[k] = model_.integrate(w.q[k], dq_full);
     if (k == N) break;
     for (int t = 0; t < nt; ++t) w.tau[k][own_joints_[t]] += alpha * dz[k][2 * n + t];
-    for (std::size_t c = 0; c < own_contacts_.size(); ++c)
-      w.lambda[k].segment<3>(3 * own_contacts_[c]) += alpha * dz[k].segment<3>(2 * n + nt + 3 * c);
+    for (std::size_t c = 0; c < force_contacts_.size(); ++c)
+      w.lambda[k].segment<3>(3 * force_contacts_[c]) += alpha * dz[k].segment<3>(2 * n + nt + 3 * c);
   }
 }
 
@@ -387,6 +422,22 @@ void OcpProblem::rollout(OcpTrajectory& w, int from) {
     }
     w.q[k + 1] = model_.integrate(w.q[k + 1], dq_own);
   }
+}
+
+bool OcpProblem::updateAccelerations(OcpTrajectory& w) {
+  const int N = horizon(), nt = static_cast<int>(own_joints_.size());
+  VecX tau_own(nt);
+  const VecX none;
+  if (static_cast<int>(w.a.size()) != N) w.a.assign(N, VecX::Zero(model_.nv));
+  for (int k = 0; k < N; ++k) {
+    for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
+    EulerStep& st = *steps_[k];
+    if (!st.compute(*data_[k], w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k],
+                    false))
+      return false;
+    for (int d : dofs_) w.a[k][d] = st.acceleration()[d];
+  }
+  return true;
 }
 
 OcpTrajectory OcpProblem::constantTrajectory(const VecX& q, const VecX& v) const {

@@ -14,7 +14,7 @@
 #endif
 
 // Must match DWMPC_PLUGIN_ABI_VERSION in plugins/include/dwmpc/plugin.hpp.
-#define DWMPC_REGISTRY_ABI_VERSION 1
+#define DWMPC_REGISTRY_ABI_VERSION 2
 
 namespace dwmpc {
 

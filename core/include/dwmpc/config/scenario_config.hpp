@@ -3,6 +3,7 @@
 // command, weights) and split the MPC uses, the MuJoCo model, rates, the low-level joint
 // control and the random pushes. Paths are relative to the file.
 
+#include <dwmpc/consensus/consensus_settings.hpp>
 #include <string>
 
 namespace dwmpc {
@@ -27,5 +28,9 @@ struct ScenarioConfig {
 
 /// Throws ConfigError naming the file and key for anything missing, mistyped or out of range.
 ScenarioConfig loadScenarioConfig(const std::string& path);
+
+/// The scenario's [consensus] table over the split's settings: receding-horizon MPC wants
+/// other weights than solving to convergence (docs/benchmarks.md).
+void applyScenarioConsensus(const ScenarioConfig& scenario, ConsensusSettings& settings);
 
 }  // namespace dwmpc

@@ -10,6 +10,10 @@
 // Stop when ||r||_2 < tolerance (and the local problems are feasible), or at the
 // iteration limit. The centralised problem is the one-subsystem case of the same code.
 //
+// With shared contact forces (OcpProblem::sharedContacts()) every copy of a contact's
+// force is kept in consensus the same way: the consensus force is the average of the
+// copies, each copy has its scaled dual.
+//
 // A subsystem that does not own the base (OcpProblem::ownsBase(), e.g. an arm) takes the
 // consensus base motion as a parameter and has no residual of its own.
 //
@@ -36,8 +40,9 @@ const char* toString(ConsensusStatus status);
 
 /// One ADMM iteration's record.
 struct ConsensusIteration {
-  double residual = 0.0;      // ||r||_2 over subsystems and nodes
-  double wall_seconds = 0.0;  // the whole iteration: parallel solves, exchange, duals
+  double residual = 0.0;        // ||r||_2 over subsystems and nodes (base twist)
+  double force_residual = 0.0;  // the same for the shared contact forces [N]
+  double wall_seconds = 0.0;    // the whole iteration: parallel solves, exchange, duals
   double slowest_seconds = 0.0;
   std::vector<double> subsystem_seconds;
   std::vector<double> subsystem_violation;  // after the local step
@@ -97,6 +102,8 @@ class ConsensusEngine {
   void runLocal(int i);
   void combine();
   double updateDuals();
+  double updateForceDuals();
+  bool hasCopy(std::size_t contact, int subsystem) const;
   void accelerationsFromVelocities();
 
   std::vector<ConsensusSubsystem> subsystems_;
@@ -106,6 +113,8 @@ class ConsensusEngine {
   std::vector<std::vector<Vec6>> duals_;  // per subsystem, N + 1
   OcpTrajectory consensus_;
   std::vector<int> joint_owner_, contact_owner_;
+  std::vector<std::vector<int>> contact_copies_;  // per contact: subsystems with its force
+  std::vector<std::vector<VecX>> force_duals_;    // per subsystem, N: 3 per contact
   std::unique_ptr<WorkerPool> pool_;
   std::vector<Vec6> previous_twist_;
   std::vector<int> base_owners_;  // consensus base twist of the last iterate

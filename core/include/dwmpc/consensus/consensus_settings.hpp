@@ -11,8 +11,14 @@ struct ConsensusSettings {
   // The proximal term is off by default: measured here it barely speeds the convergence
   // study (docs/benchmarks.md), and in closed loop it breaks the real-time iteration after
   // a receding-horizon shift (linear solve failures within 0.2 s, even for one subsystem).
-  double sigma = 0.0;                       // proximal weight towards the last iterate (states)
+  double sigma = 0.0;  // proximal weight towards the last iterate (states)
+  // Shared contact forces (ConsensusTerms): every subsystem with the base optimises copies
+  // of all contact forces, kept in consensus like the base twist.
+  bool share_contact_forces = true;
+  double rho_force = 0.1;                   // consensus weight per force entry [1/N^2]
+  bool share_costs = true;                  // split the base cost and force regularisation among copies
   double tolerance = 1e-3;                  // on ||r||_2 over the horizon
+  double force_tolerance = 1.0;             // on ||r_lambda||_2 over the horizon [N]
   double local_violation_tolerance = 1e-4;  // solve() also waits for feasible local iterates
   int max_iterations = 50;
   bool local_solve = false;  // false: one Newton step per iteration (the paper); true: solve

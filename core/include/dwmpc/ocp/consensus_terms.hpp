@@ -7,6 +7,16 @@
 // subsystems) shifted by its scaled dual y; the second is the proximal term towards the
 // subsystem's last iterate, which the paper found necessary for stability. Both start at
 // node 1: node 0 is fixed by the measured state.
+//
+// With shared contact forces a subsystem also optimises local copies of the other
+// subsystems' contact forces (they act on its base), and every copy, the owner's too, is
+// pulled towards the average of the copies in the same way:
+//
+//   sum_k 1/2 rho_force ||lambda_k - (lambda_bar_k - y_lambda,k)||^2      (k = 0 .. N-1)
+//
+// The shares split the terms that several subsystems carry (the base tracking cost, the
+// force regularisation) so that the local costs add up to the centralised cost: the
+// consensus fixed point is then the centralised optimum up to the parameters' coupling.
 
 #include <dwmpc/model/spatial.hpp>
 #include <vector>
@@ -19,6 +29,10 @@ struct ConsensusTerms {
   double sigma = 0.0;                        // per state entry (tangent space)
   std::vector<Vec6> base_twist_target;       // N + 1 entries: vbar_k - y_k
   std::vector<VecX> proximal_q, proximal_v;  // N + 1 full states; empty: no proximal term
+  double rho_force = 0.0;                    // per force entry [1/N^2]
+  std::vector<VecX> force_target;            // N entries, 3 per contact frame: lambda_bar - y
+  double base_share = 1.0;                   // of the base tracking cost
+  std::vector<double> force_share;           // per contact frame, of the force regularisation
 };
 
 }  // namespace dwmpc

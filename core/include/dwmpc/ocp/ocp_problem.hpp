@@ -6,9 +6,11 @@
 //
 // Variables at node k < N: z_k = (dq, dv, tau, lambda) of the own coordinates: the
 // tangent offsets of the own state (base first, then own joints), the own joints'
-// torques and the own contacts' forces. Node N has (dq, dv) only. Everything that is not
-// own (other joints' states and accelerations, other contacts' forces) is a parameter
-// read from the trajectory.
+// torques and the forces of the own contacts, then of the shared ones (contacts of other
+// subsystems whose forces this one optimises as local copies: they act on its base, with
+// their friction pyramid, but their kinematics belong to their owner). Node N has (dq, dv)
+// only. Everything else (other joints' states and accelerations, other contacts' forces)
+// is a parameter read from the trajectory.
 //
 // evaluate() gives, node by node: cost, gradient and Gauss-Newton Hessian; the dynamics
 // defect x_{k+1} (-) f(x_k, u_k) with its Jacobians; path constraints lower <= c <= upper
@@ -50,16 +52,17 @@ class OcpProblem {
   /// own_base = false: the base is a parameter like the other subsystems' joints (its
   /// motion, accelerations included, read from the trajectory), for a subsystem that cannot
   /// push it (an arm without contacts).
+  /// shared_contacts: other subsystems' contacts whose forces are variables here too.
   OcpProblem(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
              std::vector<int> own_contacts, std::vector<double> dt, OcpWeights weights = {},
-             OcpLimits limits = {}, bool own_base = true);
+             OcpLimits limits = {}, bool own_base = true, std::vector<int> shared_contacts = {});
   /// The centralised problem: every joint and contact.
   static OcpProblem wholeBody(const RobotModel& model, std::vector<int> contact_frames,
                               std::vector<double> dt, OcpWeights weights = {}, OcpLimits limits = {});
 
   int horizon() const { return static_cast<int>(dt_.size()); }
   int nx() const { return 2 * ndof_; }
-  int nu() const { return static_cast<int>(own_joints_.size() + 3 * own_contacts_.size()); }
+  int nu() const { return static_cast<int>(own_joints_.size() + 3 * force_contacts_.size()); }
   int nz(int k) const { return k < horizon() ? nx() + nu() : nx(); }
   int ndof() const { return ndof_; }
   /// Own base coordinates at the front of dq and dv: 6 (floating base, own) or 0.
@@ -68,6 +71,9 @@ class OcpProblem {
   const std::vector<int>& dofs() const { return dofs_; }
   const std::vector<int>& ownJoints() const { return own_joints_; }
   const std::vector<int>& ownContacts() const { return own_contacts_; }
+  const std::vector<int>& sharedContacts() const { return shared_contacts_; }
+  /// The contacts whose forces are variables: own, then shared.
+  const std::vector<int>& forceContacts() const { return force_contacts_; }
   const std::vector<int>& contactFrames() const { return contact_frames_; }
   const std::vector<double>& dt() const { return dt_; }
   const RobotModel& model() const { return model_; }
@@ -93,6 +99,11 @@ class OcpProblem {
   /// with the trajectory's controls (and parameters): a dynamically consistent tail after a
   /// receding-horizon shift. Not thread-safe (per-node workspaces).
   void rollout(OcpTrajectory& w, int from);
+  /// Writes the own coordinates' accelerations by the dynamics at each node (k < N) into
+  /// w.a: what the other subsystems take as parameters. Unlike differences of velocities,
+  /// they stay consistent with the controls while a Newton step leaves dynamics defects.
+  /// Returns false when a step is undefined. Not thread-safe (per-node workspaces).
+  bool updateAccelerations(OcpTrajectory& w);
   /// A trajectory that holds x0 at every node with the weight shared by stance feet.
   OcpTrajectory constantTrajectory(const VecX& q, const VecX& v) const;
 
@@ -100,13 +111,14 @@ class OcpProblem {
   void evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
   void addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  void addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   /// cost += 1/2 r^T diag(W) r with dr/dz = J on the columns [offset, offset + J.cols()).
   /// Every residual is a 3-vector: fixed sizes keep the evaluation free of allocations.
   static void addResidual(NodeEvaluation& e, const Vec3& r, const Eigen::Ref<const MatX>& J, const Vec3& W,
                           int offset);
 
   const RobotModel& model_;
-  std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_;
+  std::vector<int> contact_frames_, own_joints_, own_contacts_, shared_contacts_, force_contacts_, dofs_;
   std::vector<int> own_joint_slot_;  // joint index -> position in own_joints_ (-1: not own)
   std::vector<double> dt_;
   OcpWeights weights_;

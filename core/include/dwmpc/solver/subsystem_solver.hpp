@@ -63,6 +63,13 @@ class SubsystemSolver {
   virtual SolverStatus solve(OcpTrajectory& w) = 0;
   /// Forget multipliers and barrier state (the next call starts cold).
   virtual void resetWarmStart() = 0;
+  /// Receding horizon: the trajectory moved forward by `nodes` (node k is old node
+  /// k + nodes, the last node repeated); the internal warm start (slacks, multipliers)
+  /// should move with it. A backend that cannot shift forgets it.
+  virtual void shiftWarmStart(int nodes) {
+    (void)nodes;
+    resetWarmStart();
+  }
   virtual const SolverStatistics& statistics() const = 0;
 };
 

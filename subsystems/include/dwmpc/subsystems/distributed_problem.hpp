@@ -1,7 +1,7 @@
 #pragma once
 // A whole-body problem plus a split definition, made runnable: one local OcpProblem per
-// subsystem (floating base, own joints and contacts; the others' joints, accelerations
-// and contact forces are parameters), the backend each subsystem asked for, and the
+// subsystem (floating base, own joints and contacts; the others' joints and accelerations
+// are parameters, their contact forces too unless shared), the backend each subsystem asked for, and the
 // consensus engine over them.
 
 #include <dwmpc/config/split_config.hpp>
@@ -12,8 +12,11 @@
 namespace dwmpc {
 
 /// The local problem of one subsystem: the whole-body problem's horizon, weights, limits,
-/// references and initial state on the subsystem's own coordinates.
-std::unique_ptr<OcpProblem> makeLocalProblem(const OcpProblem& whole, const SubsystemSpec& spec);
+/// references and initial state on the subsystem's own coordinates. With
+/// share_contact_forces a subsystem with the base also optimises copies of every other
+/// contact's force (OcpProblem shared contacts).
+std::unique_ptr<OcpProblem> makeLocalProblem(const OcpProblem& whole, const SubsystemSpec& spec,
+                                             bool share_contact_forces = false);
 
 struct DistributedProblem {
   std::vector<std::unique_ptr<OcpProblem>> problems;
