@@ -619,6 +619,13 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
   std::vector<VecX> dz(m.N + 1);
 
   for (int it = 0;; ++it) {
+    // A real-time iteration ends with its step: evaluating the new point would only serve
+    // the statistics (the next call linearises afresh, with new parameters), at a third of
+    // the step's time. Its statistics are those of the linearisation point.
+    if (rti && it >= max_iterations) {
+      status = SolverStatus::StepTaken;
+      break;
+    }
     const auto t_it = std::chrono::steady_clock::now();
     ocp.evaluate(w, m.ev);
     if (!m.ev.ok()) {

@@ -45,7 +45,7 @@ struct ConsensusIteration {
   double wall_seconds = 0.0;    // the whole iteration: parallel solves, exchange, duals
   double slowest_seconds = 0.0;
   std::vector<double> subsystem_seconds;
-  std::vector<double> subsystem_violation;  // after the local step
+  std::vector<double> subsystem_violation;  // at the local step's linearisation point
   std::vector<SolverStatus> subsystem_status;
   /// The largest local constraint violation.
   double worstViolation() const {

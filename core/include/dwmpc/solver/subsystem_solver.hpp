@@ -70,6 +70,8 @@ class SubsystemSolver {
     (void)nodes;
     resetWarmStart();
   }
+  /// Of the last call; after rtiStep, those of the point the step was taken from (its
+  /// linearisation point: evaluating the new point would cost a third of the step).
   virtual const SolverStatistics& statistics() const = 0;
 };
 
