@@ -103,11 +103,12 @@ set_tests_properties(cli.study_convergence PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*residual_convergence.png")
 
 # The closed loop runs end to end (short; the 100-run suites are studies, not tests).
+# The scenario's distributed front/back MPC, 0.5 s at 100 Hz: 49 ticks after the first plan.
 add_test(NAME cli.sim_short
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
-          --split ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml --duration 0.5 --json
-          --out ${CMAKE_CURRENT_BINARY_DIR}/sim_short)
-set_tests_properties(cli.sim_short PROPERTIES PASS_REGULAR_EXPRESSION "\"fell\": false.*\"ticks\": 24")
+          --duration 0.5 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_short)
+set_tests_properties(cli.sim_short PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fell\": false.*\"ticks\": 49, \"failed_ticks\": 0")
 add_test(NAME cli.sim_bad_scenario COMMAND dwmpc sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario.toml)
 set_tests_properties(cli.sim_bad_scenario PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_scenario.toml: low_level.kp: expected a number")

@@ -208,9 +208,6 @@ void ConsensusEngine::runLocal(int i) {
     else if (!finite(w)) {
       wk.status = SolverStatus::NumericalError;
       wk.failure = "the solver returned a non-finite iterate";
-    } else if (!p.updateAccelerations(w)) {
-      wk.status = SolverStatus::NumericalError;
-      wk.failure = "the dynamics are undefined at the new iterate";
     }
   } catch (const std::exception& e) {
     wk.status = SolverStatus::NumericalError;
@@ -244,21 +241,13 @@ void ConsensusEngine::combine() {
       consensus_.q[k].head<3>() = p;
       consensus_.q[k].segment<4>(3) = quat.normalized();
       consensus_.v[k].head<6>() = twist;
-      if (k < N) {
-        Vec6 acc = Vec6::Zero();
-        for (int i : base_owners_) acc += wi * local_[i].a[k].head<6>();
-        consensus_.a[k].head<6>() = acc;
-      }
     }
     for (int j = 0; j < model.nj; ++j) {
       const Body& b = model.bodies[j + 1];
       const OcpTrajectory& owner = local_[joint_owner_[j]];
       consensus_.q[k][b.idx_q] = owner.q[k][b.idx_q];
       consensus_.v[k][b.idx_v] = owner.v[k][b.idx_v];
-      if (k < N) {
-        consensus_.tau[k][j] = owner.tau[k][j];
-        consensus_.a[k][b.idx_v] = owner.a[k][b.idx_v];
-      }
+      if (k < N) consensus_.tau[k][j] = owner.tau[k][j];
     }
     if (k < N) {
       for (std::size_t c = 0; c < contact_copies_.size(); ++c) {
@@ -268,6 +257,7 @@ void ConsensusEngine::combine() {
       }
     }
   }
+  accelerationsFromVelocities();
 }
 
 void ConsensusEngine::accelerationsFromVelocities() {

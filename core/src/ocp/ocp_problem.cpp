@@ -424,22 +424,6 @@ void OcpProblem::rollout(OcpTrajectory& w, int from) {
   }
 }
 
-bool OcpProblem::updateAccelerations(OcpTrajectory& w) {
-  const int N = horizon(), nt = static_cast<int>(own_joints_.size());
-  VecX tau_own(nt);
-  const VecX none;
-  if (static_cast<int>(w.a.size()) != N) w.a.assign(N, VecX::Zero(model_.nv));
-  for (int k = 0; k < N; ++k) {
-    for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
-    EulerStep& st = *steps_[k];
-    if (!st.compute(*data_[k], w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k],
-                    false))
-      return false;
-    for (int d : dofs_) w.a[k][d] = st.acceleration()[d];
-  }
-  return true;
-}
-
 OcpTrajectory OcpProblem::constantTrajectory(const VecX& q, const VecX& v) const {
   const int N = horizon();
   OcpTrajectory w;

@@ -99,11 +99,6 @@ class OcpProblem {
   /// with the trajectory's controls (and parameters): a dynamically consistent tail after a
   /// receding-horizon shift. Not thread-safe (per-node workspaces).
   void rollout(OcpTrajectory& w, int from);
-  /// Writes the own coordinates' accelerations by the dynamics at each node (k < N) into
-  /// w.a: what the other subsystems take as parameters. Unlike differences of velocities,
-  /// they stay consistent with the controls while a Newton step leaves dynamics defects.
-  /// Returns false when a step is undefined. Not thread-safe (per-node workspaces).
-  bool updateAccelerations(OcpTrajectory& w);
   /// A trajectory that holds x0 at every node with the weight shared by stance feet.
   OcpTrajectory constantTrajectory(const VecX& q, const VecX& v) const;
 
