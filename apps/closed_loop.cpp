@@ -4,9 +4,12 @@
 #include <cmath>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/control/mpc_controller.hpp>
+#include <dwmpc/mujoco/renderer.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 
 #include "solver_setup.hpp"
@@ -93,6 +96,17 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     for (const auto& c : config.contacts) log << ",contact_" << c;
     log << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,residual,status\n";
   }
+  // Pictures: snapshots at the asked times (in order), video frames at its rate.
+  std::unique_ptr<OffscreenRenderer> renderer;
+  std::unique_ptr<VideoWriter> video;
+  std::vector<double> snapshot_times = o.snapshot_times;
+  std::sort(snapshot_times.begin(), snapshot_times.end());
+  std::size_t next_snapshot = 0;
+  if (!snapshot_times.empty() || !o.video_path.empty())
+    renderer = std::make_unique<OffscreenRenderer>(sim, o.image_width, o.image_height);
+  if (!o.video_path.empty())
+    video = std::make_unique<VideoWriter>(o.video_path, o.image_width, o.image_height, o.video_fps);
+  const int steps_per_frame = std::max(1, static_cast<int>(std::round(1.0 / (o.video_fps * h))));
   VecX q, v, tau(model.nj);
   double vx_sum = 0.0, err_sq = 0.0;
   int vel_samples = 0;
@@ -130,6 +144,19 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
                      : std::string())
           << '\n';
     }
+    if (video && i % steps_per_frame == 0) {
+      renderer->render(sim);
+      video->add(renderer->rgb());
+    }
+    for (; next_snapshot < snapshot_times.size() && t + 0.5 * h >= snapshot_times[next_snapshot];
+         ++next_snapshot) {
+      char name[64];
+      std::snprintf(name, sizeof(name), "snapshot_%.2fs.png", snapshot_times[next_snapshot]);
+      const std::string path = (std::filesystem::path(o.picture_dir) / name).string();
+      renderer->render(sim);
+      renderer->savePng(path);
+      res.snapshots.push_back(path);
+    }
     sim.step();
     // Fallen: trunk below half its nominal height, or tipped over.
     const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
@@ -144,6 +171,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       ++vel_samples;
     }
   }
+  if (video) video->close();
   res.simulated_seconds = res.fell ? res.fell_at : duration;
   res.mean_forward_velocity = vel_samples ? vx_sum / vel_samples : NAN;
   res.velocity_rms_error = vel_samples ? std::sqrt(err_sq / vel_samples) : NAN;

@@ -14,6 +14,12 @@ struct ClosedLoopOptions {
   unsigned seed = 1;
   std::string log_csv;  // empty: no log
   std::vector<std::string> plugin_path;
+  // Pictures, rendered headless (dwmpc/mujoco/renderer.hpp):
+  std::vector<double> snapshot_times;  // [s] a PNG each, in picture_dir
+  std::string video_path;              // empty: no MP4
+  std::string picture_dir = ".";
+  int image_width = 960, image_height = 540;
+  double video_fps = 30.0;
 };
 
 struct ClosedLoopResult {
@@ -26,6 +32,7 @@ struct ClosedLoopResult {
   double simulated_seconds = 0.0;
   std::string split;
   std::vector<std::string> subsystems;
+  std::vector<std::string> snapshots;  // files written
 };
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& scenario, const ClosedLoopOptions& options);

@@ -14,8 +14,10 @@ struct SimArgs {
   std::string scenario, split, out = "sim_out";
   double duration = -1;
   unsigned seed = 1;
-  bool json = false;
+  bool json = false, video = false;
   std::vector<std::string> plugin_path;
+  std::vector<double> snapshots;
+  std::string image_size = "960x540";
 };
 
 int runSim(const SimArgs& a) {
@@ -27,6 +29,13 @@ int runSim(const SimArgs& a) {
   o.seed = a.seed;
   o.plugin_path = a.plugin_path;
   o.log_csv = (std::filesystem::path(a.out) / "log.csv").string();
+  o.snapshot_times = a.snapshots;
+  o.picture_dir = a.out;
+  if (a.video) o.video_path = (std::filesystem::path(a.out) / "sim.mp4").string();
+  if (std::sscanf(a.image_size.c_str(), "%dx%d", &o.image_width, &o.image_height) != 2 ||
+      o.image_width <= 0 || o.image_height <= 0 || o.image_width > 8192 || o.image_height > 8192)
+    throw CLI::ValidationError("--image-size",
+                               "expected WIDTHxHEIGHT in pixels, e.g. 960x540, got '" + a.image_size + "'");
   if (!a.json) std::printf("sim %s (seed %u) ...\n", a.scenario.c_str(), a.seed);
   const ClosedLoopResult r = runClosedLoop(sc, o);
   const double res_med = quantile(r.residual, 0.5);
@@ -36,11 +45,12 @@ int runSim(const SimArgs& a) {
         "\"mean_forward_velocity\": %.4f, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %.4f, "
         "\"solve_ms\": {\"min\": %.3f, \"median\": %.3f, \"p95\": %.3f, \"max\": %.3f}, "
         "\"wall_ms_median\": %.3f, \"residual_median\": %.3e, \"ticks\": %d, \"failed_ticks\": %d, "
-        "\"pushes\": %d, \"log\": \"%s\"}\n",
+        "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu}\n",
         a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
         r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error, quantile(r.slowest_ms, 0),
         quantile(r.slowest_ms, 0.5), quantile(r.slowest_ms, 0.95), quantile(r.slowest_ms, 1),
-        quantile(r.wall_ms, 0.5), res_med, r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str());
+        quantile(r.wall_ms, 0.5), res_med, r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
+        r.snapshots.size());
   } else {
     std::printf("split          %s (%zu subsystems)\n", r.split.c_str(), r.subsystems.size());
     std::printf("result         %s after %.2f s simulated, %d pushes\n", r.fell ? "FELL" : "did not fall",
@@ -55,6 +65,8 @@ int runSim(const SimArgs& a) {
     std::printf("residual       median %.2e over %d MPC ticks (%d with a failed subsystem)\n", res_med,
                 r.ticks, r.failed_ticks);
     std::printf("log            %s\n", o.log_csv.c_str());
+    for (const auto& s : r.snapshots) std::printf("snapshot       %s\n", s.c_str());
+    if (!o.video_path.empty()) std::printf("video          %s\n", o.video_path.c_str());
   }
   return r.fell ? 1 : 0;
 }
@@ -75,6 +87,13 @@ void addSimCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output directory (log.csv)")->capture_default_str();
   cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
   cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->add_option("--snapshots", args->snapshots,
+                  "Times [s] of PNG snapshots of the scene (rendered headless), e.g. 0.5,2.5")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--video", args->video, "Also write OUT/sim.mp4 (30 fps, through ffmpeg)");
+  cmd->add_option("--image-size", args->image_size, "Snapshot and video size WIDTHxHEIGHT")
+      ->capture_default_str();
   cmd->callback([args] {
     const int code = runSim(*args);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -41,11 +41,15 @@ target_compile_definitions(dwmpc_core PRIVATE
   DWMPC_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/dwmpc/plugins")
 target_include_directories(dwmpc_core PRIVATE ${urdfdom_INCLUDE_DIRS})
 
-# dwmpc_mujoco: comparisons against MuJoCo (model check); the simulator lives here later.
-add_library(dwmpc_mujoco SHARED src/mujoco/model_check.cpp src/mujoco/simulator.cpp)
+# dwmpc_mujoco: comparisons against MuJoCo (model check), the simulator, headless pictures
+# (EGL off-screen OpenGL, libpng).
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(PNG REQUIRED)
+add_library(dwmpc_mujoco SHARED src/mujoco/model_check.cpp src/mujoco/simulator.cpp src/mujoco/renderer.cpp)
 add_library(dwmpc::mujoco ALIAS dwmpc_mujoco)
 set_target_properties(dwmpc_mujoco PROPERTIES EXPORT_NAME mujoco OUTPUT_NAME dwmpc_mujoco)
-target_link_libraries(dwmpc_mujoco PUBLIC dwmpc_core PRIVATE mujoco::mujoco spdlog::spdlog)
+target_link_libraries(dwmpc_mujoco PUBLIC dwmpc_core PRIVATE mujoco::mujoco spdlog::spdlog OpenGL::OpenGL OpenGL::EGL
+  PNG::PNG)
 
 install(TARGETS dwmpc_core dwmpc_mujoco EXPORT dwmpcTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

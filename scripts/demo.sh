@@ -4,7 +4,7 @@
 # paper's trot problem (N = 50, dt = 0.01 s, 0.3 m/s) centralised and split front/back,
 # study the consensus residual over 20 randomized starts (out/study_fb), then the closed-loop
 # demo: 5 s of trot at 0.3 m/s under random pushes in MuJoCo with the distributed front/back
-# MPC (out/sim), and a two-seed suite against the centralised MPC with the paper's figures
+# MPC (out/sim, with headless snapshots of the scene), and a two-seed suite against the centralised MPC with the paper's figures
 # (out/suite: summary.md, solve-time histograms, residual over time, phase plots).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -21,7 +21,7 @@ echo
 ./build/apps/dwmpc study convergence --problem configs/problems/quadruped_trot.toml \
   --split configs/splits/quadruped_front_back.toml --runs 20 --out out/study_fb
 echo
-./build/apps/dwmpc sim --scenario configs/scenarios/quadruped_trot_push.toml --out out/sim
+./build/apps/dwmpc sim --scenario configs/scenarios/quadruped_trot_push.toml --snapshots 0.5,2.5,4.5 --out out/sim
 echo
 ./build/apps/dwmpc suite --scenario configs/scenarios/quadruped_trot_push.toml \
   --baseline configs/splits/centralized.toml --runs 2 --out out/suite

@@ -10,6 +10,7 @@ packages=(
   libmujoco-dev libqhull-dev libspdlog-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsuitesparse-dev libopenblas-dev coinor-libipopt-dev libnlopt-dev python3-matplotlib
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev ffmpeg
 )
 missing=()
 for p in "${packages[@]}"; do

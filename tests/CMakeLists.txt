@@ -18,6 +18,7 @@ dwmpc_test(test_no_allocation)
 dwmpc_test(test_ocp_problem)
 dwmpc_test(test_config)
 dwmpc_test(test_split_config)
+dwmpc_test(test_renderer)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 
 # The command line as a user runs it.
@@ -109,6 +110,15 @@ add_test(NAME cli.sim_short
           --duration 0.5 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_short)
 set_tests_properties(cli.sim_short PROPERTIES
   PASS_REGULAR_EXPRESSION "\"fell\": false.*\"ticks\": 49, \"failed_ticks\": 0")
+# Pictures rendered headless during a run (EGL, no display).
+add_test(NAME cli.sim_snapshot
+  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
+          --duration 0.1 --snapshots 0.05 --image-size 320x240 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_snapshot)
+set_tests_properties(cli.sim_snapshot PROPERTIES PASS_REGULAR_EXPRESSION "\"snapshots\": 1}")
+add_test(NAME cli.sim_bad_image_size
+  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
+          --duration 0.1 --snapshots 0.05 --image-size big --out ${CMAKE_CURRENT_BINARY_DIR}/sim_bad_size)
+set_tests_properties(cli.sim_bad_image_size PROPERTIES PASS_REGULAR_EXPRESSION "expected WIDTHxHEIGHT")
 add_test(NAME cli.sim_bad_scenario COMMAND dwmpc sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario.toml)
 set_tests_properties(cli.sim_bad_scenario PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_scenario.toml: low_level.kp: expected a number")

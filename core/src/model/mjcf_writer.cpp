@@ -49,10 +49,25 @@ class MjcfBuilder {
     if (options_.min_body_inertia > 0.0) out_ << " boundinertia=\"" << num(options_.min_body_inertia) << "\"";
     out_ << "/>\n";
     out_ << "  <option timestep=\"" << num(options_.timestep) << "\" gravity=\"0 0 -9.81\"/>\n";
+    if (options_.visuals) {
+      out_
+          << "  <visual>\n    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.5 0.5 0.5\"/>\n  </visual>\n";
+      out_ << "  <asset>\n"
+           << "    <texture name=\"checker\" type=\"2d\" builtin=\"checker\" rgb1=\"0.55 0.6 0.65\" "
+              "rgb2=\"0.4 0.45 0.5\" width=\"256\" height=\"256\"/>\n"
+           << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.75 0.85 0.95\" "
+              "rgb2=\"0.3 0.4 0.5\" width=\"256\" height=\"256\"/>\n"
+           << "    <material name=\"floor\" texture=\"checker\" texrepeat=\"8 8\" texuniform=\"true\"/>\n"
+           << "    <material name=\"link\" rgba=\"0.25 0.27 0.3 1\"/>\n"
+           << "  </asset>\n";
+    }
     out_ << "  <worldbody>\n";
+    if (options_.visuals)
+      out_ << "    <light name=\"sun\" pos=\"0 0 4\" dir=\"0 0 -1\" directional=\"true\"/>\n";
     if (options_.floor)
       out_ << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" friction=\""
-           << num(options_.foot_friction) << " 0.005 0.0001\"/>\n";
+           << num(options_.foot_friction) << " 0.005 0.0001\""
+           << (options_.visuals ? " material=\"floor\"" : "") << "/>\n";
     const auto root = tree_.model->getRoot();
     if (base_ == BaseType::Floating) {
       out_ << "    <body name=\"" << root->name << "\" pos=\"0 0 0\">\n";
@@ -90,6 +105,7 @@ class MjcfBuilder {
     if (feet_.count(link.name))
       out_ << pad << "<geom name=\"" << link.name << "\" type=\"sphere\" size=\"" << num(options_.foot_radius)
            << "\" friction=\"" << num(options_.foot_friction) << " 0.005 0.0001\"/>\n";
+    if (options_.visuals) visualGeoms(link, pad);
     for (const auto& joint : link.child_joints) {
       const auto child = tree_.model->getLink(joint->child_link_name);
       if (!child) continue;
@@ -108,6 +124,30 @@ class MjcfBuilder {
       linkContents(*child, indent + 2);
       out_ << pad << "</body>\n";
     }
+  }
+
+  /// A box over the root's child joints (the trunk), capsules from every other link to its
+  /// children: enough to see a robot move, with no mass and no contacts.
+  void visualGeoms(const urdf::Link& link, const std::string& pad) {
+    const char* visual = " contype=\"0\" conaffinity=\"0\" group=\"1\" material=\"link\"";
+    std::vector<Vec3> ends;
+    for (const auto& joint : link.child_joints)
+      ends.push_back(detail::toTransform(joint->parent_to_joint_origin_transform).p);
+    if (&link == tree_.model->getRoot().get() && ends.size() >= 2) {
+      Vec3 lo = ends.front(), hi = ends.front();
+      for (const Vec3& e : ends) {
+        lo = lo.cwiseMin(e);
+        hi = hi.cwiseMax(e);
+      }
+      const Vec3 half = (0.5 * (hi - lo)).cwiseMax(0.04);
+      out_ << pad << "<geom type=\"box\" pos=\"" << vec(0.5 * (lo + hi)) << "\" size=\"" << vec(half) << "\""
+           << visual << "/>\n";
+      return;
+    }
+    for (const Vec3& e : ends)
+      if (e.norm() > 0.02)
+        out_ << pad << "<geom type=\"capsule\" fromto=\"0 0 0 " << vec(e) << "\" size=\"0.018\"" << visual
+             << "/>\n";
   }
 
   void jointElement(const urdf::Joint& joint, int indent) {

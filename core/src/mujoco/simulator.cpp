@@ -3,18 +3,9 @@
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
 
-namespace dwmpc {
+#include "simulator_impl.hpp"
 
-struct Simulator::Impl {
-  mjModel* m = nullptr;
-  mjData* d = nullptr;
-  std::vector<int> qmap, vmap, actuator, foot_geom;
-  int trunk = -1, floor = -1;
-  ~Impl() {
-    if (d) mj_deleteData(d);
-    if (m) mj_deleteModel(m);
-  }
-};
+namespace dwmpc {
 
 Simulator::Simulator(const RobotModel& model, const std::string& mjcf_path,
                      const std::vector<std::string>& feet)

@@ -4,7 +4,9 @@
 // link, fixed ones welded without a joint (so MuJoCo's dynamics check our merging of
 // fixed joints independently; fusestatic stays off because MuJoCo's fusing loses about
 // 1e-8 of precision), one site per link, a free joint on a floating root, and
-// optionally a floor, foot contact spheres and torque motors with the URDF's limits.
+// optionally a floor, foot contact spheres and torque motors with the URDF's limits, and
+// visual-only geometry for pictures (capsules along the links, a box for the root, a
+// checkered floor and a light: no mass, no contacts, so the dynamics do not change).
 
 #include <dwmpc/model/urdf_loader.hpp>
 #include <string>
@@ -18,7 +20,8 @@ struct MjcfOptions {
   std::vector<std::string> foot_frames;  // links that get a contact sphere
   double foot_radius = 0.02;
   double foot_friction = 1.0;
-  bool motors = true;  // torque motors, ctrlrange = +-effort where the URDF gives one
+  bool motors = true;   // torque motors, ctrlrange = +-effort where the URDF gives one
+  bool visuals = true;  // visual-only geometry for rendering (group 1, contype 0)
   double timestep = 0.001;
   /// Lower bounds MuJoCo puts on every body's mass and principal inertia (0: none).
   /// MuJoCo rejects massless moving links, which real URDFs often have between two

@@ -31,6 +31,7 @@ class Simulator {
   std::vector<bool> footContacts() const;
 
  private:
+  friend class OffscreenRenderer;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
