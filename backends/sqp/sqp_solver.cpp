@@ -620,7 +620,7 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
 
   for (int it = 0;; ++it) {
     // A real-time iteration ends with its step: evaluating the new point would only serve
-    // the statistics (the next call linearises afresh, with new parameters), at a third of
+    // the statistics (the next call linearises afresh, with new parameters), at 15-30 % of
     // the step's time. Its statistics are those of the linearisation point.
     if (rti && it >= max_iterations) {
       status = SolverStatus::StepTaken;

@@ -71,7 +71,7 @@ class SubsystemSolver {
     resetWarmStart();
   }
   /// Of the last call; after rtiStep, those of the point the step was taken from (its
-  /// linearisation point: evaluating the new point would cost a third of the step).
+  /// linearisation point: evaluating the new point would cost 15-30 % of the step).
   virtual const SolverStatistics& statistics() const = 0;
 };
 
