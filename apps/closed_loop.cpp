@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/control/mpc_controller.hpp>
 #include <dwmpc/mujoco/renderer.hpp>
@@ -24,7 +25,7 @@ struct PushSchedule {
   PushSchedule(const PushSettings& s, double duration, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (double t0 = s.start; t0 + s.duration <= duration; t0 += s.interval) {
+    for (double t0 = s.start; s.max_force > 0 && t0 + s.duration <= duration; t0 += s.interval) {
       const double t = t0 + u(rng) * (s.interval - s.duration);
       const double a = 2 * M_PI * u(rng), f = s.max_force * u(rng);
       pushes.push_back({t, t + s.duration, Vec3(f * std::cos(a), f * std::sin(a), 0.0)});
@@ -62,6 +63,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   const MotionCommand& command = built.command;
   MpcController mpc(model, *dist.engine, config.gait, command, joints_nom,
                     referenceStartAt(model, built.contacts, q_nom), config.dt, sc.iterations_per_tick);
+  if (built.end_effector >= 0) mpc.setEndEffectorPath(built.end_effector_path, built.end_effector_origin);
   Simulator sim(model, sc.mjcf, config.contacts);
   sim.setState(q_nom, VecX::Zero(model.nv));
   // The robot stands still before the clock runs: the first plan is a full solve of the
@@ -108,8 +110,9 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     video = std::make_unique<VideoWriter>(o.video_path, o.image_width, o.image_height, o.video_fps);
   const int steps_per_frame = std::max(1, static_cast<int>(std::round(1.0 / (o.video_fps * h))));
   VecX q, v, tau(model.nj);
-  double vx_sum = 0.0, err_sq = 0.0;
+  double vx_sum = 0.0, err_sq = 0.0, ee_err_sq = 0.0;
   int vel_samples = 0;
+  RobotData kinematics(model);
   MpcTick tick;
   for (int i = 0; i < steps; ++i) {
     const double t = i * h;
@@ -169,12 +172,18 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       vx_sum += v[0];
       err_sq += std::pow(v[0] - command.base_velocity.x(), 2) + std::pow(v[1] - command.base_velocity.y(), 2);
       ++vel_samples;
+      if (built.end_effector >= 0) {
+        forwardKinematics(model, kinematics, q);
+        const Vec3 target = built.end_effector_origin + built.end_effector_path.at(t);
+        ee_err_sq += (framePlacement(model, kinematics, built.end_effector).p - target).squaredNorm();
+      }
     }
   }
   if (video) video->close();
   res.simulated_seconds = res.fell ? res.fell_at : duration;
   res.mean_forward_velocity = vel_samples ? vx_sum / vel_samples : NAN;
   res.velocity_rms_error = vel_samples ? std::sqrt(err_sq / vel_samples) : NAN;
+  if (built.end_effector >= 0 && vel_samples) res.end_effector_rms_error = std::sqrt(ee_err_sq / vel_samples);
   return res;
 }
 

@@ -2,6 +2,7 @@
 // One closed-loop run: MuJoCo physics at the MJCF's rate, the MPC at the scenario's rate
 // on the consensus engine, joint PD around the prediction, seeded pushes. Simulated time
 // does not depend on compute time; every solve time is recorded.
+#include <cmath>
 #include <dwmpc/config/scenario_config.hpp>
 #include <string>
 #include <vector>
@@ -32,7 +33,8 @@ struct ClosedLoopResult {
   double simulated_seconds = 0.0;
   std::string split;
   std::vector<std::string> subsystems;
-  std::vector<std::string> snapshots;  // files written
+  std::vector<std::string> snapshots;   // files written
+  double end_effector_rms_error = NAN;  // [m] against its path after the first second (NaN: none)
 };
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& scenario, const ClosedLoopOptions& options);

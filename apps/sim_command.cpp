@@ -1,7 +1,9 @@
 #include "sim_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "closed_loop.hpp"
 #include "solver_setup.hpp"
@@ -19,6 +21,14 @@ struct SimArgs {
   std::vector<double> snapshots;
   std::string image_size = "960x540";
 };
+
+/// A JSON number, or null for NaN (JSON has no NaN).
+std::string jsonNumber(double x) {
+  if (std::isnan(x)) return "null";
+  char s[32];
+  std::snprintf(s, sizeof(s), "%.5f", x);
+  return s;
+}
 
 int runSim(const SimArgs& a) {
   const ScenarioConfig sc = loadScenarioConfig(a.scenario);
@@ -45,18 +55,20 @@ int runSim(const SimArgs& a) {
         "\"mean_forward_velocity\": %.4f, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %.4f, "
         "\"solve_ms\": {\"min\": %.3f, \"median\": %.3f, \"p95\": %.3f, \"max\": %.3f}, "
         "\"wall_ms_median\": %.3f, \"residual_median\": %.3e, \"ticks\": %d, \"failed_ticks\": %d, "
-        "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu}\n",
+        "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s}\n",
         a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
         r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error, quantile(r.slowest_ms, 0),
         quantile(r.slowest_ms, 0.5), quantile(r.slowest_ms, 0.95), quantile(r.slowest_ms, 1),
         quantile(r.wall_ms, 0.5), res_med, r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
-        r.snapshots.size());
+        r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str());
   } else {
     std::printf("split          %s (%zu subsystems)\n", r.split.c_str(), r.subsystems.size());
     std::printf("result         %s after %.2f s simulated, %d pushes\n", r.fell ? "FELL" : "did not fall",
                 r.simulated_seconds, r.pushes);
     std::printf("velocity       mean forward %.3f m/s (command %.3f), rms error %.3f m/s (after 1 s)\n",
                 r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error);
+    if (!std::isnan(r.end_effector_rms_error))
+      std::printf("end effector   rms error %.4f m along its path (after 1 s)\n", r.end_effector_rms_error);
     std::printf(
         "solve time     slowest subsystem min %.2f / median %.2f / p95 %.2f / max %.2f ms; wall median "
         "%.2f ms\n",

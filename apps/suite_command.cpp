@@ -1,5 +1,6 @@
 #include "suite_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -28,6 +29,7 @@ struct SplitSummary {
   std::string label, split;
   int runs = 0, falls = 0;
   std::vector<double> mean_velocity, velocity_error, slowest_ms, wall_ms, residual;
+  std::vector<double> end_effector_error;  // per run without a fall, when the problem has a path
 };
 
 int runSuite(const SuiteArgs& a) {
@@ -41,7 +43,7 @@ int runSuite(const SuiteArgs& a) {
   std::ofstream runs_csv(fs::path(a.out) / "runs.csv"), ticks_csv(fs::path(a.out) / "ticks.csv");
   runs_csv
       << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
-         "median_residual,failed_ticks\n";
+         "median_residual,failed_ticks,end_effector_rms_error\n";
   ticks_csv << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
   const int total = 2 * a.runs;
   int done = 0;
@@ -60,6 +62,8 @@ int runSuite(const SuiteArgs& a) {
       if (!res.fell) {
         s.mean_velocity.push_back(res.mean_forward_velocity);
         s.velocity_error.push_back(res.velocity_rms_error);
+        if (!std::isnan(res.end_effector_rms_error))
+          s.end_effector_error.push_back(res.end_effector_rms_error);
       }
       s.slowest_ms.insert(s.slowest_ms.end(), res.slowest_ms.begin(), res.slowest_ms.end());
       s.wall_ms.insert(s.wall_ms.end(), res.wall_ms.begin(), res.wall_ms.end());
@@ -67,7 +71,8 @@ int runSuite(const SuiteArgs& a) {
       runs_csv << s.label << ',' << seed << ',' << res.fell << ',' << res.fell_at << ','
                << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
                << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
-               << quantile(res.residual, 0.5) << ',' << res.failed_ticks << '\n';
+               << quantile(res.residual, 0.5) << ',' << res.failed_ticks << ',' << res.end_effector_rms_error
+               << '\n';
       for (std::size_t t = 0; t < res.slowest_ms.size(); ++t)
         ticks_csv << s.label << ',' << seed << ',' << t + 1 << ',' << (t + 1) / sc.mpc_rate << ','
                   << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
@@ -90,14 +95,20 @@ int runSuite(const SuiteArgs& a) {
   md << "# " << fs::path(a.scenario).filename().string() << ": " << a.runs << " seeded runs\n\n"
      << "| MPC | split | runs without a fall | mean forward velocity [m/s] | velocity rms error [m/s] | "
         "solve "
-        "median [ms] | solve p95 [ms] | wall median [ms] | residual median |\n"
-     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "median [ms] | solve p95 [ms] | wall median [ms] | residual median | end-effector rms error, mean / "
+        "worst run [m] |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& s : splits) {
     char line[600];
-    std::snprintf(line, sizeof(line), "| %s | %s | %d / %d | %.3f | %.3f | %.2f | %.2f | %.2f | %.2e |\n",
-                  s.label.c_str(), fs::path(s.split).filename().c_str(), s.runs - s.falls, s.runs,
-                  mean(s.mean_velocity), mean(s.velocity_error), quantile(s.slowest_ms, 0.5),
-                  quantile(s.slowest_ms, 0.95), quantile(s.wall_ms, 0.5), quantile(s.residual, 0.5));
+    char ee[64] = "-";
+    if (!s.end_effector_error.empty())
+      std::snprintf(ee, sizeof(ee), "%.4f / %.4f", mean(s.end_effector_error),
+                    quantile(s.end_effector_error, 1.0));
+    std::snprintf(line, sizeof(line),
+                  "| %s | %s | %d / %d | %.3f | %.3f | %.2f | %.2f | %.2f | %.2e | %s |\n", s.label.c_str(),
+                  fs::path(s.split).filename().c_str(), s.runs - s.falls, s.runs, mean(s.mean_velocity),
+                  mean(s.velocity_error), quantile(s.slowest_ms, 0.5), quantile(s.slowest_ms, 0.95),
+                  quantile(s.wall_ms, 0.5), quantile(s.residual, 0.5), ee);
     md << line;
     std::printf("%s", line);
   }

@@ -15,6 +15,7 @@ add_library(dwmpc_core SHARED
   src/algorithms/euler_step.cpp
   src/ocp/ocp_problem.cpp
   src/ocp/gait.cpp
+  src/ocp/end_effector_path.cpp
   src/ocp/flat_nlp.cpp
   src/ocp/tangent_nlp.cpp
   src/ocp/trajectory_deviation.cpp

@@ -114,7 +114,7 @@ set_tests_properties(cli.sim_short PROPERTIES
 add_test(NAME cli.sim_snapshot
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
           --duration 0.1 --snapshots 0.05 --image-size 320x240 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_snapshot)
-set_tests_properties(cli.sim_snapshot PROPERTIES PASS_REGULAR_EXPRESSION "\"snapshots\": 1}")
+set_tests_properties(cli.sim_snapshot PROPERTIES PASS_REGULAR_EXPRESSION "\"snapshots\": 1,")
 add_test(NAME cli.sim_bad_image_size
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
           --duration 0.1 --snapshots 0.05 --image-size big --out ${CMAKE_CURRENT_BINARY_DIR}/sim_bad_size)
@@ -132,3 +132,10 @@ add_test(NAME cli.suite_short
           --baseline ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml --runs 1 --duration 0.4
           --out ${CMAKE_CURRENT_BINARY_DIR}/suite_short)
 set_tests_properties(cli.suite_short PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*phase_plots.png")
+# The quadruped manipulator: the three-way MPC trots and tracks the end-effector spiral
+# for 1.5 s, the rms error after the first second below 3 cm (0.0xx with xx < 30).
+add_test(NAME cli.sim_arm_spiral
+  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_arm_spiral.toml
+          --duration 1.5 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_arm_spiral)
+set_tests_properties(cli.sim_arm_spiral PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"fell\": false.*\"failed_ticks\": 0.*\"end_effector_rms_error_m\": 0\\.0[0-2][0-9]*}")

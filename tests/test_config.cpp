@@ -37,7 +37,8 @@ std::string errorFor(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST(Config, ShippedProblemsLoad) {
-  for (const char* p : {"quadruped_stand", "quadruped_trot", "quadruped_arm_trot"}) {
+  for (const char* p : {"quadruped_stand", "quadruped_trot", "quadruped_trot_mpc", "quadruped_arm_trot",
+                        "quadruped_arm_trot_mpc", "quadruped_arm_spiral"}) {
     const ProblemConfig c = loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/" + p + ".toml");
     EXPECT_NO_THROW(buildProblem(c)) << p;
   }
@@ -68,6 +69,11 @@ TEST(Config, MistakesNameTheFileAndTheKey) {
       {"bad_contact.toml", std::string(base).replace(base.find("\"FL_foot\""), 9, "\"FL_fot\""),
        "robot.contacts: no frame 'FL_fot'"},
       {"syntax.toml", base + "\n[gait\n", "syntax.toml:"},
+      {"ee_no_frame.toml", base + "\n[end_effector]\nsize = 0.1\n", "end_effector.frame: missing"},
+      {"ee_bad_frame.toml", base + "\n[end_effector]\nframe = \"FL_fot\"\n",
+       "end_effector.frame: no frame 'FL_fot'"},
+      {"ee_bad_path.toml", base + "\n[end_effector]\nframe = \"FL_foot\"\npath = \"circle\"\n",
+       "end_effector.path: expected \"triangular_spiral\""},
   };
   for (const auto& c : cases) {
     const std::string msg = errorFor(c.name, c.text);
@@ -90,4 +96,21 @@ TEST(Config, SuiteMistakes) {
   ASSERT_EQ(smoke.cases.size(), 1u);
   EXPECT_EQ(smoke.cases[0].backends.size(), 3u);
   EXPECT_EQ(smoke.cases[0].nodes, 4);
+}
+
+TEST(Config, EndEffectorPathFollowsTheCommandAndStartsAtTheStandingPose) {
+  const ProblemConfig c =
+      loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/quadruped_arm_spiral.toml");
+  // Without a pitch the spiral advances with the commanded velocity: the robot keeps up.
+  EXPECT_DOUBLE_EQ(c.end_effector_path.pitch, 0.3 * c.end_effector_path.period);
+  const BuiltProblem b = buildProblem(c);
+  ASSERT_GE(b.end_effector, 0);
+  EXPECT_EQ(b.ocp->endEffector(), b.end_effector);
+  const auto& refs = b.ocp->references();
+  ASSERT_TRUE(refs.front().track_end_effector);
+  EXPECT_LT((refs.front().end_effector_position - b.end_effector_origin).norm(), 1e-12);
+  const double t_end = 0.01 * (refs.size() - 1);
+  EXPECT_LT(
+      (refs.back().end_effector_position - (b.end_effector_origin + b.end_effector_path.at(t_end))).norm(),
+      1e-12);
 }

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/ocp/end_effector_path.hpp>
 #include <dwmpc/ocp/flat_nlp.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
 
@@ -299,4 +300,58 @@ TEST(OcpProblem, FlattenedNlpAgreesWithTheNodeBlocks) {
     viol = std::max({viol, nlp.lower[i] - nlp.g[i], nlp.g[i] - nlp.upper[i]});
   EXPECT_NEAR(viol, e.violation(), 1e-12);
   EXPECT_LT((MatX(nlp.hessian) - MatX(nlp.hessian).transpose()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(TriangularSpiral, GoesAroundATriangleWhileAdvancing) {
+  TriangularSpiral s;
+  s.size = 0.2;
+  s.period = 3.0;
+  s.pitch = 0.6;
+  EXPECT_LT(s.at(0.0).norm(), 1e-15);
+  // One loop later: back on the triangle, one pitch along the axis.
+  EXPECT_LT((s.at(3.0) - Vec3(0.6, 0, 0)).norm(), 1e-12);
+  // The corners, a third of a period apart, are one side apart across the axis.
+  const Vec3 a = s.at(0.0), b = s.at(1.0), c = s.at(2.0);
+  auto across = [](const Vec3& x) { return Vec3(0, x.y(), x.z()); };
+  EXPECT_NEAR((across(b) - across(a)).norm(), 0.2, 1e-12);
+  EXPECT_NEAR((across(c) - across(b)).norm(), 0.2, 1e-12);
+  EXPECT_NEAR((across(a) - across(c)).norm(), 0.2, 1e-12);
+  // Between corners it runs straight along the side.
+  EXPECT_LT((across(s.at(0.5)) - 0.5 * (across(a) + across(b))).norm(), 1e-12);
+}
+
+TEST(OcpProblem, EndEffectorTrackingMatchesFiniteDifferencesAndLivesWithTheArm) {
+  Scenario s;
+  const int ee = s.model.frameId("arm_ee");
+  std::mt19937 rng(46);
+  auto withTargets = [&](OcpProblem& ocp, OcpTrajectory& w) {
+    s.prepare(ocp, w, rng);
+    std::vector<NodeReference> refs = ocp.references();
+    for (auto& r : refs) {
+      r.track_end_effector = true;
+      r.end_effector_position = Vec3(0.4, 0.1, 0.6);
+    }
+    ocp.setReferences(refs);
+  };
+  OcpProblem whole = OcpProblem::wholeBody(s.model, s.feet, {0.01, 0.02});
+  whole.setEndEffector(ee);
+  OcpTrajectory w;
+  withTargets(whole, w);
+  checkDerivatives(whole, w);
+  // In a split the arm carries the term (over its own joints), the legs do not.
+  OcpProblem arm(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, {0.01, 0.02}, {}, {}, false);
+  arm.setEndEffector(ee);
+  withTargets(arm, w);
+  checkDerivatives(arm, w);
+  OcpEvaluation tracked, untracked;
+  arm.evaluate(w, tracked);
+  arm.setEndEffector(-1);
+  arm.evaluate(w, untracked);
+  EXPECT_GT(tracked.nodes[1].cost, untracked.nodes[1].cost);
+  OcpProblem front(s.model, s.feet, s.model.jointsWithPrefix({"FL_", "FR_"}), {0, 1}, {0.01, 0.02});
+  withTargets(front, w);
+  front.evaluate(w, untracked);
+  front.setEndEffector(ee);
+  front.evaluate(w, tracked);
+  EXPECT_DOUBLE_EQ(tracked.cost, untracked.cost);
 }

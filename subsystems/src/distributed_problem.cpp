@@ -15,6 +15,7 @@ std::unique_ptr<OcpProblem> makeLocalProblem(const OcpProblem& whole, const Subs
   auto p = std::make_unique<OcpProblem>(whole.model(), whole.contactFrames(), spec.joint_indices,
                                         spec.contact_indices, whole.dt(), whole.weights(), whole.limits(),
                                         spec.owns_base, shared);
+  p->setEndEffector(whole.endEffector());
   if (!whole.references().empty()) p->setReferences(whole.references());
   p->setInitialState(whole.initialConfiguration(), whole.initialVelocity());
   return p;

@@ -1,3 +1,4 @@
+#include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/model/model_error.hpp>
@@ -47,7 +48,7 @@ Vec3 weight3(const TomlTable& t, const std::string& key, const Vec3& fallback) {
 ProblemConfig loadProblemConfig(const std::string& path) {
   const toml::table root = parseTomlFile(path);
   const TomlTable top(&root, path, "");
-  top.allowOnly({"robot", "horizon", "gait", "command", "weights", "limits", "solver"});
+  top.allowOnly({"robot", "horizon", "gait", "command", "weights", "limits", "solver", "end_effector"});
   ProblemConfig c;
   c.file = path;
 
@@ -106,6 +107,26 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   W.terminal_scale = w.number("terminal_scale", W.terminal_scale, 0.0);
   W.stance_foot_velocity = w.number("stance_foot_velocity", W.stance_foot_velocity, 0.0);
 
+  const TomlTable ee = top.table("end_effector");
+  ee.allowOnly({"frame", "weight", "path", "size", "period", "pitch", "axis"});
+  if (ee.has("frame")) {
+    c.end_effector_frame = ee.requiredString("frame");
+    W.end_effector_position = weight3(ee, "weight", W.end_effector_position);
+    const std::string path = ee.string("path", "triangular_spiral");
+    if (path != "triangular_spiral")
+      throw ConfigError(ee.where("path") + ": expected \"triangular_spiral\", got \"" + path + "\"");
+    TriangularSpiral& s = c.end_effector_path;
+    s.size = ee.number("size", s.size, 0.0, 10.0);
+    s.period = ee.number("period", s.period, 1e-3, 1e4);
+    // By default the spiral advances with the commanded velocity: the robot keeps up.
+    s.axis = ee.vec3("axis", Vec3::UnitX());
+    if (s.axis.norm() < 1e-9) throw ConfigError(ee.where("axis") + ": expected a non-zero direction");
+    s.pitch = ee.number("pitch", c.command.base_velocity.dot(s.axis.normalized()) * s.period, -100.0, 100.0);
+  } else if (ee.has("weight") || ee.has("path") || ee.has("size") || ee.has("period") || ee.has("pitch") ||
+             ee.has("axis")) {
+    throw ConfigError(ee.where("frame") + ": missing: the end effector's frame (a URDF link)");
+  }
+
   const TomlTable lim = top.table("limits");
   lim.allowOnly({"friction", "max_normal_force", "slip_tolerance"});
   c.limits.friction = lim.number("friction", c.limits.friction, 1e-6, 10.0);
@@ -156,6 +177,21 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
   }
   b.ocp = std::make_unique<OcpProblem>(OcpProblem::wholeBody(model, b.contacts, c.dt, weights, c.limits));
   b.ocp->setReferences(gaitReferences(c.gait, cmd, referenceStartAt(model, b.contacts, q0), joints, c.dt));
+  if (!c.end_effector_frame.empty()) {
+    if (!model.hasFrame(c.end_effector_frame))
+      throw ConfigError(c.file + ": end_effector.frame: no frame '" + c.end_effector_frame + "' in " +
+                        c.urdf + " (closest: " + closestNames(c.end_effector_frame, model.frameNames()) +
+                        ")");
+    b.end_effector = model.frameId(c.end_effector_frame);
+    b.end_effector_path = c.end_effector_path;
+    RobotData data(model);
+    forwardKinematics(model, data, q0);
+    b.end_effector_origin = framePlacement(model, data, b.end_effector).p;
+    b.ocp->setEndEffector(b.end_effector);
+    std::vector<NodeReference> refs = b.ocp->references();
+    setEndEffectorReferences(b.end_effector_path, b.end_effector_origin, 0.0, c.dt, refs);
+    b.ocp->setReferences(refs);
+  }
   b.ocp->setInitialState(q0, VecX::Zero(model.nv));
   b.initial_guess = b.ocp->constantTrajectory(q0, VecX::Zero(model.nv));
   return b;

@@ -36,6 +36,7 @@ void MpcController::prepare(double t, const VecX& q, const VecX& v) {
     const double z = framePlacement(model_, data_, contacts_[c]).p.z();
     for (std::size_t k = 0; k < refs.size() && refs[k].stance[c]; ++k) refs[k].foot_positions[c].z() = z;
   }
+  if (tracks_ee_) setEndEffectorReferences(ee_path_, ee_origin_, t, dt_, refs);
   engine_.setReferences(refs);
   engine_.setInitialState(q, v);
 }

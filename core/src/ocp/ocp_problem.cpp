@@ -114,6 +114,17 @@ OcpProblem OcpProblem::wholeBody(const RobotModel& model, std::vector<int> conta
                     limits, true);
 }
 
+void OcpProblem::setEndEffector(int frame) {
+  if (frame < -1 || frame >= static_cast<int>(model_.frames.size()))
+    throw std::invalid_argument("OcpProblem::setEndEffector: no frame " + std::to_string(frame));
+  end_effector_ = frame;
+  carries_end_effector_ = false;
+  if (frame < 0) return;
+  // Carried by the owner of the joint that moves the frame's body.
+  const int body = model_.frames[frame].body;
+  carries_end_effector_ = body == 0 ? nbase_ > 0 : own_joint_slot_[body - 1] >= 0;
+}
+
 void OcpProblem::setReferences(std::vector<NodeReference> references) {
   if (static_cast<int>(references.size()) != horizon() + 1)
     throw std::invalid_argument("OcpProblem: expected " + std::to_string(horizon() + 1) +
@@ -180,8 +191,14 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
     addScalarResidual(e, q[b.idx_q] - ref.joint_positions[own_joints_[t]], scale * wq, zi);
     addScalarResidual(e, v[b.idx_v], scale * W.joint_velocity, n + zi);
   }
-  // Swing feet along their trajectories (position Jacobian over the own coordinates).
   RobotData& d = *data_[k];
+  if (carries_end_effector_ && ref.track_end_effector) {
+    frameJacobian(model_, d, end_effector_, J_);
+    for (int i = 0; i < n; ++i) Jq_.col(i) = J_.block<3, 1>(0, dofs_[i]);
+    const Vec3 p = framePlacement(model_, d, end_effector_).p;
+    addResidual(e, p - ref.end_effector_position, Jq_, weights3(W.end_effector_position, scale), 0);
+  }
+  // Swing feet along their trajectories (position Jacobian over the own coordinates).
   for (int c : own_contacts_) {
     if (ref.stance[c]) continue;
     const int f = contact_frames_[c];

@@ -11,6 +11,7 @@
 //   [solver]   backend, plugin_path, [solver.options] passed to the backend by name
 
 #include <dwmpc/model/urdf_loader.hpp>
+#include <dwmpc/ocp/end_effector_path.hpp>
 #include <dwmpc/ocp/gait.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
 #include <dwmpc/solver/subsystem_solver.hpp>
@@ -32,6 +33,8 @@ struct ProblemConfig {
   OcpWeights weights;
   std::map<std::string, double> joint_position_by_prefix;  // resolved by buildProblem
   OcpLimits limits;
+  std::string end_effector_frame;  // [end_effector]: empty, none
+  TriangularSpiral end_effector_path;
   std::string backend = "sqp";
   std::vector<std::string> plugin_path;
   SolverOptions solver_options;
@@ -49,6 +52,9 @@ struct BuiltProblem {
   std::unique_ptr<OcpProblem> ocp;
   OcpTrajectory initial_guess;
   MotionCommand command;  // the file's, with the standing height when it gives none
+  int end_effector = -1;  // frame tracking end_effector_path (-1: none)
+  TriangularSpiral end_effector_path;
+  Vec3 end_effector_origin = Vec3::Zero();  // its world position at the standing start
 };
 BuiltProblem buildProblem(const ProblemConfig& config);
 

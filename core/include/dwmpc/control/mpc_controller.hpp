@@ -6,6 +6,7 @@
 // The centralised MPC is the same controller over the one-subsystem split.
 
 #include <dwmpc/consensus/consensus_engine.hpp>
+#include <dwmpc/ocp/end_effector_path.hpp>
 #include <dwmpc/ocp/gait.hpp>
 
 namespace dwmpc {
@@ -41,6 +42,12 @@ class MpcController {
   const MpcCommand& commandAt(double t);
   const ConsensusEngine& engine() const { return engine_; }
   void setCommand(const MotionCommand& command) { motion_ = command; }
+  /// The end effector follows origin + path.at(t) (the problems name its frame).
+  void setEndEffectorPath(const TriangularSpiral& path, const Vec3& origin) {
+    ee_path_ = path;
+    ee_origin_ = origin;
+    tracks_ee_ = true;
+  }
 
  private:
   void prepare(double t, const VecX& q, const VecX& v);
@@ -58,6 +65,9 @@ class MpcController {
   double last_time_ = 0.0, carried_ = 0.0;
   int command_node_ = 0;
   MpcCommand command_;
+  TriangularSpiral ee_path_;
+  Vec3 ee_origin_ = Vec3::Zero();
+  bool tracks_ee_ = false;
 };
 
 }  // namespace dwmpc

@@ -80,6 +80,11 @@ class OcpProblem {
   const OcpWeights& weights() const { return weights_; }
   const OcpLimits& limits() const { return limits_; }
 
+  /// The frame whose world position tracks the references' end-effector targets (-1: none).
+  /// The subsystem that owns the frame's joint carries the cost (in a split, the arm: it
+  /// reaches around the base the others move), the centralised problem all of it.
+  void setEndEffector(int frame);
+  int endEffector() const { return end_effector_; }
   /// N + 1 references (contact schedule included). Throws std::invalid_argument on sizes.
   void setReferences(std::vector<NodeReference> references);
   const std::vector<NodeReference>& references() const { return references_; }
@@ -120,6 +125,8 @@ class OcpProblem {
   OcpLimits limits_;
   int ndof_ = 0;
   int nbase_ = 0;
+  int end_effector_ = -1;
+  bool carries_end_effector_ = false;
   std::vector<NodeReference> references_;
   VecX q0_, v0_;
   ConsensusTerms consensus_;

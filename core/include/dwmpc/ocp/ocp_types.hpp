@@ -25,6 +25,9 @@ struct OcpWeights {
   /// instead of the hard bound OcpLimits::slip_tolerance (the authors slacked theirs). Soft,
   /// a landing or a push cannot make the first nodes infeasible.
   double stance_foot_velocity = 0.0;
+  /// The end effector's world position against NodeReference::end_effector_position, at
+  /// the nodes that track it (OcpProblem::setEndEffector names the frame).
+  Vec3 end_effector_position = Vec3::Constant(1e4);
 };
 
 struct OcpLimits {
@@ -42,6 +45,8 @@ struct NodeReference {
   VecX joint_positions;                       // nj
   std::vector<bool> stance;                   // per contact frame
   std::vector<Vec3> foot_positions;           // per contact frame: swing target; z is the stance height
+  bool track_end_effector = false;            // with the frame set by OcpProblem::setEndEffector
+  Vec3 end_effector_position = Vec3::Zero();  // world frame
 };
 
 /// A trajectory of the whole robot over the horizon: full states at N + 1 nodes and the
