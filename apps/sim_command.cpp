@@ -23,10 +23,10 @@ struct SimArgs {
 };
 
 /// A JSON number, or null for NaN (JSON has no NaN).
-std::string jsonNumber(double x) {
-  if (std::isnan(x)) return "null";
+std::string jsonNumber(double x, const char* format = "%.5f") {
+  if (!std::isfinite(x)) return "null";
   char s[32];
-  std::snprintf(s, sizeof(s), "%.5f", x);
+  std::snprintf(s, sizeof(s), format, x);
   return s;
 }
 
@@ -52,14 +52,15 @@ int runSim(const SimArgs& a) {
   if (a.json) {
     std::printf(
         "{\"scenario\": \"%s\", \"split\": \"%s\", \"seed\": %u, \"fell\": %s, \"simulated_s\": %.3f, "
-        "\"mean_forward_velocity\": %.4f, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %.4f, "
+        "\"mean_forward_velocity\": %s, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %s, "
         "\"solve_ms\": {\"min\": %.3f, \"median\": %.3f, \"p95\": %.3f, \"max\": %.3f}, "
-        "\"wall_ms_median\": %.3f, \"residual_median\": %.3e, \"ticks\": %d, \"failed_ticks\": %d, "
+        "\"wall_ms_median\": %.3f, \"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
         "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s}\n",
         a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
-        r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error, quantile(r.slowest_ms, 0),
-        quantile(r.slowest_ms, 0.5), quantile(r.slowest_ms, 0.95), quantile(r.slowest_ms, 1),
-        quantile(r.wall_ms, 0.5), res_med, r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
+        jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
+        jsonNumber(r.velocity_rms_error).c_str(), quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5),
+        quantile(r.slowest_ms, 0.95), quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5),
+        jsonNumber(res_med, "%.3e").c_str(), r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
         r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str());
   } else {
     std::printf("split          %s (%zu subsystems)\n", r.split.c_str(), r.subsystems.size());
