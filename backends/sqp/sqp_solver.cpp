@@ -718,57 +718,62 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
       ocp.retract(w, dz, 1.0);
       if (settings_.print_level > 1)
         std::printf("      QP: last alpha primal %.3e dual %.3e\n", alpha_p, alpha_d);
-      stats_.iterations = it + 1;
-      stats_.iteration_seconds.push_back(seconds(t_it));
-      continue;
+    } else if (!takeStep(w, dz, alpha, alpha_p, alpha_d, line_search)) {
+      status = SolverStatus::LineSearchFailed;
+      break;
     }
-    if (line_search) {
-      // Filter-type acceptance (after Waechter and Biegler): a trial point must reduce the
-      // infeasibility or the barrier objective; near feasibility, where the step is a
-      // descent direction, the barrier objective must satisfy Armijo. Unlike an l1 merit
-      // with large multipliers, this accepts full Gauss-Newton steps near the solution.
-      double theta0, phi0;
-      m.measures(m.ev, 0.0, theta0, phi0);
-      if (m.theta_max < 0) m.theta_max = 1e4 * std::max(1.0, theta0);
-      const double theta_min = 1e-4 * std::max(1.0, m.theta_max * 1e-4);
-      const double slope = m.barrierSlope(m.ev);
-      if (settings_.print_level > 1)
-        std::printf("      theta %.3e phi %.6e slope %.3e\n", theta0, phi0, slope);
-      bool accepted = false;
-      for (int ls = 0; ls < 25; ++ls) {
-        OcpTrajectory trial = w;
-        ocp.retract(trial, dz, alpha);
-        ocp.evaluate(trial, m.trial);
-        if (m.trial.ok()) {
-          double theta, phi;
-          m.measures(m.trial, alpha, theta, phi);
-          const bool f_type = theta0 <= theta_min && slope < 0;
-          const bool ok =
-              f_type ? phi <= phi0 + 1e-4 * alpha * slope
-                     : theta <= m.theta_max && (theta <= (1 - 1e-5) * theta0 || phi <= phi0 - 1e-5 * theta0);
-          if (ok) {
-            w = std::move(trial);
-            accepted = true;
-            break;
-          }
-        }
-        alpha *= 0.5;
-      }
-      if (!accepted) {
-        status = SolverStatus::LineSearchFailed;
-        break;
-      }
-    } else {
-      ocp.retract(w, dz, alpha);
-    }
-    if (settings_.print_level > 1)
-      std::printf("      alpha primal %.3e (max %.3e) dual %.3e\n", alpha, alpha_p, alpha_d);
-    m.acceptSlacks(alpha, alpha_d);
     stats_.iterations = it + 1;
     stats_.iteration_seconds.push_back(seconds(t_it));
   }
   stats_.total_seconds = seconds(t_start);
   return status;
+}
+
+bool SqpSolver::takeStep(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha, double alpha_p,
+                         double alpha_d, bool line_search) {
+  Impl& m = *impl_;
+  OcpProblem& ocp = *m.ocp;
+  // Filter line search, or (real-time iterations) the step cut to the fraction to the
+  // boundary only; then the slacks and their duals follow.
+  if (line_search) {
+    // Filter-type acceptance (after Waechter and Biegler): a trial point must reduce the
+    // infeasibility or the barrier objective; near feasibility, where the step is a
+    // descent direction, the barrier objective must satisfy Armijo. Unlike an l1 merit
+    // with large multipliers, this accepts full Gauss-Newton steps near the solution.
+    double theta0, phi0;
+    m.measures(m.ev, 0.0, theta0, phi0);
+    if (m.theta_max < 0) m.theta_max = 1e4 * std::max(1.0, theta0);
+    const double theta_min = 1e-4 * std::max(1.0, m.theta_max * 1e-4);
+    const double slope = m.barrierSlope(m.ev);
+    if (settings_.print_level > 1) std::printf("      theta %.3e phi %.6e slope %.3e\n", theta0, phi0, slope);
+    bool accepted = false;
+    for (int ls = 0; ls < 25; ++ls) {
+      OcpTrajectory trial = w;
+      ocp.retract(trial, dz, alpha);
+      ocp.evaluate(trial, m.trial);
+      if (m.trial.ok()) {
+        double theta, phi;
+        m.measures(m.trial, alpha, theta, phi);
+        const bool f_type = theta0 <= theta_min && slope < 0;
+        const bool ok =
+            f_type ? phi <= phi0 + 1e-4 * alpha * slope
+                   : theta <= m.theta_max && (theta <= (1 - 1e-5) * theta0 || phi <= phi0 - 1e-5 * theta0);
+        if (ok) {
+          w = std::move(trial);
+          accepted = true;
+          break;
+        }
+      }
+      alpha *= 0.5;
+    }
+    if (!accepted) return false;
+  } else {
+    ocp.retract(w, dz, alpha);
+  }
+  if (settings_.print_level > 1)
+    std::printf("      alpha primal %.3e (max %.3e) dual %.3e\n", alpha, alpha_p, alpha_d);
+  m.acceptSlacks(alpha, alpha_d);
+  return true;
 }
 
 }  // namespace dwmpc::sqp

@@ -45,6 +45,9 @@ class SqpSolver : public SubsystemSolver {
  private:
   struct Impl;
   SolverStatus iterate(OcpTrajectory& w, int max_iterations, bool line_search, bool rti);
+  /// Moves w along dz (line search or not); false when the line search found no point.
+  bool takeStep(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha, double alpha_p, double alpha_d,
+                bool line_search);
   SqpSettings settings_;
   SolverStatistics stats_;
   std::unique_ptr<Impl> impl_;
