@@ -10,7 +10,9 @@ struct ConsensusSettings {
   double rho_angular = 300.0;  // ... and angular velocity
   // The proximal term is off by default: measured here it barely speeds the convergence
   // study (docs/benchmarks.md), and in closed loop it breaks the real-time iteration after
-  // a receding-horizon shift (linear solve failures within 0.2 s, even for one subsystem).
+  // receding-horizon shifts, even for one subsystem (re-measured with shifted warm starts:
+  // with sigma = 1 the defects at the linearisation point grow every tick, 0.01 to 3 within
+  // 0.1 s, until the steps are cut to nothing). Not understood yet.
   double sigma = 0.0;  // proximal weight towards the last iterate (states)
   // Shared contact forces (ConsensusTerms): every subsystem with the base optimises copies
   // of all contact forces, kept in consensus like the base twist.
