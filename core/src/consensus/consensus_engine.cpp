@@ -187,8 +187,10 @@ void ConsensusEngine::runLocal(int i) {
   ct.sigma = settings_.sigma;
   ct.base_twist_target.resize(N + 1);
   for (int k = 0; k <= N; ++k) ct.base_twist_target[k] = consensus_.v[k].head<6>() - duals_[i][k];
-  ct.proximal_q = w.q;
-  ct.proximal_v = w.v;
+  if (ct.sigma > 0.0) {
+    ct.proximal_q = w.q;
+    ct.proximal_v = w.v;
+  }
   // Shared forces: every copy towards the average of the copies; shared costs split.
   ct.rho_force = settings_.rho_force;
   ct.force_target.resize(N);
@@ -277,7 +279,7 @@ double ConsensusEngine::updateForceDuals() {
     for (int i : contact_copies_[c]) {
       for (int k = 0; k < N; ++k) {
         const Vec3 r = local_[i].lambda[k].segment<3>(3 * c) - consensus_.lambda[k].segment<3>(3 * c);
-        force_duals_[i][k].segment<3>(3 * c) += r;
+        if (settings_.rho_force > 0.0) force_duals_[i][k].segment<3>(3 * c) += r;  // no pull, no price
         sum += r.squaredNorm();
       }
     }
