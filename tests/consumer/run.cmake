@@ -8,6 +8,12 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_
 if(rc)
   message(FATAL_ERROR "cmake --install failed")
 endif()
+# The commands' plot scripts come with the install (found next to bin/).
+foreach(script plot_closed_loop.py plot_convergence.py plot_suite.py)
+  if(NOT EXISTS ${WORK_DIR}/prefix/share/dwmpc/scripts/${script})
+    message(FATAL_ERROR "the install lacks share/dwmpc/scripts/${script}")
+  endif()
+endforeach()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
                 RESULT_VARIABLE rc)
 if(rc)
