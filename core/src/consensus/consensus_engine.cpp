@@ -101,6 +101,21 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
   last_good_.resize(n);
   duals_.assign(n, std::vector<Vec6>(first.horizon() + 1, Vec6::Zero()));
   force_duals_.assign(n, std::vector<VecX>(first.horizon(), VecX::Zero(3 * contact_owner_.size())));
+  // The weights and shares of the consensus terms follow from the settings and the split;
+  // the iterations only move the targets.
+  for (int i = 0; i < n; ++i) {
+    ConsensusTerms& ct = subsystems_[i].problem->consensusTerms();
+    ct.active = n > 1 || settings_.sigma > 0.0;
+    ct.rho << Vec3::Constant(settings_.rho_linear), Vec3::Constant(settings_.rho_angular);
+    if (base_owners_.size() == 1) ct.rho.setZero();  // the base has a single owner
+    ct.sigma = settings_.sigma;
+    ct.rho_force = settings_.rho_force;
+    const bool share = settings_.share_costs && ct.active;
+    ct.base_share = share && subsystems_[i].problem->ownsBase() ? 1.0 / base_owners_.size() : 1.0;
+    ct.force_share.resize(contact_copies_.size());
+    for (std::size_t c = 0; c < contact_copies_.size(); ++c)
+      ct.force_share[c] = share ? 1.0 / contact_copies_[c].size() : 1.0;
+  }
 }
 
 ConsensusEngine::~ConsensusEngine() = default;
@@ -179,27 +194,17 @@ void ConsensusEngine::runLocal(int i) {
       for (std::size_t c = 0; c < contact_owner_.size(); ++c)
         if (!hasCopy(c, i)) w.lambda[k].segment<3>(3 * c) = consensus_.lambda[k].segment<3>(3 * c);
   }
-  // Consensus and proximal terms.
+  // Targets of the consensus and proximal terms (their weights are set once).
   ConsensusTerms& ct = p.consensusTerms();
-  ct.active = subsystems_.size() > 1 || settings_.sigma > 0.0;
-  ct.rho << Vec3::Constant(settings_.rho_linear), Vec3::Constant(settings_.rho_angular);
-  if (base_owners_.size() == 1) ct.rho.setZero();  // the base has a single owner
-  ct.sigma = settings_.sigma;
   ct.base_twist_target.resize(N + 1);
   for (int k = 0; k <= N; ++k) ct.base_twist_target[k] = consensus_.v[k].head<6>() - duals_[i][k];
   if (ct.sigma > 0.0) {
     ct.proximal_q = w.q;
     ct.proximal_v = w.v;
   }
-  // Shared forces: every copy towards the average of the copies; shared costs split.
-  ct.rho_force = settings_.rho_force;
+  // Shared forces: every copy towards the average of the copies.
   ct.force_target.resize(N);
   for (int k = 0; k < N; ++k) ct.force_target[k] = consensus_.lambda[k] - force_duals_[i][k];
-  const bool share = settings_.share_costs && ct.active;
-  ct.base_share = share && p.ownsBase() ? 1.0 / base_owners_.size() : 1.0;
-  ct.force_share.resize(contact_copies_.size());
-  for (std::size_t c = 0; c < contact_copies_.size(); ++c)
-    ct.force_share[c] = share ? 1.0 / contact_copies_[c].size() : 1.0;
 
   wk.failure.clear();
   try {

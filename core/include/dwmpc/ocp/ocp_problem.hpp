@@ -92,7 +92,8 @@ class OcpProblem {
   const VecX& initialConfiguration() const { return q0_; }
   const VecX& initialVelocity() const { return v0_; }
   /// The consensus ADMM terms of this subsystem's cost (inactive by default). The engine
-  /// rewrites them in place every iteration, so nothing is allocated once sizes settle.
+  /// sets their weights once and rewrites the targets in place every iteration, so nothing is
+  /// allocated once sizes settle.
   ConsensusTerms& consensusTerms() { return consensus_; }
   const ConsensusTerms& consensusTerms() const { return consensus_; }
 
