@@ -191,22 +191,22 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
     addScalarResidual(e, q[b.idx_q] - ref.joint_positions[own_joints_[t]], scale * wq, zi);
     addScalarResidual(e, v[b.idx_v], scale * W.joint_velocity, n + zi);
   }
+  if (carries_end_effector_ && ref.track_end_effector)
+    addFramePositionCost(k, end_effector_, ref.end_effector_position,
+                         weights3(W.end_effector_position, scale), e);
+  // Swing feet along their trajectories.
+  for (int c : own_contacts_)
+    if (!ref.stance[c])
+      addFramePositionCost(k, contact_frames_[c], ref.foot_positions[c], weights3(W.foot_position, scale), e);
+}
+
+void OcpProblem::addFramePositionCost(int k, int frame, const Vec3& target, const Vec3& W,
+                                      NodeEvaluation& e) {
+  // The frame's world position against the target, its Jacobian over the own coordinates.
   RobotData& d = *data_[k];
-  if (carries_end_effector_ && ref.track_end_effector) {
-    frameJacobian(model_, d, end_effector_, J_);
-    for (int i = 0; i < n; ++i) Jq_.col(i) = J_.block<3, 1>(0, dofs_[i]);
-    const Vec3 p = framePlacement(model_, d, end_effector_).p;
-    addResidual(e, p - ref.end_effector_position, Jq_, weights3(W.end_effector_position, scale), 0);
-  }
-  // Swing feet along their trajectories (position Jacobian over the own coordinates).
-  for (int c : own_contacts_) {
-    if (ref.stance[c]) continue;
-    const int f = contact_frames_[c];
-    frameJacobian(model_, d, f, J_);
-    for (int i = 0; i < n; ++i) Jq_.col(i) = J_.block<3, 1>(0, dofs_[i]);
-    const Vec3 p = framePlacement(model_, d, f).p;
-    addResidual(e, p - ref.foot_positions[c], Jq_, weights3(W.foot_position, scale), 0);
-  }
+  frameJacobian(model_, d, frame, J_);
+  for (int i = 0; i < ndof_; ++i) Jq_.col(i) = J_.block<3, 1>(0, dofs_[i]);
+  addResidual(e, framePlacement(model_, d, frame).p - target, Jq_, W, 0);
 }
 
 void OcpProblem::addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {

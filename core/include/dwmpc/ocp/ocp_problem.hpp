@@ -113,6 +113,8 @@ class OcpProblem {
   void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
   void addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  /// cost += 1/2 ||p_frame - target||^2_W at node k (kinematics of the node computed).
+  void addFramePositionCost(int k, int frame, const Vec3& target, const Vec3& W, NodeEvaluation& e);
   /// cost += 1/2 r^T diag(W) r with dr/dz = J on the columns [offset, offset + J.cols()).
   /// Every residual is a 3-vector: fixed sizes keep the evaluation free of allocations.
   static void addResidual(NodeEvaluation& e, const Vec3& r, const Eigen::Ref<const MatX>& J, const Vec3& W,
