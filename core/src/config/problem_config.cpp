@@ -176,7 +176,8 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
     }
   }
   b.ocp = std::make_unique<OcpProblem>(OcpProblem::wholeBody(model, b.contacts, c.dt, weights, c.limits));
-  b.ocp->setReferences(gaitReferences(c.gait, cmd, referenceStartAt(model, b.contacts, q0), joints, c.dt));
+  std::vector<NodeReference> refs =
+      gaitReferences(c.gait, cmd, referenceStartAt(model, b.contacts, q0), joints, c.dt);
   if (!c.end_effector_frame.empty()) {
     if (!model.hasFrame(c.end_effector_frame))
       throw ConfigError(c.file + ": end_effector.frame: no frame '" + c.end_effector_frame + "' in " +
@@ -188,10 +189,9 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
     forwardKinematics(model, data, q0);
     b.end_effector_origin = framePlacement(model, data, b.end_effector).p;
     b.ocp->setEndEffector(b.end_effector);
-    std::vector<NodeReference> refs = b.ocp->references();
     setEndEffectorReferences(b.end_effector_path, b.end_effector_origin, 0.0, c.dt, refs);
-    b.ocp->setReferences(refs);
   }
+  b.ocp->setReferences(std::move(refs));
   b.ocp->setInitialState(q0, VecX::Zero(model.nv));
   b.initial_guess = b.ocp->constantTrajectory(q0, VecX::Zero(model.nv));
   return b;
