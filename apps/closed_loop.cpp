@@ -43,6 +43,48 @@ struct PushSchedule {
   std::vector<Push> pushes;
 };
 
+/// Pictures of a run, rendered headless: PNG snapshots at the asked times (in order),
+/// video frames at the video's rate. Nothing is rendered when none are asked for.
+class ScenePictures {
+ public:
+  ScenePictures(const Simulator& sim, const ClosedLoopOptions& o)
+      : times_(o.snapshot_times), dir_(o.picture_dir), h_(sim.timestep()) {
+    std::sort(times_.begin(), times_.end());
+    if (!times_.empty() || !o.video_path.empty())
+      renderer_ = std::make_unique<OffscreenRenderer>(sim, o.image_width, o.image_height);
+    if (!o.video_path.empty())
+      video_ = std::make_unique<VideoWriter>(o.video_path, o.image_width, o.image_height, o.video_fps);
+    steps_per_frame_ = std::max(1, static_cast<int>(std::round(1.0 / (o.video_fps * h_))));
+  }
+  /// At physics step `step` (time t): the frame and the snapshots due; written files go to `written`.
+  void at(const Simulator& sim, int step, double t, std::vector<std::string>& written) {
+    if (video_ && step % steps_per_frame_ == 0) {
+      renderer_->render(sim);
+      video_->add(renderer_->rgb());
+    }
+    for (; next_ < times_.size() && t + 0.5 * h_ >= times_[next_]; ++next_) {
+      char name[64];
+      std::snprintf(name, sizeof(name), "snapshot_%.2fs.png", times_[next_]);
+      const std::string path = (std::filesystem::path(dir_) / name).string();
+      renderer_->render(sim);
+      renderer_->savePng(path);
+      written.push_back(path);
+    }
+  }
+  void close() {
+    if (video_) video_->close();
+  }
+
+ private:
+  std::vector<double> times_;
+  std::string dir_;
+  double h_;
+  std::size_t next_ = 0;
+  int steps_per_frame_ = 1;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  std::unique_ptr<VideoWriter> video_;
+};
+
 }  // namespace
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions& o) {
@@ -98,17 +140,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     for (const auto& c : config.contacts) log << ",contact_" << c;
     log << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,residual,status\n";
   }
-  // Pictures: snapshots at the asked times (in order), video frames at its rate.
-  std::unique_ptr<OffscreenRenderer> renderer;
-  std::unique_ptr<VideoWriter> video;
-  std::vector<double> snapshot_times = o.snapshot_times;
-  std::sort(snapshot_times.begin(), snapshot_times.end());
-  std::size_t next_snapshot = 0;
-  if (!snapshot_times.empty() || !o.video_path.empty())
-    renderer = std::make_unique<OffscreenRenderer>(sim, o.image_width, o.image_height);
-  if (!o.video_path.empty())
-    video = std::make_unique<VideoWriter>(o.video_path, o.image_width, o.image_height, o.video_fps);
-  const int steps_per_frame = std::max(1, static_cast<int>(std::round(1.0 / (o.video_fps * h))));
+  ScenePictures pictures(sim, o);
   VecX q, v, tau(model.nj);
   double vx_sum = 0.0, err_sq = 0.0, ee_err_sq = 0.0;
   int vel_samples = 0;
@@ -147,19 +179,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
                      : std::string())
           << '\n';
     }
-    if (video && i % steps_per_frame == 0) {
-      renderer->render(sim);
-      video->add(renderer->rgb());
-    }
-    for (; next_snapshot < snapshot_times.size() && t + 0.5 * h >= snapshot_times[next_snapshot];
-         ++next_snapshot) {
-      char name[64];
-      std::snprintf(name, sizeof(name), "snapshot_%.2fs.png", snapshot_times[next_snapshot]);
-      const std::string path = (std::filesystem::path(o.picture_dir) / name).string();
-      renderer->render(sim);
-      renderer->savePng(path);
-      res.snapshots.push_back(path);
-    }
+    pictures.at(sim, i, t, res.snapshots);
     sim.step();
     // Fallen: trunk below half its nominal height, or tipped over.
     const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
@@ -179,7 +199,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       }
     }
   }
-  if (video) video->close();
+  pictures.close();
   res.simulated_seconds = res.fell ? res.fell_at : duration;
   res.mean_forward_velocity = vel_samples ? vx_sum / vel_samples : NAN;
   res.velocity_rms_error = vel_samples ? std::sqrt(err_sq / vel_samples) : NAN;
