@@ -27,7 +27,10 @@ struct Fixture {
     split = loadSplitConfig(dir + "/splits/" + split_name + ".toml");
     resolveSplit(split, *built.model, config.contacts);
     split.consensus.parallel = parallel;
-    central.setOptions({{"mu_rti", 1e-2}});  // as the split files' local solvers
+    // The centralised step with the centralised split's options (the same Newton step
+    // as the splits' local solvers).
+    SplitConfig centralized = loadSplitConfig(dir + "/splits/centralized.toml");
+    central.setOptions(centralized.subsystems.front().options);
     central.setup(*built.ocp);
     solution = built.initial_guess;
     central.solve(solution);

@@ -1,5 +1,5 @@
 // One real-time iteration (linearise the OCP + one condensed KKT solve) of the shipped
-// problems, warm started, with the sqp backend. Run with
+// problems, warm started, with the sqp backend (both Schur complement factorisations). Run with
 //   build/bench/bench_ocp --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -10,11 +10,12 @@ namespace {
 
 using namespace dwmpc;
 
-void BM_RtiStep(benchmark::State& state, const char* problem) {
+void BM_RtiStep(benchmark::State& state, const char* problem, const char* schur_factorization) {
   const ProblemConfig config =
       loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/" + problem + ".toml");
   BuiltProblem built = buildProblem(config);
   sqp::SqpSolver solver;
+  solver.setOptions({{"schur_factorization", std::string(schur_factorization)}});
   solver.setup(*built.ocp);
   OcpTrajectory w = built.initial_guess;
   for (int i = 0; i < 3; ++i) solver.rtiStep(w);  // warm-up: symbolic analysis, allocations
@@ -40,9 +41,14 @@ void BM_Evaluate(benchmark::State& state, const char* problem) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_RtiStep, quadruped_trot, "quadruped_trot")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RtiStep, quadruped_trot, "quadruped_trot", "cholmod")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RtiStep, quadruped_trot_block, "quadruped_trot", "block_tridiagonal")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Evaluate, quadruped_trot, "quadruped_trot")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RtiStep, quadruped_arm_trot, "quadruped_arm_trot")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RtiStep, quadruped_arm_trot, "quadruped_arm_trot", "cholmod")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RtiStep, quadruped_arm_trot_block, "quadruped_arm_trot", "block_tridiagonal")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Evaluate, quadruped_arm_trot, "quadruped_arm_trot")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -2,6 +2,7 @@
 // agreement of its KKT solve with a closed-form Riccati recursion.
 #include <gtest/gtest.h>
 
+#include <block_tridiagonal_cholesky.hpp>
 #include <dwmpc/ocp/gait.hpp>
 #include <sqp_solver.hpp>
 
@@ -183,4 +184,77 @@ TEST(Sqp, FailuresAreStatusesNotExceptions) {
   solver.resetWarmStart();
   OcpTrajectory again = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
   EXPECT_EQ(solver.solve(again), SolverStatus::Converged);
+}
+
+TEST(Sqp, BlockTridiagonalCholeskyMatchesDenseLlt) {
+  // Random SPD block-tridiagonal matrix of the Schur complement's shape: block k+1 couples
+  // to the last `coupling` columns of block k only; sizes vary as the node groups do.
+  const std::vector<int> sizes = {9, 7, 6, 8, 6, 5};
+  const int coupling = 5, n_blocks = static_cast<int>(sizes.size());
+  std::srand(7);
+  std::vector<int> offset(n_blocks + 1, 0);
+  for (int k = 0; k < n_blocks; ++k) offset[k + 1] = offset[k] + sizes[k];
+  const int n = offset.back();
+  // Y = J J^T with J block lower bidiagonal, lower-triangular diagonal blocks (positive
+  // pivots) and coupling blocks on the last columns only: SPD and of that shape.
+  MatX J = MatX::Zero(n, n);
+  for (int k = 0; k < n_blocks; ++k) {
+    MatX diagonal_block = MatX::Random(sizes[k], sizes[k]).triangularView<Eigen::Lower>();
+    diagonal_block.diagonal() = diagonal_block.diagonal().cwiseAbs().array() + 1.0;
+    J.block(offset[k], offset[k], sizes[k], sizes[k]) = diagonal_block;
+    if (k > 0)
+      J.block(offset[k], offset[k] - coupling, sizes[k], coupling) = MatX::Random(sizes[k], coupling);
+  }
+  const MatX Y = J * J.transpose();
+  std::vector<MatX> diagonal, below;
+  for (int k = 0; k < n_blocks; ++k) {
+    diagonal.push_back(Y.block(offset[k], offset[k], sizes[k], sizes[k]));
+    if (k + 1 < n_blocks) {
+      below.push_back(Y.block(offset[k + 1], offset[k + 1] - coupling, sizes[k + 1], coupling));
+      // The shape assumption: nothing left of the coupling columns.
+      ASSERT_EQ(Y.block(offset[k + 1], offset[k], sizes[k + 1], sizes[k] - coupling).norm(), 0.0);
+    }
+  }
+  sqp::BlockTridiagonalCholesky factor;
+  ASSERT_TRUE(factor.factorize(diagonal, below, coupling));
+  const VecX b = VecX::Random(n);
+  std::vector<VecX> x(n_blocks);
+  for (int k = 0; k < n_blocks; ++k) x[k] = b.segment(offset[k], sizes[k]);
+  factor.solveInPlace(x);
+  const VecX reference = Y.llt().solve(b);
+  for (int k = 0; k < n_blocks; ++k)
+    EXPECT_LT((x[k] - reference.segment(offset[k], sizes[k])).cwiseAbs().maxCoeff(), 1e-10) << "block " << k;
+  // An indefinite pivot is reported, not factorised.
+  diagonal[3](0, 0) = -100.0;
+  EXPECT_FALSE(factor.factorize(diagonal, below, coupling));
+}
+
+TEST(Sqp, SchurFactorizationsGiveTheSameIterates) {
+  // CHOLMOD and the dense block factorisation solve the same system: the same solve, to
+  // round-off, iteration for iteration.
+  Quadruped r;
+  MotionCommand cmd;
+  cmd.base_velocity = Vec3(0.3, 0, 0);
+  cmd.base_height = r.q_stand[2];
+  OcpProblem ocp = r.problem(50, 0.01, GaitSettings(), cmd);
+  std::vector<SolverStatistics> stats;
+  std::vector<OcpTrajectory> solutions;
+  for (const char* name : {"cholmod", "block_tridiagonal"}) {
+    OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+    sqp::SqpSolver solver;
+    solver.setOptions({{"schur_factorization", std::string(name)}});
+    solver.setup(ocp);
+    ASSERT_EQ(solver.solve(w), SolverStatus::Converged) << name;
+    stats.push_back(solver.statistics());
+    solutions.push_back(w);
+  }
+  EXPECT_EQ(stats[0].iterations, stats[1].iterations);
+  EXPECT_NEAR(stats[0].cost, stats[1].cost, 1e-9 * std::abs(stats[0].cost));
+  double worst = 0.0;
+  for (int k = 0; k <= ocp.horizon(); ++k)
+    worst = std::max(worst, (solutions[0].v[k] - solutions[1].v[k]).cwiseAbs().maxCoeff());
+  EXPECT_LT(worst, 1e-6);
+  sqp::SqpSolver solver;
+  EXPECT_THROW(solver.setOptions({{"schur_factorization", std::string("dense")}}), SolverError);
+  EXPECT_THROW(solver.setOptions({{"schur_factorization", 1L}}), SolverError);
 }

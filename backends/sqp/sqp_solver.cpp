@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "block_tridiagonal_cholesky.hpp"
+
 namespace dwmpc::sqp {
 
 namespace {
@@ -39,6 +41,9 @@ T optionAs(const std::string& key, const SolverOption& v) {
   } else if constexpr (std::is_same_v<T, long>) {
     if (auto l = std::get_if<long>(&v)) return *l;
     throw SolverError("sqp option '" + key + "': expected an integer");
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (auto t = std::get_if<std::string>(&v)) return *t;
+    throw SolverError("sqp option '" + key + "': expected a string");
   } else {
     if (auto b = std::get_if<bool>(&v)) return *b;
     throw SolverError("sqp option '" + key + "': expected true or false");
@@ -78,6 +83,12 @@ struct SqpSolver::Impl {
   std::vector<int> structure;  // sizes that the symbolic factorisation was made for
   std::vector<int> nonzero;    // scratch
   MatX Ykk, Ynext;             // scratch
+
+  bool block_factorization = false;     // SchurFactorization::BlockTridiagonal
+  double refinement_tolerance = 1e-13;  // KKT residual after refinement, relative
+  BlockTridiagonalCholesky block_factor;
+  std::vector<MatX> diagonal_blocks, below_blocks;
+  std::vector<VecX> block_rhs;
 
   cholmod_common cc;
   cholmod_sparse* Y = nullptr;
@@ -309,8 +320,28 @@ struct SqpSolver::Impl {
     for (const auto& g : nodes) structure.push_back(g.m);
   }
 
-  /// Fills Y's values, factorises and solves for the new equality multipliers.
-  bool solveSchur(const OcpEvaluation& e) {
+  /// Y's blocks from the node factors: diagonal V^T V (+ Ux^T Ux of the next node on the
+  /// dynamics rows), below the diagonal V_x^T Ux (rows of group k+1, columns of group k's
+  /// dynamics rows).
+  void schurBlocks(int k, MatX& diagonal, MatX& below) const {
+    const Node& g = nodes[k];
+    diagonal.noalias() = g.V.transpose() * g.V;
+    if (k < N) {
+      const Node& h = nodes[k + 1];
+      diagonal.bottomRightCorner(nx, nx).noalias() += h.Ux.transpose() * h.Ux;
+      below.noalias() = h.V.bottomRows(nx).transpose() * h.Ux;
+    }
+    diagonal.diagonal().array() += dual_regularization;
+  }
+
+  /// Factorises Y: false when it is not positive definite.
+  bool factorizeSchur() {
+    if (block_factorization) {
+      diagonal_blocks.resize(N + 1);
+      below_blocks.resize(N);
+      for (int k = 0; k <= N; ++k) schurBlocks(k, diagonal_blocks[k], k < N ? below_blocks[k] : Ynext);
+      return block_factor.factorize(diagonal_blocks, below_blocks, nx);
+    }
     std::vector<int> now;
     for (const auto& g : nodes) now.push_back(g.m);
     if (!L || now != structure) analyse();
@@ -318,14 +349,7 @@ struct SqpSolver::Impl {
     std::size_t pos = 0;
     for (int k = 0; k <= N; ++k) {
       const Node& g = nodes[k];
-      Ykk.noalias() = g.V.transpose() * g.V;
-      if (k < N) {
-        const Node& h = nodes[k + 1];
-        Ykk.bottomRightCorner(nx, nx).noalias() += h.Ux.transpose() * h.Ux;
-        // rows of group k+1, columns of group k's dynamics rows
-        Ynext.noalias() = h.V.bottomRows(nx).transpose() * h.Ux;
-      }
-      Ykk.diagonal().array() += dual_regularization;
+      schurBlocks(k, Ykk, Ynext);
       for (int a = 0; a < g.m; ++a) {
         for (int b = a; b < g.m; ++b) x[pos++] = Ykk(b, a);
         if (k < N && a >= g.m - nx)
@@ -333,9 +357,31 @@ struct SqpSolver::Impl {
       }
     }
     cholmod_factorize(Y, L, &cc);
-    if (cc.status != CHOLMOD_OK) return false;
+    return cc.status == CHOLMOD_OK;
+  }
+
+  /// Y^-1 applied to the stacked right-hand side (one block per node) -> multipliers.
+  bool solveWithSchur(std::vector<VecX>& rhs, VecX& multipliers) {
+    multipliers.resize(nu.size());
+    if (block_factorization) {
+      block_factor.solveInPlace(rhs);
+      for (int k = 0; k <= N; ++k) multipliers.segment(nodes[k].offset, nodes[k].m) = rhs[k];
+    } else {
+      auto* bx = static_cast<double*>(B->x);
+      for (int k = 0; k <= N; ++k) Eigen::Map<VecX>(bx + nodes[k].offset, nodes[k].m) = rhs[k];
+      if (!cholmod_solve2(CHOLMOD_A, L, B, nullptr, &Xsol, nullptr, &Ywork, &Ework, &cc)) return false;
+      multipliers = Eigen::Map<VecX>(static_cast<double*>(Xsol->x), static_cast<Eigen::Index>(nu.size()));
+    }
+    return multipliers.allFinite();
+  }
+
+  /// Fills Y's values, factorises and solves for the new equality multipliers.
+  bool solveSchur(const OcpEvaluation& e) {
+    if (!factorizeSchur()) return false;
     // Solve, then refine: the barrier terms make Y ill-conditioned, and the linearised
-    // constraints must hold to the tolerance after a full step.
+    // constraints must hold to the tolerance after a full step; near convergence the
+    // line search needs the direction to 1e-13 relative to the data. A real-time step
+    // has no line search: 1e-10 saves one round (a third of the solve phase).
     // Everything below is in the reordered variables (u, x) of each node.
     std::vector<VecX> g(N + 1), r(N + 1), dz(N + 1);
     for (int k = 0; k <= N; ++k) {
@@ -363,7 +409,7 @@ struct SqpSolver::Impl {
         if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * dz[k + 1].tail(nx);
         worst = std::max({worst, r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0, g[k].cwiseAbs().maxCoeff()});
       }
-      if (worst <= 1e-13 * scale) break;
+      if (worst <= refinement_tolerance * scale) break;
       if (!backsolve(e, g, r, ddz, dnu)) return false;
       for (int k = 0; k <= N; ++k) dz[k] += ddz[k];
       nu_new += dnu;
@@ -380,18 +426,15 @@ struct SqpSolver::Impl {
   /// using the node factors and the factorised Y.
   bool backsolve(const OcpEvaluation& e, const std::vector<VecX>& g, const std::vector<VecX>& r,
                  std::vector<VecX>& dz, VecX& multipliers) {
-    auto* bx = static_cast<double*>(B->x);
     std::vector<VecX> u(N + 1);
     for (int k = 0; k <= N; ++k) u[k] = nodes[k].llt.solve(g[k]);
+    block_rhs.resize(N + 1);
     for (int k = 0; k <= N; ++k) {
       const Node& n = nodes[k];
-      VecX bk = r[k] - n.Ap * u[k];
-      if (k < N) bk.tail(nx).noalias() -= e.nodes[k].defect_next * u[k + 1].tail(nx);
-      for (int a = 0; a < n.m; ++a) bx[n.offset + a] = bk[a];
+      block_rhs[k] = r[k] - n.Ap * u[k];
+      if (k < N) block_rhs[k].tail(nx).noalias() -= e.nodes[k].defect_next * u[k + 1].tail(nx);
     }
-    if (!cholmod_solve2(CHOLMOD_A, L, B, nullptr, &Xsol, nullptr, &Ywork, &Ework, &cc)) return false;
-    multipliers = Eigen::Map<VecX>(static_cast<double*>(Xsol->x), static_cast<Eigen::Index>(nu.size()));
-    if (!multipliers.allFinite()) return false;
+    if (!solveWithSchur(block_rhs, multipliers)) return false;
     for (int k = 0; k <= N; ++k) {
       const Node& n = nodes[k];
       VecX rhs_k = g[k] + n.Ap.transpose() * multipliers.segment(n.offset, n.m);
@@ -547,13 +590,23 @@ void SqpSolver::setOptions(const SolverOptions& options) {
       s.rti_qp_iterations = optionAs<long>(key, value);
       if (s.rti_qp_iterations < 1)
         throw SolverError("sqp option 'rti_qp_iterations': expected an integer >= 1");
+    } else if (key == "schur_factorization") {
+      const auto name = optionAs<std::string>(key, value);
+      if (name == "cholmod")
+        s.schur_factorization = SchurFactorization::Cholmod;
+      else if (name == "block_tridiagonal")
+        s.schur_factorization = SchurFactorization::BlockTridiagonal;
+      else
+        throw SolverError(
+            "sqp option 'schur_factorization': expected \"cholmod\" or \"block_tridiagonal\", got \"" + name +
+            "\"");
     } else if (key == "print_level")
       s.print_level = optionAs<long>(key, value);
     else
       throw SolverError("sqp: unknown option '" + key +
                         "' (known: tolerance_violation, tolerance_stationarity, tolerance_complementarity, "
                         "max_iterations, mu_initial, mu_min, mu_rti, regularization, line_search, "
-                        "rti_line_search, rti_qp_iterations, print_level)");
+                        "rti_line_search, rti_qp_iterations, schur_factorization, print_level)");
   }
   settings_ = s;
 }
@@ -614,6 +667,8 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
   limitLibraryThreads();  // OpenMP's dynamic mode is per calling thread
   Impl& m = *impl_;
   OcpProblem& ocp = *m.ocp;
+  m.block_factorization = settings_.schur_factorization == SchurFactorization::BlockTridiagonal;
+  m.refinement_tolerance = rti && !settings_.rti_line_search ? 1e-10 : 1e-13;
   const auto t_start = std::chrono::steady_clock::now();
   SolverStatus status = SolverStatus::MaxIterations;
   std::vector<VecX> dz(m.N + 1);

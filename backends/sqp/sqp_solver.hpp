@@ -5,13 +5,20 @@
 // constrained subproblem is reduced to the Schur complement of the dynamics and node
 // equalities, A H^-1 A^T, which is block tridiagonal and positive definite; SuiteSparse
 // CHOLMOD factorises it (supernodal LL^T, natural ordering: symbolic analysis once per
-// structure, numeric factorisation per iteration).
+// structure, numeric factorisation per iteration), or, with schur_factorization =
+// "block_tridiagonal", a dense block Cholesky that exploits the same structure.
 
 #include <Eigen/Cholesky>
 #include <dwmpc/solver/subsystem_solver.hpp>
 #include <memory>
 
 namespace dwmpc::sqp {
+
+/// How the Schur complement of the equality rows is factorised.
+enum class SchurFactorization {
+  Cholmod,           // SuiteSparse CHOLMOD, supernodal (the default)
+  BlockTridiagonal,  // dense LL^T per node block (no sparse overhead; small blocks)
+};
 
 struct SqpSettings {
   double tolerance_violation = 1e-6;
@@ -25,7 +32,8 @@ struct SqpSettings {
   bool line_search = true;
   bool rti_line_search = false;
   long rti_qp_iterations = 1;  // interior-point iterations on the QP of one RTI step
-  long print_level = 0;        // 0 silent, 1 a line per iteration, 2 + line search, 3 + KKT accuracy
+  SchurFactorization schur_factorization = SchurFactorization::Cholmod;
+  long print_level = 0;  // 0 silent, 1 a line per iteration, 2 + line search, 3 + KKT accuracy
 };
 
 class SqpSolver : public SubsystemSolver {

@@ -1,0 +1,67 @@
+#pragma once
+// Dense block Cholesky of a symmetric positive definite block-tridiagonal matrix whose
+// off-diagonal block k+1,k touches only the last `coupling` columns of block k: the shape
+// of the sqp backend's Schur complement (a node's dynamics rows couple it to the next
+// node). The factor keeps that shape, so a factorisation costs O(sum m_k^3) with dense
+// kernels on each block and no symbolic analysis; at the OCP's block sizes (20-50) this
+// avoids the per-supernode overhead of a general sparse factorisation.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+#include <vector>
+
+namespace dwmpc::sqp {
+
+class BlockTridiagonalCholesky {
+ public:
+  using Mat = Eigen::MatrixXd;
+  using Vec = Eigen::VectorXd;
+
+  /// Blocks of the matrix: diagonal[k] (m_k x m_k, lower triangle read) and below[k]
+  /// (m_{k+1} x coupling: rows of block k+1 against the last `coupling` columns of block
+  /// k). Returns false when a pivot block is not positive definite.
+  bool factorize(const std::vector<Mat>& diagonal, const std::vector<Mat>& below, int coupling) {
+    const std::size_t n = diagonal.size();
+    coupling_ = coupling;
+    factors_.resize(n);
+    lower_.resize(n);  // lower_[k]: block k against block k-1's last columns (k >= 1)
+    for (std::size_t k = 0; k < n; ++k) {
+      work_ = diagonal[k];
+      if (k > 0 && lower_[k].size()) work_.noalias() -= lower_[k] * lower_[k].transpose();
+      factors_[k].compute(work_);
+      if (factors_[k].info() != Eigen::Success) return false;
+      if (k + 1 < n) {
+        const int m = static_cast<int>(diagonal[k].rows());
+        if (coupling > m) return false;
+        // L_{k+1,k} = Y_{k+1,k} L_kk^-T; only the last columns are nonzero, and there
+        // L_kk^-T is the inverse transpose of L_kk's bottom-right corner.
+        lower_[k + 1] = below[k];
+        const auto corner = factors_[k].matrixLLT().bottomRightCorner(coupling, coupling);
+        corner.triangularView<Eigen::Lower>().transpose().template solveInPlace<Eigen::OnTheRight>(
+            lower_[k + 1]);
+      }
+    }
+    return true;
+  }
+
+  /// Solves the factorised system in place; rhs is split into blocks of the factor's sizes.
+  void solveInPlace(std::vector<Vec>& rhs) const {
+    const std::size_t n = factors_.size();
+    for (std::size_t k = 0; k < n; ++k) {  // forward: L y = b
+      if (k > 0) rhs[k].noalias() -= lower_[k] * rhs[k - 1].tail(coupling_);
+      factors_[k].matrixL().solveInPlace(rhs[k]);
+    }
+    for (std::size_t k = n; k-- > 0;) {  // backward: L^T x = y
+      if (k + 1 < n) rhs[k].tail(coupling_).noalias() -= lower_[k + 1].transpose() * rhs[k + 1];
+      factors_[k].matrixU().solveInPlace(rhs[k]);
+    }
+  }
+
+ private:
+  int coupling_ = 0;
+  std::vector<Eigen::LLT<Mat>> factors_;
+  std::vector<Mat> lower_;
+  Mat work_;
+};
+
+}  // namespace dwmpc::sqp
