@@ -35,6 +35,11 @@ struct ClosedLoopResult {
   std::vector<std::string> subsystems;
   std::vector<std::string> snapshots;   // files written
   double end_effector_rms_error = NAN;  // [m] against its path after the first second (NaN: none)
+  // Stand-up scenarios (problem [stand_up]); NaN otherwise:
+  double max_pitch = NAN;         // [rad] largest nose-up base pitch
+  double upright_distance = NAN;  // [m] forward base travel while upright (pitch >= 1 rad) with
+                                  // the lifted feet off the ground
+  int lifted_touchdowns = 0;      // physics steps in which a lifted foot touched the floor
 };
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& scenario, const ClosedLoopOptions& options);

@@ -55,13 +55,15 @@ int runSim(const SimArgs& a) {
         "\"mean_forward_velocity\": %s, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %s, "
         "\"solve_ms\": {\"min\": %.3f, \"median\": %.3f, \"p95\": %.3f, \"max\": %.3f}, "
         "\"wall_ms_median\": %.3f, \"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
-        "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s}\n",
+        "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s, "
+        "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d}\n",
         a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
         jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
         jsonNumber(r.velocity_rms_error).c_str(), quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5),
         quantile(r.slowest_ms, 0.95), quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5),
         jsonNumber(res_med, "%.3e").c_str(), r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
-        r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str());
+        r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
+        jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns);
   } else {
     std::printf("split          %s (%zu subsystems)\n", r.split.c_str(), r.subsystems.size());
     std::printf("result         %s after %.2f s simulated, %d pushes\n", r.fell ? "FELL" : "did not fall",
@@ -70,6 +72,9 @@ int runSim(const SimArgs& a) {
                 r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error);
     if (!std::isnan(r.end_effector_rms_error))
       std::printf("end effector   rms error %.4f m along its path (after 1 s)\n", r.end_effector_rms_error);
+    if (!std::isnan(r.max_pitch))
+      std::printf("stand-up       max pitch %.3f rad, %.3f m walked upright, lifted feet down in %d steps\n",
+                  r.max_pitch, r.upright_distance, r.lifted_touchdowns);
     std::printf(
         "solve time     slowest subsystem min %.2f / median %.2f / p95 %.2f / max %.2f ms; wall median "
         "%.2f ms\n",

@@ -29,7 +29,9 @@ struct SplitSummary {
   std::string label, split;
   int runs = 0, falls = 0;
   std::vector<double> mean_velocity, velocity_error, slowest_ms, wall_ms, residual;
-  std::vector<double> end_effector_error;  // per run without a fall, when the problem has a path
+  std::vector<double> end_effector_error;           // per run without a fall, when the problem has a path
+  std::vector<double> max_pitch, upright_distance;  // per run, stand-up scenarios
+  int stood_and_walked = 0;  // stand-up runs without a fall, pitch >= 1.3 rad, >= 0.5 m upright
 };
 
 int runSuite(const SuiteArgs& a) {
@@ -43,7 +45,7 @@ int runSuite(const SuiteArgs& a) {
   std::ofstream runs_csv(fs::path(a.out) / "runs.csv"), ticks_csv(fs::path(a.out) / "ticks.csv");
   runs_csv
       << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
-         "median_residual,failed_ticks,end_effector_rms_error\n";
+         "median_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_distance,lifted_touchdowns\n";
   ticks_csv << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
   const int total = 2 * a.runs;
   int done = 0;
@@ -65,6 +67,11 @@ int runSuite(const SuiteArgs& a) {
         if (!std::isnan(res.end_effector_rms_error))
           s.end_effector_error.push_back(res.end_effector_rms_error);
       }
+      if (!std::isnan(res.max_pitch)) {
+        s.max_pitch.push_back(res.max_pitch);
+        s.upright_distance.push_back(res.upright_distance);
+        s.stood_and_walked += !res.fell && res.max_pitch >= 1.3 && res.upright_distance >= 0.5;
+      }
       s.slowest_ms.insert(s.slowest_ms.end(), res.slowest_ms.begin(), res.slowest_ms.end());
       s.wall_ms.insert(s.wall_ms.end(), res.wall_ms.begin(), res.wall_ms.end());
       s.residual.insert(s.residual.end(), res.residual.begin(), res.residual.end());
@@ -72,7 +79,7 @@ int runSuite(const SuiteArgs& a) {
                << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
                << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
                << quantile(res.residual, 0.5) << ',' << res.failed_ticks << ',' << res.end_effector_rms_error
-               << '\n';
+               << ',' << res.max_pitch << ',' << res.upright_distance << ',' << res.lifted_touchdowns << '\n';
       for (std::size_t t = 0; t < res.slowest_ms.size(); ++t)
         ticks_csv << s.label << ',' << seed << ',' << t + 1 << ',' << (t + 1) / sc.mpc_rate << ','
                   << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
@@ -110,6 +117,17 @@ int runSuite(const SuiteArgs& a) {
                   mean(s.velocity_error), quantile(s.slowest_ms, 0.5), quantile(s.slowest_ms, 0.95),
                   quantile(s.wall_ms, 0.5), quantile(s.residual, 0.5), ee);
     md << line;
+    std::printf("%s", line);
+  }
+  for (const auto& s : splits) {
+    if (s.max_pitch.empty()) continue;
+    char line[300];
+    std::snprintf(line, sizeof(line),
+                  "stand-up, %s: %d / %d runs stood (pitch >= 1.3 rad) and walked >= 0.5 m upright without a "
+                  "fall; max pitch median %.3f rad, upright distance median %.3f m\n",
+                  s.label.c_str(), s.stood_and_walked, s.runs, quantile(s.max_pitch, 0.5),
+                  quantile(s.upright_distance, 0.5));
+    md << "\n" << line;
     std::printf("%s", line);
   }
   const double ratio = quantile(splits[1].slowest_ms, 0.5) / quantile(splits[0].slowest_ms, 0.5);

@@ -138,4 +138,4 @@ add_test(NAME cli.sim_arm_spiral
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_arm_spiral.toml
           --duration 1.5 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_arm_spiral)
 set_tests_properties(cli.sim_arm_spiral PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fell\": false.*\"failed_ticks\": 0.*\"end_effector_rms_error_m\": 0\\.0[0-2][0-9]*}")
+  PASS_REGULAR_EXPRESSION "\"fell\": false.*\"failed_ticks\": 0.*\"end_effector_rms_error_m\": 0\\.0[0-2][0-9]*,")

@@ -38,7 +38,7 @@ std::string errorFor(const std::string& name, const std::string& text) {
 
 TEST(Config, ShippedProblemsLoad) {
   for (const char* p : {"quadruped_stand", "quadruped_trot", "quadruped_trot_mpc", "quadruped_arm_trot",
-                        "quadruped_arm_trot_mpc", "quadruped_arm_spiral"}) {
+                        "quadruped_arm_trot_mpc", "quadruped_arm_spiral", "biped_stand_up_mpc"}) {
     const ProblemConfig c = loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/" + p + ".toml");
     EXPECT_NO_THROW(buildProblem(c)) << p;
   }
@@ -74,6 +74,16 @@ TEST(Config, MistakesNameTheFileAndTheKey) {
        "end_effector.frame: no frame 'FL_fot'"},
       {"ee_bad_path.toml", base + "\n[end_effector]\nframe = \"FL_foot\"\npath = \"circle\"\n",
        "end_effector.path: expected \"triangular_spiral\""},
+      {"up_bad_foot.toml", base + "\n[stand_up]\nlifted = [\"FL_fot\"]\n",
+       "stand_up.lifted: 'FL_fot' is not one of robot.contacts (closest: 'FL_foot'"},
+      {"up_all_feet.toml",
+       base + "\n[stand_up]\nlifted = [\"FL_foot\", \"FR_foot\", \"RL_foot\", \"RR_foot\"]\n",
+       "stand_up.lifted: at least one contact must stay on the ground"},
+      {"up_no_feet.toml", base + "\n[stand_up]\npitch = 1.0\n", "stand_up.lifted: missing"},
+      {"up_bad_joints.toml", base + "\n[stand_up]\nlifted = [\"FL_foot\"]\nupright_joints = [0.0]\n",
+       "stand_up.upright_joints: expected 12 values"},
+      {"up_walk_first.toml", base + "\n[stand_up]\nlifted = [\"FL_foot\"]\nstart = 1.0\nwalk_start = 0.5\n",
+       "stand_up.walk_start: 0.500000 is out of range"},
   };
   for (const auto& c : cases) {
     const std::string msg = errorFor(c.name, c.text);
@@ -113,4 +123,61 @@ TEST(Config, EndEffectorPathFollowsTheCommandAndStartsAtTheStandingPose) {
   EXPECT_LT(
       (refs.back().end_effector_position - (b.end_effector_origin + b.end_effector_path.at(t_end))).norm(),
       1e-12);
+}
+
+TEST(Config, StandUpReferencesPitchLiftAndWalk) {
+  // The shipped stand-up: standing on four feet, then at 0.5 s the pitch reference steps
+  // nose-up, the front feet are lifted for good (no force, no swing target) and the base
+  // reference rises; the hind feet stand until 2 s, then alternate; heading stays defined.
+  const ProblemConfig c =
+      loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/biped_stand_up_mpc.toml");
+  const BuiltProblem b = buildProblem(c);
+  const StandUpSettings& su = c.gait.stand_up;
+  ASSERT_TRUE(su.enabled);
+  ASSERT_EQ(su.lifted, (std::vector<int>{0, 1}));
+  const VecX q0 = b.ocp->initialConfiguration();
+  ReferenceStart start = referenceStartAt(*b.model, b.contacts, q0, 0.0);
+  const std::vector<double> dt(300, 0.01);  // 3 s of references
+  const auto refs = gaitReferences(c.gait, b.command, start, q0.tail(b.model->nj), dt);
+  auto pitchOf = [](const Quat& q) { return noseUpPitch(q.toRotationMatrix()); };
+  // Node 0 (t = 0): standing, level, at the standing height, no velocity.
+  EXPECT_NEAR(pitchOf(refs[0].base_orientation), 0.0, 1e-12);
+  for (int f = 0; f < 4; ++f) EXPECT_TRUE(refs[0].stance[f]) << f;
+  EXPECT_NEAR(refs[0].base_position.z(), q0[2], 1e-12);
+  EXPECT_EQ(refs[0].base_linear_velocity.norm(), 0.0);
+  // Node 100 (t = 1 s): upright reference, front feet lifted, hind feet standing still.
+  const NodeReference& up = refs[100];
+  EXPECT_NEAR(pitchOf(up.base_orientation), su.pitch, 1e-6);
+  EXPECT_TRUE(up.lifted[0] && up.lifted[1]);
+  EXPECT_FALSE(up.stance[0] || up.stance[1]);
+  EXPECT_TRUE(up.stance[2] && up.stance[3]);
+  EXPECT_FALSE(up.lifted[2] || up.lifted[3]);
+  EXPECT_NEAR(up.base_position.z(), su.upright_base_height, 1e-12);
+  EXPECT_NEAR(up.base_position.x(), q0[0], 1e-12);  // no motion before the walk
+  EXPECT_EQ(up.joint_positions, su.upright_joints);
+  // The hind feet's footholds move under the hips' pitched position (x -> x cos p).
+  EXPECT_NEAR(up.foot_positions[2].x() - up.base_position.x(), start.nominal_feet[2].x() * std::cos(su.pitch),
+              1e-9);
+  // After the walk starts the hind feet alternate, and the command applies.
+  int both_swing = 0, hind_swing[2] = {0, 0};
+  for (int k = 201; k <= 300; ++k) {
+    EXPECT_TRUE(refs[k].lifted[0] && refs[k].lifted[1]);
+    both_swing += !refs[k].stance[2] && !refs[k].stance[3];
+    hind_swing[0] += !refs[k].stance[2];
+    hind_swing[1] += !refs[k].stance[3];
+    EXPECT_NEAR(refs[k].base_linear_velocity.x(), 0.2, 1e-12);
+  }
+  EXPECT_EQ(both_swing, 0);
+  EXPECT_GT(hind_swing[0], 20);
+  EXPECT_GT(hind_swing[1], 20);
+  EXPECT_GT(refs[300].base_position.x() - refs[200].base_position.x(), 0.19);
+  // Heading of an upright base: defined, and the yaw it was built with.
+  for (double yaw : {0.0, 0.7, -2.5}) {
+    const Mat3 R =
+        (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(-1.5, Vec3::UnitY())).toRotationMatrix();
+    EXPECT_NEAR(headingOf(R), yaw, 1e-9) << yaw;
+    EXPECT_NEAR(noseUpPitch(R), 1.5, 1e-9);
+    const Mat3 level = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+    EXPECT_NEAR(headingOf(level), yaw, 1e-9);
+  }
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
@@ -48,7 +49,8 @@ Vec3 weight3(const TomlTable& t, const std::string& key, const Vec3& fallback) {
 ProblemConfig loadProblemConfig(const std::string& path) {
   const toml::table root = parseTomlFile(path);
   const TomlTable top(&root, path, "");
-  top.allowOnly({"robot", "horizon", "gait", "command", "weights", "limits", "solver", "end_effector"});
+  top.allowOnly(
+      {"robot", "horizon", "gait", "command", "weights", "limits", "solver", "end_effector", "stand_up"});
   ProblemConfig c;
   c.file = path;
 
@@ -78,6 +80,39 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   c.gait.step_frequency = gait.number("step_frequency", 1.35, 0.0, 20.0);
   c.gait.step_height = gait.number("step_height", 0.10, 0.0, 1.0);
   if (gait.has("phase_offsets")) c.gait.phase_offsets = gait.numbers("phase_offsets", c.contacts.size());
+
+  const TomlTable up = top.table("stand_up");
+  up.allowOnly({"start", "pitch", "rise_time", "lifted", "lift_off", "walk_start", "walk_duty_factor",
+                "walk_step_frequency", "walk_step_height", "walk_phase_offsets", "upright_joints",
+                "upright_base_height"});
+  if (up.raw()) {
+    StandUpSettings& su = c.gait.stand_up;
+    su.enabled = true;
+    su.start = up.number("start", su.start, 0.0, 1e4);
+    su.pitch = up.number("pitch", su.pitch, -M_PI, M_PI);
+    su.rise_time = up.number("rise_time", su.rise_time, 0.0, 1e3);
+    su.lift_off = up.number("lift_off", su.start, su.start, 1e4);
+    for (const auto& name : up.strings("lifted")) {
+      const auto it = std::find(c.contacts.begin(), c.contacts.end(), name);
+      if (it == c.contacts.end())
+        throw ConfigError(up.where("lifted") + ": '" + name +
+                          "' is not one of robot.contacts (closest: " + closestNames(name, c.contacts) + ")");
+      su.lifted.push_back(static_cast<int>(it - c.contacts.begin()));
+    }
+    if (su.lifted.size() >= c.contacts.size())
+      throw ConfigError(up.where("lifted") + ": at least one contact must stay on the ground");
+    su.walk_start = up.number("walk_start", std::max(su.walk_start, su.start), su.start, 1e4);
+    su.walk_duty_factor = up.number("walk_duty_factor", su.walk_duty_factor, 0.0, 1.0);
+    su.walk_step_frequency = up.number("walk_step_frequency", su.walk_step_frequency, 0.0, 20.0);
+    su.walk_step_height = up.number("walk_step_height", su.walk_step_height, 0.0, 1.0);
+    if (up.has("walk_phase_offsets"))
+      su.walk_phase_offsets = up.numbers("walk_phase_offsets", c.contacts.size());
+    if (up.has("upright_joints")) {
+      const std::vector<double> j = up.numbers("upright_joints");
+      su.upright_joints = Eigen::Map<const VecX>(j.data(), static_cast<Eigen::Index>(j.size()));
+    }
+    su.upright_base_height = up.number("upright_base_height", 0.0, 0.0, 10.0);
+  }
 
   const TomlTable cmd = top.table("command");
   cmd.allowOnly({"base_velocity", "yaw_rate", "base_height"});
@@ -160,6 +195,10 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
                       " values (the joints of " + c.urdf + "), got " +
                       std::to_string(c.nominal_joints.size()));
   const VecX joints = Eigen::Map<const VecX>(c.nominal_joints.data(), model.nj);
+  const VecX& upright_joints = c.gait.stand_up.upright_joints;
+  if (upright_joints.size() && upright_joints.size() != model.nj)
+    throw ConfigError(c.file + ": stand_up.upright_joints: expected " + std::to_string(model.nj) +
+                      " values (the joints of " + c.urdf + "), got " + std::to_string(upright_joints.size()));
   const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);
   b.command = c.command;
   if (!c.base_height_given) b.command.base_height = q0[2];

@@ -220,7 +220,12 @@ void ConsensusEngine::runLocal(int i) {
     wk.status = SolverStatus::NumericalError;
     wk.failure = std::string("exception: ") + e.what();
   }
-  if (!wk.failure.empty()) w = last_good_[i];
+  if (!wk.failure.empty()) {
+    // Keep the last good plan; the solver's warm start (slacks, multipliers, barrier) came
+    // from the failed step, so it starts afresh from that plan.
+    w = last_good_[i];
+    s.solver->resetWarmStart();
+  }
   wk.seconds = secondsSince(t0);
 }
 

@@ -25,7 +25,7 @@ void MpcController::prepare(double t, const VecX& q, const VecX& v) {
   start.time = t;
   start.base_position = q.head<3>();
   const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-  start.yaw = std::atan2(R(1, 0), R(0, 0));
+  start.yaw = headingOf(R);  // defined upright too (stand-up)
   std::vector<NodeReference> refs = gaitReferences(gait_, motion_, start, nominal_joints_, dt_);
   // A foot standing now stays where it stands until it lifts off: the height constraint of
   // its stance takes the measured height, not the nominal ground. (A simulated contact sinks

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/gait.hpp>
@@ -17,6 +18,35 @@ double cyclePhase(const GaitSettings& gait, int c, double t) {
   return x - std::floor(x);
 }
 
+bool isLiftedContact(const StandUpSettings& s, int c) {
+  return std::find(s.lifted.begin(), s.lifted.end(), c) != s.lifted.end();
+}
+
+/// The gait contact c follows at time t: the problem's, or the stand-up's walking gait of
+/// the standing feet once they walk (their phase offsets alternate unless given).
+GaitSettings gaitAt(const GaitSettings& gait, int c, double t, double& time_in_gait) {
+  const StandUpSettings& s = gait.stand_up;
+  time_in_gait = t;
+  if (!s.enabled || t < s.walk_start || isLiftedContact(s, c)) return gait;
+  GaitSettings walk;
+  walk.duty_factor = s.walk_duty_factor;
+  walk.step_frequency = s.walk_step_frequency;
+  walk.step_height = s.walk_step_height;
+  if (!s.walk_phase_offsets.empty()) {
+    walk.phase_offsets = s.walk_phase_offsets;
+  } else {
+    int rank = 0;  // among the standing feet
+    for (int i = 0; i < c; ++i) rank += !isLiftedContact(s, i);
+    walk.phase_offsets.assign(c + 1, 0.0);
+    walk.phase_offsets[c] = 0.5 * (rank % 2);
+  }
+  time_in_gait = t - s.walk_start;
+  return walk;
+}
+
+/// The upright stand-up phase: after the pitch step.
+bool upright(const GaitSettings& gait, double t) { return gait.stand_up.enabled && t >= gait.stand_up.start; }
+
 }  // namespace
 
 ReferenceStart referenceStartAt(const RobotModel& model, const std::vector<int>& contact_frames,
@@ -27,7 +57,7 @@ ReferenceStart referenceStartAt(const RobotModel& model, const std::vector<int>&
   s.time = time;
   s.base_position = q.head<3>();
   const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-  s.yaw = std::atan2(R(1, 0), R(0, 0));
+  s.yaw = headingOf(R);
   const Eigen::AngleAxisd unyaw(-s.yaw, Vec3::UnitZ());
   s.ground_height = 0.0;
   for (int f : contact_frames) {
@@ -50,9 +80,17 @@ VecX standingConfiguration(const RobotModel& model, const std::vector<int>& cont
   return q;
 }
 
+bool isLifted(const GaitSettings& gait, int c, double t) {
+  return upright(gait, t) && t >= liftOffTime(gait.stand_up) && isLiftedContact(gait.stand_up, c);
+}
+
 bool inStance(const GaitSettings& gait, int c, double t) {
-  if (gait.duty_factor >= 1.0 || gait.step_frequency <= 0.0) return true;
-  return cyclePhase(gait, c, t) < gait.duty_factor;
+  if (isLifted(gait, c, t)) return false;
+  if (upright(gait, t) && t < gait.stand_up.walk_start) return true;  // rising on the standing feet
+  double tg = t;
+  const GaitSettings g = gaitAt(gait, c, t, tg);
+  if (g.duty_factor >= 1.0 || g.step_frequency <= 0.0) return true;
+  return cyclePhase(g, c, tg) < g.duty_factor;
 }
 
 std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const MotionCommand& command,
@@ -60,17 +98,44 @@ std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const Motion
                                           const std::vector<double>& dt) {
   const int N = static_cast<int>(dt.size());
   const int nc = static_cast<int>(start.nominal_feet.size());
-  const double period = gait.step_frequency > 0 ? 1.0 / gait.step_frequency : 0.0;
-  const double t_stance = gait.duty_factor * period, t_swing = (1.0 - gait.duty_factor) * period;
+  const StandUpSettings& su = gait.stand_up;
+  // Upright, the standing feet go under their hips as the trunk pitches about them, and
+  // the base rises by the hips' lever (nose-up pitch p moves a hip at x to x cos p, height
+  // -x sin p). Before the walk, the stand-up commands no velocity.
+  double lever = 0.0;
+  int standing = 0;
+  for (int c = 0; c < nc; ++c)
+    if (!isLiftedContact(su, c)) {
+      lever += -start.nominal_feet[c].x();
+      ++standing;
+    }
+  if (standing) lever /= standing;
+  auto pitch_at = [&](double t) { return standUpPitch(su, t); };
+  auto velocity_at = [&](double t) -> Vec3 {
+    return su.enabled && t < su.walk_start ? Vec3::Zero() : command.base_velocity;
+  };
+  // Height and posture follow the pitch reference (a step, or its ramp).
+  auto rise_at = [&](double t) { return su.pitch != 0.0 ? pitch_at(t) / su.pitch : 0.0; };
+  auto height_at = [&](double t) {
+    if (!upright(gait, t)) return command.base_height;
+    const double upright_height = su.upright_base_height > 0
+                                      ? su.upright_base_height
+                                      : command.base_height + lever * std::sin(su.pitch);
+    return command.base_height + rise_at(t) * (upright_height - command.base_height);
+  };
   auto base_at = [&](double t) {
-    Vec3 p = start.base_position + command.base_velocity * (t - start.time);
-    p.z() = command.base_height;
+    // Integrated velocity (piecewise constant: zero until the walk starts).
+    const double moving_from = su.enabled ? std::max(start.time, su.walk_start) : start.time;
+    Vec3 p = start.base_position + command.base_velocity * std::max(0.0, t - moving_from);
+    p.z() = height_at(t);
     return p;
   };
   auto yaw_at = [&](double t) { return start.yaw + command.yaw_rate * (t - start.time); };
   auto foot_at = [&](int c, double t) {  // nominal foothold under the hip at time t
     const Eigen::AngleAxisd yaw(yaw_at(t), Vec3::UnitZ());
-    Vec3 p = base_at(t) + yaw * start.nominal_feet[c];
+    Vec3 offset = start.nominal_feet[c];
+    if (upright(gait, t)) offset.x() *= std::cos(pitch_at(t));
+    Vec3 p = base_at(t) + yaw * offset;
     p.z() = start.ground_height;
     return p;
   };
@@ -80,27 +145,35 @@ std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const Motion
   for (int k = 0; k <= N; ++k) {
     NodeReference& r = refs[k];
     r.base_position = base_at(t);
-    r.base_orientation = Quat(Eigen::AngleAxisd(yaw_at(t), Vec3::UnitZ()));
-    r.base_linear_velocity = command.base_velocity;
+    r.base_orientation =
+        Quat(Eigen::AngleAxisd(yaw_at(t), Vec3::UnitZ()) * Eigen::AngleAxisd(-pitch_at(t), Vec3::UnitY()));
+    r.base_linear_velocity = velocity_at(t);
     r.base_angular_velocity = Vec3(0, 0, command.yaw_rate);
     r.joint_positions = nominal_joints;
+    if (upright(gait, t) && su.upright_joints.size())
+      r.joint_positions += rise_at(t) * (su.upright_joints - nominal_joints);
     r.stance.resize(nc);
+    r.lifted.assign(nc, false);
     r.foot_positions.resize(nc);
     for (int c = 0; c < nc; ++c) {
       const bool stance = inStance(gait, c, t);
       r.stance[c] = stance;
-      if (stance || t_swing <= 0.0) {
+      r.lifted[c] = isLifted(gait, c, t);
+      double tg = t;
+      const GaitSettings g = gaitAt(gait, c, t, tg);
+      const double period = g.step_frequency > 0 ? 1.0 / g.step_frequency : 0.0;
+      const double t_stance = g.duty_factor * period, t_swing = (1.0 - g.duty_factor) * period;
+      if (stance || r.lifted[c] || t_swing <= 0.0) {
         r.foot_positions[c] = foot_at(c, t);
-        r.foot_positions[c].z() = start.ground_height;
         continue;
       }
       // Swing: from lift-off to touchdown, Raibert offset of half a stance ahead.
-      const double s = (cyclePhase(gait, c, t) - gait.duty_factor) / (1.0 - gait.duty_factor);
+      const double s = (cyclePhase(g, c, tg) - g.duty_factor) / (1.0 - g.duty_factor);
       const double t_lift = t - s * t_swing, t_touch = t_lift + t_swing;
-      const Vec3 half_stance = command.base_velocity * (0.5 * t_stance);
+      const Vec3 half_stance = velocity_at(t) * (0.5 * t_stance);
       const Vec3 lift = foot_at(c, t_lift) - half_stance, touch = foot_at(c, t_touch) + half_stance;
       Vec3 p = (1.0 - s) * lift + s * touch;
-      p.z() = start.ground_height + gait.step_height * std::sin(M_PI * s);
+      p.z() = start.ground_height + g.step_height * std::sin(M_PI * s);
       r.foot_positions[c] = p;
     }
     if (k < N) t += dt[k];

@@ -196,7 +196,7 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
                          weights3(W.end_effector_position, scale), e);
   // Swing feet along their trajectories.
   for (int c : own_contacts_)
-    if (!ref.stance[c])
+    if (!ref.stance[c] && !(c < static_cast<int>(ref.lifted.size()) && ref.lifted[c]))
       addFramePositionCost(k, contact_frames_[c], ref.foot_positions[c], weights3(W.foot_position, scale), e);
 }
 

@@ -9,6 +9,10 @@
 //   [weights]  any field of OcpWeights; [weights.joint_position_by_prefix] "arm_" = 1e3
 //   [limits] friction, max_normal_force, slip_tolerance
 //   [solver]   backend, plugin_path, [solver.options] passed to the backend by name
+//   [end_effector] frame, weight, path, size, period, pitch, axis
+//   [stand_up] start, pitch, rise_time, lifted (contact names), lift_off, walk_start, walk_duty_factor,
+//              walk_step_frequency, walk_step_height, walk_phase_offsets, upright_joints,
+//              upright_base_height (the biped stand-up, dwmpc/ocp/stand_up.hpp)
 
 #include <dwmpc/model/urdf_loader.hpp>
 #include <dwmpc/ocp/end_effector_path.hpp>

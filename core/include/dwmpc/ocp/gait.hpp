@@ -5,6 +5,7 @@
 
 #include <dwmpc/model/robot_model.hpp>
 #include <dwmpc/ocp/ocp_types.hpp>
+#include <dwmpc/ocp/stand_up.hpp>
 
 namespace dwmpc {
 
@@ -13,6 +14,7 @@ struct GaitSettings {
   double step_frequency = 1.35;       // cycles per second
   double step_height = 0.10;          // [m]
   std::vector<double> phase_offsets;  // per contact, in cycles; empty: trot (FL RR 0, FR RL 0.5)
+  StandUpSettings stand_up;           // off unless enabled: the biped stand-up schedule
 };
 
 struct MotionCommand {
@@ -42,6 +44,8 @@ VecX standingConfiguration(const RobotModel& model, const std::vector<int>& cont
 
 /// True when contact c is in stance at time t.
 bool inStance(const GaitSettings& gait, int c, double t);
+/// True when contact c is lifted for good at time t (stand-up: no force, no swing target).
+bool isLifted(const GaitSettings& gait, int c, double t);
 
 /// N + 1 node references for node times t0, t0 + dt0, ...
 std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const MotionCommand& command,

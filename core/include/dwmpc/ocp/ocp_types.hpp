@@ -45,6 +45,7 @@ struct NodeReference {
   VecX joint_positions;                       // nj
   std::vector<bool> stance;                   // per contact frame
   std::vector<Vec3> foot_positions;           // per contact frame: swing target; z is the stance height
+  std::vector<bool> lifted;                   // per contact frame (empty: none): off the ground, no target
   bool track_end_effector = false;            // with the frame set by OcpProblem::setEndEffector
   Vec3 end_effector_position = Vec3::Zero();  // world frame
 };
