@@ -64,8 +64,12 @@ class FaultySolver : public SubsystemSolver {
     return SolverStatus::NumericalError;
   }
   SolverStatus solve(OcpTrajectory& w) override { return rtiStep(w); }
-  void resetWarmStart() override { inner_.resetWarmStart(); }
+  void resetWarmStart() override {
+    ++resets;
+    inner_.resetWarmStart();
+  }
   const SolverStatistics& statistics() const override { return inner_.statistics(); }
+  int resets = 0;
 
  private:
   Fault fault_;
@@ -167,6 +171,7 @@ TEST(ConsensusEngine, AFailingSubsystemIsNamedAndTheLastGoodIterateKept) {
     for (int it = 0; it < 2; ++it) ASSERT_EQ(engine.iterate().status, ConsensusStatus::IterationTaken);
     const OcpTrajectory before = engine.trajectory();
     const OcpTrajectory front_before = engine.localTrajectory(0);
+    const int resets_before = bad.resets;
     const ConsensusReport r = engine.solve();  // must return, not hang or crash
     EXPECT_EQ(r.status, ConsensusStatus::SubsystemFailed);
     EXPECT_EQ(r.failed_subsystem, "hind");
@@ -177,6 +182,8 @@ TEST(ConsensusEngine, AFailingSubsystemIsNamedAndTheLastGoodIterateKept) {
     if (fault == FaultySolver::Fault::Status) {
       EXPECT_NE(r.failure.find("linear solve failed"), std::string::npos);
     }
+    // The failed solver's warm start (built on the bad step) is dropped; the good one keeps its.
+    EXPECT_EQ(bad.resets, resets_before + 1);
     const TrajectoryDeviation kept = maxDeviation(*s.built.model, engine.trajectory(), before);
     EXPECT_EQ(kept.base_position, 0.0);
     EXPECT_EQ(kept.joints, 0.0);
