@@ -25,6 +25,13 @@ struct Quadruped {
     ocp.setInitialState(q_stand, VecX::Zero(model.nv));
     return ocp;
   }
+  /// The acceptance problem: N = 50, dt = 0.01 s, trot at 0.3 m/s from standing.
+  OcpProblem trot() const {
+    MotionCommand cmd;
+    cmd.base_velocity = Vec3(0.3, 0, 0);
+    cmd.base_height = q_stand[2];
+    return problem(50, 0.01, GaitSettings(), cmd);
+  }
   /// All feet in stance, base held at the standing height.
   OcpProblem stand(int N) const {
     GaitSettings gait;
@@ -55,10 +62,7 @@ TEST(Sqp, StandConverges) {
 TEST(Sqp, TrotConvergesWithinTheLimits) {
   // The acceptance problem: N = 50, dt = 0.01 s, trot at 0.3 m/s from standing.
   Quadruped r;
-  MotionCommand cmd;
-  cmd.base_velocity = Vec3(0.3, 0, 0);
-  cmd.base_height = r.q_stand[2];
-  OcpProblem ocp = r.problem(50, 0.01, GaitSettings(), cmd);
+  OcpProblem ocp = r.trot();
   OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
   sqp::SqpSolver solver;
   solver.setup(ocp);
@@ -233,10 +237,7 @@ TEST(Sqp, SchurFactorizationsGiveTheSameIterates) {
   // CHOLMOD and the dense block factorisation solve the same system: the same solve, to
   // round-off, iteration for iteration.
   Quadruped r;
-  MotionCommand cmd;
-  cmd.base_velocity = Vec3(0.3, 0, 0);
-  cmd.base_height = r.q_stand[2];
-  OcpProblem ocp = r.problem(50, 0.01, GaitSettings(), cmd);
+  OcpProblem ocp = r.trot();
   std::vector<SolverStatistics> stats;
   std::vector<OcpTrajectory> solutions;
   for (const char* name : {"cholmod", "block_tridiagonal"}) {
