@@ -25,12 +25,12 @@ struct Quadruped {
     ocp.setInitialState(q_stand, VecX::Zero(model.nv));
     return ocp;
   }
-  /// The acceptance problem: N = 50, dt = 0.01 s, trot at 0.3 m/s from standing.
-  OcpProblem trot() const {
+  /// Trot at 0.3 m/s from standing, dt = 0.01 s; N = 50 is the acceptance problem.
+  OcpProblem trot(int N = 50) const {
     MotionCommand cmd;
     cmd.base_velocity = Vec3(0.3, 0, 0);
     cmd.base_height = q_stand[2];
-    return problem(50, 0.01, GaitSettings(), cmd);
+    return problem(N, 0.01, GaitSettings(), cmd);
   }
   /// All feet in stance, base held at the standing height.
   OcpProblem stand(int N) const {
@@ -258,4 +258,20 @@ TEST(Sqp, SchurFactorizationsGiveTheSameIterates) {
   sqp::SqpSolver solver;
   EXPECT_THROW(solver.setOptions({{"schur_factorization", std::string("dense")}}), SolverError);
   EXPECT_THROW(solver.setOptions({{"schur_factorization", 1L}}), SolverError);
+}
+
+TEST(Sqp, ShortTrotConvergesWithBothFactorizations) {
+  // N = 20: the solve reaches a stationarity floor below its tolerance but above 10 mu;
+  // the barrier must still tighten so that the complementarity reaches its tolerance.
+  Quadruped r;
+  OcpProblem ocp = r.trot(20);
+  for (const char* name : {"cholmod", "block_tridiagonal"}) {
+    OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+    sqp::SqpSolver solver;
+    solver.setOptions({{"schur_factorization", std::string(name)}});
+    solver.setup(ocp);
+    EXPECT_EQ(solver.solve(w), SolverStatus::Converged) << name;
+    EXPECT_LE(solver.statistics().iterations, 40) << name;
+    EXPECT_LE(solver.statistics().complementarity, 1e-6) << name;
+  }
 }

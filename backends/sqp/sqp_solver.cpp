@@ -711,8 +711,14 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
       break;
     }
     // Barrier update (monotone): tighten once the barrier problem is solved well enough.
-    if (!rti && std::max({stats_.violation, stats_.stationarity, stats_.complementarity}) <= 10.0 * m.mu)
-      m.mu = std::max(settings_.mu_min, std::min(0.2 * m.mu, std::pow(m.mu, 1.5)));
+    // Violation and stationarity already within the final tolerances count as solved:
+    // otherwise a stationarity floor above 10 mu (but below its tolerance) holds mu, and
+    // the complementarity can never reach its own tolerance.
+    const bool barrier_solved =
+        std::max(stats_.violation - settings_.tolerance_violation, 0.0) <= 10.0 * m.mu &&
+        std::max(stats_.stationarity - settings_.tolerance_stationarity, 0.0) <= 10.0 * m.mu &&
+        stats_.complementarity <= 10.0 * m.mu;
+    if (!rti && barrier_solved) m.mu = std::max(settings_.mu_min, std::min(0.2 * m.mu, std::pow(m.mu, 1.5)));
 
     if (!m.condense(m.ev, settings_.regularization)) {
       if (settings_.print_level > 0) std::printf("sqp: a node Hessian is not positive definite\n");
