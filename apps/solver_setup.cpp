@@ -31,6 +31,9 @@ SolverRegistry makeRegistry(const std::vector<std::string>& plugin_path, const P
 }
 
 double quantile(std::vector<double> v, double q) {
+  // NaN entries (ticks whose iteration failed record no residual) are left out: sorting
+  // them is undefined.
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
   const double pos = q * (v.size() - 1);

@@ -16,7 +16,8 @@ SolverHandle makeSolver(const SolverRegistry& registry, const std::string& backe
 /// The registry searching the command line's plugin directories, then the problem's.
 SolverRegistry makeRegistry(const std::vector<std::string>& plugin_path, const ProblemConfig& config);
 
-/// q-th quantile (0..1) of values, linear interpolation; NaN when empty.
+/// q-th quantile (0..1) of values, linear interpolation, NaN entries left out; NaN when
+/// none is left.
 double quantile(std::vector<double> values, double q);
 /// The 0.5 quantile; 0 when empty (a solve that failed before its first iteration).
 double median(const std::vector<double>& values);
