@@ -139,10 +139,10 @@ add_test(NAME cli.sim_arm_spiral
           --duration 1.5 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_arm_spiral)
 set_tests_properties(cli.sim_arm_spiral PROPERTIES
   PASS_REGULAR_EXPRESSION "\"fell\": false.*\"failed_ticks\": 0.*\"end_effector_rms_error_m\": 0\\.0[0-2][0-9]*,")
-# The biped stand-up runs in closed loop and reports its figures: the trunk has pitched
-# nose-up by more than 0.1 rad 0.8 s in (the front legs push from 0.5 s, lift off at 0.7 s).
+# The biped stand-up runs in closed loop (distributed) and reports its figures: the trunk
+# has pitched nose-up by more than 0.1 rad 0.7 s in (the pitch ramp starts at 0.5 s).
 add_test(NAME cli.sim_stand_up
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/biped_stand_up.toml
-          --duration 0.8 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_stand_up)
+          --duration 0.7 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_stand_up)
 set_tests_properties(cli.sim_stand_up PROPERTIES
   PASS_REGULAR_EXPRESSION "\"fell\": false.*\"max_pitch_rad\": 0\\.[1-9][0-9]*, \"upright_distance_m\": 0")

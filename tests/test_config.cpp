@@ -137,7 +137,8 @@ TEST(Config, StandUpReferencesPitchLiftAndWalk) {
   ASSERT_EQ(su.lifted, (std::vector<int>{0, 1}));
   const VecX q0 = b.ocp->initialConfiguration();
   ReferenceStart start = referenceStartAt(*b.model, b.contacts, q0, 0.0);
-  const std::vector<double> dt(300, 0.01);  // 3 s of references
+  const int walk = static_cast<int>(std::lround(su.walk_start / 0.01));  // the walk's first node
+  const std::vector<double> dt(walk + 100, 0.01);                        // references until 1 s into the walk
   const auto refs = gaitReferences(c.gait, b.command, start, q0.tail(b.model->nj), dt);
   auto pitchOf = [](const Quat& q) { return noseUpPitch(q.toRotationMatrix()); };
   // Node 0 (t = 0): standing, level, at the standing height, no velocity.
@@ -145,7 +146,8 @@ TEST(Config, StandUpReferencesPitchLiftAndWalk) {
   for (int f = 0; f < 4; ++f) EXPECT_TRUE(refs[0].stance[f]) << f;
   EXPECT_NEAR(refs[0].base_position.z(), q0[2], 1e-12);
   EXPECT_EQ(refs[0].base_linear_velocity.norm(), 0.0);
-  // Node 100 (t = 1 s): upright reference, front feet lifted, hind feet standing still.
+  // Node 100 (t = 1 s, the ramp's end): upright reference, front feet lifted, hind feet
+  // standing still.
   const NodeReference& up = refs[100];
   EXPECT_NEAR(pitchOf(up.base_orientation), su.pitch, 1e-6);
   EXPECT_TRUE(up.lifted[0] && up.lifted[1]);
@@ -160,7 +162,7 @@ TEST(Config, StandUpReferencesPitchLiftAndWalk) {
               1e-9);
   // After the walk starts the hind feet alternate, and the command applies.
   int both_swing = 0, hind_swing[2] = {0, 0};
-  for (int k = 201; k <= 300; ++k) {
+  for (int k = walk + 1; k <= walk + 100; ++k) {
     EXPECT_TRUE(refs[k].lifted[0] && refs[k].lifted[1]);
     both_swing += !refs[k].stance[2] && !refs[k].stance[3];
     hind_swing[0] += !refs[k].stance[2];
@@ -170,7 +172,7 @@ TEST(Config, StandUpReferencesPitchLiftAndWalk) {
   EXPECT_EQ(both_swing, 0);
   EXPECT_GT(hind_swing[0], 20);
   EXPECT_GT(hind_swing[1], 20);
-  EXPECT_GT(refs[300].base_position.x() - refs[200].base_position.x(), 0.19);
+  EXPECT_GT(refs[walk + 100].base_position.x() - refs[walk].base_position.x(), 0.19);
   // Heading of an upright base: defined, and the yaw it was built with.
   for (double yaw : {0.0, 0.7, -2.5}) {
     const Mat3 R =
