@@ -13,35 +13,35 @@ double phaseOffset(const GaitSettings& gait, int c) {
   return trot[c % 4];
 }
 
-double cyclePhase(const GaitSettings& gait, int c, double t) {
-  const double x = t * gait.step_frequency + phaseOffset(gait, c);
-  return x - std::floor(x);
-}
-
 bool isLiftedContact(const StandUpSettings& s, int c) {
   return std::find(s.lifted.begin(), s.lifted.end(), c) != s.lifted.end();
 }
 
-/// The gait contact c follows at time t: the problem's, or the stand-up's walking gait of
-/// the standing feet once they walk (their phase offsets alternate unless given).
-GaitSettings gaitAt(const GaitSettings& gait, int c, double t, double& time_in_gait) {
+/// The gait one contact follows at one time: the problem's, or, once the stand-up walks,
+/// the standing feet's walking gait (phase offsets alternating unless given), its time
+/// counted from the walk's start. Plain numbers: evaluated per contact and node every tick.
+struct FootGait {
+  double duty_factor, step_frequency, step_height, phase_offset, time;
+  double phase() const {
+    const double x = time * step_frequency + phase_offset;
+    return x - std::floor(x);
+  }
+  double period() const { return step_frequency > 0 ? 1.0 / step_frequency : 0.0; }
+};
+
+FootGait footGaitAt(const GaitSettings& gait, int c, double t) {
   const StandUpSettings& s = gait.stand_up;
-  time_in_gait = t;
-  if (!s.enabled || t < s.walk_start || isLiftedContact(s, c)) return gait;
-  GaitSettings walk;
-  walk.duty_factor = s.walk_duty_factor;
-  walk.step_frequency = s.walk_step_frequency;
-  walk.step_height = s.walk_step_height;
+  if (!s.enabled || t < s.walk_start || isLiftedContact(s, c))
+    return {gait.duty_factor, gait.step_frequency, gait.step_height, phaseOffset(gait, c), t};
+  double offset = 0.0;
   if (!s.walk_phase_offsets.empty()) {
-    walk.phase_offsets = s.walk_phase_offsets;
+    offset = s.walk_phase_offsets.at(c);
   } else {
     int rank = 0;  // among the standing feet
     for (int i = 0; i < c; ++i) rank += !isLiftedContact(s, i);
-    walk.phase_offsets.assign(c + 1, 0.0);
-    walk.phase_offsets[c] = 0.5 * (rank % 2);
+    offset = 0.5 * (rank % 2);
   }
-  time_in_gait = t - s.walk_start;
-  return walk;
+  return {s.walk_duty_factor, s.walk_step_frequency, s.walk_step_height, offset, t - s.walk_start};
 }
 
 /// The upright stand-up phase: after the pitch step.
@@ -84,13 +84,18 @@ bool isLifted(const GaitSettings& gait, int c, double t) {
   return upright(gait, t) && t >= liftOffTime(gait.stand_up) && isLiftedContact(gait.stand_up, c);
 }
 
-bool inStance(const GaitSettings& gait, int c, double t) {
+namespace {
+/// Stance of contact c at time t, g = footGaitAt(gait, c, t).
+bool stanceIn(const GaitSettings& gait, int c, double t, const FootGait& g) {
   if (isLifted(gait, c, t)) return false;
   if (upright(gait, t) && t < gait.stand_up.walk_start) return true;  // rising on the standing feet
-  double tg = t;
-  const GaitSettings g = gaitAt(gait, c, t, tg);
   if (g.duty_factor >= 1.0 || g.step_frequency <= 0.0) return true;
-  return cyclePhase(g, c, tg) < g.duty_factor;
+  return g.phase() < g.duty_factor;
+}
+}  // namespace
+
+bool inStance(const GaitSettings& gait, int c, double t) {
+  return stanceIn(gait, c, t, footGaitAt(gait, c, t));
 }
 
 std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const MotionCommand& command,
@@ -156,19 +161,17 @@ std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const Motion
     r.lifted.assign(nc, false);
     r.foot_positions.resize(nc);
     for (int c = 0; c < nc; ++c) {
-      const bool stance = inStance(gait, c, t);
+      const FootGait g = footGaitAt(gait, c, t);
+      const bool stance = stanceIn(gait, c, t, g);
       r.stance[c] = stance;
       r.lifted[c] = isLifted(gait, c, t);
-      double tg = t;
-      const GaitSettings g = gaitAt(gait, c, t, tg);
-      const double period = g.step_frequency > 0 ? 1.0 / g.step_frequency : 0.0;
-      const double t_stance = g.duty_factor * period, t_swing = (1.0 - g.duty_factor) * period;
+      const double t_stance = g.duty_factor * g.period(), t_swing = (1.0 - g.duty_factor) * g.period();
       if (stance || r.lifted[c] || t_swing <= 0.0) {
         r.foot_positions[c] = foot_at(c, t);
         continue;
       }
       // Swing: from lift-off to touchdown, Raibert offset of half a stance ahead.
-      const double s = (cyclePhase(g, c, tg) - g.duty_factor) / (1.0 - g.duty_factor);
+      const double s = (g.phase() - g.duty_factor) / (1.0 - g.duty_factor);
       const double t_lift = t - s * t_swing, t_touch = t_lift + t_swing;
       const Vec3 half_stance = velocity_at(t) * (0.5 * t_stance);
       const Vec3 lift = foot_at(c, t_lift) - half_stance, touch = foot_at(c, t_touch) + half_stance;
