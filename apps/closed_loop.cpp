@@ -142,8 +142,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   }
   ScenePictures pictures(sim, o);
   const StandUpSettings& stand_up = config.gait.stand_up;
-  double max_pitch = -M_PI, upright_distance = 0.0, last_x = 0.0;
-  bool have_last_x = false;
+  double max_pitch = -M_PI, upright_distance = 0.0, last_x = q_nom[0];
   VecX q, v, tau(model.nj);
   double vx_sum = 0.0, err_sq = 0.0, ee_err_sq = 0.0;
   int vel_samples = 0;
@@ -187,19 +186,18 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     // Fallen: trunk below half its nominal height, or tipped over (a stand-up may pitch the
     // nose up to vertical, and 0.5 rad past it, but not roll or dive).
     const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-    const bool tipped = stand_up.enabled ? std::abs(R(2, 1)) > std::sin(1.0) || noseUpPitch(R) < -1.0 ||
-                                               R(2, 2) < -std::sin(0.5)
-                                         : R(2, 2) < std::cos(1.0);
+    const double pitch = noseUpPitch(R);
+    const bool tipped = stand_up.enabled
+                            ? std::abs(R(2, 1)) > std::sin(1.0) || pitch < -1.0 || R(2, 2) < -std::sin(0.5)
+                            : R(2, 2) < std::cos(1.0);
     if (stand_up.enabled) {
-      const double pitch = noseUpPitch(R);
       max_pitch = std::max(max_pitch, pitch);
       bool lifted_down = false;
       const std::vector<bool> touching = sim.footContacts();
       for (int c : stand_up.lifted) lifted_down = lifted_down || (t >= liftOffTime(stand_up) && touching[c]);
       res.lifted_touchdowns += lifted_down;
-      if (pitch >= 1.0 && !lifted_down && have_last_x) upright_distance += q[0] - last_x;
+      if (pitch >= 1.0 && !lifted_down) upright_distance += q[0] - last_x;
       last_x = q[0];
-      have_last_x = true;
     }
     if (q[2] < 0.5 * nominal_height || tipped || !q.allFinite()) {
       res.fell = true;

@@ -35,6 +35,7 @@ struct OffscreenRenderer::Impl {
   mjvCamera camera;
   mjvOption option;
   mjrContext gl;
+  std::vector<unsigned char> flipped;  // the pixels as OpenGL reads them (bottom row first)
   bool scene_made = false, gl_made = false;
   ~Impl() {
     if (gl_made) mjr_freeContext(&gl);
@@ -115,11 +116,11 @@ void OffscreenRenderer::render(const Simulator& sim) {
   mjv_updateScene(m, d, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &r.scene, &r.gl);
-  std::vector<unsigned char> flipped(rgb_.size());
-  mjr_readPixels(flipped.data(), nullptr, viewport, &r.gl);
+  r.flipped.resize(rgb_.size());  // allocated once: a video renders every frame
+  mjr_readPixels(r.flipped.data(), nullptr, viewport, &r.gl);
   const std::size_t row = static_cast<std::size_t>(width_) * 3;
   for (int y = 0; y < height_; ++y)  // OpenGL's first row is the bottom one
-    std::copy_n(&flipped[(height_ - 1 - y) * row], row, &rgb_[y * row]);
+    std::copy_n(&r.flipped[(height_ - 1 - y) * row], row, &rgb_[y * row]);
 }
 
 void OffscreenRenderer::savePng(const std::string& path) const {
