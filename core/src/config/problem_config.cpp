@@ -190,15 +190,16 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
                         " (closest: " + closestNames(name, model.frameNames()) + ")");
     b.contacts.push_back(model.frameId(name));
   }
-  if (static_cast<int>(c.nominal_joints.size()) != model.nj)
-    throw ConfigError(c.file + ": robot.nominal_joints: expected " + std::to_string(model.nj) +
-                      " values (the joints of " + c.urdf + "), got " +
-                      std::to_string(c.nominal_joints.size()));
+  // A joint posture in the file: one value per joint of the model.
+  auto checkJointCount = [&](const char* key, std::size_t count) {
+    if (static_cast<int>(count) != model.nj)
+      throw ConfigError(c.file + ": " + key + ": expected " + std::to_string(model.nj) +
+                        " values (the joints of " + c.urdf + "), got " + std::to_string(count));
+  };
+  checkJointCount("robot.nominal_joints", c.nominal_joints.size());
   const VecX joints = Eigen::Map<const VecX>(c.nominal_joints.data(), model.nj);
   const VecX& upright_joints = c.gait.stand_up.upright_joints;
-  if (upright_joints.size() && upright_joints.size() != model.nj)
-    throw ConfigError(c.file + ": stand_up.upright_joints: expected " + std::to_string(model.nj) +
-                      " values (the joints of " + c.urdf + "), got " + std::to_string(upright_joints.size()));
+  if (upright_joints.size()) checkJointCount("stand_up.upright_joints", upright_joints.size());
   const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);
   b.command = c.command;
   if (!c.base_height_given) b.command.base_height = q0[2];
