@@ -103,13 +103,16 @@ add_test(NAME cli.study_convergence
 set_tests_properties(cli.study_convergence PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*residual_convergence.png")
 
-# The closed loop runs end to end (short; the 100-run suites are studies, not tests).
+# A short closed-loop run of a shipped scenario, judged on its JSON summary (the 100-run
+# suites are studies, not tests).
+function(dwmpc_sim_test name scenario duration pass_regex)
+  add_test(NAME cli.${name}
+    COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/${scenario}.toml
+            --duration ${duration} --json --out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pass_regex}")
+endfunction()
 # The scenario's distributed front/back MPC, 0.5 s at 100 Hz: 49 ticks after the first plan.
-add_test(NAME cli.sim_short
-  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
-          --duration 0.5 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_short)
-set_tests_properties(cli.sim_short PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fell\": false.*\"ticks\": 49, \"failed_ticks\": 0")
+dwmpc_sim_test(sim_short quadruped_trot_push 0.5 "\"fell\": false.*\"ticks\": 49, \"failed_ticks\": 0")
 # Pictures rendered headless during a run (EGL, no display).
 add_test(NAME cli.sim_snapshot
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
@@ -134,15 +137,9 @@ add_test(NAME cli.suite_short
 set_tests_properties(cli.suite_short PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*phase_plots.png")
 # The quadruped manipulator: the three-way MPC trots and tracks the end-effector spiral
 # for 1.5 s, the rms error after the first second below 3 cm (0.0xx with xx < 30).
-add_test(NAME cli.sim_arm_spiral
-  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_arm_spiral.toml
-          --duration 1.5 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_arm_spiral)
-set_tests_properties(cli.sim_arm_spiral PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fell\": false.*\"failed_ticks\": 0.*\"end_effector_rms_error_m\": 0\\.0[0-2][0-9]*,")
+dwmpc_sim_test(sim_arm_spiral quadruped_arm_spiral 1.5
+  "\"fell\": false.*\"failed_ticks\": 0.*\"end_effector_rms_error_m\": 0\\.0[0-2][0-9]*,")
 # The biped stand-up runs in closed loop (distributed) and reports its figures: the trunk
 # has pitched nose-up by more than 0.1 rad 0.7 s in (the pitch ramp starts at 0.5 s).
-add_test(NAME cli.sim_stand_up
-  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/biped_stand_up.toml
-          --duration 0.7 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_stand_up)
-set_tests_properties(cli.sim_stand_up PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"fell\": false.*\"max_pitch_rad\": 0\\.[1-9][0-9]*, \"upright_distance_m\": 0")
+dwmpc_sim_test(sim_stand_up biped_stand_up 0.7
+  "\"fell\": false.*\"max_pitch_rad\": 0\\.[1-9][0-9]*, \"upright_distance_m\": 0")

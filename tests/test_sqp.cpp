@@ -233,27 +233,38 @@ TEST(Sqp, BlockTridiagonalCholeskyMatchesDenseLlt) {
   EXPECT_FALSE(factor.factorize(diagonal, below, coupling));
 }
 
+namespace {
+/// A full solve from standing with one Schur complement factorisation.
+struct FactorizationRun {
+  SolverStatus status;
+  SolverStatistics stats;
+  OcpTrajectory w;
+};
+FactorizationRun solveWith(const Quadruped& r, OcpProblem& ocp, const char* schur_factorization) {
+  FactorizationRun run;
+  run.w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+  sqp::SqpSolver solver;
+  solver.setOptions({{"schur_factorization", std::string(schur_factorization)}});
+  solver.setup(ocp);
+  run.status = solver.solve(run.w);
+  run.stats = solver.statistics();
+  return run;
+}
+}  // namespace
+
 TEST(Sqp, SchurFactorizationsGiveTheSameIterates) {
   // CHOLMOD and the dense block factorisation solve the same system: the same solve, to
   // round-off, iteration for iteration.
   Quadruped r;
   OcpProblem ocp = r.trot();
-  std::vector<SolverStatistics> stats;
-  std::vector<OcpTrajectory> solutions;
-  for (const char* name : {"cholmod", "block_tridiagonal"}) {
-    OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
-    sqp::SqpSolver solver;
-    solver.setOptions({{"schur_factorization", std::string(name)}});
-    solver.setup(ocp);
-    ASSERT_EQ(solver.solve(w), SolverStatus::Converged) << name;
-    stats.push_back(solver.statistics());
-    solutions.push_back(w);
-  }
-  EXPECT_EQ(stats[0].iterations, stats[1].iterations);
-  EXPECT_NEAR(stats[0].cost, stats[1].cost, 1e-9 * std::abs(stats[0].cost));
+  const FactorizationRun a = solveWith(r, ocp, "cholmod"), b = solveWith(r, ocp, "block_tridiagonal");
+  ASSERT_EQ(a.status, SolverStatus::Converged) << "cholmod";
+  ASSERT_EQ(b.status, SolverStatus::Converged) << "block_tridiagonal";
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+  EXPECT_NEAR(a.stats.cost, b.stats.cost, 1e-9 * std::abs(a.stats.cost));
   double worst = 0.0;
   for (int k = 0; k <= ocp.horizon(); ++k)
-    worst = std::max(worst, (solutions[0].v[k] - solutions[1].v[k]).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (a.w.v[k] - b.w.v[k]).cwiseAbs().maxCoeff());
   EXPECT_LT(worst, 1e-6);
   sqp::SqpSolver solver;
   EXPECT_THROW(solver.setOptions({{"schur_factorization", std::string("dense")}}), SolverError);
@@ -266,12 +277,9 @@ TEST(Sqp, ShortTrotConvergesWithBothFactorizations) {
   Quadruped r;
   OcpProblem ocp = r.trot(20);
   for (const char* name : {"cholmod", "block_tridiagonal"}) {
-    OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
-    sqp::SqpSolver solver;
-    solver.setOptions({{"schur_factorization", std::string(name)}});
-    solver.setup(ocp);
-    EXPECT_EQ(solver.solve(w), SolverStatus::Converged) << name;
-    EXPECT_LE(solver.statistics().iterations, 40) << name;
-    EXPECT_LE(solver.statistics().complementarity, 1e-6) << name;
+    const FactorizationRun run = solveWith(r, ocp, name);
+    EXPECT_EQ(run.status, SolverStatus::Converged) << name;
+    EXPECT_LE(run.stats.iterations, 40) << name;
+    EXPECT_LE(run.stats.complementarity, 1e-6) << name;
   }
 }
