@@ -54,20 +54,31 @@ T optionAs(const std::string& key, const SolverOption& v) {
 
 /// Everything that depends on the problem's structure, kept between calls (warm start).
 struct SqpSolver::Impl {
+  /// An equality row on one control variable alone (a swing foot's force component held
+  /// at zero): the variable is eliminated from the node's KKT block instead of carried with
+  /// a row of its own, which shrinks both the node factor and the Schur complement.
+  struct FixedVariable {
+    int row = 0, var = 0;  // constraint row, variable of the node
+    double coefficient = 1.0;
+    bool operator==(const FixedVariable& o) const { return row == o.row && var == o.var; }
+  };
   struct Node {
-    std::vector<int> eq, in;  // path-constraint rows: equalities, inequalities
-    VecX s, zl, zu;           // slacks of the inequalities and their bound duals
+    std::vector<int> eq, in;                  // path-constraint rows: equalities, inequalities
+    std::vector<FixedVariable> fixed;         // the equalities that fix a control variable
+    std::vector<int> kept;                    // the other equalities: rows of A
+    VecX fixed_step, nu_fixed, nu_fixed_new;  // the fixed variables' steps, their rows' multipliers
+    VecX s, zl, zu;                           // slacks of the inequalities and their bound duals
     VecX ds, dzl, dzu;
     MatX Ht, A;  // condensed Hessian and equality Jacobian on this node
     // The same with the variables reordered as (u, x), so that the previous node's
     // dynamics rows touch only the last block: their Schur factor is then L_xx^-1 D^T.
     std::vector<int> perm;  // permuted position -> original variable
     MatX Hp, Ap, V, Ux;     // P Ht P^T, A P^T, V = L^-1 Ap^T, Ux = L_xx^-1 D_{k-1}^T
-    VecX gp;
-    Eigen::LLT<MatX> llt;  // of Hp
+    VecX gp, rp;            // gradient and equality residuals with the fixed steps taken
+    Eigen::LLT<MatX> llt;   // of Hp
     VecX gt, dz, r;
-    int m = 0, offset = 0;  // equality rows of this group and their offset
-    int nz = 0;
+    int m = 0, offset = 0;  // equality rows of this group (kept) and their offset
+    int nz = 0;             // variables of the node; perm.size() of them stay in the factor
   };
 
   OcpProblem* ocp = nullptr;
@@ -132,7 +143,10 @@ struct SqpSolver::Impl {
       n.eq = eq;
       n.in = in;
       n.nz = ocp->nz(k);
-      n.m = initRows(k) + static_cast<int>(eq.size()) + dynRows(k);
+      const auto fixed_before = n.fixed;
+      findFixedVariables(n, ne);
+      if (n.fixed != fixed_before || !warm) n.nu_fixed = VecX::Zero(static_cast<int>(n.fixed.size()));
+      n.m = initRows(k) + static_cast<int>(n.kept.size()) + dynRows(k);
       if (changed || !warm) initSlacks(n, ne);
     }
     int off = 0;
@@ -141,6 +155,33 @@ struct SqpSolver::Impl {
       off += n.m;
     }
     if (nu.size() != off) nu = VecX::Zero(off);
+  }
+
+  /// Splits the node's equalities into rows that fix one control variable and the rest;
+  /// the variables left in the factor are ordered (free controls, state).
+  void findFixedVariables(Node& n, const NodeEvaluation& ne) {
+    n.fixed.clear();
+    n.kept.clear();
+    std::vector<bool> is_fixed(n.nz, false);
+    for (int i : n.eq) {
+      int var = -1, count = 0;
+      const auto row = ne.c_z.row(i);
+      for (int a = 0; a < n.nz && count < 2; ++a)
+        if (row[a] != 0.0) {
+          var = a;
+          ++count;
+        }
+      if (count == 1 && var >= nx && !is_fixed[var]) {
+        is_fixed[var] = true;
+        n.fixed.push_back({i, var, row[var]});
+      } else {
+        n.kept.push_back(i);
+      }
+    }
+    n.perm.clear();
+    for (int a = nx; a < n.nz; ++a)
+      if (!is_fixed[a]) n.perm.push_back(a);
+    for (int a = 0; a < nx; ++a) n.perm.push_back(a);
   }
 
   void initSlacks(Node& n, const NodeEvaluation& ne) {
@@ -175,7 +216,7 @@ struct SqpSolver::Impl {
       n.r.head(nx) = e.initial_defect;
       row = nx;
     }
-    for (int i : n.eq) {
+    for (int i : n.kept) {
       n.A.row(row) = ne.c_z.row(i);
       n.r[row++] = ne.c[i] - ne.lower[i];
     }
@@ -197,6 +238,8 @@ struct SqpSolver::Impl {
         const Node& p = nodes[k - 1];
         g.head(nx).noalias() += e.nodes[k - 1].defect_next.transpose() * nu.segment(p.offset + p.m - nx, nx);
       }
+      for (std::size_t j = 0; j < n.fixed.size(); ++j)
+        g[n.fixed[j].var] += n.fixed[j].coefficient * n.nu_fixed[j];
       for (std::size_t j = 0; j < n.in.size(); ++j) {
         const double y = n.zu[j] - n.zl[j];
         g.noalias() += y * e.nodes[k].c_z.row(n.in[j]).transpose();
@@ -260,22 +303,20 @@ struct SqpSolver::Impl {
           for (int b : nonzero) n.Ht(a, b) += sigma * ci[a] * ci[b];
         }
       }
-      // Reorder as (u, x).
-      const int nxo = n.nz - nx;  // where x starts after reordering
-      n.perm.resize(n.nz);
-      for (int i = 0; i < nxo; ++i) n.perm[i] = nx + i;
-      for (int i = 0; i < nx; ++i) n.perm[nxo + i] = i;
-      n.Hp.resize(n.nz, n.nz);
-      n.gp.resize(n.nz);
-      n.Ap.resize(n.m, n.nz);
-      const int nuk = nxo;  // controls come first after reordering
-      n.Hp.topLeftCorner(nuk, nuk) = n.Ht.bottomRightCorner(nuk, nuk);
-      n.Hp.topRightCorner(nuk, nx) = n.Ht.bottomLeftCorner(nuk, nx);
-      n.Hp.bottomLeftCorner(nx, nuk) = n.Ht.topRightCorner(nx, nuk);
-      n.Hp.bottomRightCorner(nx, nx) = n.Ht.topLeftCorner(nx, nx);
-      n.gp << n.gt.tail(nuk), n.gt.head(nx);
-      n.Ap.leftCols(nuk) = n.A.rightCols(nuk);
-      n.Ap.rightCols(nx) = n.A.leftCols(nx);
+      // The fixed variables take their step now; the rest reordered as (u, x).
+      n.fixed_step.resize(static_cast<int>(n.fixed.size()));
+      n.gp = n.gt(n.perm);
+      n.rp = n.r;
+      for (std::size_t j = 0; j < n.fixed.size(); ++j) {
+        const FixedVariable& f = n.fixed[j];
+        const double step = -(ne.c[f.row] - ne.lower[f.row]) / f.coefficient;
+        n.fixed_step[j] = step;
+        if (step == 0.0) continue;
+        n.gp.noalias() += step * n.Ht(n.perm, f.var);
+        n.rp.noalias() += step * n.A.col(f.var);
+      }
+      n.Hp = n.Ht(n.perm, n.perm);
+      n.Ap = n.A(Eigen::all, n.perm);
       n.llt.compute(n.Hp);
       if (n.llt.info() != Eigen::Success) return false;
       // With Hp = L L^T the Schur blocks are V^T V, Ux^T Ux and V_x^T Ux.
@@ -386,7 +427,7 @@ struct SqpSolver::Impl {
     std::vector<VecX> g(N + 1), r(N + 1), dz(N + 1);
     for (int k = 0; k <= N; ++k) {
       g[k] = nodes[k].gp;
-      r[k] = nodes[k].r;
+      r[k] = nodes[k].rp;
     }
     if (!backsolve(e, g, r, dz, nu_new)) return false;
     VecX dnu;
@@ -405,7 +446,7 @@ struct SqpSolver::Impl {
           g[k].tail(nx).noalias() +=
               e.nodes[k - 1].defect_next.transpose() * nu_new.segment(p.offset + p.m - nx, nx);
         }
-        r[k] = n.r + n.Ap * dz[k];
+        r[k] = n.rp + n.Ap * dz[k];
         if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * dz[k + 1].tail(nx);
         worst = std::max({worst, r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0, g[k].cwiseAbs().maxCoeff()});
       }
@@ -417,7 +458,16 @@ struct SqpSolver::Impl {
     for (int k = 0; k <= N; ++k) {
       Node& n = nodes[k];
       n.dz.resize(n.nz);
-      for (int a = 0; a < n.nz; ++a) n.dz[n.perm[a]] = dz[k][a];
+      n.dz(n.perm) = dz[k];
+      for (std::size_t j = 0; j < n.fixed.size(); ++j) n.dz[n.fixed[j].var] = n.fixed_step[j];
+      // A fixed row's multiplier from its variable's stationarity (the row's only entry).
+      n.nu_fixed_new.resize(n.fixed_step.size());
+      for (std::size_t j = 0; j < n.fixed.size(); ++j) {
+        const FixedVariable& f = n.fixed[j];
+        const double dual =
+            n.Ht.row(f.var).dot(n.dz) + n.gt[f.var] + n.A.col(f.var).dot(nu_new.segment(n.offset, n.m));
+        n.nu_fixed_new[j] = -dual / f.coefficient;
+      }
     }
     return true;
   }
@@ -547,6 +597,7 @@ struct SqpSolver::Impl {
 
   void acceptSlacks(double alpha_primal, double alpha_dual) {
     for (auto& n : nodes) {
+      n.nu_fixed += alpha_primal * (n.nu_fixed_new - n.nu_fixed);
       n.s += alpha_primal * n.ds;
       n.zl += alpha_dual * n.dzl;
       n.zu += alpha_dual * n.dzu;
@@ -642,6 +693,8 @@ void SqpSolver::shiftWarmStart(int nodes) {
       const Impl::Node& from = m.nodes[k + 1];
       to.eq = from.eq;
       to.in = from.in;
+      to.fixed = from.fixed;
+      to.nu_fixed = from.nu_fixed;
       to.s = from.s;
       to.zl = from.zl;
       to.zu = from.zu;
