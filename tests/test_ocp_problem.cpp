@@ -246,7 +246,9 @@ TEST(OcpProblem, ConstraintsHaveTheExpectedRows) {
   // Node 1, stance {false, true, true, true}: 3 stance feet x (height 1 + slip 3 +
   // friction 4 + normal 1) + 1 swing foot x 3 + 18 torque limits + 18 joint limits.
   EXPECT_EQ(e.nodes[1].c.size(), 3 * 9 + 3 + 18 + 18);
-  EXPECT_EQ(e.nodes[2].c.size(), 18);  // last node: joint limits only
+  // The last node, stance {true, true, false, true}: state rows only, 3 stance feet x
+  // (height 1 + slip 3) + 18 joint limits (no forces, no torques).
+  EXPECT_EQ(e.nodes[2].c.size(), 3 * 4 + 18);
   // A random trajectory violates the dynamics, and the violation says so.
   double defect = 0.0;
   for (int k = 0; k < 2; ++k) defect = std::max(defect, e.nodes[k].defect.cwiseAbs().maxCoeff());

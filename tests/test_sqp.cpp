@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <block_tridiagonal_cholesky.hpp>
+#include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/gait.hpp>
 #include <sqp_solver.hpp>
 
@@ -95,6 +96,20 @@ TEST(Sqp, TrotConvergesWithinTheLimits) {
       EXPECT_LE(w.q[k][7 + j], hi[j] + tol);
     }
   EXPECT_GT(stance_nodes, 100);
+  // Stance feet stay put at every node after the first, the last one included (without
+  // its rows the plan ended with stance legs jerked by their last forces).
+  RobotData data(r.model);
+  for (int k = 1; k <= ocp.horizon(); ++k) {
+    forwardKinematics(r.model, data, w.q[k], w.v[k]);
+    for (int c = 0; c < 4; ++c) {
+      if (!ocp.references()[k].stance[c]) continue;
+      const Vec3 v = frameLinearVelocity(r.model, data, r.feet[c]);
+      EXPECT_LE(v.cwiseAbs().maxCoeff(), ocp.limits().slip_tolerance + tol) << "node " << k << " foot " << c;
+      EXPECT_NEAR(framePlacement(r.model, data, r.feet[c]).p.z(), ocp.references()[k].foot_positions[c].z(),
+                  tol)
+          << "node " << k << " foot " << c;
+    }
+  }
   // The feet carry the robot's weight on average.
   double fz = 0;
   for (int k = 0; k < ocp.horizon(); ++k)

@@ -258,17 +258,46 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   RobotData& d = *data_[k];
   const NodeReference& ref = references_[k];
   int row_count = 0;
+  const int slip_rows = weights_.stance_foot_velocity > 0.0 ? 0 : 3;
   if (k < N) {
-    const int slip_rows = weights_.stance_foot_velocity > 0.0 ? 0 : 3;
     for (int c : own_contacts_) row_count += ref.stance[c] ? (k == 0 ? 5 : 6 + slip_rows) : 3;
     for (int c : shared_contacts_) row_count += ref.stance[c] ? 5 : 3;
     for (int t = 0; t < nt; ++t) row_count += model_.bodies[own_joints_[t] + 1].effort < 1e19;
   }
+  if (k == N)
+    for (int c : own_contacts_) row_count += ref.stance[c] ? 1 + slip_rows : 0;
   for (int t = 0; t < nt && k > 0; ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
     row_count += !(b.lower <= -1e19 && b.upper >= 1e19);
   }
   ConstraintRows rows(e, row_count, nzk);
+  // A stance foot stays at its height and does not slip (state rows: kinematics of the
+  // node computed).
+  auto addStanceRows = [&](int c) {
+    const int f = contact_frames_[c];
+    frameJacobian(model_, d, f, J_);
+    frameLinearVelocityDerivative(model_, d, f, dvdq_);
+    const Vec3 p = framePlacement(model_, d, f).p;
+    const Vec3 vel = frameLinearVelocity(model_, d, f);
+    auto height = rows.add(p.z(), ref.foot_positions[c].z(), ref.foot_positions[c].z());
+    for (int i = 0; i < n; ++i) height[i] = J_(2, dofs_[i]);
+    if (weights_.stance_foot_velocity > 0.0) {
+      Jslip_.setZero(3, nzk);
+      for (int i = 0; i < n; ++i) {
+        Jslip_.col(i) = dvdq_.col(dofs_[i]);
+        Jslip_.col(n + i) = J_.block<3, 1>(0, dofs_[i]);
+      }
+      addResidual(e, vel, Jslip_, Vec3::Constant(weights_.stance_foot_velocity), 0);
+    } else {
+      for (int a = 0; a < 3; ++a) {
+        auto r = rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance);
+        for (int i = 0; i < n; ++i) {
+          r[i] = dvdq_(a, dofs_[i]);
+          r[n + i] = J_(a, dofs_[i]);
+        }
+      }
+    }
+  };
   // Linearised friction pyramid |fx|, |fy| <= mu fz and 0 <= fz <= fmax on the forces at zf.
   auto addFrictionRows = [&](const Vec3& lam, int zf) {
     const double mu = limits_.friction;
@@ -325,7 +354,6 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     // pyramid; swing feet carry no force.
     for (std::size_t cc = 0; cc < own_contacts_.size(); ++cc) {
       const int c = own_contacts_[cc];
-      const int f = contact_frames_[c];
       const int zf = zl + 3 * static_cast<int>(cc);
       const Vec3 lam = w.lambda[k].segment<3>(3 * c);
       if (ref.stance[c] && k == 0) {
@@ -333,28 +361,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
         // would be redundant with it (or infeasible); only the forces are constrained.
         addFrictionRows(lam, zf);
       } else if (ref.stance[c]) {
-        frameJacobian(model_, d, f, J_);
-        frameLinearVelocityDerivative(model_, d, f, dvdq_);
-        const Vec3 p = framePlacement(model_, d, f).p;
-        const Vec3 vel = frameLinearVelocity(model_, d, f);
-        auto height = rows.add(p.z(), ref.foot_positions[c].z(), ref.foot_positions[c].z());
-        for (int i = 0; i < n; ++i) height[i] = J_(2, dofs_[i]);
-        if (weights_.stance_foot_velocity > 0.0) {
-          Jslip_.setZero(3, nzk);
-          for (int i = 0; i < n; ++i) {
-            Jslip_.col(i) = dvdq_.col(dofs_[i]);
-            Jslip_.col(n + i) = J_.block<3, 1>(0, dofs_[i]);
-          }
-          addResidual(e, vel, Jslip_, Vec3::Constant(weights_.stance_foot_velocity), 0);
-        } else {
-          for (int a = 0; a < 3; ++a) {
-            auto r = rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance);
-            for (int i = 0; i < n; ++i) {
-              r[i] = dvdq_(a, dofs_[i]);
-              r[n + i] = J_(a, dofs_[i]);
-            }
-          }
-        }
+        addStanceRows(c);
         addFrictionRows(lam, zf);
       } else {
         for (int a = 0; a < 3; ++a) rows.add(lam[a], 0.0, 0.0)[zf + a] = 1.0;
@@ -375,6 +382,12 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
       if (e_lim >= 1e19) continue;
       rows.add(w.tau[k][own_joints_[t]], -e_lim, e_lim)[zt + t] = 1.0;
     }
+  } else {
+    // The last state too: without these rows the plan ends with stance legs jerked by
+    // their last contact forces (nothing holds the feet at node N), an artefact that the
+    // other subsystems see through the joint accelerations they take as parameters.
+    for (int c : own_contacts_)
+      if (ref.stance[c]) addStanceRows(c);
   }
   for (int t = 0; t < nt && k > 0; ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
