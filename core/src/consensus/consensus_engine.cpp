@@ -1,5 +1,6 @@
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <dwmpc/consensus/consensus_engine.hpp>
 #include <stdexcept>
 
@@ -23,6 +24,13 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// CPU time of the calling thread [s].
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 bool finite(const OcpTrajectory& w) {
@@ -51,7 +59,8 @@ void shiftTrajectory(OcpTrajectory& w) {
 /// What one subsystem's task reports back from its worker thread.
 struct ConsensusEngine::Worker {
   SolverStatus status = SolverStatus::NotSetUp;
-  double seconds = 0.0;
+  double seconds = 0.0;       // CPU time of the local solve
+  double wall_seconds = 0.0;  // its wall clock
   double violation = 0.0;
   std::string failure;
 };
@@ -166,6 +175,7 @@ void ConsensusEngine::setReferences(const std::vector<NodeReference>& references
 void ConsensusEngine::runLocal(int i) {
   Worker& wk = *workers_[i];
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuSeconds();
   ConsensusSubsystem& s = subsystems_[i];
   OcpProblem& p = *s.problem;
   OcpTrajectory& w = local_[i];
@@ -226,7 +236,8 @@ void ConsensusEngine::runLocal(int i) {
     w = last_good_[i];
     s.solver->resetWarmStart();
   }
-  wk.seconds = secondsSince(t0);
+  wk.seconds = threadCpuSeconds() - cpu0;
+  wk.wall_seconds = secondsSince(t0);
 }
 
 void ConsensusEngine::combine() {
@@ -330,6 +341,7 @@ ConsensusReport ConsensusEngine::iterate() {
   for (std::size_t i = 0; i < subsystems_.size(); ++i) {
     const Worker& wk = *workers_[i];
     rec.subsystem_seconds.push_back(wk.seconds);
+    rec.subsystem_wall_seconds.push_back(wk.wall_seconds);
     rec.subsystem_violation.push_back(wk.violation);
     rec.subsystem_status.push_back(wk.status);
     rec.slowest_seconds = std::max(rec.slowest_seconds, wk.seconds);

@@ -43,8 +43,13 @@ struct ConsensusIteration {
   double residual = 0.0;        // ||r||_2 over subsystems and nodes (base twist)
   double force_residual = 0.0;  // the same for the shared contact forces [N]
   double wall_seconds = 0.0;    // the whole iteration: parallel solves, exchange, duals
+  /// Each local solve's compute time: the CPU time of the thread that ran it, which is what
+  /// the subsystem costs on a core of its own. With more subsystems than cores (three on
+  /// this 2-core machine) the wall clock of a solve also counts the time it waited for a
+  /// core; that shows in subsystem_wall_seconds and in wall_seconds.
   double slowest_seconds = 0.0;
   std::vector<double> subsystem_seconds;
+  std::vector<double> subsystem_wall_seconds;
   std::vector<double> subsystem_violation;  // at the local step's linearisation point
   std::vector<SolverStatus> subsystem_status;
   /// The largest local constraint violation.
