@@ -76,7 +76,7 @@ int runSim(const SimArgs& a) {
       std::printf("stand-up       max pitch %.3f rad, %.3f m walked upright, lifted feet down in %d steps\n",
                   r.max_pitch, r.upright_distance, r.lifted_touchdowns);
     std::printf(
-        "solve time     slowest subsystem min %.2f / median %.2f / p95 %.2f / max %.2f ms; wall median "
+        "solve time     slowest subsystem (CPU) min %.2f / median %.2f / p95 %.2f / max %.2f ms; wall median "
         "%.2f ms\n",
         quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5), quantile(r.slowest_ms, 0.95),
         quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5));

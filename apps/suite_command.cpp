@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "closed_loop.hpp"
 #include "plot_script.hpp"
@@ -131,7 +132,10 @@ int runSuite(const SuiteArgs& a) {
     std::printf("%s", line);
   }
   const double ratio = quantile(splits[1].slowest_ms, 0.5) / quantile(splits[0].slowest_ms, 0.5);
-  md << "\nMedian solve time, centralised / distributed (slowest subsystem): " << ratio << "\n";
+  md << "\nMedian solve time, centralised / distributed (slowest subsystem): " << ratio << "\n"
+     << "\nSolve time: per MPC tick, the CPU time of the slowest subsystem's local solves (what "
+        "it costs on a core of its own). Wall: the tick's wall clock on this machine ("
+     << std::thread::hardware_concurrency() << " cores), exchange and dual update included.\n";
   std::printf("median solve time centralised / distributed (slowest subsystem): %.2f\n", ratio);
   md.close();
   std::printf("wrote %s/summary.md, runs.csv, ticks.csv, log_distributed.csv, log_centralised.csv\n",
