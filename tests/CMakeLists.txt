@@ -105,10 +105,11 @@ set_tests_properties(cli.study_convergence PROPERTIES
 
 # A short closed-loop run of a shipped scenario, judged on its JSON summary (the 100-run
 # suites are studies, not tests).
+# Extra arguments after the regex go to `dwmpc sim` (e.g. --split).
 function(dwmpc_sim_test name scenario duration pass_regex)
   add_test(NAME cli.${name}
     COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/${scenario}.toml
-            --duration ${duration} --json --out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+            --duration ${duration} --json --out ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
   set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pass_regex}")
 endfunction()
 # The scenario's distributed front/back MPC, 0.5 s at 100 Hz: 49 ticks after the first plan.
@@ -143,3 +144,8 @@ dwmpc_sim_test(sim_arm_spiral quadruped_arm_spiral 1.5
 # has pitched nose-up by more than 0.1 rad 0.7 s in (the pitch ramp starts at 0.5 s).
 dwmpc_sim_test(sim_stand_up biped_stand_up 0.7
   "\"fell\": false.*\"max_pitch_rad\": 0\\.[1-9][0-9]*, \"upright_distance_m\": 0")
+# The whole stand-up under the centralised MPC: up on the hind legs (pitch >= 1.3 rad),
+# then >= 0.5 m walked on them without a fall (6 s simulated, about 15 s).
+dwmpc_sim_test(sim_biped_walks biped_stand_up 6.0
+  "\"fell\": false.*\"max_pitch_rad\": 1\\.(3|4|5)[0-9]*, \"upright_distance_m\": 0\\.[5-9]"
+  --split ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml)
