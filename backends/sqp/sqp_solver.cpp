@@ -93,7 +93,9 @@ struct SqpSolver::Impl {
                                // definite when constraints are nearly dependent
   std::vector<int> structure;  // sizes that the symbolic factorisation was made for
   std::vector<int> nonzero;    // scratch
-  MatX Ykk, Ynext;             // scratch
+  std::vector<char> is_fixed;  // scratch: per variable of a node
+  std::vector<FixedVariable> fixed_before;  // scratch: a node's fixed variables before partition()
+  MatX Ykk, Ynext;                          // scratch
 
   bool block_factorization = false;     // SchurFactorization::BlockTridiagonal
   double refinement_tolerance = 1e-13;  // KKT residual after refinement, relative
@@ -143,7 +145,7 @@ struct SqpSolver::Impl {
       n.eq = eq;
       n.in = in;
       n.nz = ocp->nz(k);
-      const auto fixed_before = n.fixed;
+      fixed_before.swap(n.fixed);
       findFixedVariables(n, ne);
       if (n.fixed != fixed_before || !warm) n.nu_fixed = VecX::Zero(static_cast<int>(n.fixed.size()));
       n.m = initRows(k) + static_cast<int>(n.kept.size()) + dynRows(k);
@@ -162,7 +164,7 @@ struct SqpSolver::Impl {
   void findFixedVariables(Node& n, const NodeEvaluation& ne) {
     n.fixed.clear();
     n.kept.clear();
-    std::vector<bool> is_fixed(n.nz, false);
+    is_fixed.assign(n.nz, 0);
     for (int i : n.eq) {
       int var = -1, count = 0;
       const auto row = ne.c_z.row(i);
@@ -172,7 +174,7 @@ struct SqpSolver::Impl {
           ++count;
         }
       if (count == 1 && var >= nx && !is_fixed[var]) {
-        is_fixed[var] = true;
+        is_fixed[var] = 1;
         n.fixed.push_back({i, var, row[var]});
       } else {
         n.kept.push_back(i);
