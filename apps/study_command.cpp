@@ -100,6 +100,7 @@ struct RunResult {
   int converged_at = -1;  // first iteration (1-based) with ||r|| < tol and feasible local iterates
   int residual_at = -1;   // first iteration with ||r|| < tol (the paper's stopping criterion)
   double base_dev = NAN, joint_dev = NAN;
+  int joint_dev_node = -1;  // where along the horizon the joints differ most
   std::string status;
 };
 
@@ -188,6 +189,7 @@ int runConvergence(const StudyArgs& a) {
       const TrajectoryDeviation d = maxDeviation(m, engine.trajectory(), wc);
       res.base_dev = d.base_position;
       res.joint_dev = d.joints;
+      res.joint_dev_node = d.joints_node;
     } else {
       res.status += " (centralised reference " + std::string(toString(sc_final)) + ")";
     }
@@ -205,7 +207,7 @@ int runConvergence(const StudyArgs& a) {
       summary(fs::path(a.out) / "summary.csv");
   per_it << "run,iteration,residual,slowest_subsystem_ms,wall_ms\n";
   runs << "run,status,converged_at,residual_below_tolerance_at,final_residual,max_base_position_deviation_m,"
-          "max_joint_deviation_rad\n";
+          "max_joint_deviation_rad,max_joint_deviation_node\n";
   summary << "iteration,mean,std,min,max,runs\n";
   int ok = 0, residual_ok = 0;
   double worst_base = 0.0, worst_joint = 0.0;
@@ -215,7 +217,8 @@ int runConvergence(const StudyArgs& a) {
       per_it << r << ',' << i + 1 << ',' << x.residual[i] << ',' << x.slowest_ms[i] << ',' << x.wall_ms[i]
              << '\n';
     runs << r << ',' << x.status << ',' << x.converged_at << ',' << x.residual_at << ','
-         << (x.residual.empty() ? NAN : x.residual.back()) << ',' << x.base_dev << ',' << x.joint_dev << '\n';
+         << (x.residual.empty() ? NAN : x.residual.back()) << ',' << x.base_dev << ',' << x.joint_dev << ','
+         << x.joint_dev_node << '\n';
     const bool matches = x.base_dev <= a.max_base_deviation && x.joint_dev <= a.max_joint_deviation;
     if (x.converged_at > 0 && x.converged_at <= a.within && matches) ++ok;
     if (x.residual_at > 0 && x.residual_at <= a.within) ++residual_ok;
