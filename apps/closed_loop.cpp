@@ -58,15 +58,18 @@ class ScenePictures {
   }
   /// At physics step `step` (time t): the frame and the snapshots due; written files go to `written`.
   void at(const Simulator& sim, int step, double t, std::vector<std::string>& written) {
+    bool rendered = false;  // one render serves a video frame and a snapshot of the same step
     if (video_ && step % steps_per_frame_ == 0) {
       renderer_->render(sim);
+      rendered = true;
       video_->add(renderer_->rgb());
     }
     for (; next_ < times_.size() && t + 0.5 * h_ >= times_[next_]; ++next_) {
       char name[64];
       std::snprintf(name, sizeof(name), "snapshot_%.2fs.png", times_[next_]);
       const std::string path = (std::filesystem::path(dir_) / name).string();
-      renderer_->render(sim);
+      if (!rendered) renderer_->render(sim);
+      rendered = true;
       renderer_->savePng(path);
       written.push_back(path);
     }
