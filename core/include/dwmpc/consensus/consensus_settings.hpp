@@ -9,10 +9,10 @@ struct ConsensusSettings {
   double rho_linear = 300.0;   // consensus weight on the base linear velocity
   double rho_angular = 300.0;  // ... and angular velocity
   // The proximal term is off by default: measured here it barely speeds the convergence
-  // study (docs/benchmarks.md), and in closed loop it breaks the real-time iteration after
-  // receding-horizon shifts, even for one subsystem (re-measured with shifted warm starts:
-  // with sigma = 1 the defects at the linearisation point grow every tick, 0.01 to 3 within
-  // 0.1 s, until the steps are cut to nothing). Not understood yet.
+  // study (docs/benchmarks.md) and leaves the closed-loop residual as it is (sigma = 1:
+  // 0.0245 in two seeds of the pushed trot, as without it). Before the stance rows at the
+  // plan's last node it broke the real-time iteration after receding-horizon shifts (the
+  // defects at the linearisation point grew every tick, 0.01 to 3 within 0.1 s).
   double sigma = 0.0;  // proximal weight towards the last iterate (states)
   // Shared contact forces (ConsensusTerms): every subsystem with the base optimises copies
   // of all contact forces, kept in consensus like the base twist.
