@@ -144,8 +144,10 @@ dwmpc_sim_test(sim_arm_spiral quadruped_arm_spiral 1.5
 # has pitched nose-up by more than 0.1 rad 0.7 s in (the pitch ramp starts at 0.5 s).
 dwmpc_sim_test(sim_stand_up biped_stand_up 0.7
   "\"fell\": false.*\"max_pitch_rad\": 0\\.[1-9][0-9]*, \"upright_distance_m\": 0")
-# The whole stand-up under the centralised MPC: up on the hind legs (pitch >= 1.3 rad),
-# then >= 0.5 m walked on them without a fall (6 s simulated, about 15 s).
-dwmpc_sim_test(sim_biped_walks biped_stand_up 6.0
-  "\"fell\": false.*\"max_pitch_rad\": 1\\.(3|4|5)[0-9]*, \"upright_distance_m\": 0\\.[5-9]"
+# The whole stand-up (the scenario's 7 s): up on the hind legs (pitch >= 1.3 rad), then
+# >= 0.5 m walked on them without a fall; distributed (about 8 s) and centralised (12 s).
+set(biped_walks_regex
+  "\"fell\": false.*\"max_pitch_rad\": 1\\.(3|4|5)[0-9]*, \"upright_distance_m\": 0\\.[5-9]")
+dwmpc_sim_test(sim_biped_walks biped_stand_up 7.0 "${biped_walks_regex}")
+dwmpc_sim_test(sim_biped_walks_centralised biped_stand_up 7.0 "${biped_walks_regex}"
   --split ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml)
