@@ -128,7 +128,8 @@ TEST(Config, EndEffectorPathFollowsTheCommandAndStartsAtTheStandingPose) {
 TEST(Config, StandUpReferencesPitchLiftAndWalk) {
   // The shipped stand-up: standing on four feet, then at 0.5 s the pitch reference steps
   // nose-up, the front feet are lifted for good (no force, no swing target) and the base
-  // reference rises; the hind feet stand until 2 s, then alternate; heading stays defined.
+  // reference rises; the hind feet stand until the walk starts, then alternate; heading
+  // stays defined.
   const ProblemConfig c =
       loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/biped_stand_up_mpc.toml");
   const BuiltProblem b = buildProblem(c);
@@ -170,8 +171,11 @@ TEST(Config, StandUpReferencesPitchLiftAndWalk) {
     EXPECT_NEAR(refs[k].base_linear_velocity.x(), 0.2, 1e-12);
   }
   EXPECT_EQ(both_swing, 0);
-  EXPECT_GT(hind_swing[0], 20);
-  EXPECT_GT(hind_swing[1], 20);
+  // Each hind foot swings (1 - duty factor) of the second after the walk's start.
+  const double swing_nodes = (1.0 - su.walk_duty_factor) * 100;
+  EXPECT_GT(swing_nodes, 5.0);
+  EXPECT_NEAR(hind_swing[0], swing_nodes, 2.0);
+  EXPECT_NEAR(hind_swing[1], swing_nodes, 2.0);
   EXPECT_GT(refs[walk + 100].base_position.x() - refs[walk].base_position.x(), 0.19);
   // Heading of an upright base: defined, and the yaw it was built with.
   for (double yaw : {0.0, 0.7, -2.5}) {
