@@ -32,8 +32,12 @@ struct SplitSummary {
   std::vector<double> mean_velocity, velocity_error, slowest_ms, wall_ms, residual;
   std::vector<double> end_effector_error;           // per run without a fall, when the problem has a path
   std::vector<double> max_pitch, upright_distance;  // per run, stand-up scenarios
-  int stood_and_walked = 0;  // stand-up runs without a fall, pitch >= 1.3 rad, >= 0.5 m upright
+  int stood_and_walked = 0;  // stand-up runs without a fall that reached both marks below
 };
+
+// The stand-up's acceptance marks (issue: "pitch >= 1.3 rad and >= 0.5 m walked").
+constexpr double kStoodPitch = 1.3;      // [rad]
+constexpr double kWalkedDistance = 0.5;  // [m] upright
 
 int runSuite(const SuiteArgs& a) {
   const ScenarioConfig sc = loadScenarioConfig(a.scenario);
@@ -71,7 +75,8 @@ int runSuite(const SuiteArgs& a) {
       if (!std::isnan(res.max_pitch)) {
         s.max_pitch.push_back(res.max_pitch);
         s.upright_distance.push_back(res.upright_distance);
-        s.stood_and_walked += !res.fell && res.max_pitch >= 1.3 && res.upright_distance >= 0.5;
+        s.stood_and_walked +=
+            !res.fell && res.max_pitch >= kStoodPitch && res.upright_distance >= kWalkedDistance;
       }
       s.slowest_ms.insert(s.slowest_ms.end(), res.slowest_ms.begin(), res.slowest_ms.end());
       s.wall_ms.insert(s.wall_ms.end(), res.wall_ms.begin(), res.wall_ms.end());
@@ -123,11 +128,12 @@ int runSuite(const SuiteArgs& a) {
   for (const auto& s : splits) {
     if (s.max_pitch.empty()) continue;
     char line[300];
-    std::snprintf(line, sizeof(line),
-                  "stand-up, %s: %d / %d runs stood (pitch >= 1.3 rad) and walked >= 0.5 m upright without a "
-                  "fall; max pitch median %.3f rad, upright distance median %.3f m\n",
-                  s.label.c_str(), s.stood_and_walked, s.runs, quantile(s.max_pitch, 0.5),
-                  quantile(s.upright_distance, 0.5));
+    std::snprintf(
+        line, sizeof(line),
+        "stand-up, %s: %d / %d runs stood (pitch >= %.1f rad) and walked >= %.1f m upright without a "
+        "fall; max pitch median %.3f rad, upright distance median %.3f m\n",
+        s.label.c_str(), s.stood_and_walked, s.runs, kStoodPitch, kWalkedDistance, quantile(s.max_pitch, 0.5),
+        quantile(s.upright_distance, 0.5));
     md << "\n" << line;
     std::printf("%s", line);
   }
