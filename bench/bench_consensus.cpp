@@ -1,10 +1,17 @@
 // One ADMM iteration against one centralised SQP step, in one run (issue: consensus
-// engine). All at a converged, warm state of the shipped trot problems:
-//   - BM_CentralRti:   one real-time iteration of the whole-body problem (sqp backend);
-//   - BM_LocalRti:     one subsystem's real-time iteration with its consensus terms (the
-//                      paper's metric is the slowest subsystem's);
+// engine), on the shipped trot problems. Each side runs as in the closed loop: the
+// centralised MPC is the consensus engine on the centralised split (one subsystem), so
+// both are real-time iterations of the sqp backend through its plugin, with the same
+// options and barrier (mu_rti), from states settled by 60 iterations. Every benchmark
+// iteration is a tick: the measured state is off the plan, here the base's forward
+// velocity by +-kMeasurementOffset in turns (the trot's rms velocity error is 0.03 m/s),
+// and the trajectory and the solver's warm start move on together.
+//   - BM_CentralRti:    one real-time iteration of the whole-body problem;
+//   - BM_LocalRti:      one subsystem's real-time iteration with its consensus terms (the
+//                       paper's metric is the slowest subsystem's);
 //   - BM_AdmmIteration: the whole ADMM iteration, wall time: local steps on the worker
-//                      threads (or one after another), exchange, dual update.
+//                       threads (or one after another), exchange, dual update.
+// Each benchmark has a fixture of its own: a step changes its solver's warm start.
 // Run with
 //   build/bench/bench_consensus --benchmark_repetitions=15 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -18,7 +25,9 @@ namespace {
 
 using namespace dwmpc;
 
-/// A problem, its centralised solution and a converged distributed state, built once.
+constexpr double kMeasurementOffset = 0.02;  // [m/s]
+
+/// A problem and a settled consensus engine on a split, built once per benchmark.
 struct Fixture {
   Fixture(const std::string& problem, const std::string& split_name, bool parallel) {
     const std::string dir = DWMPC_CONFIG_DIR;
@@ -27,66 +36,83 @@ struct Fixture {
     split = loadSplitConfig(dir + "/splits/" + split_name + ".toml");
     resolveSplit(split, *built.model, config.contacts);
     split.consensus.parallel = parallel;
-    // The centralised step with the centralised split's options (the same Newton step
-    // as the splits' local solvers).
+    // Start from the centralised optimum (a full solve), then settle the engine's real-time
+    // iterations there.
     SplitConfig centralized = loadSplitConfig(dir + "/splits/centralized.toml");
-    central.setOptions(centralized.subsystems.front().options);
-    central.setup(*built.ocp);
-    solution = built.initial_guess;
-    central.solve(solution);
+    sqp::SqpSolver solver;
+    solver.setOptions(centralized.subsystems.front().options);
+    solver.setup(*built.ocp);
+    OcpTrajectory solution = built.initial_guess;
+    solver.solve(solution);
     dist = makeDistributed(*built.ocp, split, registry);
     dist.engine->setTrajectory(solution);
     for (int i = 0; i < 60; ++i) dist.engine->iterate();
+    q0 = solution.q[0];
+    v0 = solution.v[0];
+  }
+  /// The measured velocity of the next tick: the base's forward velocity off by
+  /// +-kMeasurementOffset, the sign alternating.
+  const VecX& nextMeasuredVelocity() {
+    measured_v = v0;
+    measured_v[0] += (ticks++ % 2 == 0 ? 1.0 : -1.0) * kMeasurementOffset;
+    return measured_v;
   }
   ProblemConfig config;
   BuiltProblem built;
   SplitConfig split;
-  sqp::SqpSolver central;
-  OcpTrajectory solution;
   SolverRegistry registry;
   DistributedProblem dist;
+  VecX q0, v0, measured_v;
+  long ticks = 0;
 };
 
-Fixture& fixture(const std::string& problem, const std::string& split, bool parallel = true) {
+Fixture& fixture(const std::string& key, const std::string& problem, const std::string& split,
+                 bool parallel = true) {
   static std::map<std::string, std::unique_ptr<Fixture>> cache;
-  auto& f = cache[problem + split + (parallel ? "+threads" : "")];
+  auto& f = cache[key];
   if (!f) f = std::make_unique<Fixture>(problem, split, parallel);
   return *f;
 }
 
-void BM_CentralRti(benchmark::State& state, const char* problem, const char* split) {
-  Fixture& f = fixture(problem, split);
+/// Real-time iterations of one subsystem of the fixture's engine, one per tick.
+void localTicks(benchmark::State& state, Fixture& f, int subsystem) {
+  SubsystemSolver& solver = *f.dist.solvers[subsystem];
+  OcpProblem& local = *f.dist.problems[subsystem];
+  OcpTrajectory w = f.dist.engine->localTrajectory(subsystem);
+  long failed = 0;
   for (auto _ : state) {
-    OcpTrajectory w = f.solution;
-    f.central.rtiStep(w);
+    w.v[0] = f.nextMeasuredVelocity();
+    local.setInitialState(f.q0, w.v[0]);
+    failed += solver.rtiStep(w) != SolverStatus::StepTaken;
     benchmark::DoNotOptimize(w.q.back().data());
   }
-  state.counters["nz"] = f.built.ocp->nx() + f.built.ocp->nu();
+  state.counters["failed"] = static_cast<double>(failed);  // steps that returned a failure
+  state.counters["nz"] = local.nx() + local.nu();
+}
+
+void BM_CentralRti(benchmark::State& state, const char* problem) {
+  localTicks(state, fixture(std::string("central ") + problem, problem, "centralized"), 0);
 }
 
 void BM_LocalRti(benchmark::State& state, const char* problem, const char* split, int subsystem) {
-  Fixture& f = fixture(problem, split);
-  SubsystemSolver& solver = *f.dist.solvers[subsystem];
-  const OcpTrajectory start = f.dist.engine->localTrajectory(subsystem);
-  for (auto _ : state) {
-    OcpTrajectory w = start;
-    solver.rtiStep(w);
-    benchmark::DoNotOptimize(w.q.back().data());
-  }
-  state.counters["nz"] = f.dist.problems[subsystem]->nx() + f.dist.problems[subsystem]->nu();
+  Fixture& f = fixture("local " + std::to_string(subsystem) + problem + split, problem, split);
+  localTicks(state, f, subsystem);
   state.SetLabel(f.split.subsystems[subsystem].name);
 }
 
 void BM_AdmmIteration(benchmark::State& state, const char* problem, const char* split, bool parallel) {
-  Fixture& f = fixture(problem, split, parallel);
-  for (auto _ : state) benchmark::DoNotOptimize(f.dist.engine->iterate().history.front().residual);
+  Fixture& f =
+      fixture(std::string(parallel ? "threads " : "sequential ") + problem + split, problem, split, parallel);
+  for (auto _ : state) {
+    f.dist.engine->setInitialState(f.q0, f.nextMeasuredVelocity());
+    benchmark::DoNotOptimize(f.dist.engine->iterate().history.front().residual);
+  }
   state.SetLabel(parallel ? "one thread per subsystem" : "subsystems one after another");
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_CentralRti, quadruped, "quadruped_trot", "quadruped_front_back")
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CentralRti, quadruped, "quadruped_trot")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, quadruped_front, "quadruped_trot", "quadruped_front_back", 0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, quadruped_hind, "quadruped_trot", "quadruped_front_back", 1)
@@ -97,8 +123,7 @@ BENCHMARK_CAPTURE(BM_AdmmIteration, quadruped_threads, "quadruped_trot", "quadru
 BENCHMARK_CAPTURE(BM_AdmmIteration, quadruped_sequential, "quadruped_trot", "quadruped_front_back", false)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_CentralRti, arm, "quadruped_arm_trot", "quadruped_arm_three")
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CentralRti, arm, "quadruped_arm_trot")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, arm_arm, "quadruped_arm_trot", "quadruped_arm_three", 0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, arm_front, "quadruped_arm_trot", "quadruped_arm_three", 1)

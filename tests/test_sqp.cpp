@@ -186,6 +186,51 @@ TEST(Sqp, KktSolveMatchesClosedFormRiccati) {
   EXPECT_GT(std::abs(w.q[N][0] - 2.0), 0.1);  // the step did move the guess
 }
 
+TEST(Sqp, RtiSolveToleranceKeepsTheFixedPoint) {
+  // With the closed loop's consensus penalty (rho 1000 on the base twist) the KKT system
+  // of a real-time step is ill-conditioned. Its solve stops at rti_solve_tolerance times
+  // the KKT residual of the linearisation point: an inexact step, whose error shrinks with
+  // that residual, so repeated steps settle where fully refined ones (rti_solve_tolerance
+  // tiny: round-off) do.
+  Quadruped r;
+  OcpProblem ocp = r.trot();
+  ConsensusTerms& terms = ocp.consensusTerms();
+  terms.active = true;
+  terms.rho = Vec6::Constant(1000.0);
+  terms.base_twist_target.assign(ocp.horizon() + 1, Vec6::Zero());
+  terms.base_twist_target[10][0] = 0.3;  // a target away from the guess: a real step
+  const OcpTrajectory start = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+  auto stepsWith = [&](double tolerance, int steps) {
+    OcpTrajectory w = start;
+    sqp::SqpSolver solver;
+    solver.setOptions({{"mu_rti", 1e-2}});
+    if (tolerance > 0.0) solver.setOptions({{"rti_solve_tolerance", tolerance}});
+    solver.setup(ocp);
+    for (int i = 0; i < steps; ++i) EXPECT_EQ(solver.rtiStep(w), SolverStatus::StepTaken);
+    return w;
+  };
+  auto largestDifference = [&](const OcpTrajectory& a, const OcpTrajectory& b) {
+    double d = 0.0;
+    for (int k = 0; k <= ocp.horizon(); ++k) d = std::max(d, (a.v[k] - b.v[k]).cwiseAbs().maxCoeff());
+    return d;
+  };
+  const double kDefault = 0.0, kRefined = 1e-300;
+  const double step = largestDifference(stepsWith(kRefined, 1), start);
+  const double first = largestDifference(stepsWith(kDefault, 1), stepsWith(kRefined, 1));
+  const double settled = largestDifference(stepsWith(kDefault, 40), stepsWith(kRefined, 40));
+  const double settling = largestDifference(stepsWith(kRefined, 40), stepsWith(kRefined, 60));
+  std::printf(
+      "cold RTI step %.3e; default against refined: %.3e after one step, %.3e after 40 "
+      "(refined steps 40 to 60 move %.3e)\n",
+      step, first, settled, settling);
+  EXPECT_GT(step, 1e-2);
+  EXPECT_LT(first, 1e-2 * step);  // a cold step: about 1e-3 of its size
+  EXPECT_LT(settling, 1e-9);      // the refined iteration has settled ...
+  EXPECT_LT(settled, 1e-8);       // ... and the default one with it
+  sqp::SqpSolver solver;
+  EXPECT_THROW(solver.setOptions({{"rti_solve_tolerance", 0.0}}), SolverError);
+}
+
 TEST(Sqp, FailuresAreStatusesNotExceptions) {
   Quadruped r;
   OcpProblem ocp = r.stand(5);

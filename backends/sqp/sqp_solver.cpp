@@ -98,10 +98,13 @@ struct SqpSolver::Impl {
   MatX Ykk, Ynext;                          // scratch
 
   bool block_factorization = false;     // SchurFactorization::BlockTridiagonal
-  double refinement_tolerance = 1e-13;  // KKT residual after refinement, relative
+  double refinement_tolerance = 1e-13;  // KKT residual after refinement, relative to the data
+  double forcing_tolerance = 0.0;       // > 0: or relative to the KKT residual at the start
   BlockTridiagonalCholesky block_factor;
   std::vector<MatX> diagonal_blocks, below_blocks;
   std::vector<VecX> block_rhs;
+  std::vector<VecX> w_scratch;  // backsolve: L^-1 g per node
+  mutable VecX kkt_scratch;
 
   cholmod_common cc;
   cholmod_sparse* Y = nullptr;
@@ -418,13 +421,35 @@ struct SqpSolver::Impl {
     return multipliers.allFinite();
   }
 
+  /// Largest entry of the condensed KKT system's residual at the linearisation point:
+  /// the step zero with the current multipliers.
+  double kktResidual(const OcpEvaluation& e) const {
+    double worst = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      const Node& n = nodes[k];
+      kkt_scratch = n.gp;
+      kkt_scratch.noalias() += n.Ap.transpose() * nu.segment(n.offset, n.m);
+      if (k > 0) {
+        const Node& p = nodes[k - 1];
+        kkt_scratch.tail(nx).noalias() +=
+            e.nodes[k - 1].defect_next.transpose() * nu.segment(p.offset + p.m - nx, nx);
+      }
+      worst = std::max(
+          {worst, kkt_scratch.cwiseAbs().maxCoeff(), n.rp.size() ? n.rp.cwiseAbs().maxCoeff() : 0.0});
+    }
+    return worst;
+  }
+
   /// Fills Y's values, factorises and solves for the new equality multipliers.
   bool solveSchur(const OcpEvaluation& e) {
     if (!factorizeSchur()) return false;
     // Solve, then refine: the barrier terms make Y ill-conditioned, and the linearised
     // constraints must hold to the tolerance after a full step; near convergence the
-    // line search needs the direction to 1e-13 relative to the data. A real-time step
-    // has no line search: 1e-10 saves one round (a third of the solve phase).
+    // line search needs the direction to 1e-13 relative to the data. A real-time step has
+    // no line search: it stops once the solve's residual is below rti_solve_tolerance
+    // times the KKT residual of the linearisation point (an inexact Newton step whose
+    // error vanishes with that residual, so repeated steps settle where refined ones do;
+    // a consensus penalty would otherwise ask a round in most steps).
     // Everything below is in the reordered variables (u, x) of each node.
     std::vector<VecX> g(N + 1), r(N + 1), dz(N + 1);
     for (int k = 0; k <= N; ++k) {
@@ -438,6 +463,8 @@ struct SqpSolver::Impl {
     for (int k = 0; k <= N; ++k)
       scale = std::max(
           {scale, nodes[k].gp.cwiseAbs().maxCoeff(), r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0});
+    double tolerance = refinement_tolerance * scale;
+    if (forcing_tolerance > 0.0) tolerance = std::max(tolerance, forcing_tolerance * kktResidual(e));
     for (int round = 0; round < 3; ++round) {
       double worst = 0.0;
       for (int k = 0; k <= N; ++k) {
@@ -452,7 +479,7 @@ struct SqpSolver::Impl {
         if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * dz[k + 1].tail(nx);
         worst = std::max({worst, r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0, g[k].cwiseAbs().maxCoeff()});
       }
-      if (worst <= refinement_tolerance * scale) break;
+      if (worst <= tolerance) break;
       if (!backsolve(e, g, r, ddz, dnu)) return false;
       for (int k = 0; k <= N; ++k) dz[k] += ddz[k];
       nu_new += dnu;
@@ -475,27 +502,35 @@ struct SqpSolver::Impl {
   }
 
   /// One solve of the condensed KKT system with gradient g and equality residuals r,
-  /// using the node factors and the factorised Y.
-  bool backsolve(const OcpEvaluation& e, const std::vector<VecX>& g, const std::vector<VecX>& r,
+  /// using the node factors and the factorised Y. With Hp = L L^T and w = L^-1 g, the
+  /// terms A Hp^-1 g are V^T w (and Ux^T w_x for the previous node's dynamics rows, as
+  /// L^-T keeps the state block apart), and dz = -L^-T (w + V nu + [0; Ux nu_prev]): one
+  /// triangular solve each way per node instead of two full solves.
+  bool backsolve(const OcpEvaluation&, const std::vector<VecX>& g, const std::vector<VecX>& r,
                  std::vector<VecX>& dz, VecX& multipliers) {
-    std::vector<VecX> u(N + 1);
-    for (int k = 0; k <= N; ++k) u[k] = nodes[k].llt.solve(g[k]);
+    w_scratch.resize(N + 1);
+    for (int k = 0; k <= N; ++k) {
+      w_scratch[k] = g[k];
+      nodes[k].llt.matrixL().solveInPlace(w_scratch[k]);
+    }
     block_rhs.resize(N + 1);
     for (int k = 0; k <= N; ++k) {
       const Node& n = nodes[k];
-      block_rhs[k] = r[k] - n.Ap * u[k];
-      if (k < N) block_rhs[k].tail(nx).noalias() -= e.nodes[k].defect_next * u[k + 1].tail(nx);
+      block_rhs[k] = r[k];
+      block_rhs[k].noalias() -= n.V.transpose() * w_scratch[k];
+      if (k < N) block_rhs[k].tail(nx).noalias() -= nodes[k + 1].Ux.transpose() * w_scratch[k + 1].tail(nx);
     }
     if (!solveWithSchur(block_rhs, multipliers)) return false;
     for (int k = 0; k <= N; ++k) {
       const Node& n = nodes[k];
-      VecX rhs_k = g[k] + n.Ap.transpose() * multipliers.segment(n.offset, n.m);
+      VecX& t = w_scratch[k];
+      t.noalias() += n.V * multipliers.segment(n.offset, n.m);
       if (k > 0) {
         const Node& p = nodes[k - 1];
-        rhs_k.tail(nx).noalias() +=
-            e.nodes[k - 1].defect_next.transpose() * multipliers.segment(p.offset + p.m - nx, nx);
+        t.tail(nx).noalias() += n.Ux * multipliers.segment(p.offset + p.m - nx, nx);
       }
-      dz[k] = -n.llt.solve(rhs_k);
+      n.llt.matrixU().solveInPlace(t);
+      dz[k] = -t;
     }
     return true;
   }
@@ -639,6 +674,8 @@ void SqpSolver::setOptions(const SolverOptions& options) {
       s.line_search = optionAs<bool>(key, value);
     else if (key == "rti_line_search")
       s.rti_line_search = optionAs<bool>(key, value);
+    else if (key == "rti_solve_tolerance")
+      s.rti_solve_tolerance = positive(optionAs<double>(key, value));
     else if (key == "rti_qp_iterations") {
       s.rti_qp_iterations = optionAs<long>(key, value);
       if (s.rti_qp_iterations < 1)
@@ -659,7 +696,8 @@ void SqpSolver::setOptions(const SolverOptions& options) {
       throw SolverError("sqp: unknown option '" + key +
                         "' (known: tolerance_violation, tolerance_stationarity, tolerance_complementarity, "
                         "max_iterations, mu_initial, mu_min, mu_rti, regularization, line_search, "
-                        "rti_line_search, rti_qp_iterations, schur_factorization, print_level)");
+                        "rti_line_search, rti_qp_iterations, rti_solve_tolerance, schur_factorization, "
+                        "print_level)");
   }
   settings_ = s;
 }
@@ -723,7 +761,7 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
   Impl& m = *impl_;
   OcpProblem& ocp = *m.ocp;
   m.block_factorization = settings_.schur_factorization == SchurFactorization::BlockTridiagonal;
-  m.refinement_tolerance = rti && !settings_.rti_line_search ? 1e-10 : 1e-13;
+  m.forcing_tolerance = rti && !settings_.rti_line_search ? settings_.rti_solve_tolerance : 0.0;
   const auto t_start = std::chrono::steady_clock::now();
   SolverStatus status = SolverStatus::MaxIterations;
   std::vector<VecX> dz(m.N + 1);
