@@ -2,6 +2,7 @@
 // whole body.
 #include <gtest/gtest.h>
 
+#include <dwmpc/algorithms/crba.hpp>
 #include <dwmpc/algorithms/euler_step.hpp>
 #include <dwmpc/algorithms/forward_dynamics.hpp>
 #include <dwmpc/algorithms/kinematics.hpp>
@@ -50,6 +51,17 @@ TEST_P(Derivatives, RneaMatchesFiniteDifferences) {
       EXPECT_EQ(dq.leftCols(3).cwiseAbs().maxCoeff(), 0.0);
       EXPECT_LT(fd_v.leftCols(3).cwiseAbs().maxCoeff(),
                 1e-6 * fd_v.cwiseAbs().maxCoeff());  // Galilean invariance
+      // Rotation invariance gives the base rotation's columns without a sweep; a general
+      // state: the base rows of tau are not zero here, so every term of it counts.
+      crba(r.model, r.data, q);
+      rnea(r.model, r.data, q, v, a, r.feet, lambda);
+      MatX Jc(3 * r.feet.size(), r.model.nv);
+      contactJacobian(r.model, r.data, r.feet, Jc);
+      ASSERT_GT(r.data.tau.head<3>().norm(), 1.0);
+      for (int k = 3; k < 6; ++k) {
+        detail::baseRotationPositionColumn(r.data, k, a, Jc, lambda);
+        EXPECT_LT(test::relativeError(r.data.dtau_dq.col(k), fd_q.col(k)), 1e-7) << "column " << k;
+      }
     }
   }
 }

@@ -91,10 +91,16 @@ bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
   model_.integrate(q, dq_, q_next_);
   if (!with_derivatives) return true;
 
-  // Inverse-dynamics derivatives at the true accelerations, own columns only.
+  // Inverse-dynamics derivatives at the true accelerations, own columns only. The base
+  // rotation's position columns come from rotation invariance (M and tau are at hand):
+  // their sweep over the whole tree was most of a leg subsystem's derivative cost.
   detail::rneaPass(model_, data, v, a_, contact_frames_, lambda);
-  for (int k : dofs_) detail::rneaDerivativeColumn(model_, data, k, contact_frames_, lambda);
   contactJacobian(model_, data, contact_frames_, Jc_);
+  for (int k : dofs_) {
+    const bool base_rotation = model_.base == BaseType::Floating && k >= 3 && k < 6;
+    detail::rneaDerivativeColumn(model_, data, k, contact_frames_, lambda, !base_rotation);
+    if (base_rotation) detail::baseRotationPositionColumn(data, k, a_, Jc_, lambda);
+  }
 
   // da/d(q, v, tau, lambda) = M_DD^-1 [-dID/dq, -dID/dv, S, Jc^T] on the own rows.
   // With M_DD^-1 formed, the torque columns are its columns and the rest is one product

@@ -70,7 +70,7 @@ void accumulateSubtree(const RobotModel& model, RobotData& data, int b) {
 namespace detail {
 
 void rneaDerivativeColumn(const RobotModel& model, RobotData& data, int k,
-                          const std::vector<int>& contact_frames, const VecX& lambda) {
+                          const std::vector<int>& contact_frames, const VecX& lambda, bool with_position) {
   const Vec6 s = data.S.col(k);
   const int b = model.dof_body[k];
   const int end = model.bodies[b].subtree_end;
@@ -81,7 +81,9 @@ void rneaDerivativeColumn(const RobotModel& model, RobotData& data, int k,
   // d/dq_k. Translating the whole robot changes no generalised force (the physics is
   // translation invariant: s x* F and (s x S_j).F cancel), so those columns are zero.
   // Both invariances are checked against finite differences in test_derivatives.
-  if (k < 3 && model.base == BaseType::Floating) {
+  if (!with_position) {
+    // the caller writes the position column
+  } else if (k < 3 && model.base == BaseType::Floating) {
     data.dtau_dq.col(k).setZero();
   } else {
     for (int i = b; i < end; ++i) {
@@ -114,6 +116,17 @@ void rneaDerivativeColumn(const RobotModel& model, RobotData& data, int k,
   }
   accumulateSubtree(model, data, b);
   writeRows(model, data, k, false, data.dtau_dv.col(k));
+}
+
+void baseRotationPositionColumn(RobotData& data, int k, const VecX& a, const MatX& Jc, const VecX& lambda) {
+  const Vec3 n = data.S.col(k).tail<3>();
+  // a_world is -g: a_lin - g = a_lin + a_world (linear part).
+  const Vec3 turned_acceleration = n.cross(a.head<3>() + data.a_world.head<3>());
+  auto out = data.dtau_dq.col(k);
+  out.noalias() = -data.M.leftCols<3>() * turned_acceleration;
+  for (int c = 0; c < lambda.size() / 3; ++c)
+    out.noalias() += Jc.middleRows<3>(3 * c).transpose() * n.cross(lambda.segment<3>(3 * c));
+  out.head<3>() += n.cross(data.tau.head<3>());
 }
 
 }  // namespace detail
