@@ -141,7 +141,9 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     for (int j = 0; j < model.nj; ++j) log << ",dq_" << model.bodies[j + 1].joint_name;
     for (int j = 0; j < model.nj; ++j) log << ",tau_" << model.bodies[j + 1].joint_name;
     for (const auto& c : config.contacts) log << ",contact_" << c;
-    log << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,residual,status\n";
+    log << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,residual";
+    for (const auto& sub : dist.engine->subsystems()) log << ",solve_ms_" << sub.name;
+    log << ",status\n";
   }
   ScenePictures pictures(sim, o);
   const StandUpSettings& stand_up = config.gait.stand_up;
@@ -179,7 +181,10 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       for (bool c : sim.footContacts()) log << ',' << c;
       log << ',' << push.x() << ',' << push.y() << ',' << push.z() << ',' << is_tick << ','
           << (solved ? res.slowest_ms.back() : NAN) << ',' << (solved ? res.wall_ms.back() : NAN) << ','
-          << (solved ? res.residual.back() : NAN) << ','
+          << (solved ? res.residual.back() : NAN);
+      for (std::size_t j = 0; j < dist.engine->subsystems().size(); ++j)
+        log << ',' << (solved && j < tick.subsystem_seconds.size() ? 1e3 * tick.subsystem_seconds[j] : NAN);
+      log << ','
           << (solved ? (tick.failure.empty() ? std::string(toString(tick.status)) : tick.failure)
                      : std::string())
           << '\n';

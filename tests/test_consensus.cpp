@@ -138,6 +138,28 @@ TEST(ConsensusEngine, FrontBackConvergesNearTheCentralisedSolution) {
   for (const auto& rec : r.history.back().subsystem_violation) EXPECT_LT(rec, 1e-4);
 }
 
+TEST(ConsensusEngine, TheThreadScheduleDoesNotChangeTheIterates) {
+  // Each local step reads only iterate n, so one worker, two workers sharing three
+  // subsystems, and a thread each give the same iterates, bit for bit.
+  Case s("problems/quadruped_arm_trot.toml", "splits/quadruped_arm_three.toml");
+  const OcpTrajectory start = s.built.initial_guess;
+  std::vector<OcpTrajectory> results;
+  for (int threads : {1, 2, 3}) {
+    SplitConfig split = s.split;
+    split.consensus.threads = threads;
+    SolverRegistry registry;
+    DistributedProblem d = makeDistributed(*s.built.ocp, split, registry);
+    d.engine->setTrajectory(start);
+    for (int i = 0; i < 4; ++i) ASSERT_EQ(d.engine->iterate().status, ConsensusStatus::IterationTaken);
+    results.push_back(d.engine->trajectory());
+  }
+  for (std::size_t r = 1; r < results.size(); ++r)
+    for (int k = 0; k <= s.built.ocp->horizon(); ++k) {
+      EXPECT_EQ(results[r].q[k], results[0].q[k]) << "threads " << r + 1 << ", node " << k;
+      EXPECT_EQ(results[r].v[k], results[0].v[k]) << "threads " << r + 1 << ", node " << k;
+    }
+}
+
 TEST(ConsensusEngine, BackendsCanBeMixed) {
   Case s("problems/quadruped_stand.toml", "splits/quadruped_front_back.toml");
   s.split.subsystems[1].backend = "ipopt";

@@ -15,8 +15,8 @@ const std::string kPrefixMarker = "\x01prefix:";  // joint_prefixes entries unti
 
 void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
   c.allowOnly({"rho", "rho_linear", "rho_angular", "sigma", "tolerance", "local_violation_tolerance",
-               "max_iterations", "local", "parallel", "pin_threads", "share_contact_forces", "rho_force",
-               "share_costs", "force_tolerance"});
+               "max_iterations", "local", "parallel", "threads", "pin_threads", "share_contact_forces",
+               "rho_force", "share_costs", "force_tolerance"});
   const double rho = c.number("rho", cs.rho_linear, 0.0);
   cs.rho_linear = c.number("rho_linear", rho, 0.0);
   cs.rho_angular = c.number("rho_angular", rho, 0.0);
@@ -36,6 +36,7 @@ void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
                       local + "\"");
   cs.local_solve = local == "solve";
   cs.parallel = c.boolean("parallel", cs.parallel);
+  cs.threads = static_cast<int>(c.integer("threads", cs.threads, 0, 1024));
   cs.pin_threads = c.boolean("pin_threads", cs.pin_threads);
 }
 

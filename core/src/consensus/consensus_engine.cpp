@@ -2,7 +2,9 @@
 #include <cmath>
 #include <ctime>
 #include <dwmpc/consensus/consensus_engine.hpp>
+#include <numeric>
 #include <stdexcept>
+#include <thread>
 
 namespace dwmpc {
 
@@ -105,7 +107,10 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
   for (int owner : contact_owner_)
     if (owner < 0) throw std::invalid_argument("ConsensusEngine: a contact is in no subsystem");
   const int n = static_cast<int>(subsystems_.size());
-  pool_ = std::make_unique<WorkerPool>(settings_.parallel ? n : 1, settings_.pin_threads);
+  const int cpus = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = !settings_.parallel ? 1 : settings_.threads > 0 ? settings_.threads : std::min(n, cpus);
+  pool_ = std::make_unique<WorkerPool>(std::min(workers, n), settings_.pin_threads);
+  assignment_.assign(pool_->size(), {});
   local_.resize(n);
   last_good_.resize(n);
   duals_.assign(n, std::vector<Vec6>(first.horizon() + 1, Vec6::Zero()));
@@ -327,15 +332,29 @@ double ConsensusEngine::updateDuals() {
   return std::sqrt(sum);
 }
 
+void ConsensusEngine::assignWorkers() {
+  // Longest processing time first: each subsystem, by its last solve time, to the least
+  // loaded worker. The first iteration (no times yet) deals them out in order.
+  std::vector<int> order(subsystems_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [this](int a, int b) { return workers_[a]->seconds > workers_[b]->seconds; });
+  std::vector<double> load(assignment_.size(), 0.0);
+  for (auto& a : assignment_) a.clear();
+  for (int i : order) {
+    const auto w = std::min_element(load.begin(), load.end()) - load.begin();
+    assignment_[w].push_back(i);
+    load[w] += std::max(workers_[i]->seconds, 1e-9);
+  }
+}
+
 ConsensusReport ConsensusEngine::iterate() {
   ConsensusReport report;
   const auto t0 = std::chrono::steady_clock::now();
   if (consensus_.q.empty()) throw std::logic_error("ConsensusEngine::iterate: call setTrajectory first");
-  pool_->run([this](int i) {
-    if (pool_->size() == 1)
-      for (std::size_t s = 0; s < subsystems_.size(); ++s) runLocal(static_cast<int>(s));
-    else
-      runLocal(i);
+  assignWorkers();
+  pool_->run([this](int w) {
+    for (int i : assignment_[w]) runLocal(i);
   });
   ConsensusIteration rec;
   for (std::size_t i = 0; i < subsystems_.size(); ++i) {

@@ -98,6 +98,9 @@ MpcTick MpcController::update(double t, const VecX& q, const VecX& v) {
     const ConsensusIteration& rec = r.history.front();
     tick.slowest_seconds += rec.slowest_seconds;
     tick.wall_seconds += rec.wall_seconds;
+    tick.subsystem_seconds.resize(rec.subsystem_seconds.size(), 0.0);
+    for (std::size_t j = 0; j < rec.subsystem_seconds.size(); ++j)
+      tick.subsystem_seconds[j] += rec.subsystem_seconds[j];
     tick.residual = rec.residual;
     tick.status = r.status;
     tick.violation = rec.worstViolation();

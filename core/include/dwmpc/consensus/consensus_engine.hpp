@@ -105,6 +105,8 @@ class ConsensusEngine {
  private:
   struct Worker;
   void runLocal(int i);
+  /// Which subsystems each worker solves this iteration (assignment_).
+  void assignWorkers();
   void combine();
   double updateDuals();
   double updateForceDuals();
@@ -121,6 +123,7 @@ class ConsensusEngine {
   std::vector<std::vector<int>> contact_copies_;  // per contact: subsystems with its force
   std::vector<std::vector<VecX>> force_duals_;    // per subsystem, N: 3 per contact
   std::unique_ptr<WorkerPool> pool_;
+  std::vector<std::vector<int>> assignment_;  // per worker: the subsystems it solves
   std::vector<Vec6> previous_twist_;
   std::vector<int> base_owners_;  // consensus base twist of the last iterate
 };

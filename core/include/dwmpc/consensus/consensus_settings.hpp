@@ -24,7 +24,11 @@ struct ConsensusSettings {
   double local_violation_tolerance = 1e-4;  // solve() also waits for feasible local iterates
   int max_iterations = 50;
   bool local_solve = false;  // false: one Newton step per iteration (the paper); true: solve
-  bool parallel = true;      // one worker thread per subsystem
+  bool parallel = true;      // local solves on worker threads
+  // Worker threads when parallel; 0: one per subsystem, at most one per CPU. With more
+  // subsystems than workers a worker runs several solves one after the other (the longest
+  // of the last iteration spread first) instead of threads preempting each other mid-solve.
+  int threads = 0;
   bool pin_threads = false;  // worker i on CPU i
 };
 

@@ -20,7 +20,8 @@ struct MpcTick {
   ConsensusStatus status = ConsensusStatus::IterationTaken;
   std::string failure;
   double slowest_seconds = 0.0, wall_seconds = 0.0, residual = 0.0;
-  double violation = 0.0;  // largest local constraint violation after the tick's iterations
+  std::vector<double> subsystem_seconds;  // each subsystem's solve (CPU) over the tick
+  double violation = 0.0;                 // largest local constraint violation after the tick's iterations
 };
 
 class MpcController {
