@@ -313,14 +313,27 @@ FactorizationRun solveWith(const Quadruped& r, OcpProblem& ocp, const char* schu
 }  // namespace
 
 TEST(Sqp, SchurFactorizationsGiveTheSameIterates) {
-  // CHOLMOD and the dense block factorisation solve the same system: the same solve, to
-  // round-off, iteration for iteration.
+  // CHOLMOD and the dense block factorisation solve the same system: the same iterates to
+  // round-off while the solve is far from its tolerances, and the same optimum. Near the
+  // end the stationarity hovers at its tolerance (1e-4), where round-off can flip a
+  // line-search or barrier decision: one iteration more or less is the same solve.
   Quadruped r;
   OcpProblem ocp = r.trot();
   const FactorizationRun a = solveWith(r, ocp, "cholmod"), b = solveWith(r, ocp, "block_tridiagonal");
   ASSERT_EQ(a.status, SolverStatus::Converged) << "cholmod";
   ASSERT_EQ(b.status, SolverStatus::Converged) << "block_tridiagonal";
-  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+  EXPECT_LE(std::abs(a.stats.iterations - b.stats.iterations), 1);
+  int compared = 0;
+  for (std::size_t i = 0; i < std::min(a.stats.cost_history.size(), b.stats.cost_history.size()); ++i) {
+    if (a.stats.stationarity_history[i] < 1e-2) break;
+    EXPECT_NEAR(a.stats.cost_history[i], b.stats.cost_history[i], 1e-9 * std::abs(a.stats.cost_history[i]))
+        << "iteration " << i;
+    EXPECT_NEAR(a.stats.stationarity_history[i], b.stats.stationarity_history[i],
+                1e-6 * a.stats.stationarity_history[i])
+        << "iteration " << i;
+    ++compared;
+  }
+  EXPECT_GE(compared, 10);
   EXPECT_NEAR(a.stats.cost, b.stats.cost, 1e-9 * std::abs(a.stats.cost));
   double worst = 0.0;
   for (int k = 0; k <= ocp.horizon(); ++k)

@@ -74,8 +74,38 @@ struct SqpSolver::Impl {
     // dynamics rows touch only the last block: their Schur factor is then L_xx^-1 D^T.
     std::vector<int> perm;  // permuted position -> original variable
     MatX Hp, Ap, V, Ux;     // P Ht P^T, A P^T, V = L^-1 Ap^T, Ux = L_xx^-1 D_{k-1}^T
-    VecX gp, rp;            // gradient and equality residuals with the fixed steps taken
-    Eigen::LLT<MatX> llt;   // of Hp
+    // Hp = L L^T, L in the lower triangle. The cost couples no control with a state (and
+    // the inequality rows touch one or the other), so Hp is usually block diagonal in
+    // (u, x): then L is too, and each block is factorised and solved apart.
+    MatX L;
+    int free = 0;        // controls left in the factor: the (u) block's size
+    bool split = false;  // Hp has no (x, u) entries
+    template <typename M>
+    void solveL(M&& x) const {  // x <- L^-1 x
+      if (split) {
+        const int s = static_cast<int>(L.rows()) - free;
+        if (free > 0)
+          L.topLeftCorner(free, free).triangularView<Eigen::Lower>().solveInPlace(x.topRows(free));
+        L.bottomRightCorner(s, s).triangularView<Eigen::Lower>().solveInPlace(x.bottomRows(s));
+      } else {
+        L.triangularView<Eigen::Lower>().solveInPlace(x);
+      }
+    }
+    template <typename M>
+    void solveLt(M&& x) const {  // x <- L^-T x
+      if (split) {
+        const int s = static_cast<int>(L.rows()) - free;
+        if (free > 0)
+          L.topLeftCorner(free, free)
+              .triangularView<Eigen::Lower>()
+              .transpose()
+              .solveInPlace(x.topRows(free));
+        L.bottomRightCorner(s, s).triangularView<Eigen::Lower>().transpose().solveInPlace(x.bottomRows(s));
+      } else {
+        L.triangularView<Eigen::Lower>().transpose().solveInPlace(x);
+      }
+    }
+    VecX gp, rp;  // gradient and equality residuals with the fixed steps taken
     VecX gt, dz, r;
     int m = 0, offset = 0;  // equality rows of this group (kept) and their offset
     int nz = 0;             // variables of the node; perm.size() of them stay in the factor
@@ -275,6 +305,21 @@ struct SqpSolver::Impl {
     return worst;
   }
 
+  /// Hp = L L^T in place in n.L, block by block when the controls and the state decouple.
+  bool factorNode(Node& n) const {
+    const int size = static_cast<int>(n.Hp.rows());
+    n.free = size - nx;
+    n.split = n.free > 0 && n.Hp.bottomLeftCorner(nx, n.free).isZero(0.0);
+    n.L = n.Hp;
+    auto factor = [](auto&& block) {
+      if (block.rows() == 0) return true;
+      Eigen::LLT<Eigen::Ref<MatX>> llt(block);
+      return llt.info() == Eigen::Success;
+    };
+    if (!n.split) return factor(n.L);
+    return factor(n.L.topLeftCorner(n.free, n.free)) && factor(n.L.bottomRightCorner(nx, nx));
+  }
+
   /// Condensed node Hessians and gradients with the barrier terms; their factors.
   bool condense(const OcpEvaluation& e, double regularization) {
     for (int k = 0; k <= N; ++k) {
@@ -322,14 +367,13 @@ struct SqpSolver::Impl {
       }
       n.Hp = n.Ht(n.perm, n.perm);
       n.Ap = n.A(Eigen::all, n.perm);
-      n.llt.compute(n.Hp);
-      if (n.llt.info() != Eigen::Success) return false;
+      if (!factorNode(n)) return false;
       // With Hp = L L^T the Schur blocks are V^T V, Ux^T Ux and V_x^T Ux.
       n.V = n.Ap.transpose();
-      n.llt.matrixL().solveInPlace(n.V);
+      n.solveL(n.V);
       if (k > 0) {
         n.Ux = e.nodes[k - 1].defect_next.transpose();
-        n.llt.matrixLLT().bottomRightCorner(nx, nx).triangularView<Eigen::Lower>().solveInPlace(n.Ux);
+        n.L.bottomRightCorner(nx, nx).triangularView<Eigen::Lower>().solveInPlace(n.Ux);
       }
     }
     return true;
@@ -511,7 +555,7 @@ struct SqpSolver::Impl {
     w_scratch.resize(N + 1);
     for (int k = 0; k <= N; ++k) {
       w_scratch[k] = g[k];
-      nodes[k].llt.matrixL().solveInPlace(w_scratch[k]);
+      nodes[k].solveL(w_scratch[k]);
     }
     block_rhs.resize(N + 1);
     for (int k = 0; k <= N; ++k) {
@@ -529,7 +573,7 @@ struct SqpSolver::Impl {
         const Node& p = nodes[k - 1];
         t.tail(nx).noalias() += n.Ux * multipliers.segment(p.offset + p.m - nx, nx);
       }
-      n.llt.matrixU().solveInPlace(t);
+      n.solveLt(t);
       dz[k] = -t;
     }
     return true;
