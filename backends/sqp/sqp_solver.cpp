@@ -465,10 +465,13 @@ struct SqpSolver::Impl {
     return multipliers.allFinite();
   }
 
-  /// Largest entry of the condensed KKT system's residual at the linearisation point:
-  /// the step zero with the current multipliers.
-  double kktResidual(const OcpEvaluation& e) const {
-    double worst = 0.0;
+  /// Largest entries of the condensed KKT system's residual at the linearisation point
+  /// (the step zero with the current multipliers): its stationarity and constraint rows.
+  struct KktResidual {
+    double stationarity = 0.0, constraints = 0.0;
+  };
+  KktResidual kktResidual(const OcpEvaluation& e) const {
+    KktResidual worst;
     for (int k = 0; k <= N; ++k) {
       const Node& n = nodes[k];
       kkt_scratch = n.gp;
@@ -478,8 +481,8 @@ struct SqpSolver::Impl {
         kkt_scratch.tail(nx).noalias() +=
             e.nodes[k - 1].defect_next.transpose() * nu.segment(p.offset + p.m - nx, nx);
       }
-      worst = std::max(
-          {worst, kkt_scratch.cwiseAbs().maxCoeff(), n.rp.size() ? n.rp.cwiseAbs().maxCoeff() : 0.0});
+      worst.stationarity = std::max(worst.stationarity, kkt_scratch.cwiseAbs().maxCoeff());
+      if (n.rp.size()) worst.constraints = std::max(worst.constraints, n.rp.cwiseAbs().maxCoeff());
     }
     return worst;
   }
@@ -490,10 +493,11 @@ struct SqpSolver::Impl {
     // Solve, then refine: the barrier terms make Y ill-conditioned, and the linearised
     // constraints must hold to the tolerance after a full step; near convergence the
     // line search needs the direction to 1e-13 relative to the data. A real-time step has
-    // no line search: it stops once the solve's residual is below rti_solve_tolerance
-    // times the KKT residual of the linearisation point (an inexact Newton step whose
-    // error vanishes with that residual, so repeated steps settle where refined ones do;
-    // a consensus penalty would otherwise ask a round in most steps).
+    // no line search: it stops once the solve's stationarity and constraint residuals are
+    // each below rti_solve_tolerance times their own at the linearisation point (an
+    // inexact Newton step whose error vanishes with them, so repeated steps settle where
+    // refined ones do, and feasibility is not traded for the consensus gradient; the
+    // consensus penalty would otherwise ask a round in most steps).
     // Everything below is in the reordered variables (u, x) of each node.
     std::vector<VecX> g(N + 1), r(N + 1), dz(N + 1);
     for (int k = 0; k <= N; ++k) {
@@ -507,10 +511,14 @@ struct SqpSolver::Impl {
     for (int k = 0; k <= N; ++k)
       scale = std::max(
           {scale, nodes[k].gp.cwiseAbs().maxCoeff(), r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0});
-    double tolerance = refinement_tolerance * scale;
-    if (forcing_tolerance > 0.0) tolerance = std::max(tolerance, forcing_tolerance * kktResidual(e));
+    double tolerance_g = refinement_tolerance * scale, tolerance_r = tolerance_g;
+    if (forcing_tolerance > 0.0) {
+      const KktResidual start = kktResidual(e);
+      tolerance_g = std::max(tolerance_g, forcing_tolerance * start.stationarity);
+      tolerance_r = std::max(tolerance_r, forcing_tolerance * start.constraints);
+    }
     for (int round = 0; round < 3; ++round) {
-      double worst = 0.0;
+      double worst_g = 0.0, worst_r = 0.0;
       for (int k = 0; k <= N; ++k) {
         const Node& n = nodes[k];
         g[k] = n.Hp * dz[k] + n.gp + n.Ap.transpose() * nu_new.segment(n.offset, n.m);
@@ -521,9 +529,10 @@ struct SqpSolver::Impl {
         }
         r[k] = n.rp + n.Ap * dz[k];
         if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * dz[k + 1].tail(nx);
-        worst = std::max({worst, r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0, g[k].cwiseAbs().maxCoeff()});
+        if (r[k].size()) worst_r = std::max(worst_r, r[k].cwiseAbs().maxCoeff());
+        worst_g = std::max(worst_g, g[k].cwiseAbs().maxCoeff());
       }
-      if (worst <= tolerance) break;
+      if (worst_g <= tolerance_g && worst_r <= tolerance_r) break;
       if (!backsolve(e, g, r, ddz, dnu)) return false;
       for (int k = 0; k <= N; ++k) dz[k] += ddz[k];
       nu_new += dnu;

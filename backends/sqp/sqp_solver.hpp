@@ -33,7 +33,8 @@ struct SqpSettings {
   bool rti_line_search = false;
   long rti_qp_iterations = 1;  // interior-point iterations on the QP of one RTI step
   // Without rti_line_search, an RTI step's linear solve is refined until its residual is
-  // below this times the KKT residual of the linearisation point (or to round-off).
+  // below this times the KKT residual of the linearisation point, its stationarity and its
+  // constraint rows each against their own (or to round-off).
   double rti_solve_tolerance = 1e-6;
   SchurFactorization schur_factorization = SchurFactorization::Cholmod;
   long print_level = 0;  // 0 silent, 1 a line per iteration, 2 + line search, 3 + KKT accuracy
