@@ -8,6 +8,7 @@
 #include <dwmpc/mujoco/renderer.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
+#include <dwmpc/util/strings.hpp>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -185,7 +186,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       for (std::size_t j = 0; j < dist.engine->subsystems().size(); ++j)
         log << ',' << (solved && j < tick.subsystem_seconds.size() ? 1e3 * tick.subsystem_seconds[j] : NAN);
       log << ','
-          << (solved ? (tick.failure.empty() ? std::string(toString(tick.status)) : tick.failure)
+          << (solved ? csvField(tick.failure.empty() ? std::string(toString(tick.status)) : tick.failure)
                      : std::string())
           << '\n';
     }

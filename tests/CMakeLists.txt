@@ -18,6 +18,7 @@ dwmpc_test(test_no_allocation)
 dwmpc_test(test_ocp_problem)
 dwmpc_test(test_config)
 dwmpc_test(test_split_config)
+dwmpc_test(test_strings)
 dwmpc_test(test_renderer)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 
