@@ -127,14 +127,14 @@ struct SqpSolver::Impl {
   std::vector<FixedVariable> fixed_before;  // scratch: a node's fixed variables before partition()
   MatX Ykk, Ynext;                          // scratch
 
-  bool block_factorization = false;     // SchurFactorization::BlockTridiagonal
-  double refinement_tolerance = 1e-13;  // KKT residual after refinement, relative to the data
-  double forcing_tolerance = 0.0;       // > 0: or relative to the KKT residual at the start
+  bool block_factorization = false;  // SchurFactorization::BlockTridiagonal
+  static constexpr double kRefinementTolerance =
+      1e-13;                       // KKT residual after refinement, relative to the data
+  double forcing_tolerance = 0.0;  // > 0: or relative to the KKT residual at the start
   BlockTridiagonalCholesky block_factor;
   std::vector<MatX> diagonal_blocks, below_blocks;
   std::vector<VecX> block_rhs;
   std::vector<VecX> w_scratch;  // backsolve: L^-1 g per node
-  mutable VecX kkt_scratch;
 
   cholmod_common cc;
   cholmod_sparse* Y = nullptr;
@@ -465,24 +465,32 @@ struct SqpSolver::Impl {
     return multipliers.allFinite();
   }
 
-  /// Largest entries of the condensed KKT system's residual at the linearisation point
-  /// (the step zero with the current multipliers): its stationarity and constraint rows.
+  /// Largest entries of a condensed KKT residual: its stationarity and constraint rows.
   struct KktResidual {
     double stationarity = 0.0, constraints = 0.0;
   };
-  KktResidual kktResidual(const OcpEvaluation& e) const {
+  /// The condensed KKT system's residual per node (g: stationarity, r: constraint rows) at
+  /// the step dz (null: the step zero, the linearisation point) with multipliers y.
+  KktResidual condensedResidual(const OcpEvaluation& e, const std::vector<VecX>* dz, const VecX& y,
+                                std::vector<VecX>& g, std::vector<VecX>& r) const {
     KktResidual worst;
     for (int k = 0; k <= N; ++k) {
       const Node& n = nodes[k];
-      kkt_scratch = n.gp;
-      kkt_scratch.noalias() += n.Ap.transpose() * nu.segment(n.offset, n.m);
+      g[k] = n.gp;
+      g[k].noalias() += n.Ap.transpose() * y.segment(n.offset, n.m);
       if (k > 0) {
         const Node& p = nodes[k - 1];
-        kkt_scratch.tail(nx).noalias() +=
-            e.nodes[k - 1].defect_next.transpose() * nu.segment(p.offset + p.m - nx, nx);
+        g[k].tail(nx).noalias() +=
+            e.nodes[k - 1].defect_next.transpose() * y.segment(p.offset + p.m - nx, nx);
       }
-      worst.stationarity = std::max(worst.stationarity, kkt_scratch.cwiseAbs().maxCoeff());
-      if (n.rp.size()) worst.constraints = std::max(worst.constraints, n.rp.cwiseAbs().maxCoeff());
+      r[k] = n.rp;
+      if (dz) {
+        g[k].noalias() += n.Hp * (*dz)[k];
+        r[k].noalias() += n.Ap * (*dz)[k];
+        if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * (*dz)[k + 1].tail(nx);
+      }
+      worst.stationarity = std::max(worst.stationarity, g[k].cwiseAbs().maxCoeff());
+      if (r[k].size()) worst.constraints = std::max(worst.constraints, r[k].cwiseAbs().maxCoeff());
     }
     return worst;
   }
@@ -504,36 +512,24 @@ struct SqpSolver::Impl {
       g[k] = nodes[k].gp;
       r[k] = nodes[k].rp;
     }
-    if (!backsolve(e, g, r, dz, nu_new)) return false;
+    if (!backsolve(g, r, dz, nu_new)) return false;
     VecX dnu;
     std::vector<VecX> ddz(N + 1);
     double scale = 1.0;
     for (int k = 0; k <= N; ++k)
       scale = std::max(
           {scale, nodes[k].gp.cwiseAbs().maxCoeff(), r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0});
-    double tolerance_g = refinement_tolerance * scale, tolerance_r = tolerance_g;
+    double tolerance_g = kRefinementTolerance * scale, tolerance_r = tolerance_g;
     if (forcing_tolerance > 0.0) {
-      const KktResidual start = kktResidual(e);
+      // g and r serve as scratch here: each round below computes them afresh.
+      const KktResidual start = condensedResidual(e, nullptr, nu, g, r);
       tolerance_g = std::max(tolerance_g, forcing_tolerance * start.stationarity);
       tolerance_r = std::max(tolerance_r, forcing_tolerance * start.constraints);
     }
     for (int round = 0; round < 3; ++round) {
-      double worst_g = 0.0, worst_r = 0.0;
-      for (int k = 0; k <= N; ++k) {
-        const Node& n = nodes[k];
-        g[k] = n.Hp * dz[k] + n.gp + n.Ap.transpose() * nu_new.segment(n.offset, n.m);
-        if (k > 0) {
-          const Node& p = nodes[k - 1];
-          g[k].tail(nx).noalias() +=
-              e.nodes[k - 1].defect_next.transpose() * nu_new.segment(p.offset + p.m - nx, nx);
-        }
-        r[k] = n.rp + n.Ap * dz[k];
-        if (k < N) r[k].tail(nx).noalias() += e.nodes[k].defect_next * dz[k + 1].tail(nx);
-        if (r[k].size()) worst_r = std::max(worst_r, r[k].cwiseAbs().maxCoeff());
-        worst_g = std::max(worst_g, g[k].cwiseAbs().maxCoeff());
-      }
-      if (worst_g <= tolerance_g && worst_r <= tolerance_r) break;
-      if (!backsolve(e, g, r, ddz, dnu)) return false;
+      const KktResidual worst = condensedResidual(e, &dz, nu_new, g, r);
+      if (worst.stationarity <= tolerance_g && worst.constraints <= tolerance_r) break;
+      if (!backsolve(g, r, ddz, dnu)) return false;
       for (int k = 0; k <= N; ++k) dz[k] += ddz[k];
       nu_new += dnu;
     }
@@ -559,8 +555,8 @@ struct SqpSolver::Impl {
   /// terms A Hp^-1 g are V^T w (and Ux^T w_x for the previous node's dynamics rows, as
   /// L^-T keeps the state block apart), and dz = -L^-T (w + V nu + [0; Ux nu_prev]): one
   /// triangular solve each way per node instead of two full solves.
-  bool backsolve(const OcpEvaluation&, const std::vector<VecX>& g, const std::vector<VecX>& r,
-                 std::vector<VecX>& dz, VecX& multipliers) {
+  bool backsolve(const std::vector<VecX>& g, const std::vector<VecX>& r, std::vector<VecX>& dz,
+                 VecX& multipliers) {
     w_scratch.resize(N + 1);
     for (int k = 0; k <= N; ++k) {
       w_scratch[k] = g[k];
