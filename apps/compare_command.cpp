@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
+#include <dwmpc/util/strings.hpp>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -68,13 +69,10 @@ void writeResults(const std::string& out, const std::string& name, const std::ve
   std::ofstream csv(out + "/results.csv");
   csv << "problem,backend,status,iterations,cost,violation,median_iteration_ms,total_s,note\n";
   for (const auto& r : rows) {
-    std::string note = r.note;
-    std::replace(note.begin(), note.end(), ',', ';');
-    std::replace(note.begin(), note.end(), '\n', ' ');
     char buf[512];
     std::snprintf(buf, sizeof(buf), "%s,%s,%s,%d,%.12e,%.3e,%.4f,%.4f,", r.problem.c_str(), r.backend.c_str(),
                   r.status.c_str(), r.iterations, r.cost, r.violation, r.median_ms, r.total_s);
-    csv << buf << note << "\n";
+    csv << buf << csvField(r.note) << "\n";
   }
   std::ofstream hist(out + "/history.csv");
   hist << "problem,backend,iteration,cost,violation\n";

@@ -6,6 +6,7 @@
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/ocp/trajectory_deviation.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
+#include <dwmpc/util/strings.hpp>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -216,7 +217,7 @@ int runConvergence(const StudyArgs& a) {
     for (std::size_t i = 0; i < x.residual.size(); ++i)
       per_it << r << ',' << i + 1 << ',' << x.residual[i] << ',' << x.slowest_ms[i] << ',' << x.wall_ms[i]
              << '\n';
-    runs << r << ',' << x.status << ',' << x.converged_at << ',' << x.residual_at << ','
+    runs << r << ',' << csvField(x.status) << ',' << x.converged_at << ',' << x.residual_at << ','
          << (x.residual.empty() ? NAN : x.residual.back()) << ',' << x.base_dev << ',' << x.joint_dev << ','
          << x.joint_dev_node << '\n';
     const bool matches = x.base_dev <= a.max_base_deviation && x.joint_dev <= a.max_joint_deviation;

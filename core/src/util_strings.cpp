@@ -35,7 +35,10 @@ std::string closestNames(const std::string& name, const std::vector<std::string>
 std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
   return out + '"';
 }
 
