@@ -107,7 +107,7 @@ void BM_AdmmIteration(benchmark::State& state, const char* problem, const char* 
     f.dist.engine->setInitialState(f.q0, f.nextMeasuredVelocity());
     benchmark::DoNotOptimize(f.dist.engine->iterate().history.front().residual);
   }
-  state.SetLabel(parallel ? "one thread per subsystem" : "subsystems one after another");
+  state.SetLabel(parallel ? "worker threads, at most one per CPU" : "subsystems one after another");
 }
 
 }  // namespace
