@@ -64,7 +64,7 @@ set_target_properties(not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DWMPC_T
 
 dwmpc_test(test_plugins)
 add_dependencies(test_plugins dwmpc_backend_sqp dwmpc_backend_bad_abi dwmpc_backend_throwing not_a_plugin)
-target_link_libraries(test_plugins PRIVATE dwmpc_plugin)  # the SDK's ABI version
+target_link_libraries(test_plugins PRIVATE dwmpc_plugin dwmpc_sqp)  # the SDK's ABI version; sqp linked in to compare
 target_compile_definitions(test_plugins PRIVATE DWMPC_TEST_PLUGIN_DIR="${DWMPC_TEST_PLUGIN_DIR}")
 
 dwmpc_test(test_ipopt)

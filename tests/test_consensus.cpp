@@ -160,6 +160,58 @@ TEST(ConsensusEngine, TheThreadScheduleDoesNotChangeTheIterates) {
     }
 }
 
+/// The sqp backend without a linearisation to reuse: resolveStep is the interface's
+/// default, a new real-time step.
+class StepOnlySolver : public SubsystemSolver {
+ public:
+  std::string name() const override { return "step-only"; }
+  void setOptions(const SolverOptions& o) override { inner_.setOptions(o); }
+  void setup(OcpProblem& p) override { inner_.setup(p); }
+  SolverStatus rtiStep(OcpTrajectory& w) override { return inner_.rtiStep(w); }
+  SolverStatus solve(OcpTrajectory& w) override { return inner_.solve(w); }
+  void resetWarmStart() override { inner_.resetWarmStart(); }
+  void shiftWarmStart(int nodes) override { inner_.shiftWarmStart(nodes); }
+  const SolverStatistics& statistics() const override { return inner_.statistics(); }
+
+ private:
+  sqp::SqpSolver inner_;
+};
+
+TEST(ConsensusEngine, InnerPassesWithoutAReusableLinearisationAreIterations) {
+  // The engine's passes: with a backend that cannot reuse its linearisation, two passes in
+  // one iteration are two iterations, bit for bit, and the record times both.
+  Case s("problems/quadruped_trot.toml", "splits/quadruped_front_back.toml");
+  const bool share = s.split.consensus.share_contact_forces;
+  auto front = makeLocalProblem(*s.built.ocp, s.split.subsystems[0], share);
+  auto hind = makeLocalProblem(*s.built.ocp, s.split.subsystems[1], share);
+  auto run = [&](int inner, int iterations) {
+    StepOnlySolver a, b;
+    a.setup(*front);
+    b.setup(*hind);
+    ConsensusSettings settings = s.split.consensus;
+    settings.inner_iterations = inner;
+    ConsensusEngine engine(
+        {ConsensusSubsystem{"front", front.get(), &a}, ConsensusSubsystem{"hind", hind.get(), &b}}, settings);
+    engine.setTrajectory(s.built.initial_guess);
+    ConsensusReport last;
+    for (int it = 0; it < iterations; ++it) {
+      last = engine.iterate();
+      EXPECT_EQ(last.status, ConsensusStatus::IterationTaken);
+    }
+    return std::make_pair(engine.trajectory(), last.history.back());
+  };
+  const auto two_passes = run(2, 1);
+  const auto two_iterations = run(1, 2);
+  for (int k = 0; k <= s.built.ocp->horizon(); ++k) {
+    ASSERT_EQ(two_passes.first.q[k], two_iterations.first.q[k]) << "node " << k;
+    ASSERT_EQ(two_passes.first.v[k], two_iterations.first.v[k]) << "node " << k;
+  }
+  EXPECT_EQ(two_passes.second.residual, two_iterations.second.residual);
+  const ConsensusIteration& rec = two_passes.second;
+  EXPECT_EQ(rec.slowest_seconds, std::max(rec.subsystem_seconds[0], rec.subsystem_seconds[1]));
+  EXPECT_GT(rec.wall_seconds, 0.0);
+}
+
 TEST(ConsensusEngine, BackendsCanBeMixed) {
   Case s("problems/quadruped_stand.toml", "splits/quadruped_front_back.toml");
   s.split.subsystems[1].backend = "ipopt";
@@ -250,10 +302,16 @@ TEST(ConsensusEngine, RecedingHorizonShiftMovesEveryNodeForward) {
   EXPECT_LT(e.nodes[N - 1].defect.cwiseAbs().maxCoeff(), 1e-9);
 }
 
-TEST(ConsensusEngine, RecedingHorizonMpcOnItsOwnPredictionStaysBounded) {
-  // The shipped closed-loop scenario on a perfect plant: every tick measures the plan's own
-  // prediction. One ADMM iteration per tick must neither fail nor run away (with a strong
-  // consensus pull it did within 1 s), and the robot must speed up towards the command.
+namespace {
+
+/// The shipped closed-loop scenario on a perfect plant: every tick measures the plan's own
+/// prediction. Returns the residual of every tick and the base's forward speed at the end.
+struct PerfectPlantRun {
+  std::vector<double> residuals;
+  double vx = 0.0;
+};
+PerfectPlantRun perfectPlant(int ticks, int inner_iterations = 0) {
+  PerfectPlantRun run;
   const ScenarioConfig sc = loadScenarioConfig(configPath("scenarios/quadruped_trot_push.toml"));
   const ProblemConfig config = loadProblemConfig(sc.problem);
   BuiltProblem built = buildProblem(config);
@@ -261,6 +319,7 @@ TEST(ConsensusEngine, RecedingHorizonMpcOnItsOwnPredictionStaysBounded) {
   SplitConfig split = loadSplitConfig(sc.split);
   resolveSplit(split, model, config.contacts);
   applyScenarioConsensus(sc, split.consensus);
+  if (inner_iterations > 0) split.consensus.inner_iterations = inner_iterations;
   SolverRegistry registry;
   DistributedProblem d = makeDistributed(*built.ocp, split, registry);
   const VecX q_nom = built.ocp->initialConfiguration();
@@ -269,18 +328,45 @@ TEST(ConsensusEngine, RecedingHorizonMpcOnItsOwnPredictionStaysBounded) {
   OcpTrajectory first = built.initial_guess;
   sqp::SqpSolver central;
   central.setup(*built.ocp);
-  ASSERT_EQ(central.solve(first), SolverStatus::Converged);
+  EXPECT_EQ(central.solve(first), SolverStatus::Converged);
   mpc.start(q_nom, VecX::Zero(model.nv), first, sc.startup_iterations);
   const double period = 1.0 / sc.mpc_rate;
   const int nodes_per_tick = static_cast<int>(std::round(period / config.dt.front()));
-  double worst = 0.0, vx = 0.0;
-  for (int i = 1; i <= 40; ++i) {
+  for (int i = 1; i <= ticks; ++i) {
     const VecX q = d.engine->trajectory().q[nodes_per_tick], v = d.engine->trajectory().v[nodes_per_tick];
     const MpcTick tick = mpc.update(i * period, q, v);
-    ASSERT_NE(tick.status, ConsensusStatus::SubsystemFailed) << "tick " << i << ": " << tick.failure;
-    worst = std::max(worst, tick.residual);
-    vx = v[0];
+    EXPECT_NE(tick.status, ConsensusStatus::SubsystemFailed) << "tick " << i << ": " << tick.failure;
+    if (tick.status == ConsensusStatus::SubsystemFailed) break;
+    run.residuals.push_back(tick.residual);
+    run.vx = v[0];
   }
-  EXPECT_LT(worst, 2.0);
-  EXPECT_GT(vx, 0.2);
+  return run;
+}
+
+double median(std::vector<double> x) {
+  std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+  return x[x.size() / 2];
+}
+
+}  // namespace
+
+TEST(ConsensusEngine, RecedingHorizonMpcOnItsOwnPredictionStaysBounded) {
+  // One ADMM iteration per tick must neither fail nor run away (with a strong consensus
+  // pull it did within 1 s), and the robot must speed up towards the command.
+  const PerfectPlantRun run = perfectPlant(40);
+  ASSERT_EQ(run.residuals.size(), 40u);
+  EXPECT_LT(*std::max_element(run.residuals.begin(), run.residuals.end()), 2.0);
+  EXPECT_GT(run.vx, 0.2);
+}
+
+TEST(ConsensusEngine, InnerIterationsLowerTheRecedingHorizonResidual) {
+  // In the receding horizon each tick's linearisation is close to the last tick's plan,
+  // so the updates that re-solve it with the new duals act like further ADMM iterations.
+  const PerfectPlantRun one = perfectPlant(40, 1), two = perfectPlant(40, 2);
+  ASSERT_EQ(one.residuals.size(), 40u);
+  ASSERT_EQ(two.residuals.size(), 40u);
+  const double r1 = median(one.residuals), r2 = median(two.residuals);
+  std::printf("median residual over 40 ticks: %.3e with one update per tick, %.3e with two\n", r1, r2);
+  EXPECT_LT(r2, 0.8 * r1);
+  EXPECT_GT(two.vx, 0.2);
 }

@@ -211,6 +211,49 @@ TEST(OcpProblem, SharedContactForcesMatchFiniteDifferences) {
                std::invalid_argument);
 }
 
+TEST(OcpProblem, ConsensusTargetGradientIsWhatTheTargetsChangeInTheGradient) {
+  // A solver that re-solves one linearisation with new consensus targets moves its
+  // gradient by the change of consensusTargetGradient: that must be the change of the
+  // evaluated gradient, and the Hessian must not change at all.
+  Scenario s;
+  OcpProblem front(s.model, s.feet, s.model.jointsWithPrefix({"FL_", "FR_"}), {0, 1}, {0.01, 0.02, 0.02}, {},
+                   {}, true, {2, 3});
+  std::mt19937 rng(47);
+  OcpTrajectory w;
+  s.prepare(front, w, rng);
+  ConsensusTerms& ct = front.consensusTerms();
+  ct.active = true;
+  ct.rho << 300, 200, 100, 30, 20, 10;
+  ct.rho_force = 0.3;
+  ct.sigma = 7.0;  // its anchor does not move, so it is not a target term
+  for (int k = 0; k <= front.horizon(); ++k) {
+    ct.base_twist_target.push_back(test::randomVector(rng, 6));
+    ct.proximal_q.push_back(s.model.randomConfiguration(rng));
+    ct.proximal_v.push_back(test::randomVector(rng, s.model.nv));
+    if (k < front.horizon()) ct.force_target.push_back(test::randomVector(rng, 12, 40.0));
+  }
+  OcpEvaluation before, after;
+  front.evaluate(w, before);
+  std::vector<VecX> g_before(front.horizon() + 1), g_after(front.horizon() + 1);
+  for (int k = 0; k <= front.horizon(); ++k) front.consensusTargetGradient(k, w, g_before[k]);
+  for (int k = 0; k <= front.horizon(); ++k) {
+    ct.base_twist_target[k] = test::randomVector(rng, 6);
+    if (k < front.horizon()) ct.force_target[k] = test::randomVector(rng, 12, 40.0);
+  }
+  front.evaluate(w, after);
+  for (int k = 0; k <= front.horizon(); ++k) {
+    front.consensusTargetGradient(k, w, g_after[k]);
+    const VecX evaluated = after.nodes[k].gradient - before.nodes[k].gradient;
+    const VecX predicted = g_after[k] - g_before[k];
+    EXPECT_LT((evaluated - predicted).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + evaluated.cwiseAbs().maxCoeff()))
+        << "node " << k;
+    if (k > 0) {
+      EXPECT_GT(evaluated.norm(), 1.0) << "node " << k;  // the targets did move it
+    }
+    EXPECT_EQ(after.nodes[k].hessian, before.nodes[k].hessian) << "node " << k;
+  }
+}
+
 TEST(OcpProblem, SubsystemWithTheBaseAsParameterMatchesFiniteDifferences) {
   Scenario s;
   OcpProblem arm(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, {0.01, 0.02}, {}, {}, false);

@@ -4,6 +4,7 @@
 #include <dwmpc/ocp/gait.hpp>
 #include <dwmpc/plugin.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
+#include <sqp_solver.hpp>
 
 #include "test_helpers.hpp"
 
@@ -58,6 +59,49 @@ TEST(Plugins, ShippedSqpLoadsByNameAndSolves) {
   OcpTrajectory w = s.ocp->constantTrajectory(s.q, VecX::Zero(s.model.nv));
   EXPECT_EQ(solver->solve(w), SolverStatus::Converged);
   EXPECT_LE(solver->statistics().violation, 1e-6);
+}
+
+TEST(Plugins, EveryCallReachesThePlugin) {
+  // The registry wraps a plugin's solver; a call the wrapper does not forward runs the
+  // interface's default instead (shiftWarmStart would forget the warm start at every tick
+  // of a receding horizon, resolveStep would take a new step). The plugin and the same
+  // backend linked in must therefore give the same iterates through every call.
+  SolverHandle plugin = SolverRegistry().create("sqp");
+  sqp::SqpSolver linked;
+  Stand a, b;
+  const SolverOptions options = {{"mu_rti", 1e-2}};
+  plugin->setOptions(options);
+  linked.setOptions(options);
+  plugin->setup(*a.ocp);
+  linked.setup(*b.ocp);
+  OcpTrajectory wa = a.ocp->constantTrajectory(a.q, VecX::Zero(a.model.nv));
+  wa.q[3][2] += 0.02;  // off the stand: every step moves
+  OcpTrajectory wb = wa;
+  auto same = [&](const char* after) {
+    for (int k = 0; k <= a.ocp->horizon(); ++k) {
+      ASSERT_EQ(wa.q[k], wb.q[k]) << after << ", node " << k;
+      ASSERT_EQ(wa.v[k], wb.v[k]) << after << ", node " << k;
+    }
+  };
+  ASSERT_EQ(plugin->rtiStep(wa), SolverStatus::StepTaken);
+  ASSERT_EQ(linked.rtiStep(wb), SolverStatus::StepTaken);
+  same("rtiStep");
+  ASSERT_EQ(plugin->resolveStep(wa), SolverStatus::StepTaken);
+  ASSERT_EQ(linked.resolveStep(wb), SolverStatus::StepTaken);
+  same("resolveStep");
+  plugin->shiftWarmStart(1);
+  linked.shiftWarmStart(1);
+  ASSERT_EQ(plugin->rtiStep(wa), SolverStatus::StepTaken);
+  ASSERT_EQ(linked.rtiStep(wb), SolverStatus::StepTaken);
+  same("shiftWarmStart and rtiStep");
+  // ... and a forgotten warm start is a different step: the comparison can fail.
+  OcpTrajectory wc = wb;
+  linked.rtiStep(wb);
+  plugin->resetWarmStart();
+  plugin->rtiStep(wc);
+  double differs = 0.0;
+  for (int k = 0; k <= a.ocp->horizon(); ++k) differs = std::max(differs, (wb.v[k] - wc.v[k]).norm());
+  EXPECT_GT(differs, 1e-9);
 }
 
 TEST(Plugins, UnknownBackendListsWhatWasFoundAndWhere) {

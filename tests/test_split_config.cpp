@@ -92,6 +92,10 @@ TEST(SplitConfig, MistakesAreNamed) {
       "[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\n" + hind + "[consensus]\nthreads = -1\n",
       quad);
   EXPECT_NE(msg.find("consensus.threads"), std::string::npos) << msg;
+  msg = errorOf("[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\n" + hind +
+                    "[consensus]\ninner_iterations = 0\n",
+                quad);
+  EXPECT_NE(msg.find("consensus.inner_iterations"), std::string::npos) << msg;
   msg = errorOf("[subsystems.front]\njoint_prefix = [\"FL_\"]\n" + hind, quad);
   EXPECT_NE(msg.find("subsystems.front.joint_prefix: unknown key"), std::string::npos) << msg;
 }

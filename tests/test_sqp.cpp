@@ -231,6 +231,78 @@ TEST(Sqp, RtiSolveToleranceKeepsTheFixedPoint) {
   EXPECT_THROW(solver.setOptions({{"rti_solve_tolerance", 0.0}}), SolverError);
 }
 
+TEST(Sqp, ResolveStepIsTheStepOfTheNewTargetsFromTheSameLinearisation) {
+  // An inner ADMM iteration: after a real-time step the consensus targets move, and
+  // resolveStep re-solves the same linearisation with them. That must be the real-time
+  // step the new targets give from the same point and warm start, without evaluating or
+  // factorising anything again.
+  Quadruped r;
+  OcpProblem ocp = r.trot();
+  ConsensusTerms& terms = ocp.consensusTerms();
+  terms.active = true;
+  terms.rho = Vec6::Constant(1000.0);
+  terms.rho_force = 0.1;
+  terms.base_twist_target.assign(ocp.horizon() + 1, Vec6::Zero());
+  terms.force_target.assign(ocp.horizon(), VecX::Zero(12));
+  const std::vector<Vec6> old_twist = terms.base_twist_target;
+  const std::vector<VecX> old_force = terms.force_target;
+  std::vector<Vec6> new_twist = old_twist;
+  std::vector<VecX> new_force = old_force;
+  new_twist[10][0] = 0.3;
+  new_twist[30][5] = -0.2;
+  new_force[5][2] = 60.0;
+  const OcpTrajectory start = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+  auto refinedSolver = [&](sqp::SqpSolver& solver) {
+    solver.setOptions({{"mu_rti", 1e-2}, {"rti_solve_tolerance", 1e-300}});  // round-off
+    solver.setup(ocp);
+  };
+  auto largestDifference = [&](const OcpTrajectory& a, const OcpTrajectory& b) {
+    double d = 0.0;
+    for (int k = 0; k <= ocp.horizon(); ++k) {
+      d = std::max({d, (a.q[k] - b.q[k]).cwiseAbs().maxCoeff(), (a.v[k] - b.v[k]).cwiseAbs().maxCoeff()});
+      if (k < ocp.horizon())
+        d = std::max({d, (a.tau[k] - b.tau[k]).cwiseAbs().maxCoeff(),
+                      1e-2 * (a.lambda[k] - b.lambda[k]).cwiseAbs().maxCoeff()});
+    }
+    return d;
+  };
+  // The step of the new targets, taken directly.
+  OcpTrajectory direct = start;
+  {
+    sqp::SqpSolver solver;
+    refinedSolver(solver);
+    terms.base_twist_target = new_twist;
+    terms.force_target = new_force;
+    ASSERT_EQ(solver.rtiStep(direct), SolverStatus::StepTaken);
+  }
+  // A step with the old targets, then the re-solve with the new ones.
+  sqp::SqpSolver solver;
+  refinedSolver(solver);
+  terms.base_twist_target = old_twist;
+  terms.force_target = old_force;
+  OcpTrajectory w = start;
+  ASSERT_EQ(solver.rtiStep(w), SolverStatus::StepTaken);
+  const OcpTrajectory old_step = w;
+  OcpTrajectory repeated = w;
+  ASSERT_EQ(solver.resolveStep(repeated), SolverStatus::StepTaken);  // targets unchanged
+  terms.base_twist_target = new_twist;
+  terms.force_target = new_force;
+  ASSERT_EQ(solver.resolveStep(w), SolverStatus::StepTaken);
+  const double moved = largestDifference(w, old_step);
+  const double off = largestDifference(w, direct);
+  std::printf("re-solve with new targets: moved %.3e from the old step, %.3e from the direct one\n", moved,
+              off);
+  EXPECT_LT(largestDifference(repeated, old_step), 1e-12);  // the same step again
+  EXPECT_GT(moved, 1e-3);                                   // the targets matter ...
+  EXPECT_LT(off, 1e-9);                                     // ... as they do in a new step
+  // No step to reuse yet (or after a shift): a real-time step from the given point.
+  sqp::SqpSolver fresh;
+  refinedSolver(fresh);
+  OcpTrajectory cold = start;
+  ASSERT_EQ(fresh.resolveStep(cold), SolverStatus::StepTaken);
+  EXPECT_LT(largestDifference(cold, direct), 1e-12);
+}
+
 TEST(Sqp, FailuresAreStatusesNotExceptions) {
   Quadruped r;
   OcpProblem ocp = r.stand(5);

@@ -136,6 +136,55 @@ struct SqpSolver::Impl {
   std::vector<VecX> block_rhs;
   std::vector<VecX> w_scratch;  // backsolve: L^-1 g per node
 
+  /// The last real-time step's linearisation point and the warm start it was taken with,
+  /// for resolveStep: the nodes still hold that step's factors.
+  struct Linearisation {
+    bool valid = false;
+    OcpTrajectory point;
+    std::vector<VecX> s, zl, zu, nu_fixed;  // per node
+    VecX nu;
+    std::vector<VecX> target_gradient;  // OcpProblem::consensusTargetGradient there
+  } last_rti;
+
+  void keepLinearisation(const OcpTrajectory& w) {
+    Linearisation& l = last_rti;
+    l.point = w;
+    l.s.resize(N + 1);
+    l.zl.resize(N + 1);
+    l.zu.resize(N + 1);
+    l.nu_fixed.resize(N + 1);
+    l.target_gradient.resize(N + 1);
+    for (int k = 0; k <= N; ++k) {
+      l.s[k] = nodes[k].s;
+      l.zl[k] = nodes[k].zl;
+      l.zu[k] = nodes[k].zu;
+      l.nu_fixed[k] = nodes[k].nu_fixed;
+      ocp->consensusTargetGradient(k, w, l.target_gradient[k]);
+    }
+    l.nu = nu;
+    l.valid = true;
+  }
+
+  /// Back at the kept linearisation point with the consensus targets' new gradient: the
+  /// warm start restored, the gradients moved by the change (the Hessian does not change).
+  void restoreLinearisation(VecX& change) {
+    Linearisation& l = last_rti;
+    for (int k = 0; k <= N; ++k) {
+      Node& n = nodes[k];
+      n.s = l.s[k];
+      n.zl = l.zl[k];
+      n.zu = l.zu[k];
+      n.nu_fixed = l.nu_fixed[k];
+      ocp->consensusTargetGradient(k, l.point, change);
+      change -= l.target_gradient[k];
+      l.target_gradient[k] += change;
+      ev.nodes[k].gradient += change;
+      n.gt += change;
+      n.gp += change(n.perm);
+    }
+    nu = l.nu;
+  }
+
   cholmod_common cc;
   cholmod_sparse* Y = nullptr;
   cholmod_factor* L = nullptr;
@@ -495,9 +544,10 @@ struct SqpSolver::Impl {
     return worst;
   }
 
-  /// Fills Y's values, factorises and solves for the new equality multipliers.
-  bool solveSchur(const OcpEvaluation& e) {
-    if (!factorizeSchur()) return false;
+  /// Fills Y's values, factorises (unless it is factorised already) and solves for the
+  /// new equality multipliers.
+  bool solveSchur(const OcpEvaluation& e, bool factorize = true) {
+    if (factorize && !factorizeSchur()) return false;
     // Solve, then refine: the barrier terms make Y ill-conditioned, and the linearised
     // constraints must hold to the tolerance after a full step; near convergence the
     // line search needs the direction to 1e-13 relative to the data. A real-time step has
@@ -762,6 +812,7 @@ void SqpSolver::setup(OcpProblem& problem) {
 
 void SqpSolver::resetWarmStart() {
   if (!impl_->ocp) return;
+  impl_->last_rti.valid = false;
   impl_->warm = false;
   impl_->nu.setZero();
   impl_->mu = settings_.mu_initial;
@@ -771,6 +822,7 @@ void SqpSolver::resetWarmStart() {
 void SqpSolver::shiftWarmStart(int nodes) {
   if (!impl_ || !impl_->ocp || !impl_->warm) return;
   Impl& m = *impl_;
+  m.last_rti.valid = false;  // its nodes moved
   // Slacks, bound duals and equality multipliers move with their nodes; the last control
   // node repeats like the trajectory does, and node N (state only) keeps its own. Where a
   // node's rows change with the new references, partition() starts its slacks afresh.
@@ -799,6 +851,27 @@ SolverStatus SqpSolver::rtiStep(OcpTrajectory& w) {
   return iterate(w, 1, settings_.rti_line_search, true);
 }
 
+SolverStatus SqpSolver::resolveStep(OcpTrajectory& w) {
+  if (!impl_->ocp) return SolverStatus::NotSetUp;
+  Impl& m = *impl_;
+  if (!m.last_rti.valid) return rtiStep(w);
+  m.last_rti.valid = false;  // again below once the step is taken
+  const auto t_start = std::chrono::steady_clock::now();
+  VecX change;
+  m.restoreLinearisation(change);
+  if (!m.solveSchur(m.ev, false)) return SolverStatus::LinearSolveFailed;
+  double alpha_p = 1.0, alpha_d = 1.0;
+  m.slackSteps(m.ev, alpha_p, alpha_d);
+  std::vector<VecX> dz(m.N + 1);
+  for (int k = 0; k <= m.N; ++k) dz[k] = m.nodes[k].dz;
+  w = m.last_rti.point;
+  takeStep(w, dz, alpha_p, alpha_p, alpha_d, false);
+  m.last_rti.valid = true;
+  // The statistics stay those of the linearisation point, as after the step it repeats.
+  stats_.total_seconds = seconds(t_start);
+  return SolverStatus::StepTaken;
+}
+
 SolverStatus SqpSolver::solve(OcpTrajectory& w) {
   return iterate(w, static_cast<int>(settings_.max_iterations), settings_.line_search, false);
 }
@@ -814,6 +887,7 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
   const auto t_start = std::chrono::steady_clock::now();
   SolverStatus status = SolverStatus::MaxIterations;
   std::vector<VecX> dz(m.N + 1);
+  m.last_rti.valid = false;
 
   for (int it = 0;; ++it) {
     // A real-time iteration ends with its step: evaluating the new point would only serve
@@ -921,9 +995,12 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
       ocp.retract(w, dz, 1.0);
       if (settings_.print_level > 1)
         std::printf("      QP: last alpha primal %.3e dual %.3e\n", alpha_p, alpha_d);
-    } else if (!takeStep(w, dz, alpha, alpha_p, alpha_d, line_search)) {
-      status = SolverStatus::LineSearchFailed;
-      break;
+    } else {
+      if (rti && !line_search) m.keepLinearisation(w);
+      if (!takeStep(w, dz, alpha, alpha_p, alpha_d, line_search)) {
+        status = SolverStatus::LineSearchFailed;
+        break;
+      }
     }
     stats_.iterations = it + 1;
     stats_.iteration_seconds.push_back(seconds(t_it));

@@ -15,8 +15,8 @@ const std::string kPrefixMarker = "\x01prefix:";  // joint_prefixes entries unti
 
 void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
   c.allowOnly({"rho", "rho_linear", "rho_angular", "sigma", "tolerance", "local_violation_tolerance",
-               "max_iterations", "local", "parallel", "threads", "pin_threads", "share_contact_forces",
-               "rho_force", "share_costs", "force_tolerance"});
+               "max_iterations", "inner_iterations", "local", "parallel", "threads", "pin_threads",
+               "share_contact_forces", "rho_force", "share_costs", "force_tolerance"});
   const double rho = c.number("rho", cs.rho_linear, 0.0);
   cs.rho_linear = c.number("rho_linear", rho, 0.0);
   cs.rho_angular = c.number("rho_angular", rho, 0.0);
@@ -28,6 +28,7 @@ void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
   cs.tolerance = c.number("tolerance", cs.tolerance, 0.0);
   cs.local_violation_tolerance = c.number("local_violation_tolerance", cs.local_violation_tolerance, 0.0);
   cs.max_iterations = static_cast<int>(c.integer("max_iterations", cs.max_iterations, 1, 100000));
+  cs.inner_iterations = static_cast<int>(c.integer("inner_iterations", cs.inner_iterations, 1, 1000));
   const std::string local = c.string("local", cs.local_solve ? "solve" : "newton_step");
   if (local != "newton_step" && local != "solve")
     throw ConfigError(c.where("local") +

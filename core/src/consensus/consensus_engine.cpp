@@ -177,7 +177,7 @@ void ConsensusEngine::setReferences(const std::vector<NodeReference>& references
   for (auto& s : subsystems_) s.problem->setReferences(references);
 }
 
-void ConsensusEngine::runLocal(int i) {
+void ConsensusEngine::runLocal(int i, bool same_linearisation) {
   Worker& wk = *workers_[i];
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = threadCpuSeconds();
@@ -213,7 +213,7 @@ void ConsensusEngine::runLocal(int i) {
   ConsensusTerms& ct = p.consensusTerms();
   ct.base_twist_target.resize(N + 1);
   for (int k = 0; k <= N; ++k) ct.base_twist_target[k] = consensus_.v[k].head<6>() - duals_[i][k];
-  if (ct.sigma > 0.0) {
+  if (ct.sigma > 0.0 && !same_linearisation) {  // the anchor stays for a re-solve
     ct.proximal_q = w.q;
     ct.proximal_v = w.v;
   }
@@ -223,7 +223,10 @@ void ConsensusEngine::runLocal(int i) {
 
   wk.failure.clear();
   try {
-    wk.status = settings_.local_solve ? s.solver->solve(w) : s.solver->rtiStep(w);
+    if (settings_.local_solve)
+      wk.status = s.solver->solve(w);
+    else
+      wk.status = same_linearisation ? s.solver->resolveStep(w) : s.solver->rtiStep(w);
     wk.violation = s.solver->statistics().violation;
     if (isFailure(wk.status))
       wk.failure = toString(wk.status);
@@ -352,34 +355,45 @@ ConsensusReport ConsensusEngine::iterate() {
   ConsensusReport report;
   const auto t0 = std::chrono::steady_clock::now();
   if (consensus_.q.empty()) throw std::logic_error("ConsensusEngine::iterate: call setTrajectory first");
-  assignWorkers();
-  pool_->run([this](int w) {
-    for (int i : assignment_[w]) runLocal(i);
-  });
   ConsensusIteration rec;
-  for (std::size_t i = 0; i < subsystems_.size(); ++i) {
-    const Worker& wk = *workers_[i];
-    rec.subsystem_seconds.push_back(wk.seconds);
-    rec.subsystem_wall_seconds.push_back(wk.wall_seconds);
-    rec.subsystem_violation.push_back(wk.violation);
-    rec.subsystem_status.push_back(wk.status);
-    rec.slowest_seconds = std::max(rec.slowest_seconds, wk.seconds);
-    if (!wk.failure.empty()) {
-      report.failed_subsystem += (report.failed_subsystem.empty() ? "" : ", ") + subsystems_[i].name;
-      report.failure += (report.failure.empty() ? "" : "; ") + subsystems_[i].name + ": " + wk.failure;
+  const std::size_t count = subsystems_.size();
+  rec.subsystem_seconds.assign(count, 0.0);
+  rec.subsystem_wall_seconds.assign(count, 0.0);
+  rec.subsystem_violation.assign(count, 0.0);
+  rec.subsystem_status.assign(count, SolverStatus::NotSetUp);
+  // The first pass linearises every local problem; later passes re-solve the same
+  // linearisations with the duals and consensus the pass before left.
+  // One subsystem has no consensus to update: its re-solve would repeat its step.
+  const int passes = count > 1 ? settings_.inner_iterations : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    assignWorkers();
+    pool_->run([this, pass](int w) {
+      for (int i : assignment_[w]) runLocal(i, pass > 0);
+    });
+    for (std::size_t i = 0; i < count; ++i) {
+      const Worker& wk = *workers_[i];
+      rec.subsystem_seconds[i] += wk.seconds;
+      rec.subsystem_wall_seconds[i] += wk.wall_seconds;
+      if (pass == 0) rec.subsystem_violation[i] = wk.violation;  // at the linearisation point
+      rec.subsystem_status[i] = wk.status;
+      if (!wk.failure.empty()) {
+        report.failed_subsystem += (report.failed_subsystem.empty() ? "" : ", ") + subsystems_[i].name;
+        report.failure += (report.failure.empty() ? "" : "; ") + subsystems_[i].name + ": " + wk.failure;
+      }
     }
-  }
-  if (!report.failed_subsystem.empty()) {
-    // Keep the last good iterate everywhere: a half-updated consensus would mix iterates.
-    local_ = last_good_;
-    report.status = ConsensusStatus::SubsystemFailed;
-    rec.residual = std::nan("");
-  } else {
+    if (!report.failed_subsystem.empty()) {
+      // Keep the last good iterate everywhere: a half-updated consensus would mix iterates.
+      local_ = last_good_;
+      report.status = ConsensusStatus::SubsystemFailed;
+      rec.residual = std::nan("");
+      break;
+    }
     combine();
     report.status = ConsensusStatus::IterationTaken;
     rec.residual = updateDuals();
     rec.force_residual = updateForceDuals();
   }
+  for (double t : rec.subsystem_seconds) rec.slowest_seconds = std::max(rec.slowest_seconds, t);
   rec.wall_seconds = secondsSince(t0);
   report.history.push_back(rec);
   report.iterations = 1;

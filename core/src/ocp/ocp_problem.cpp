@@ -232,6 +232,27 @@ void OcpProblem::addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation
   }
 }
 
+void OcpProblem::consensusTargetGradient(int k, const OcpTrajectory& w, VecX& g) const {
+  // The gradients that addConsensusCosts and addForceCosts give those terms.
+  const ConsensusTerms& ct = consensus_;
+  g.setZero(nz(k));
+  if (!ct.active) return;
+  const int n = ndof_;
+  if (nbase_ == 6 && k > 0) {
+    const Vec6& target = ct.base_twist_target.at(k);
+    for (int i = 0; i < 6; ++i) g[n + i] = ct.rho[i] * (w.v[k][i] - target[i]);
+  }
+  if (k < horizon() && ct.rho_force > 0.0 && !ct.force_target.empty()) {
+    const int zl = 2 * n + static_cast<int>(own_joints_.size());
+    for (std::size_t cc = 0; cc < force_contacts_.size(); ++cc) {
+      const int c = force_contacts_[cc];
+      for (int a = 0; a < 3; ++a)
+        g[zl + 3 * static_cast<int>(cc) + a] =
+            ct.rho_force * (w.lambda[k][3 * c + a] - ct.force_target.at(k)[3 * c + a]);
+    }
+  }
+}
+
 void OcpProblem::addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {
   const ConsensusTerms& ct = consensus_;
   const int zl = 2 * ndof_ + static_cast<int>(own_joints_.size());

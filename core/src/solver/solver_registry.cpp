@@ -14,7 +14,7 @@
 #endif
 
 // Must match DWMPC_PLUGIN_ABI_VERSION in plugins/include/dwmpc/plugin.hpp.
-#define DWMPC_REGISTRY_ABI_VERSION 2
+#define DWMPC_REGISTRY_ABI_VERSION 3
 
 namespace dwmpc {
 
@@ -45,8 +45,15 @@ class PluginSolver : public SubsystemSolver {
   SolverStatus solve(OcpTrajectory& w) override {
     return guarded([&] { return inner_->solve(w); });
   }
+  SolverStatus resolveStep(OcpTrajectory& w) override {
+    return guarded([&] { return inner_->resolveStep(w); });
+  }
   void resetWarmStart() override {
     guard("resetWarmStart", [&] { inner_->resetWarmStart(); });
+  }
+  // Every virtual function forwards: a default here would run instead of the plugin's own.
+  void shiftWarmStart(int nodes) override {
+    guard("shiftWarmStart", [&] { inner_->shiftWarmStart(nodes); });
   }
   const SolverStatistics& statistics() const override { return inner_->statistics(); }
   SubsystemSolver* inner() const { return inner_; }

@@ -12,7 +12,7 @@
 
 #include <dwmpc/solver/subsystem_solver.hpp>
 
-#define DWMPC_PLUGIN_ABI_VERSION 2  // 2: SubsystemSolver::shiftWarmStart
+#define DWMPC_PLUGIN_ABI_VERSION 3  // 2: SubsystemSolver::shiftWarmStart, 3: resolveStep
 
 #define DWMPC_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 

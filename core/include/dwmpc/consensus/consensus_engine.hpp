@@ -87,7 +87,8 @@ class ConsensusEngine {
   void setInitialState(const VecX& q0, const VecX& v0);
   void setReferences(const std::vector<NodeReference>& references);
 
-  /// One ADMM iteration (the receding-horizon tick).
+  /// One ADMM iteration (the receding-horizon tick); with settings().inner_iterations > 1,
+  /// that many ADMM updates on one linearisation of each local problem, recorded as one.
   ConsensusReport iterate();
   /// Iterates until converged, failed or at max_iterations.
   ConsensusReport solve();
@@ -104,7 +105,9 @@ class ConsensusEngine {
 
  private:
   struct Worker;
-  void runLocal(int i);
+  /// same_linearisation: re-solve the local problem's last linearisation with the new
+  /// targets (SubsystemSolver::resolveStep) instead of taking a new step.
+  void runLocal(int i, bool same_linearisation);
   /// Which subsystems each worker solves this iteration (assignment_).
   void assignWorkers();
   void combine();

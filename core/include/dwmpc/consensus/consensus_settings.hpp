@@ -23,6 +23,11 @@ struct ConsensusSettings {
   double force_tolerance = 1.0;             // on ||r_lambda||_2 over the horizon [N]
   double local_violation_tolerance = 1e-4;  // solve() also waits for feasible local iterates
   int max_iterations = 50;
+  // ADMM updates per linearisation of the local problems (newton_step). The first takes
+  // the Newton step; each further one re-solves the same linearised problem with the new
+  // duals and consensus (SubsystemSolver::resolveStep): the sqp backend reuses its
+  // factorisation, so an update costs a back-solve instead of a step.
+  int inner_iterations = 1;
   bool local_solve = false;  // false: one Newton step per iteration (the paper); true: solve
   bool parallel = true;      // local solves on worker threads
   // Worker threads when parallel; 0: one per subsystem, at most one per CPU. With more

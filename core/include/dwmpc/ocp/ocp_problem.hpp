@@ -99,6 +99,11 @@ class OcpProblem {
 
   /// Evaluates everything at w. Not thread-safe (uses per-node workspaces).
   void evaluate(const OcpTrajectory& w, OcpEvaluation& out);
+  /// g (nz(k)) <- the gradient at node k of the consensus terms whose targets the engine
+  /// rewrites every iteration (base twist and shared forces; not the proximal term, whose
+  /// anchor it keeps): a solver that re-solves one linearisation with new targets updates
+  /// its gradient by the change of this, as the Hessian stays as it is.
+  void consensusTargetGradient(int k, const OcpTrajectory& w, VecX& g) const;
   /// w <- w (+) alpha dz on the own variables (dz: one vector per node, nz(k) each).
   void retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const;
   /// Recomputes the own state of nodes from + 1 .. N by the dynamics from node `from` on,

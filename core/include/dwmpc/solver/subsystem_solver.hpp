@@ -59,6 +59,12 @@ class SubsystemSolver {
   virtual void setup(OcpProblem& problem) = 0;
   /// One warm-started Newton step on w (real-time iteration).
   virtual SolverStatus rtiStep(OcpTrajectory& w) = 0;
+  /// The last rtiStep again, from the same linearisation point, after the problem's
+  /// consensus targets changed (OcpProblem::consensusTargetGradient): an ADMM iteration
+  /// that reuses the linearisation and its factorisation, so it costs a back-solve. w is
+  /// overwritten by the new step from that point. A backend that keeps no linearisation
+  /// takes a new real-time step from w instead (the default).
+  virtual SolverStatus resolveStep(OcpTrajectory& w) { return rtiStep(w); }
   /// Iterates on w to tolerance or the iteration limit.
   virtual SolverStatus solve(OcpTrajectory& w) = 0;
   /// Forget multipliers and barrier state (the next call starts cold).
