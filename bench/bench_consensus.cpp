@@ -11,6 +11,10 @@
 //                       paper's metric is the slowest subsystem's);
 //   - BM_AdmmIteration: the whole ADMM iteration, wall time: local steps on the worker
 //                       threads (or one after another), exchange, dual update.
+//   - BM_AdmmSlowest:   the engine's own record of one ADMM iteration on the worker
+//                       threads: the slowest subsystem's CPU time, with one update per
+//                       linearisation or two (inner_iterations: the second re-solves the
+//                       linearisation), as the closed loop reports it.
 // Each benchmark has a fixture of its own: a step changes its solver's warm start.
 // Run with
 //   build/bench/bench_consensus --benchmark_repetitions=15 --benchmark_report_aggregates_only=true
@@ -29,13 +33,14 @@ constexpr double kMeasurementOffset = 0.02;  // [m/s]
 
 /// A problem and a settled consensus engine on a split, built once per benchmark.
 struct Fixture {
-  Fixture(const std::string& problem, const std::string& split_name, bool parallel) {
+  Fixture(const std::string& problem, const std::string& split_name, bool parallel, int inner_iterations) {
     const std::string dir = DWMPC_CONFIG_DIR;
     config = loadProblemConfig(dir + "/problems/" + problem + ".toml");
     built = buildProblem(config);
     split = loadSplitConfig(dir + "/splits/" + split_name + ".toml");
     resolveSplit(split, *built.model, config.contacts);
     split.consensus.parallel = parallel;
+    split.consensus.inner_iterations = inner_iterations;
     // Start from the centralised optimum (a full solve), then settle the engine's real-time
     // iterations there.
     SplitConfig centralized = loadSplitConfig(dir + "/splits/centralized.toml");
@@ -67,10 +72,10 @@ struct Fixture {
 };
 
 Fixture& fixture(const std::string& key, const std::string& problem, const std::string& split,
-                 bool parallel = true) {
+                 bool parallel = true, int inner_iterations = 1) {
   static std::map<std::string, std::unique_ptr<Fixture>> cache;
   auto& f = cache[key];
-  if (!f) f = std::make_unique<Fixture>(problem, split, parallel);
+  if (!f) f = std::make_unique<Fixture>(problem, split, parallel, inner_iterations);
   return *f;
 }
 
@@ -110,6 +115,17 @@ void BM_AdmmIteration(benchmark::State& state, const char* problem, const char* 
   state.SetLabel(parallel ? "worker threads, at most one per CPU" : "subsystems one after another");
 }
 
+void BM_AdmmSlowest(benchmark::State& state, const char* problem, const char* split, int inner_iterations) {
+  Fixture& f = fixture("slowest " + std::to_string(inner_iterations) + problem + split, problem, split, true,
+                       inner_iterations);
+  for (auto _ : state) {
+    f.dist.engine->setInitialState(f.q0, f.nextMeasuredVelocity());
+    state.SetIterationTime(f.dist.engine->iterate().history.front().slowest_seconds);
+  }
+  state.SetLabel(std::to_string(inner_iterations) + (inner_iterations == 1 ? " update" : " updates") +
+                 " per linearisation, slowest subsystem (CPU)");
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_CentralRti, quadruped, "quadruped_trot")->Unit(benchmark::kMillisecond);
@@ -123,6 +139,12 @@ BENCHMARK_CAPTURE(BM_AdmmIteration, quadruped_threads, "quadruped_trot", "quadru
 BENCHMARK_CAPTURE(BM_AdmmIteration, quadruped_sequential, "quadruped_trot", "quadruped_front_back", false)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK_CAPTURE(BM_AdmmSlowest, quadruped_1update, "quadruped_trot", "quadruped_front_back", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_AdmmSlowest, quadruped_2updates, "quadruped_trot", "quadruped_front_back", 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
 BENCHMARK_CAPTURE(BM_CentralRti, arm, "quadruped_arm_trot")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, arm_arm, "quadruped_arm_trot", "quadruped_arm_three", 0)
     ->Unit(benchmark::kMillisecond);

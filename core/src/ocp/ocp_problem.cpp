@@ -93,13 +93,8 @@ OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames,
     dofs_.push_back(model.nbase_v + own_joints_[t]);
   }
   ndof_ = static_cast<int>(dofs_.size());
-  const int N = horizon();
-  for (int k = 0; k <= N; ++k) {
-    data_.push_back(std::make_unique<RobotData>(model));
-    if (k < N)
-      steps_.push_back(
-          std::make_unique<EulerStep>(model, contact_frames_, own_joints_, force_contacts_, own_base));
-  }
+  data_ = std::make_unique<RobotData>(model);
+  step_ = std::make_unique<EulerStep>(model, contact_frames_, own_joints_, force_contacts_, own_base);
   J_ = MatX::Zero(6, model.nv);
   Jq_ = MatX::Zero(3, ndof_);
   dvdq_ = MatX::Zero(3, model.nv);
@@ -192,18 +187,17 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
     addScalarResidual(e, v[b.idx_v], scale * W.joint_velocity, n + zi);
   }
   if (carries_end_effector_ && ref.track_end_effector)
-    addFramePositionCost(k, end_effector_, ref.end_effector_position,
-                         weights3(W.end_effector_position, scale), e);
+    addFramePositionCost(end_effector_, ref.end_effector_position, weights3(W.end_effector_position, scale),
+                         e);
   // Swing feet along their trajectories.
   for (int c : own_contacts_)
     if (!ref.stance[c] && !(c < static_cast<int>(ref.lifted.size()) && ref.lifted[c]))
-      addFramePositionCost(k, contact_frames_[c], ref.foot_positions[c], weights3(W.foot_position, scale), e);
+      addFramePositionCost(contact_frames_[c], ref.foot_positions[c], weights3(W.foot_position, scale), e);
 }
 
-void OcpProblem::addFramePositionCost(int k, int frame, const Vec3& target, const Vec3& W,
-                                      NodeEvaluation& e) {
+void OcpProblem::addFramePositionCost(int frame, const Vec3& target, const Vec3& W, NodeEvaluation& e) {
   // The frame's world position against the target, its Jacobian over the own coordinates.
-  RobotData& d = *data_[k];
+  RobotData& d = *data_;
   frameJacobian(model_, d, frame, J_);
   for (int i = 0; i < ndof_; ++i) Jq_.col(i) = J_.block<3, 1>(0, dofs_[i]);
   addResidual(e, framePlacement(model_, d, frame).p - target, Jq_, W, 0);
@@ -276,7 +270,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   e.gradient.setZero(nzk);
   e.hessian.setZero(nzk, nzk);
   e.dynamics_ok = true;
-  RobotData& d = *data_[k];
+  RobotData& d = *data_;
   const NodeReference& ref = references_[k];
   int row_count = 0;
   const int slip_rows = weights_.stance_foot_velocity > 0.0 ? 0 : 3;
@@ -337,7 +331,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     VecX tau_own(nt);
     for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
     const VecX none;
-    EulerStep& st = *steps_[k];
+    EulerStep& st = *step_;
     e.dynamics_ok =
         st.compute(d, w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k], true);
     const VecX dq = model_.difference(st.qNext(), w.q[k + 1]);
@@ -461,9 +455,8 @@ void OcpProblem::rollout(OcpTrajectory& w, int from) {
   const VecX none;
   for (int k = std::max(0, from); k < N; ++k) {
     for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
-    EulerStep& st = *steps_[k];
-    if (!st.compute(*data_[k], w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k],
-                    false))
+    EulerStep& st = *step_;
+    if (!st.compute(*data_, w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k], false))
       return;  // leave the rest as it is: the solver will see the defect
     const VecX dq = model_.difference(w.q[k + 1], st.qNext());
     VecX dq_own = VecX::Zero(model_.nv);

@@ -97,7 +97,7 @@ class OcpProblem {
   ConsensusTerms& consensusTerms() { return consensus_; }
   const ConsensusTerms& consensusTerms() const { return consensus_; }
 
-  /// Evaluates everything at w. Not thread-safe (uses per-node workspaces).
+  /// Evaluates everything at w. Not thread-safe (uses the problem's workspaces).
   void evaluate(const OcpTrajectory& w, OcpEvaluation& out);
   /// g (nz(k)) <- the gradient at node k of the consensus terms whose targets the engine
   /// rewrites every iteration (base twist and shared forces; not the proximal term, whose
@@ -108,7 +108,7 @@ class OcpProblem {
   void retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const;
   /// Recomputes the own state of nodes from + 1 .. N by the dynamics from node `from` on,
   /// with the trajectory's controls (and parameters): a dynamically consistent tail after a
-  /// receding-horizon shift. Not thread-safe (per-node workspaces).
+  /// receding-horizon shift. Not thread-safe (the problem's workspaces).
   void rollout(OcpTrajectory& w, int from);
   /// A trajectory that holds x0 at every node with the weight shared by stance feet.
   OcpTrajectory constantTrajectory(const VecX& q, const VecX& v) const;
@@ -118,8 +118,8 @@ class OcpProblem {
   void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
   void addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
-  /// cost += 1/2 ||p_frame - target||^2_W at node k (kinematics of the node computed).
-  void addFramePositionCost(int k, int frame, const Vec3& target, const Vec3& W, NodeEvaluation& e);
+  /// cost += 1/2 ||p_frame - target||^2_W at the node being evaluated (its kinematics computed).
+  void addFramePositionCost(int frame, const Vec3& target, const Vec3& W, NodeEvaluation& e);
   /// cost += 1/2 r^T diag(W) r with dr/dz = J on the columns [offset, offset + J.cols()).
   /// Every residual is a 3-vector: fixed sizes keep the evaluation free of allocations.
   static void addResidual(NodeEvaluation& e, const Vec3& r, const Eigen::Ref<const MatX>& J, const Vec3& W,
@@ -138,9 +138,12 @@ class OcpProblem {
   std::vector<NodeReference> references_;
   VecX q0_, v0_;
   ConsensusTerms consensus_;
-  // per-node workspaces
-  std::vector<std::unique_ptr<EulerStep>> steps_;
-  std::vector<std::unique_ptr<RobotData>> data_;
+  // Workspaces: nodes are evaluated one after another, and nothing reads a node's
+  // kinematics or step after its evaluation, so one set serves every node. One per node
+  // (about 55 KB each, 2.7 MB over 50 nodes) made every evaluation stream them through the
+  // cache, where the solver's own data compete (docs/benchmarks.md, session 7).
+  std::unique_ptr<EulerStep> step_;
+  std::unique_ptr<RobotData> data_;
   MatX J_, Jq_, dvdq_, Jslip_;
   VecX dq_prox_;
 };
