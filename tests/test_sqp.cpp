@@ -33,6 +33,15 @@ struct Quadruped {
     cmd.base_height = q_stand[2];
     return problem(N, 0.01, GaitSettings(), cmd);
   }
+  /// The trot with the closed loop's consensus pull (rho on the base twist, zero targets).
+  OcpProblem trotWithConsensus(double rho) const {
+    OcpProblem ocp = trot();
+    ConsensusTerms& terms = ocp.consensusTerms();
+    terms.active = true;
+    terms.rho = Vec6::Constant(rho);
+    terms.base_twist_target.assign(ocp.horizon() + 1, Vec6::Zero());
+    return ocp;
+  }
   /// All feet in stance, base held at the standing height.
   OcpProblem stand(int N) const {
     GaitSettings gait;
@@ -193,11 +202,8 @@ TEST(Sqp, RtiSolveToleranceKeepsTheFixedPoint) {
   // that residual, so repeated steps settle where fully refined ones (rti_solve_tolerance
   // tiny: round-off) do.
   Quadruped r;
-  OcpProblem ocp = r.trot();
+  OcpProblem ocp = r.trotWithConsensus(1000.0);
   ConsensusTerms& terms = ocp.consensusTerms();
-  terms.active = true;
-  terms.rho = Vec6::Constant(1000.0);
-  terms.base_twist_target.assign(ocp.horizon() + 1, Vec6::Zero());
   terms.base_twist_target[10][0] = 0.3;  // a target away from the guess: a real step
   const OcpTrajectory start = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
   auto stepsWith = [&](double tolerance, int steps) {
@@ -237,12 +243,9 @@ TEST(Sqp, ResolveStepIsTheStepOfTheNewTargetsFromTheSameLinearisation) {
   // step the new targets give from the same point and warm start, without evaluating or
   // factorising anything again.
   Quadruped r;
-  OcpProblem ocp = r.trot();
+  OcpProblem ocp = r.trotWithConsensus(1000.0);
   ConsensusTerms& terms = ocp.consensusTerms();
-  terms.active = true;
-  terms.rho = Vec6::Constant(1000.0);
   terms.rho_force = 0.1;
-  terms.base_twist_target.assign(ocp.horizon() + 1, Vec6::Zero());
   terms.force_target.assign(ocp.horizon(), VecX::Zero(12));
   const std::vector<Vec6> old_twist = terms.base_twist_target;
   const std::vector<VecX> old_force = terms.force_target;
