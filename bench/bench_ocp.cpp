@@ -1,5 +1,10 @@
 // One real-time iteration (linearise the OCP + one condensed KKT solve) of the shipped
-// problems, warm started, with the sqp backend (both Schur complement factorisations). Run with
+// problems with the sqp backend (both Schur complement factorisations), at the barrier of
+// the shipped MPC (mu_rti 1e-2). Every benchmark iteration is a tick, as in
+// bench_consensus: from a settled iterate, the measured base velocity is off the plan by
+// +-kMeasurementOffset in turns, and the trajectory and the solver's warm start move on
+// together (a trajectory reset to the same point while the warm start moves on would time
+// a step that is not the closed loop's). Run with
 //   build/bench/bench_ocp --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -10,20 +15,27 @@ namespace {
 
 using namespace dwmpc;
 
+constexpr double kMeasurementOffset = 0.02;  // [m/s], the trot's rms velocity error is 0.03
+
 void BM_RtiStep(benchmark::State& state, const char* problem, const char* schur_factorization) {
   const ProblemConfig config =
       loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/" + problem + ".toml");
   BuiltProblem built = buildProblem(config);
   sqp::SqpSolver solver;
-  solver.setOptions({{"schur_factorization", std::string(schur_factorization)}});
+  solver.setOptions({{"schur_factorization", std::string(schur_factorization)}, {"mu_rti", 1e-2}});
   solver.setup(*built.ocp);
   OcpTrajectory w = built.initial_guess;
-  for (int i = 0; i < 3; ++i) solver.rtiStep(w);  // warm-up: symbolic analysis, allocations
+  for (int i = 0; i < 30; ++i) solver.rtiStep(w);  // settle: symbolic analysis, allocations
+  const VecX q0 = built.ocp->initialConfiguration(), v0 = built.ocp->initialVelocity();
+  long ticks = 0, failed = 0;
   for (auto _ : state) {
-    OcpTrajectory trial = w;  // the same linearisation point every time
-    solver.rtiStep(trial);
-    benchmark::DoNotOptimize(trial.q.back().data());
+    VecX v = v0;
+    v[0] += (ticks++ % 2 == 0 ? 1.0 : -1.0) * kMeasurementOffset;
+    built.ocp->setInitialState(q0, v);
+    failed += solver.rtiStep(w) != SolverStatus::StepTaken;
+    benchmark::DoNotOptimize(w.q.back().data());
   }
+  state.counters["failed"] = static_cast<double>(failed);
   state.counters["nodes"] = built.ocp->horizon();
   state.counters["nz"] = built.ocp->nx() + built.ocp->nu();
 }
