@@ -269,6 +269,45 @@ TEST(ConsensusEngine, AFailingSubsystemIsNamedAndTheLastGoodIterateKept) {
   }
 }
 
+TEST(ConsensusEngine, AFailureInALaterInnerPassKeepsTheLastCompleteUpdate) {
+  // Two updates per iteration; the hind solver fails in the second update of the second
+  // iteration. What is kept is the iterate after the three good updates: the same as three
+  // one-update iterations (the faulty backend cannot reuse its linearisation, so each
+  // update is a step), with local iterates, consensus and duals from the same update.
+  Case s("problems/quadruped_stand.toml", "splits/quadruped_front_back.toml");
+  auto front = makeLocalProblem(*s.built.ocp, s.split.subsystems[0]);
+  auto hind = makeLocalProblem(*s.built.ocp, s.split.subsystems[1]);
+  auto engineWith = [&](SubsystemSolver& a, SubsystemSolver& b, int inner) {
+    a.setup(*front);
+    b.setup(*hind);
+    ConsensusSettings settings;
+    settings.inner_iterations = inner;
+    auto e = std::make_unique<ConsensusEngine>(
+        std::vector<ConsensusSubsystem>{{"front", front.get(), &a}, {"hind", hind.get(), &b}}, settings);
+    e->setTrajectory(s.built.initial_guess);
+    return e;
+  };
+  StepOnlySolver good_a, good_b;
+  auto reference = engineWith(good_a, good_b, 1);
+  for (int it = 0; it < 3; ++it) ASSERT_EQ(reference->iterate().status, ConsensusStatus::IterationTaken);
+
+  StepOnlySolver good;
+  FaultySolver bad(FaultySolver::Fault::Status, 3);
+  auto engine = engineWith(good, bad, 2);
+  ASSERT_EQ(engine->iterate().status, ConsensusStatus::IterationTaken);
+  const ConsensusReport r = engine->iterate();
+  EXPECT_EQ(r.status, ConsensusStatus::SubsystemFailed);
+  EXPECT_EQ(r.failed_subsystem, "hind");
+  for (int k = 0; k <= s.built.ocp->horizon(); ++k) {
+    ASSERT_EQ(engine->trajectory().q[k], reference->trajectory().q[k]) << "node " << k;
+    ASSERT_EQ(engine->trajectory().v[k], reference->trajectory().v[k]) << "node " << k;
+    for (int i = 0; i < 2; ++i) {
+      ASSERT_EQ(engine->localTrajectory(i).v[k], reference->localTrajectory(i).v[k]) << "node " << k;
+      ASSERT_EQ(engine->duals()[i][k], reference->duals()[i][k]) << "node " << k;
+    }
+  }
+}
+
 TEST(ConsensusEngine, RecedingHorizonShiftMovesEveryNodeForward) {
   Case s("problems/quadruped_stand.toml", "splits/quadruped_front_back.toml");
   SolverRegistry registry;

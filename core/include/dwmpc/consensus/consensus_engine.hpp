@@ -18,7 +18,8 @@
 // consensus base motion as a parameter and has no residual of its own.
 //
 // A subsystem whose solver fails (failure status, exception, NaN) is reported by name;
-// the engine then keeps the last good iterate of every subsystem.
+// the engine then keeps the last good iterate of every subsystem (with inner iterations,
+// that of the last complete update: local iterates, consensus and duals agree).
 
 #include <algorithm>
 #include <dwmpc/consensus/consensus_settings.hpp>
