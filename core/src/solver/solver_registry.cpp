@@ -13,9 +13,6 @@
 #define DWMPC_INSTALL_PLUGIN_DIR ""
 #endif
 
-// Must match DWMPC_PLUGIN_ABI_VERSION in plugins/include/dwmpc/plugin.hpp.
-#define DWMPC_REGISTRY_ABI_VERSION 3
-
 namespace dwmpc {
 
 namespace {
@@ -148,9 +145,9 @@ SolverHandle SolverRegistry::load(const std::string& path) const {
   if (!handle) throw PluginError(path + ": cannot load plugin: " + dlerror());
   std::shared_ptr<void> lib(handle, [](void* h) { dlclose(h); });
   const int abi = symbol<AbiFn>(handle, "dwmpc_plugin_abi_version", path)();
-  if (abi != DWMPC_REGISTRY_ABI_VERSION)
+  if (abi != DWMPC_PLUGIN_ABI_VERSION)
     throw PluginError(path + ": plugin ABI version " + std::to_string(abi) + ", this dwmpc expects " +
-                      std::to_string(DWMPC_REGISTRY_ABI_VERSION) + "; rebuild the plugin against this dwmpc");
+                      std::to_string(DWMPC_PLUGIN_ABI_VERSION) + "; rebuild the plugin against this dwmpc");
   symbol<NameFn>(handle, "dwmpc_plugin_backend_name", path);
   const auto create = symbol<CreateFn>(handle, "dwmpc_plugin_create", path);
   const auto destroy = symbol<DestroyFn>(handle, "dwmpc_plugin_destroy", path);

@@ -10,9 +10,7 @@
 // library as dwmpc and against the same major dwmpc version; the registry refuses a
 // plugin whose DWMPC_PLUGIN_ABI_VERSION differs from its own.
 
-#include <dwmpc/solver/subsystem_solver.hpp>
-
-#define DWMPC_PLUGIN_ABI_VERSION 3  // 2: SubsystemSolver::shiftWarmStart, 3: resolveStep
+#include <dwmpc/solver/subsystem_solver.hpp>  // and DWMPC_PLUGIN_ABI_VERSION
 
 #define DWMPC_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 

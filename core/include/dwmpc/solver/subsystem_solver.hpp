@@ -10,6 +10,11 @@
 #include <variant>
 #include <vector>
 
+// The version of this interface's binary layout (its virtual functions): a backend plugin
+// reports the version it was built against and the registry refuses any other. Bump it
+// with every change to SubsystemSolver. 2: shiftWarmStart, 3: resolveStep.
+#define DWMPC_PLUGIN_ABI_VERSION 3
+
 namespace dwmpc {
 
 /// Outcomes of a solve or an RTI step. Failures are statuses, not exceptions: a control
