@@ -167,8 +167,9 @@ struct SqpSolver::Impl {
 
   /// Back at the kept linearisation point with the consensus targets' new gradient: the
   /// warm start restored, the gradients moved by the change (the Hessian does not change).
-  void restoreLinearisation(VecX& change) {
+  void restoreLinearisation() {
     Linearisation& l = last_rti;
+    VecX change;
     for (int k = 0; k <= N; ++k) {
       Node& n = nodes[k];
       n.s = l.s[k];
@@ -857,8 +858,7 @@ SolverStatus SqpSolver::resolveStep(OcpTrajectory& w) {
   if (!m.last_rti.valid) return rtiStep(w);
   m.last_rti.valid = false;  // again below once the step is taken
   const auto t_start = std::chrono::steady_clock::now();
-  VecX change;
-  m.restoreLinearisation(change);
+  m.restoreLinearisation();
   if (!m.solveSchur(m.ev, false)) return SolverStatus::LinearSolveFailed;
   double alpha_p = 1.0, alpha_d = 1.0;
   m.slackSteps(m.ev, alpha_p, alpha_d);
