@@ -26,6 +26,7 @@ struct SolveArgs {
   bool rti = false;
   bool compare_centralized = false;
   bool from_centralized = false;
+  bool exchange_sensitivities = false;  // over the split file's setting
 };
 
 int runCentralized(const SolveArgs& a);
@@ -75,6 +76,7 @@ int runDistributed(const SolveArgs& a) {
   BuiltProblem built = buildProblem(config);
   SplitConfig split = loadSplitConfig(a.split);
   resolveSplit(split, *built.model, config.contacts);
+  if (a.exchange_sensitivities) split.consensus.exchange_sensitivities = true;
   const SolverRegistry registry = makeRegistry(a.plugin_path, config);
   DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
   ConsensusEngine& engine = *dist.engine;
@@ -176,6 +178,9 @@ void addSolveCommand(CLI::App& app) {
                 "With --split: also solve centralised and report the deviation");
   cmd->add_flag("--rti", args->rti, "One real-time iteration (with --split: one ADMM iteration)");
   cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->add_flag("--exchange-sensitivities", args->exchange_sensitivities,
+                "With --split: price each subsystem's effect on the others' dynamics ([consensus] "
+                "exchange_sensitivities)");
   cmd->callback([args] {
     const int code = runSolve(*args);
     if (code != 0) throw CLI::RuntimeError(code);

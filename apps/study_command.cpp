@@ -29,6 +29,7 @@ struct StudyArgs {
   double state_noise = 0.3;  // scales the perturbations below
   double max_base_deviation = 5e-3, max_joint_deviation = 0.02;
   bool plots = true;
+  bool exchange_sensitivities = false;  // over the split file's setting
 };
 
 /// A perturbed measured state that a robot standing on its feet could have: base pose,
@@ -111,6 +112,7 @@ int runConvergence(const StudyArgs& a) {
   const RobotModel& m = *built.model;
   SplitConfig split = loadSplitConfig(a.split);
   resolveSplit(split, m, config.contacts);
+  if (a.exchange_sensitivities) split.consensus.exchange_sensitivities = true;
   const SolverRegistry registry = makeRegistry(a.plugin_path, config);
 
   // The nominal centralised solution: the warm starts are perturbations of it.
@@ -143,6 +145,7 @@ int runConvergence(const StudyArgs& a) {
   }
   const OcpTrajectory nominal_distributed = engine.trajectory();
   const auto nominal_duals = engine.duals();
+  const auto nominal_sensitivities = engine.sensitivities();
   std::printf("nominal distributed solution: ||r|| < %.1e after %d iterations\n", 0.01 * tol,
               nominal_iterations + 1);
 
@@ -163,6 +166,7 @@ int runConvergence(const StudyArgs& a) {
     engine.setInitialState(q0, v0);
     engine.setTrajectory(warm);
     engine.setDuals(nominal_duals);
+    engine.setSensitivities(nominal_sensitivities);
     res.status = "max iterations";
     for (int it = 0; it < a.iterations; ++it) {
       const ConsensusReport rep = engine.iterate();
@@ -294,6 +298,10 @@ void addStudyCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
   cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
   cmd->add_flag("!--no-plots", args->plots, "Skip the PNG");
+  cmd->add_flag("--exchange-sensitivities", args->exchange_sensitivities,
+                "Price each subsystem's effect on the others' dynamics ([consensus] "
+                "exchange_sensitivities): the fixed point moves to the centralised optimum, the "
+                "residual converges more slowly");
   cmd->callback([args] {
     const int code = runConvergence(*args);
     if (code != 0) throw CLI::RuntimeError(code);

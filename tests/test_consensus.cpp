@@ -7,6 +7,7 @@
 #include <cmath>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/scenario_config.hpp>
+#include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/consensus/worker_pool.hpp>
 #include <dwmpc/control/mpc_controller.hpp>
 #include <dwmpc/ocp/trajectory_deviation.hpp>
@@ -136,6 +137,76 @@ TEST(ConsensusEngine, FrontBackConvergesNearTheCentralisedSolution) {
   EXPECT_LT(dev.joints, 0.02);
   // Every local iterate is dynamically consistent with the consensus it was given.
   for (const auto& rec : r.history.back().subsystem_violation) EXPECT_LT(rec, 1e-4);
+}
+
+// Exchanged sensitivities price each subsystem's effect on the others' dynamics, which
+// the parameters hide from it: the fixed point is then the centralised one. Compared with
+// the centralised real-time iteration's fixed point at the same barrier (mu_rti), both
+// converged to round-off from the centralised solution, measured: 0.03 mm and 1.1e-4 rad
+// apart with them (the barrier terms of the inequalities that both subsystems carry, the
+// shared forces' friction pyramids, remain), 1.1 mm and 0.012 rad without.
+TEST(ConsensusEngine, ExchangedSensitivitiesMakeTheFixedPointTheCentralisedOne) {
+  Case s("problems/quadruped_trot.toml", "splits/quadruped_front_back.toml");
+  const OcpTrajectory central = s.centralSolution();
+  // The reference: the centralised real-time iteration's own fixed point, at the same
+  // barrier (mu_rti) as the local steps.
+  SplitConfig whole = loadSplitConfig(configPath("splits/centralized.toml"));
+  resolveSplit(whole, *s.built.model, s.config.contacts);
+  SolverRegistry whole_registry;
+  DistributedProblem c = makeDistributed(*s.built.ocp, whole, whole_registry);
+  c.engine->setTrajectory(central);
+  for (int it = 0; it < 100; ++it) c.engine->iterate();
+  const OcpTrajectory reference = c.engine->trajectory();
+  auto converged = [&](bool exchange, std::vector<std::vector<VecX>>* prices) {
+    SplitConfig split = s.split;
+    split.consensus.exchange_sensitivities = exchange;
+    split.consensus.sensitivity_relaxation = 1.0;
+    SolverRegistry registry;
+    DistributedProblem d = makeDistributed(*s.built.ocp, split, registry);
+    d.engine->setTrajectory(central);
+    double residual = 0.0;
+    for (int it = 0; it < 150; ++it) {
+      const ConsensusReport r = d.engine->iterate();
+      EXPECT_EQ(r.status, ConsensusStatus::IterationTaken);
+      residual = r.history.front().residual;
+    }
+    EXPECT_LT(residual, 1e-6);
+    if (prices) {
+      *prices = d.engine->sensitivities();
+      EXPECT_THROW(d.engine->setSensitivities({prices->front()}), std::invalid_argument);
+    }
+    return maxDeviation(*s.built.model, d.engine->trajectory(), reference);
+  };
+  std::vector<std::vector<VecX>> prices;
+  const TrajectoryDeviation with = converged(true, &prices), without = converged(false, nullptr);
+  EXPECT_LT(with.base_position, 1e-4);
+  EXPECT_LT(with.joints, 1e-3);
+  EXPECT_GT(without.joints, 10.0 * with.joints);  // what the exchange changes
+  // Every subsystem got prices along the horizon.
+  ASSERT_EQ(prices.size(), 2u);
+  for (const auto& p : prices) {
+    ASSERT_EQ(static_cast<int>(p.size()), s.built.ocp->horizon() + 1);
+    EXPECT_GT(p[10].cwiseAbs().maxCoeff(), 0.0);
+  }
+}
+
+// Exchanging sensitivities needs every backend's dynamics multipliers: a backend without
+// them is named, with the split file and the setting, when the split is built.
+TEST(ConsensusEngine, ExchangedSensitivitiesNeedEveryBackendsMultipliers) {
+  Case s("problems/quadruped_trot.toml", "splits/quadruped_front_back.toml");
+  s.split.consensus.exchange_sensitivities = true;
+  s.split.subsystems[1].backend = "ipopt";
+  s.split.subsystems[1].options.clear();
+  SolverRegistry registry;
+  try {
+    makeDistributed(*s.built.ocp, s.split, registry);
+    FAIL() << "expected an error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("quadruped_front_back.toml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'hind'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ipopt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("exchange_sensitivities"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ConsensusEngine, TheThreadScheduleDoesNotChangeTheIterates) {

@@ -167,6 +167,56 @@ TEST(SubsystemStep, DerivativesMatchFiniteDifferencesOverOwnVariables) {
   EXPECT_LT(test::relativeError(Fu, fd_u), 1e-6);
 }
 
+// The others' motion as it enters a subsystem's step (the sensitivities the consensus
+// engine exchanges): a leg pair with the base, and the arm on a prescribed base.
+TEST(SubsystemStep, ParameterDerivativesMatchFiniteDifferences) {
+  Robot r("quadruped_arm");
+  struct Case {
+    std::vector<std::string> prefixes;
+    std::vector<int> contacts;
+    bool own_base;
+  };
+  for (const Case& c : {Case{{"RL_", "RR_"}, {2, 3}, true}, Case{{"arm_"}, {}, false}}) {
+    SCOPED_TRACE(c.prefixes.front());
+    EulerStep step(r.model, r.feet, r.model.jointsWithPrefix(c.prefixes), c.contacts, c.own_base);
+    std::mt19937 rng(7);
+    const VecX q = r.model.randomConfiguration(rng), v = test::randomVector(rng, r.model.nv);
+    const VecX a_other = test::randomVector(rng, r.model.nv);
+    const VecX lambda = test::randomVector(rng, 12, 30.0);
+    const VecX tau = test::randomVector(rng, static_cast<int>(step.ownJoints().size()), 5.0);
+    ASSERT_TRUE(step.compute(r.data, q, v, tau, lambda, a_other, 0.01, true));
+    step.computeParameterDerivatives(r.data, lambda, 0.01);
+    const MatX Fp = step.Fp();
+    const auto& dofs = step.dofs();
+    const auto& params = step.parameterDofs();
+    const int n = step.ndof(), np = static_cast<int>(params.size());
+    ASSERT_EQ(n + np, r.model.nv);
+    ASSERT_EQ(Fp.cols(), 3 * np);
+    const VecX q1 = step.qNext(), v1 = step.vNext();
+    auto own_next = [&](const VecX& dp) {
+      VecX dq = VecX::Zero(r.model.nv), vv = v, aa = a_other;
+      for (int i = 0; i < np; ++i) {
+        dq[params[i]] = dp[i];
+        vv[params[i]] += dp[np + i];
+        aa[params[i]] += dp[2 * np + i];
+      }
+      step.compute(r.data, r.model.integrate(q, dq), vv, tau, lambda, aa, 0.01, false);
+      const VecX dq1 = r.model.difference(q1, step.qNext());
+      VecX out(2 * n);
+      for (int i = 0; i < n; ++i) {
+        out[i] = dq1[dofs[i]];
+        out[n + i] = step.vNext()[dofs[i]] - v1[dofs[i]];
+      }
+      return out;
+    };
+    // h = 1e-5: the arm's light links make M_DD^-1 large, and round-off grows as 1/h
+    // (at 1e-6 it is 1e-5 of the entries; truncation is 1e-9 at 1e-4).
+    const MatX fd = test::centralDifferences(own_next, VecX::Zero(3 * np), 1e-5);
+    EXPECT_GT(Fp.cwiseAbs().maxCoeff(), 1e-6);  // the coupling is there
+    EXPECT_LT(test::relativeError(Fp, fd), 1e-6);
+  }
+}
+
 TEST(SubsystemStep, WholeBodyIsTheOneSubsystemCase) {
   Robot r("quadruped");
   EulerStep whole(r.model, r.feet);

@@ -274,6 +274,80 @@ TEST(OcpProblem, SubsystemWithTheBaseAsParameterMatchesFiniteDifferences) {
   EXPECT_NE(moved.q[1].tail(6), w.q[1].tail(6));
 }
 
+// The parameters' Jacobians of the dynamics defects (what the consensus engine prices the
+// others' motion with), against finite differences of the defect over the parameters as
+// the trajectory holds them: a leg pair with the base, and the arm on a prescribed base.
+TEST(OcpProblem, ParameterJacobiansMatchFiniteDifferences) {
+  Scenario s;
+  OcpProblem hind(s.model, s.feet, s.model.jointsWithPrefix({"RL_", "RR_"}), {2, 3}, {0.01, 0.02, 0.02});
+  OcpProblem arm(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, {0.01, 0.02}, {}, {}, false);
+  for (OcpProblem* p : {&hind, &arm}) {
+    SCOPED_TRACE(p->ownsBase() ? "hind" : "arm");
+    std::mt19937 rng(45);
+    OcpTrajectory w;
+    s.prepare(*p, w, rng);
+    p->setParameterJacobians(true);
+    OcpEvaluation e;
+    p->evaluate(w, e);
+    ASSERT_EQ(static_cast<int>(p->defectParameterJacobians().size()), p->horizon());
+    const auto& params = p->parameterDofs();
+    const int np = static_cast<int>(params.size());
+    for (int k = 0; k < p->horizon(); ++k) {
+      auto defect = [&](const VecX& dp) {
+        OcpTrajectory x = w;
+        VecX dq = VecX::Zero(s.model.nv);
+        for (int c = 0; c < np; ++c) {
+          dq[params[c]] = dp[c];
+          x.v[k][params[c]] += dp[np + c];
+          x.a[k][params[c]] += dp[2 * np + c];
+        }
+        x.q[k] = s.model.integrate(w.q[k], dq);
+        OcpEvaluation ex;
+        p->evaluate(x, ex);
+        return VecX(ex.nodes[k].defect);
+      };
+      const MatX fd = test::centralDifferences(defect, VecX::Zero(3 * np), 1e-5);
+      EXPECT_LT(test::relativeError(p->defectParameterJacobians()[k], fd), 1e-6) << "node " << k;
+    }
+  }
+}
+
+// The linear price terms of the exchanged sensitivities: their gradient, the base
+// rotation's included, against finite differences.
+TEST(OcpProblem, SensitivityTermsMatchFiniteDifferences) {
+  Scenario s;
+  OcpProblem hind(s.model, s.feet, s.model.jointsWithPrefix({"RL_", "RR_"}), {2, 3}, {0.01, 0.02, 0.02});
+  std::mt19937 rng(46);
+  OcpTrajectory w;
+  s.prepare(hind, w, rng);
+  OcpEvaluation plain;
+  hind.evaluate(w, plain);
+  ConsensusTerms& ct = hind.consensusTerms();
+  ct.active = true;
+  ct.rho.setZero();
+  ct.base_twist_target.assign(hind.horizon() + 1, Vec6::Zero());
+  for (int k = 0; k <= hind.horizon(); ++k) {
+    ct.sensitivity_gradient.push_back(test::randomVector(rng, hind.nx(), 50.0));
+    ct.sensitivity_q.push_back(s.model.randomConfiguration(rng));
+    ct.sensitivity_v.push_back(test::randomVector(rng, s.model.nv));
+  }
+  checkDerivatives(hind, w);
+  OcpEvaluation with;
+  hind.evaluate(w, with);
+  EXPECT_DOUBLE_EQ(with.nodes[0].cost, plain.nodes[0].cost);  // node 0 is the measurement
+  EXPECT_GT(std::abs(with.nodes[1].cost - plain.nodes[1].cost), 1e-3);
+  // At its anchor the term adds no cost and exactly its price to the gradient.
+  ct.sensitivity_q = w.q;
+  ct.sensitivity_v = w.v;
+  hind.evaluate(w, with);
+  EXPECT_NEAR(with.nodes[1].cost, plain.nodes[1].cost, 1e-9);
+  EXPECT_LT((with.nodes[1].gradient.head(hind.nx()) - plain.nodes[1].gradient.head(hind.nx()) -
+             ct.sensitivity_gradient[1])
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-9);
+}
+
 TEST(OcpProblem, ConstraintsHaveTheExpectedRows) {
   Scenario s;
   OcpProblem ocp = OcpProblem::wholeBody(s.model, s.feet, {0.01, 0.01});

@@ -94,6 +94,13 @@ TEST(Plugins, EveryCallReachesThePlugin) {
   ASSERT_EQ(plugin->rtiStep(wa), SolverStatus::StepTaken);
   ASSERT_EQ(linked.rtiStep(wb), SolverStatus::StepTaken);
   same("shiftWarmStart and rtiStep");
+  std::vector<VecX> nu_plugin, nu_linked;
+  ASSERT_TRUE(plugin->dynamicsMultipliers(nu_plugin));
+  ASSERT_TRUE(linked.dynamicsMultipliers(nu_linked));
+  ASSERT_EQ(nu_plugin.size(), static_cast<std::size_t>(a.ocp->horizon()));
+  for (int k = 0; k < a.ocp->horizon(); ++k)
+    ASSERT_EQ(nu_plugin[k], nu_linked[k]) << "multipliers, node " << k;
+  EXPECT_GT(nu_plugin[1].cwiseAbs().maxCoeff(), 0.0);
   // ... and a forgotten warm start is a different step: the comparison can fail.
   OcpTrajectory wc = wb;
   linked.rtiStep(wb);

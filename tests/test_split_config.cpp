@@ -96,6 +96,14 @@ TEST(SplitConfig, MistakesAreNamed) {
                     "[consensus]\ninner_iterations = 0\n",
                 quad);
   EXPECT_NE(msg.find("consensus.inner_iterations"), std::string::npos) << msg;
+  msg = errorOf("[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\n" + hind +
+                    "[consensus]\nsensitivity_relaxation = 0.0\n",
+                quad);
+  EXPECT_NE(msg.find("consensus.sensitivity_relaxation"), std::string::npos) << msg;
+  msg = errorOf("[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\n" + hind +
+                    "[consensus]\nexchange_sensitivities = 1\n",
+                quad);
+  EXPECT_NE(msg.find("consensus.exchange_sensitivities"), std::string::npos) << msg;
   msg = errorOf("[subsystems.front]\njoint_prefix = [\"FL_\"]\n" + hind, quad);
   EXPECT_NE(msg.find("subsystems.front.joint_prefix: unknown key"), std::string::npos) << msg;
 }

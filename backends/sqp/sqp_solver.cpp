@@ -847,6 +847,20 @@ void SqpSolver::shiftWarmStart(int nodes) {
   for (int k = 0; k <= m.N; ++k) m.nu.segment(m.nodes[k].offset, m.nodes[k].m) = segment[k];
 }
 
+bool SqpSolver::dynamicsMultipliers(std::vector<VecX>& nu) const {
+  const Impl& m = *impl_;
+  if (!m.ocp) return false;
+  nu.resize(m.N);
+  for (int k = 0; k < m.N; ++k) {
+    const bool have = m.warm && static_cast<int>(m.nodes.size()) > k && m.nu.size() > 0;
+    if (have)
+      nu[k] = m.nu.segment(m.nodes[k].offset + m.nodes[k].m - m.nx, m.nx);
+    else
+      nu[k] = VecX::Zero(m.ocp->nx());
+  }
+  return true;
+}
+
 SolverStatus SqpSolver::rtiStep(OcpTrajectory& w) {
   if (!impl_->warm) impl_->mu = settings_.mu_rti;
   return iterate(w, 1, settings_.rti_line_search, true);

@@ -56,6 +56,7 @@ class SqpSolver : public SubsystemSolver {
   SolverStatus solve(OcpTrajectory& w) override;
   void resetWarmStart() override;
   void shiftWarmStart(int nodes) override;
+  bool dynamicsMultipliers(std::vector<VecX>& nu) const override;
   const SolverStatistics& statistics() const override { return stats_; }
   const SqpSettings& settings() const { return settings_; }
 

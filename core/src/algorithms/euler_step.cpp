@@ -35,6 +35,8 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, s
   nbase_ = own_base ? model.nbase_v : 0;
   for (int k = 0; k < nbase_; ++k) dofs_.push_back(k);
   for (int j : own_joints_) dofs_.push_back(model.nbase_v + j);
+  for (int d = 0; d < model.nv; ++d)
+    if (std::find(dofs_.begin(), dofs_.end(), d) == dofs_.end()) params_.push_back(d);
   const int n = ndof();
   q_next_ = VecX::Zero(model.nq);
   v_next_ = VecX::Zero(model.nv);
@@ -141,6 +143,31 @@ bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
   }
   for (int i = 0; i < n; ++i) Fx_(i, i) += 1.0;
   return true;
+}
+
+void EulerStep::computeParameterDerivatives(RobotData& data, const VecX& lambda, double dt) {
+  // The own rows of M a + ID(q, v) = S tau + Jc^T lambda with a_P, q_P and v_P moved:
+  // da_D/d(q_P, v_P, a_P) = -M_DD^-1 [dID_D/dq_P, dID_D/dv_P, M_DP]. compute() left the
+  // rnea pass at the true accelerations and M_DD^-1 in place.
+  const int n = ndof(), np = static_cast<int>(params_.size());
+  dtau_p_.resize(n, 3 * np);
+  for (int c = 0; c < np; ++c) {
+    const int p = params_[c];
+    detail::rneaDerivativeColumn(model_, data, p, contact_frames_, lambda, true);
+    for (int i = 0; i < n; ++i) {
+      dtau_p_(i, c) = -data.dtau_dq(dofs_[i], p);
+      dtau_p_(i, np + c) = -data.dtau_dv(dofs_[i], p);
+      dtau_p_(i, 2 * np + c) = -data.M(dofs_[i], p);
+    }
+  }
+  Fp_.resize(2 * n, 3 * np);
+  Fp_.bottomRows(n).noalias() = dt * (Minv_ * dtau_p_);  // v+ = v + dt a
+  Fp_.topRows(n) = dt * Fp_.bottomRows(n);               // q+ = q (+) dt v+
+  if (nbase_ > 0) {
+    const Mat3 Jr = rightJacobianSO3(dt * v_next_.segment<3>(3));
+    const MatX rows = Jr * Fp_.middleRows(3, 3);
+    Fp_.middleRows(3, 3) = rows;
+  }
 }
 
 }  // namespace dwmpc

@@ -16,7 +16,8 @@ const std::string kPrefixMarker = "\x01prefix:";  // joint_prefixes entries unti
 void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
   c.allowOnly({"rho", "rho_linear", "rho_angular", "sigma", "tolerance", "local_violation_tolerance",
                "max_iterations", "inner_iterations", "local", "parallel", "threads", "pin_threads",
-               "share_contact_forces", "rho_force", "share_costs", "force_tolerance"});
+               "share_contact_forces", "rho_force", "share_costs", "force_tolerance",
+               "exchange_sensitivities", "sensitivity_relaxation"});
   const double rho = c.number("rho", cs.rho_linear, 0.0);
   cs.rho_linear = c.number("rho_linear", rho, 0.0);
   cs.rho_angular = c.number("rho_angular", rho, 0.0);
@@ -39,6 +40,8 @@ void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
   cs.parallel = c.boolean("parallel", cs.parallel);
   cs.threads = static_cast<int>(c.integer("threads", cs.threads, 0, 1024));
   cs.pin_threads = c.boolean("pin_threads", cs.pin_threads);
+  cs.exchange_sensitivities = c.boolean("exchange_sensitivities", cs.exchange_sensitivities);
+  cs.sensitivity_relaxation = c.number("sensitivity_relaxation", cs.sensitivity_relaxation, 1e-6, 1.0);
 }
 
 SplitConfig loadSplitConfig(const std::string& path) {

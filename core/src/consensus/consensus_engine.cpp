@@ -130,11 +130,27 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
     for (std::size_t c = 0; c < contact_copies_.size(); ++c)
       ct.force_share[c] = share ? 1.0 / contact_copies_[c].size() : 1.0;
   }
+  dof_slot_.assign(n, std::vector<int>(model.nv, -1));
+  for (int i = 0; i < n; ++i) {
+    const auto& dofs = subsystems_[i].problem->dofs();
+    for (std::size_t s = 0; s < dofs.size(); ++s) dof_slot_[i][dofs[s]] = static_cast<int>(s);
+  }
+  if (settings_.exchange_sensitivities && n > 1) {
+    for (auto& s : subsystems_) {
+      if (!s.solver->dynamicsMultipliers(multipliers_scratch_))
+        throw std::invalid_argument("ConsensusEngine: subsystem '" + s.name + "': backend " +
+                                    s.solver->name() +
+                                    " does not provide the dynamics multipliers that "
+                                    "exchange_sensitivities needs (set it false, or use sqp)");
+      s.problem->setParameterJacobians(true);
+    }
+  }
 }
 
 ConsensusEngine::~ConsensusEngine() = default;
 
 void ConsensusEngine::setTrajectory(const OcpTrajectory& w, bool keep_duals) {
+  for (auto& s : subsystems_) s.problem->consensusTerms().sensitivity_gradient.clear();
   consensus_ = w;
   accelerationsFromVelocities();
   for (auto& l : local_) l = consensus_;
@@ -157,6 +173,28 @@ void ConsensusEngine::setDuals(const std::vector<std::vector<Vec6>>& duals) {
   if (duals.size() != duals_.size() || duals.front().size() != duals_.front().size())
     throw std::invalid_argument("ConsensusEngine::setDuals: expected one dual per subsystem and node");
   duals_ = duals;
+}
+
+std::vector<std::vector<VecX>> ConsensusEngine::sensitivities() const {
+  std::vector<std::vector<VecX>> out;
+  for (const auto& s : subsystems_) out.push_back(s.problem->consensusTerms().sensitivity_gradient);
+  return out;
+}
+
+void ConsensusEngine::setSensitivities(const std::vector<std::vector<VecX>>& gradients) {
+  if (gradients.size() != subsystems_.size())
+    throw std::invalid_argument("ConsensusEngine::setSensitivities: expected one set per subsystem");
+  for (std::size_t i = 0; i < subsystems_.size(); ++i) {
+    ConsensusTerms& ct = subsystems_[i].problem->consensusTerms();
+    const OcpProblem& p = *subsystems_[i].problem;
+    if (!gradients[i].empty() &&
+        (static_cast<int>(gradients[i].size()) != p.horizon() + 1 || gradients[i].front().size() != p.nx()))
+      throw std::invalid_argument("ConsensusEngine::setSensitivities: subsystem '" + subsystems_[i].name +
+                                  "': expected N + 1 gradients over its state");
+    ct.sensitivity_gradient = gradients[i];
+    ct.sensitivity_q = local_[i].q;  // the anchor of the linear terms: the current iterate
+    ct.sensitivity_v = local_[i].v;
+  }
 }
 
 void ConsensusEngine::setInitialState(const VecX& q0, const VecX& v0) {
@@ -335,6 +373,60 @@ double ConsensusEngine::updateDuals() {
   return std::sqrt(sum);
 }
 
+void ConsensusEngine::exchangeSensitivities() {
+  // Subsystem j's dynamics take the others' coordinates P_j as parameters: in the
+  // centralised Lagrangian their owners' stationarity has the term
+  // (d defect_j / d x_P)^T nu_j. Each parameter's owner gets it on its own state (a
+  // parameter acceleration a_k = (v_k+1 - v_k) / dt_k spreads over two nodes; the base,
+  // which several subsystems own, is shared evenly among them).
+  const int n = static_cast<int>(subsystems_.size());
+  const OcpProblem& p0 = *subsystems_.front().problem;
+  const int N = p0.horizon();
+  const int nbv = p0.model().nbase_v;
+  std::vector<std::vector<VecX>> g(n);
+  for (int i = 0; i < n; ++i) g[i].assign(N + 1, VecX::Zero(subsystems_[i].problem->nx()));
+  for (int j = 0; j < n; ++j) {
+    const OcpProblem& pj = *subsystems_[j].problem;
+    const auto& jac = pj.defectParameterJacobians();
+    if (static_cast<int>(jac.size()) != N ||
+        !subsystems_[j].solver->dynamicsMultipliers(multipliers_scratch_))
+      continue;  // not linearised yet
+    const auto& params = pj.parameterDofs();
+    const int np = static_cast<int>(params.size());
+    for (int k = 0; k < N; ++k) {
+      const VecX s = jac[k].transpose() * multipliers_scratch_[k];
+      const double dt = p0.dt()[k];
+      for (int c = 0; c < np; ++c) {
+        const int d = params[c];
+        auto give = [&](int i, double share) {
+          const int slot = dof_slot_[i][d], ni = subsystems_[i].problem->ndof();
+          g[i][k][slot] += share * s[c];
+          g[i][k][ni + slot] += share * (s[np + c] - s[2 * np + c] / dt);
+          g[i][k + 1][ni + slot] += share * s[2 * np + c] / dt;
+        };
+        if (d < nbv) {
+          for (int i : base_owners_) give(i, 1.0 / base_owners_.size());
+        } else {
+          give(joint_owner_[d - nbv], 1.0);
+        }
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    ConsensusTerms& ct = subsystems_[i].problem->consensusTerms();
+    // Relaxed: the Jacobi iteration on first-order prices overshoots where the coupling is
+    // strong (the arm's reaction on the base: undamped, the three-way split does not
+    // converge). The fixed point is the same.
+    const double theta = settings_.sensitivity_relaxation;
+    if (ct.sensitivity_gradient.size() == g[i].size())
+      for (std::size_t k = 0; k < g[i].size(); ++k)
+        g[i][k] = theta * g[i][k] + (1.0 - theta) * ct.sensitivity_gradient[k];
+    ct.sensitivity_gradient = std::move(g[i]);
+    ct.sensitivity_q = local_[i].q;
+    ct.sensitivity_v = local_[i].v;
+  }
+}
+
 void ConsensusEngine::assignWorkers() {
   // Longest processing time first: each subsystem, by its last solve time, to the least
   // loaded worker. The first iteration (no times yet) deals them out in order.
@@ -393,6 +485,8 @@ ConsensusReport ConsensusEngine::iterate() {
     rec.residual = updateDuals();
     rec.force_residual = updateForceDuals();
   }
+  if (settings_.exchange_sensitivities && count > 1 && report.status == ConsensusStatus::IterationTaken)
+    exchangeSensitivities();
   for (double t : rec.subsystem_seconds) rec.slowest_seconds = std::max(rec.slowest_seconds, t);
   rec.wall_seconds = secondsSince(t0);
   report.history.push_back(rec);
@@ -437,6 +531,12 @@ void ConsensusEngine::shift() {
   combine();  // the consensus follows from the shifted local iterates
   for (auto& y : duals_) shiftVector(y);
   for (auto& y : force_duals_) shiftVector(y);
+  for (auto& s : subsystems_) {  // the sensitivities move with the plans they priced
+    ConsensusTerms& ct = s.problem->consensusTerms();
+    shiftVector(ct.sensitivity_gradient);
+    shiftVector(ct.sensitivity_q);
+    shiftVector(ct.sensitivity_v);
+  }
 }
 
 }  // namespace dwmpc

@@ -226,6 +226,27 @@ void OcpProblem::addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation
   }
 }
 
+void OcpProblem::addSensitivityCost(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+  const ConsensusTerms& ct = consensus_;
+  if (!ct.active || k == 0 || ct.sensitivity_gradient.empty()) return;
+  const VecX& g = ct.sensitivity_gradient.at(k);
+  const int n = ndof_;
+  model_.difference(ct.sensitivity_q.at(k), w.q[k], dq_prox_);
+  for (int i = 0; i < n; ++i) {
+    const int d = dofs_[i];
+    e.cost += g[n + i] * (w.v[k][d] - ct.sensitivity_v.at(k)[d]) + g[i] * dq_prox_[d];
+    e.gradient[n + i] += g[n + i];
+    if (nbase_ > 0 && i >= 3 && i < 6) continue;  // rotation below
+    e.gradient[i] += g[i];
+  }
+  if (nbase_ > 0) {  // d(r)/d(dq) of the rotation offset, as for the proximal term
+    const Vec3 r = dq_prox_.segment<3>(3);
+    e.gradient.segment<3>(3) += rightJacobianInverseSO3(r).transpose() * g.segment<3>(3);
+  }
+}
+
+const std::vector<int>& OcpProblem::parameterDofs() const { return step_->parameterDofs(); }
+
 void OcpProblem::consensusTargetGradient(int k, const OcpTrajectory& w, VecX& g) const {
   // The gradients that addConsensusCosts and addForceCosts give those terms.
   const ConsensusTerms& ct = consensus_;
@@ -345,12 +366,21 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     e.defect_z.resize(2 * n, nzk);
     e.defect_z.leftCols(2 * n) = -st.Fx();
     e.defect_z.rightCols(nu()) = -st.Fu();
+    if (parameter_jacobians_) {
+      st.computeParameterDerivatives(d, w.lambda[k], dt_[k]);
+      defect_p_.resize(N);
+      defect_p_[k] = -st.Fp();
+    }
     if (nbase_ > 0) {
       const Vec3 r = e.defect.segment<3>(3);
       e.defect_next.block<3, 3>(3, 3) = rightJacobianInverseSO3(r);
       const Mat3 jl = rightJacobianInverseSO3(-r);
       const MatX rows3 = jl * e.defect_z.middleRows(3, 3);
       e.defect_z.middleRows(3, 3) = rows3;
+      if (parameter_jacobians_) {
+        const MatX prows3 = jl * defect_p_[k].middleRows(3, 3);
+        defect_p_[k].middleRows(3, 3) = prows3;
+      }
     }
   } else {
     forwardKinematics(model_, d, w.q[k], w.v[k]);
@@ -358,6 +388,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
 
   addStateCosts(k, w, e, k < N ? 1.0 : weights_.terminal_scale);
   addConsensusCosts(k, w, e);
+  addSensitivityCost(k, w, e);
 
   if (k < N) {
     // Control regularisation.

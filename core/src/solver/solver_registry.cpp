@@ -52,6 +52,13 @@ class PluginSolver : public SubsystemSolver {
   void shiftWarmStart(int nodes) override {
     guard("shiftWarmStart", [&] { inner_->shiftWarmStart(nodes); });
   }
+  bool dynamicsMultipliers(std::vector<VecX>& nu) const override {
+    try {
+      return inner_->dynamicsMultipliers(nu);
+    } catch (const std::exception& e) {
+      throw PluginError(path_ + ": dynamicsMultipliers failed: " + e.what());
+    }
+  }
   const SolverStatistics& statistics() const override { return inner_->statistics(); }
   SubsystemSolver* inner() const { return inner_; }
 

@@ -32,6 +32,9 @@ class EulerStep {
   /// non-finite accelerations); the outputs are then unspecified.
   bool compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau, const VecX& lambda,
                const VecX& a_other, double dt, bool with_derivatives);
+  /// After compute(..., with_derivatives = true) on the same data: Fp() at that point.
+  /// Costs one tree sweep per parameter coordinate, as many as the whole body's columns.
+  void computeParameterDerivatives(RobotData& data, const VecX& lambda, double dt);
 
   int ndof() const { return static_cast<int>(dofs_.size()); }
   int nbase() const { return nbase_; }  // own base coordinates: 6 (floating, own) or 0
@@ -48,13 +51,19 @@ class EulerStep {
   const MatX& Fx() const { return Fx_; }
   /// d(dq+, v+)/d(tau_own, lambda_own), 2 ndof x nu.
   const MatX& Fu() const { return Fu_; }
+  /// The coordinates that are parameters here (the others' joints, and the base without
+  /// own_base), ascending in the full velocity vector.
+  const std::vector<int>& parameterDofs() const { return params_; }
+  /// d(dq+, v+)/d(dq_P, v_P, a_P) over the parameter coordinates P (tangent space for
+  /// positions), 2 ndof x 3 |P|: how the others' motion moves this subsystem's step.
+  const MatX& Fp() const { return Fp_; }
 
  private:
   const RobotModel& model_;
-  std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_;
+  std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_, params_;
   int nbase_ = 0;
   VecX q_next_, v_next_, dq_, a_, rhs_, a_dd_;
-  MatX M_dd_, Minv_, L_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_;
+  MatX M_dd_, Minv_, L_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_, dtau_p_, Fp_;
   Eigen::LLT<MatX> llt_;
 };
 

@@ -103,6 +103,12 @@ class ConsensusEngine {
   /// warm-starts the prices as a receding-horizon run carries them from tick to tick.
   const std::vector<std::vector<Vec6>>& duals() const { return duals_; }
   void setDuals(const std::vector<std::vector<Vec6>>& duals);
+  /// The exchanged sensitivities (settings().exchange_sensitivities): per subsystem, N + 1
+  /// gradients over its own state (empty before the first iteration). Prices like the
+  /// duals: a run that starts near a solved one warm-starts them too. setTrajectory clears
+  /// them.
+  std::vector<std::vector<VecX>> sensitivities() const;
+  void setSensitivities(const std::vector<std::vector<VecX>>& gradients);
 
  private:
   struct Worker;
@@ -115,6 +121,9 @@ class ConsensusEngine {
   double updateDuals();
   double updateForceDuals();
   bool hasCopy(std::size_t contact, int subsystem) const;
+  /// Exchanged sensitivities: each subsystem's linear cost term from the others' dynamics
+  /// multipliers and parameter Jacobians at their last linearisation.
+  void exchangeSensitivities();
   void accelerationsFromVelocities();
 
   std::vector<ConsensusSubsystem> subsystems_;
@@ -129,7 +138,9 @@ class ConsensusEngine {
   std::unique_ptr<WorkerPool> pool_;
   std::vector<std::vector<int>> assignment_;  // per worker: the subsystems it solves
   std::vector<Vec6> previous_twist_;
-  std::vector<int> base_owners_;  // consensus base twist of the last iterate
+  std::vector<int> base_owners_;            // consensus base twist of the last iterate
+  std::vector<std::vector<int>> dof_slot_;  // per subsystem, full dof -> own dof index (-1)
+  std::vector<VecX> multipliers_scratch_;
 };
 
 }  // namespace dwmpc

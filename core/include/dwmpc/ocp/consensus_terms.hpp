@@ -14,6 +14,12 @@
 //
 //   sum_k 1/2 rho_force ||lambda_k - (lambda_bar_k - y_lambda,k)||^2      (k = 0 .. N-1)
 //
+// With exchanged sensitivities (ConsensusSettings::exchange_sensitivities) a subsystem's
+// cost also has a linear term per node, g_k^T (x_k (-) x^s_k) on its own state: what its
+// motion does to the other subsystems' dynamics, priced by their multipliers (their
+// Lagrangian's gradient with respect to the parameters it supplies them). It is what the
+// other subsystems' dynamics would add to its stationarity in the centralised problem.
+//
 // The shares split the terms that several subsystems carry (the base tracking cost, the
 // force regularisation) so that the local costs add up to the centralised cost: the
 // consensus fixed point is then the centralised optimum up to the parameters' coupling.
@@ -25,14 +31,16 @@ namespace dwmpc {
 
 struct ConsensusTerms {
   bool active = false;
-  Vec6 rho = Vec6::Constant(2.0);            // per base twist entry (world linear, body angular)
-  double sigma = 0.0;                        // per state entry (tangent space)
-  std::vector<Vec6> base_twist_target;       // N + 1 entries: vbar_k - y_k
-  std::vector<VecX> proximal_q, proximal_v;  // N + 1 full states; empty: no proximal term
-  double rho_force = 0.0;                    // per force entry [1/N^2]
-  std::vector<VecX> force_target;            // N entries, 3 per contact frame: lambda_bar - y
-  double base_share = 1.0;                   // of the base tracking cost
-  std::vector<double> force_share;           // per contact frame, of the force regularisation
+  Vec6 rho = Vec6::Constant(2.0);                  // per base twist entry (world linear, body angular)
+  double sigma = 0.0;                              // per state entry (tangent space)
+  std::vector<Vec6> base_twist_target;             // N + 1 entries: vbar_k - y_k
+  std::vector<VecX> proximal_q, proximal_v;        // N + 1 full states; empty: no proximal term
+  double rho_force = 0.0;                          // per force entry [1/N^2]
+  std::vector<VecX> force_target;                  // N entries, 3 per contact frame: lambda_bar - y
+  double base_share = 1.0;                         // of the base tracking cost
+  std::vector<double> force_share;                 // per contact frame, of the force regularisation
+  std::vector<VecX> sensitivity_gradient;          // N + 1 entries over the own (dq, dv); empty: none
+  std::vector<VecX> sensitivity_q, sensitivity_v;  // N + 1 full states: where g was taken
 };
 
 }  // namespace dwmpc

@@ -104,6 +104,16 @@ class OcpProblem {
   /// anchor it keeps): a solver that re-solves one linearisation with new targets updates
   /// its gradient by the change of this, as the Hessian stays as it is.
   void consensusTargetGradient(int k, const OcpTrajectory& w, VecX& g) const;
+  /// When on, evaluate() also keeps each dynamics defect's Jacobian with respect to the
+  /// parameters (the other subsystems' coordinates, parameterDofs()): the consensus engine
+  /// prices the others' motion with them. Costs a tree sweep per parameter coordinate.
+  void setParameterJacobians(bool on) { parameter_jacobians_ = on; }
+  bool parameterJacobians() const { return parameter_jacobians_; }
+  /// The coordinates that are parameters here, ascending in the full velocity vector.
+  const std::vector<int>& parameterDofs() const;
+  /// d defect_k / d(dq_P, v_P, a_P) at the last evaluate(), nx x 3 |P| (k < N; empty
+  /// unless setParameterJacobians(true)).
+  const std::vector<MatX>& defectParameterJacobians() const { return defect_p_; }
   /// w <- w (+) alpha dz on the own variables (dz: one vector per node, nz(k) each).
   void retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const;
   /// Recomputes the own state of nodes from + 1 .. N by the dynamics from node `from` on,
@@ -118,6 +128,7 @@ class OcpProblem {
   void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
   void addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  void addSensitivityCost(int k, const OcpTrajectory& w, NodeEvaluation& e);
   /// cost += 1/2 ||p_frame - target||^2_W at the node being evaluated (its kinematics computed).
   void addFramePositionCost(int frame, const Vec3& target, const Vec3& W, NodeEvaluation& e);
   /// cost += 1/2 r^T diag(W) r with dr/dz = J on the columns [offset, offset + J.cols()).
@@ -146,6 +157,8 @@ class OcpProblem {
   std::unique_ptr<RobotData> data_;
   MatX J_, Jq_, dvdq_, Jslip_;
   VecX dq_prox_;
+  bool parameter_jacobians_ = false;
+  std::vector<MatX> defect_p_;
 };
 
 }  // namespace dwmpc

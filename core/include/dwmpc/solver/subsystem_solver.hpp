@@ -12,8 +12,9 @@
 
 // The version of this interface's binary layout (its virtual functions): a backend plugin
 // reports the version it was built against and the registry refuses any other. Bump it
-// with every change to SubsystemSolver. 2: shiftWarmStart, 3: resolveStep.
-#define DWMPC_PLUGIN_ABI_VERSION 3
+// with every change to SubsystemSolver. 2: shiftWarmStart, 3: resolveStep,
+// 4: dynamicsMultipliers.
+#define DWMPC_PLUGIN_ABI_VERSION 4
 
 namespace dwmpc {
 
@@ -80,6 +81,14 @@ class SubsystemSolver {
   virtual void shiftWarmStart(int nodes) {
     (void)nodes;
     resetWarmStart();
+  }
+  /// The multipliers nu_k of the dynamics defects (N vectors of nx, with the Lagrangian
+  /// f + sum_k nu_k^T defect_k) of the current iterate, zero before the first step: the
+  /// consensus engine prices the other subsystems' motion with them (exchanged
+  /// sensitivities). false: this backend does not provide them (the default).
+  virtual bool dynamicsMultipliers(std::vector<VecX>& nu) const {
+    (void)nu;
+    return false;
   }
   /// Of the last call; after rtiStep, those of the point the step was taken from (its
   /// linearisation point: evaluating the new point would cost 15-30 % of the step).
