@@ -194,19 +194,23 @@ TEST(ConsensusEngine, ExchangedSensitivitiesMakeTheFixedPointTheCentralisedOne) 
 // them is named, with the split file and the setting, when the split is built.
 TEST(ConsensusEngine, ExchangedSensitivitiesNeedEveryBackendsMultipliers) {
   Case s("problems/quadruped_trot.toml", "splits/quadruped_front_back.toml");
-  s.split.consensus.exchange_sensitivities = true;
-  s.split.subsystems[1].backend = "ipopt";
-  s.split.subsystems[1].options.clear();
+  ASSERT_TRUE(s.split.consensus.exchange_sensitivities);  // as shipped
+  s.split.subsystems[1].backend = "nlopt";                // SLSQP reports no multipliers
+  s.split.subsystems[1].options = {{"max_nodes", 100L}};  // built, never solved here
   SolverRegistry registry;
   try {
     makeDistributed(*s.built.ocp, s.split, registry);
     FAIL() << "expected an error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("quadruped_front_back.toml"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("'hind'"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("ipopt"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("exchange_sensitivities"), std::string::npos) << e.what();
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("quadruped_front_back.toml: consensus.exchange_sensitivities"), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("'hind' uses backend nlopt"), std::string::npos) << msg;
   }
+  // Ipopt provides them: front on sqp, hind on Ipopt builds.
+  s.split.subsystems[1].backend = "ipopt";
+  s.split.subsystems[1].options.clear();
+  EXPECT_NO_THROW(makeDistributed(*s.built.ocp, s.split, registry));
 }
 
 TEST(ConsensusEngine, TheThreadScheduleDoesNotChangeTheIterates) {
@@ -261,6 +265,7 @@ TEST(ConsensusEngine, InnerPassesWithoutAReusableLinearisationAreIterations) {
     b.setup(*hind);
     ConsensusSettings settings = s.split.consensus;
     settings.inner_iterations = inner;
+    settings.exchange_sensitivities = false;  // StepOnlySolver reports no multipliers
     ConsensusEngine engine(
         {ConsensusSubsystem{"front", front.get(), &a}, ConsensusSubsystem{"hind", hind.get(), &b}}, settings);
     engine.setTrajectory(s.built.initial_guess);

@@ -17,6 +17,7 @@ using Ipopt::Number;
 /// trajectory itself: every run's variables are offsets from it.
 struct WarmStart {
   std::vector<Number> z_l, z_u, lambda;
+  std::vector<int> defect_rows;  // per node k < N, the first row of its dynamics defects
   bool valid(Index n, Index m) const {
     return static_cast<Index>(z_l.size()) == n && static_cast<Index>(lambda.size()) == m;
   }
@@ -27,7 +28,7 @@ struct WarmStart {
 class OcpTnlp : public Ipopt::TNLP {
  public:
   OcpTnlp(OcpProblem& ocp, const OcpTrajectory& start, SolverStatistics& stats, WarmStart& warm)
-      : nlp_(ocp, start), stats_(stats), warm_(warm) {}
+      : nlp_(ocp, start), ocp_(ocp), stats_(stats), warm_(warm) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = nlp_.variables();
@@ -151,6 +152,8 @@ class OcpTnlp : public Ipopt::TNLP {
     warm_.z_l.assign(z_l, z_l + n);
     warm_.z_u.assign(z_u, z_u + n);
     warm_.lambda.assign(lambda, lambda + m);
+    warm_.defect_rows.clear();
+    for (int k = 0; k < ocp_.horizon(); ++k) warm_.defect_rows.push_back(nlp_.defectRow(k));
     nlp_.at(x);
     stats_.cost = nlp_.cost();
     stats_.violation = nlp_.evaluation().violation();
@@ -162,6 +165,7 @@ class OcpTnlp : public Ipopt::TNLP {
 
  private:
   TangentNlp nlp_;
+  const OcpProblem& ocp_;
   SolverStatistics& stats_;
   WarmStart& warm_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
@@ -283,6 +287,18 @@ SolverStatus IpoptSolver::run(OcpTrajectory& w, long max_iterations) {
     default:
       return SolverStatus::LinearSolveFailed;
   }
+}
+
+bool IpoptSolver::dynamicsMultipliers(std::vector<VecX>& nu) const {
+  // Ipopt's Lagrangian is f + g^T lambda, as the interface asks.
+  const Impl& m = *impl_;
+  if (!m.ocp) return false;
+  const int N = m.ocp->horizon(), nx = m.ocp->nx();
+  nu.assign(N, VecX::Zero(nx));
+  if (static_cast<int>(m.warm.defect_rows.size()) != N) return true;  // no run yet
+  for (int k = 0; k < N; ++k)
+    nu[k] = Eigen::Map<const VecX>(m.warm.lambda.data() + m.warm.defect_rows[k], nx);
+  return true;
 }
 
 void IpoptSolver::resetWarmStart() {

@@ -23,6 +23,7 @@ class IpoptSolver : public SubsystemSolver {
   SolverStatus rtiStep(OcpTrajectory& w) override;
   SolverStatus solve(OcpTrajectory& w) override;
   void resetWarmStart() override;
+  bool dynamicsMultipliers(std::vector<VecX>& nu) const override;
   const SolverStatistics& statistics() const override { return stats_; }
 
  private:

@@ -102,4 +102,10 @@ void TangentNlp::forEachHessianBlock(const std::function<void(int, const MatX&)>
   }
 }
 
+int TangentNlp::defectRow(int k) const {
+  int row = ocp_.nx();  // the initial-state defect
+  for (int j = 0; j < k; ++j) row += rows_[j] + ocp_.nx();
+  return row + rows_[k];
+}
+
 }  // namespace dwmpc
