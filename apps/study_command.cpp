@@ -214,7 +214,7 @@ int runConvergence(const StudyArgs& a) {
   runs << "run,status,converged_at,residual_below_tolerance_at,final_residual,max_base_position_deviation_m,"
           "max_joint_deviation_rad,max_joint_deviation_node\n";
   summary << "iteration,mean,std,min,max,runs\n";
-  int ok = 0, residual_ok = 0;
+  int ok = 0, residual_ok = 0, matching = 0, with_reference = 0;
   double worst_base = 0.0, worst_joint = 0.0;
   for (std::size_t r = 0; r < results.size(); ++r) {
     const RunResult& x = results[r];
@@ -227,6 +227,8 @@ int runConvergence(const StudyArgs& a) {
     const bool matches = x.base_dev <= a.max_base_deviation && x.joint_dev <= a.max_joint_deviation;
     if (x.converged_at > 0 && x.converged_at <= a.within && matches) ++ok;
     if (x.residual_at > 0 && x.residual_at <= a.within) ++residual_ok;
+    if (std::isfinite(x.joint_dev)) ++with_reference;
+    if (matches) ++matching;
     if (std::isfinite(x.base_dev)) worst_base = std::max(worst_base, x.base_dev);
     if (std::isfinite(x.joint_dev)) worst_joint = std::max(worst_joint, x.joint_dev);
   }
@@ -253,6 +255,11 @@ int runConvergence(const StudyArgs& a) {
   std::printf("mean ||r||_2 at iteration %d: %.3e (tolerance %.1e)\n", a.within, mean_within, tol);
   std::printf("runs with ||r||_2 < %.1e within %d iterations: %d of %d\n", tol, a.within, residual_ok,
               a.runs);
+  std::printf(
+      "runs matching the centralised solution (base <= %.0f mm, joints <= %.3f rad) after %d iterations: %d "
+      "of the %d with a centralised reference (its solve failed in %d)\n",
+      1e3 * a.max_base_deviation, a.max_joint_deviation, a.iterations, matching, with_reference,
+      a.runs - with_reference);
   std::printf(
       "runs converged within %d iterations (also every local iterate feasible to %.0e) and matching "
       "the centralised solution (base <= %.0f mm, joints <= %.3f rad): %d of %d\n",

@@ -8,7 +8,8 @@
 // and the trajectory and the solver's warm start move on together.
 //   - BM_CentralRti:    one real-time iteration of the whole-body problem;
 //   - BM_LocalRti:      one subsystem's real-time iteration with its consensus terms (the
-//                       paper's metric is the slowest subsystem's);
+//                       paper's metric is the slowest subsystem's), as the split files
+//                       ship (exchanged sensitivities); BM_LocalRtiNoExchange without them;
 //   - BM_AdmmIteration: the whole ADMM iteration, wall time: local steps on the worker
 //                       threads (or one after another), exchange, dual update.
 //   - BM_AdmmSlowest:   the engine's own record of one ADMM iteration on the worker
@@ -33,7 +34,8 @@ constexpr double kMeasurementOffset = 0.02;  // [m/s]
 
 /// A problem and a settled consensus engine on a split, built once per benchmark.
 struct Fixture {
-  Fixture(const std::string& problem, const std::string& split_name, bool parallel, int inner_iterations) {
+  Fixture(const std::string& problem, const std::string& split_name, bool parallel, int inner_iterations,
+          bool exchange) {
     const std::string dir = DWMPC_CONFIG_DIR;
     config = loadProblemConfig(dir + "/problems/" + problem + ".toml");
     built = buildProblem(config);
@@ -41,6 +43,7 @@ struct Fixture {
     resolveSplit(split, *built.model, config.contacts);
     split.consensus.parallel = parallel;
     split.consensus.inner_iterations = inner_iterations;
+    split.consensus.exchange_sensitivities = split.consensus.exchange_sensitivities && exchange;
     // Start from the centralised optimum (a full solve), then settle the engine's real-time
     // iterations there.
     SplitConfig centralized = loadSplitConfig(dir + "/splits/centralized.toml");
@@ -72,10 +75,10 @@ struct Fixture {
 };
 
 Fixture& fixture(const std::string& key, const std::string& problem, const std::string& split,
-                 bool parallel = true, int inner_iterations = 1) {
+                 bool parallel = true, int inner_iterations = 1, bool exchange = true) {
   static std::map<std::string, std::unique_ptr<Fixture>> cache;
   auto& f = cache[key];
-  if (!f) f = std::make_unique<Fixture>(problem, split, parallel, inner_iterations);
+  if (!f) f = std::make_unique<Fixture>(problem, split, parallel, inner_iterations, exchange);
   return *f;
 }
 
@@ -105,6 +108,14 @@ void BM_LocalRti(benchmark::State& state, const char* problem, const char* split
   state.SetLabel(f.split.subsystems[subsystem].name);
 }
 
+/// The same without the exchanged sensitivities: what their parameter Jacobians cost.
+void BM_LocalRtiNoExchange(benchmark::State& state, const char* problem, const char* split, int subsystem) {
+  Fixture& f = fixture("local no exchange " + std::to_string(subsystem) + problem + split, problem, split,
+                       true, 1, false);
+  localTicks(state, f, subsystem);
+  state.SetLabel(f.split.subsystems[subsystem].name + ", sensitivities not exchanged");
+}
+
 void BM_AdmmIteration(benchmark::State& state, const char* problem, const char* split, bool parallel) {
   Fixture& f =
       fixture(std::string(parallel ? "threads " : "sequential ") + problem + split, problem, split, parallel);
@@ -131,6 +142,8 @@ void BM_AdmmSlowest(benchmark::State& state, const char* problem, const char* sp
 BENCHMARK_CAPTURE(BM_CentralRti, quadruped, "quadruped_trot")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, quadruped_front, "quadruped_trot", "quadruped_front_back", 0)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LocalRtiNoExchange, quadruped_front, "quadruped_trot", "quadruped_front_back", 0)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, quadruped_hind, "quadruped_trot", "quadruped_front_back", 1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AdmmIteration, quadruped_threads, "quadruped_trot", "quadruped_front_back", true)
@@ -149,6 +162,8 @@ BENCHMARK_CAPTURE(BM_CentralRti, arm, "quadruped_arm_trot")->Unit(benchmark::kMi
 BENCHMARK_CAPTURE(BM_LocalRti, arm_arm, "quadruped_arm_trot", "quadruped_arm_three", 0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, arm_front, "quadruped_arm_trot", "quadruped_arm_three", 1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LocalRtiNoExchange, arm_front, "quadruped_arm_trot", "quadruped_arm_three", 1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, arm_hind, "quadruped_arm_trot", "quadruped_arm_three", 2)
     ->Unit(benchmark::kMillisecond);

@@ -37,6 +37,18 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, s
   for (int j : own_joints_) dofs_.push_back(model.nbase_v + j);
   for (int d = 0; d < model.nv; ++d)
     if (std::find(dofs_.begin(), dofs_.end(), d) == dofs_.end()) params_.push_back(d);
+  // A coordinate moves the own rows only if its body and an own body lie on one path to
+  // the root (one is in the other's subtree): the arm's rows do not see the legs.
+  auto body = [&](int d) { return d < model.nbase_v ? 0 : d - model.nbase_v + 1; };
+  auto related = [&](int a, int b) {
+    const auto in = [&](int x, int root) { return x >= root && x < model.bodies[root].subtree_end; };
+    return in(a, b) || in(b, a);
+  };
+  for (int p : params_) {
+    bool moves = false;
+    for (int d : dofs_) moves = moves || related(body(p), body(d));
+    param_moves_own_.push_back(moves);
+  }
   const int n = ndof();
   q_next_ = VecX::Zero(model.nq);
   v_next_ = VecX::Zero(model.nv);
@@ -151,7 +163,9 @@ void EulerStep::computeParameterDerivatives(RobotData& data, const VecX& lambda,
   // rnea pass at the true accelerations and M_DD^-1 in place.
   const int n = ndof(), np = static_cast<int>(params_.size());
   dtau_p_.resize(n, 3 * np);
+  dtau_p_.setZero();
   for (int c = 0; c < np; ++c) {
+    if (!param_moves_own_[c]) continue;  // a structural zero column
     const int p = params_[c];
     detail::rneaDerivativeColumn(model_, data, p, contact_frames_, lambda, true);
     for (int i = 0; i < n; ++i) {

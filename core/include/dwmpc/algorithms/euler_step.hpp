@@ -61,6 +61,7 @@ class EulerStep {
  private:
   const RobotModel& model_;
   std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_, params_;
+  std::vector<bool> param_moves_own_;  // per parameter: can it move the own rows at all
   int nbase_ = 0;
   VecX q_next_, v_next_, dq_, a_, rhs_, a_dd_;
   MatX M_dd_, Minv_, L_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_, dtau_p_, Fp_;
