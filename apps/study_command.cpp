@@ -190,6 +190,19 @@ int runConvergence(const StudyArgs& a) {
       wc = engine.trajectory();
       sc_final = central->solve(wc);
     }
+    if (isFailure(sc_final) && config.backend != "ipopt") {
+      // Another backend on the same problem, from the perturbed start: the reference is the
+      // optimum, whichever solver finds it.
+      try {
+        SolverHandle other = registry.create("ipopt");
+        other->setup(*built.ocp);
+        wc = perturbedWarmStart(m, nominal, q0, v0, rng, 0.0);
+        sc_final = other->solve(wc);
+        if (!isFailure(sc_final)) res.status += " (centralised reference by ipopt)";
+      } catch (const std::exception&) {
+        // no ipopt plugin: the run stays without a reference
+      }
+    }
     if (!isFailure(sc_final)) {
       const TrajectoryDeviation d = maxDeviation(m, engine.trajectory(), wc);
       res.base_dev = d.base_position;
