@@ -367,9 +367,13 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     e.defect_z.leftCols(2 * n) = -st.Fx();
     e.defect_z.rightCols(nu()) = -st.Fu();
     if (parameter_jacobians_) {
-      st.computeParameterDerivatives(d, w.lambda[k], dt_[k]);
       defect_p_.resize(N);
-      defect_p_[k] = -st.Fp();
+      if (e.dynamics_ok) {
+        st.computeParameterDerivatives(d, w.lambda[k], dt_[k]);
+        defect_p_[k] = -st.Fp();
+      } else {
+        defect_p_[k].setZero(2 * n, 3 * static_cast<int>(st.parameterDofs().size()));
+      }
     }
     if (nbase_ > 0) {
       const Vec3 r = e.defect.segment<3>(3);
