@@ -103,6 +103,15 @@ add_test(NAME cli.study_convergence
           --out ${CMAKE_CURRENT_BINARY_DIR}/study_convergence)
 set_tests_properties(cli.study_convergence PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*residual_convergence.png")
+# A perturbed start (seed 7) from which the centralised sqp solve used to fail its line
+# search (Armijo below phi's round-off): the reference must come from sqp itself.
+add_test(NAME cli.study_sqp_reference_from_a_hard_start
+  COMMAND dwmpc study convergence --problem ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_trot.toml
+          --split ${PROJECT_SOURCE_DIR}/configs/splits/quadruped_front_back.toml --runs 1 --seed 7 --no-plots
+          --out ${CMAKE_CURRENT_BINARY_DIR}/study_hard_start)
+set_tests_properties(cli.study_sqp_reference_from_a_hard_start PROPERTIES
+  PASS_REGULAR_EXPRESSION "1 of the 1 with a centralised reference"
+  FAIL_REGULAR_EXPRESSION "by ipopt|centralised reference [A-Za-z ]*failed")
 
 # A short closed-loop run of a shipped scenario, judged on its JSON summary (the 100-run
 # suites are studies, not tests).

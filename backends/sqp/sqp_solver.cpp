@@ -15,6 +15,7 @@ namespace dwmpc::sqp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
 /// Debian's CHOLMOD runs its supernodal updates on a fixed four OpenMP threads and
 /// OpenBLAS on its own pool; on a small machine, and with subsystems already solved in
@@ -1049,8 +1050,11 @@ bool SqpSolver::takeStep(OcpTrajectory& w, const std::vector<VecX>& dz, double a
         double theta, phi;
         m.measures(m.trial, alpha, theta, phi);
         const bool f_type = theta0 <= theta_min && slope < 0;
+        // Armijo up to phi's round-off: near a solution the predicted decrease can be below
+        // it (slope -8e-9 at phi 1.2e4), and every alpha would fail (the line search then
+        // shrank alpha to 1e-7 and failed: a front/back study start, seed 7).
         const bool ok =
-            f_type ? phi <= phi0 + 1e-4 * alpha * slope
+            f_type ? phi <= phi0 + 1e-4 * alpha * slope + 10.0 * kEpsilon * std::abs(phi0)
                    : theta <= m.theta_max && (theta <= (1 - 1e-5) * theta0 || phi <= phi0 - 1e-5 * theta0);
         if (ok) {
           w = std::move(trial);
