@@ -159,7 +159,8 @@ int runConvergence(const StudyArgs& a) {
     // Centralised reference for this run.
     built.ocp->setInitialState(q0, v0);
     central->resetWarmStart();
-    OcpTrajectory wc = perturbedWarmStart(m, nominal, q0, v0, rng, 0.0);
+    const OcpTrajectory central_start = perturbedWarmStart(m, nominal, q0, v0, rng, 0.0);
+    OcpTrajectory wc = central_start;
     const SolverStatus sc = central->solve(wc);
     // Distributed: perturbed warm start, nominal duals, cold local solvers.
     for (auto& s : dist.solvers) s->resetWarmStart();
@@ -196,7 +197,7 @@ int runConvergence(const StudyArgs& a) {
       try {
         SolverHandle other = registry.create("ipopt");
         other->setup(*built.ocp);
-        wc = perturbedWarmStart(m, nominal, q0, v0, rng, 0.0);
+        wc = central_start;
         sc_final = other->solve(wc);
         if (!isFailure(sc_final)) res.status += " (centralised reference by ipopt)";
       } catch (const std::exception&) {

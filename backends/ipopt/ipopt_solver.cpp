@@ -28,7 +28,7 @@ struct WarmStart {
 class OcpTnlp : public Ipopt::TNLP {
  public:
   OcpTnlp(OcpProblem& ocp, const OcpTrajectory& start, SolverStatistics& stats, WarmStart& warm)
-      : nlp_(ocp, start), ocp_(ocp), stats_(stats), warm_(warm) {}
+      : nlp_(ocp, start), stats_(stats), warm_(warm) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = nlp_.variables();
@@ -152,8 +152,7 @@ class OcpTnlp : public Ipopt::TNLP {
     warm_.z_l.assign(z_l, z_l + n);
     warm_.z_u.assign(z_u, z_u + n);
     warm_.lambda.assign(lambda, lambda + m);
-    warm_.defect_rows.clear();
-    for (int k = 0; k < ocp_.horizon(); ++k) warm_.defect_rows.push_back(nlp_.defectRow(k));
+    warm_.defect_rows = nlp_.defectRows();
     nlp_.at(x);
     stats_.cost = nlp_.cost();
     stats_.violation = nlp_.evaluation().violation();
@@ -165,7 +164,6 @@ class OcpTnlp : public Ipopt::TNLP {
 
  private:
   TangentNlp nlp_;
-  const OcpProblem& ocp_;
   SolverStatistics& stats_;
   WarmStart& warm_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();

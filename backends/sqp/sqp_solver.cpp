@@ -851,14 +851,9 @@ void SqpSolver::shiftWarmStart(int nodes) {
 bool SqpSolver::dynamicsMultipliers(std::vector<VecX>& nu) const {
   const Impl& m = *impl_;
   if (!m.ocp) return false;
-  nu.resize(m.N);
-  for (int k = 0; k < m.N; ++k) {
-    const bool have = m.warm && static_cast<int>(m.nodes.size()) > k && m.nu.size() > 0;
-    if (have)
-      nu[k] = m.nu.segment(m.nodes[k].offset + m.nodes[k].m - m.nx, m.nx);
-    else
-      nu[k] = VecX::Zero(m.ocp->nx());
-  }
+  nu.assign(m.N, VecX::Zero(m.ocp->nx()));
+  if (!m.warm || m.nu.size() == 0) return true;  // no step yet
+  for (int k = 0; k < m.N; ++k) nu[k] = m.nu.segment(m.nodes[k].offset + m.nodes[k].m - m.nx, m.nx);
   return true;
 }
 

@@ -51,16 +51,11 @@ DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& s
     });
     d.solvers.push_back(std::move(solver));
   }
-  if (split.consensus.exchange_sensitivities && subsystems.size() > 1) {
-    std::vector<VecX> probe;
-    for (std::size_t i = 0; i < subsystems.size(); ++i)
-      if (!subsystems[i].solver->dynamicsMultipliers(probe))
-        throw ConfigError(split.file + ": consensus.exchange_sensitivities: subsystem '" +
-                          subsystems[i].name + "' uses backend " + split.subsystems[i].backend +
-                          ", which does not provide the dynamics multipliers the exchange needs "
-                          "(use sqp there, or set it false)");
+  try {
+    d.engine = std::make_unique<ConsensusEngine>(std::move(subsystems), split.consensus);
+  } catch (const std::invalid_argument& e) {  // what the split asks that the engine cannot do
+    throw ConfigError(split.file + ": " + e.what());
   }
-  d.engine = std::make_unique<ConsensusEngine>(std::move(subsystems), split.consensus);
   return d;
 }
 

@@ -138,10 +138,10 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
   if (settings_.exchange_sensitivities && n > 1) {
     for (auto& s : subsystems_) {
       if (!s.solver->dynamicsMultipliers(multipliers_scratch_))
-        throw std::invalid_argument("ConsensusEngine: subsystem '" + s.name + "': backend " +
-                                    s.solver->name() +
-                                    " does not provide the dynamics multipliers that "
-                                    "exchange_sensitivities needs (set it false, or use sqp)");
+        throw std::invalid_argument("consensus.exchange_sensitivities: subsystem '" + s.name +
+                                    "' uses backend " + s.solver->name() +
+                                    ", which does not provide the dynamics multipliers the exchange "
+                                    "needs (use sqp or ipopt there, or set it false)");
       s.problem->setParameterJacobians(true);
     }
   }
@@ -185,16 +185,20 @@ void ConsensusEngine::setSensitivities(const std::vector<std::vector<VecX>>& gra
   if (gradients.size() != subsystems_.size())
     throw std::invalid_argument("ConsensusEngine::setSensitivities: expected one set per subsystem");
   for (std::size_t i = 0; i < subsystems_.size(); ++i) {
-    ConsensusTerms& ct = subsystems_[i].problem->consensusTerms();
     const OcpProblem& p = *subsystems_[i].problem;
     if (!gradients[i].empty() &&
         (static_cast<int>(gradients[i].size()) != p.horizon() + 1 || gradients[i].front().size() != p.nx()))
       throw std::invalid_argument("ConsensusEngine::setSensitivities: subsystem '" + subsystems_[i].name +
                                   "': expected N + 1 gradients over its state");
-    ct.sensitivity_gradient = gradients[i];
-    ct.sensitivity_q = local_[i].q;  // the anchor of the linear terms: the current iterate
-    ct.sensitivity_v = local_[i].v;
+    setPrices(i, gradients[i]);
   }
+}
+
+void ConsensusEngine::setPrices(std::size_t i, std::vector<VecX> gradient) {
+  ConsensusTerms& ct = subsystems_[i].problem->consensusTerms();
+  ct.sensitivity_gradient = std::move(gradient);
+  ct.sensitivity_q = local_[i].q;  // the anchor of the linear terms: the current iterate
+  ct.sensitivity_v = local_[i].v;
 }
 
 void ConsensusEngine::setInitialState(const VecX& q0, const VecX& v0) {
@@ -388,9 +392,8 @@ void ConsensusEngine::exchangeSensitivities() {
   for (int j = 0; j < n; ++j) {
     const OcpProblem& pj = *subsystems_[j].problem;
     const auto& jac = pj.defectParameterJacobians();
-    if (static_cast<int>(jac.size()) != N ||
-        !subsystems_[j].solver->dynamicsMultipliers(multipliers_scratch_))
-      continue;  // not linearised yet
+    if (static_cast<int>(jac.size()) != N) continue;                   // not linearised yet
+    subsystems_[j].solver->dynamicsMultipliers(multipliers_scratch_);  // provided: checked at construction
     const auto& params = pj.parameterDofs();
     const int np = static_cast<int>(params.size());
     for (int k = 0; k < N; ++k) {
@@ -413,17 +416,14 @@ void ConsensusEngine::exchangeSensitivities() {
     }
   }
   for (int i = 0; i < n; ++i) {
-    ConsensusTerms& ct = subsystems_[i].problem->consensusTerms();
     // Relaxed: the Jacobi iteration on first-order prices overshoots where the coupling is
     // strong (the arm's reaction on the base: undamped, the three-way split does not
     // converge). The fixed point is the same.
     const double theta = settings_.sensitivity_relaxation;
-    if (ct.sensitivity_gradient.size() == g[i].size())
-      for (std::size_t k = 0; k < g[i].size(); ++k)
-        g[i][k] = theta * g[i][k] + (1.0 - theta) * ct.sensitivity_gradient[k];
-    ct.sensitivity_gradient = std::move(g[i]);
-    ct.sensitivity_q = local_[i].q;
-    ct.sensitivity_v = local_[i].v;
+    const std::vector<VecX>& old = subsystems_[i].problem->consensusTerms().sensitivity_gradient;
+    if (old.size() == g[i].size())
+      for (std::size_t k = 0; k < g[i].size(); ++k) g[i][k] = theta * g[i][k] + (1.0 - theta) * old[k];
+    setPrices(i, std::move(g[i]));
   }
 }
 

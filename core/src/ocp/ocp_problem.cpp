@@ -203,26 +203,49 @@ void OcpProblem::addFramePositionCost(int frame, const Vec3& target, const Vec3&
   addResidual(e, framePlacement(model_, d, frame).p - target, Jq_, W, 0);
 }
 
+template <class Scalar, class Rotation>
+void OcpProblem::forEachStateOffset(int k, const OcpTrajectory& w, const VecX& q_anchor, const VecX& v_anchor,
+                                    Scalar&& scalar, Rotation&& rotation) {
+  const int n = ndof_;
+  model_.difference(q_anchor, w.q[k], dq_prox_);
+  for (int i = 0; i < n; ++i) {
+    const int d = dofs_[i];
+    scalar(n + i, w.v[k][d] - v_anchor[d]);
+    if (nbase_ > 0 && i >= 3 && i < 6) continue;  // rotation below
+    scalar(i, dq_prox_[d]);
+  }
+  if (nbase_ > 0) rotation(Vec3(dq_prox_.segment<3>(3)));
+}
+
+template <class F>
+void OcpProblem::forEachTargetTerm(int k, const OcpTrajectory& w, bool twist, bool forces, F&& f) const {
+  const ConsensusTerms& ct = consensus_;
+  if (!ct.active) return;
+  const int n = ndof_;
+  if (twist && nbase_ == 6 && k > 0) {  // node 0 is the measurement
+    const Vec6& target = ct.base_twist_target.at(k);
+    for (int i = 0; i < 6; ++i) f(n + i, w.v[k][i] - target[i], ct.rho[i]);
+  }
+  if (forces && k < horizon() && ct.rho_force > 0.0 && !ct.force_target.empty()) {
+    const int zl = 2 * n + static_cast<int>(own_joints_.size());
+    for (std::size_t cc = 0; cc < force_contacts_.size(); ++cc) {
+      const int c = force_contacts_[cc];
+      for (int a = 0; a < 3; ++a)
+        f(zl + 3 * static_cast<int>(cc) + a, w.lambda[k][3 * c + a] - ct.force_target.at(k)[3 * c + a],
+          ct.rho_force);
+    }
+  }
+}
+
 void OcpProblem::addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {
   const ConsensusTerms& ct = consensus_;
   if (!ct.active || k == 0) return;
-  const int n = ndof_;
-  if (nbase_ == 6) {
-    const Vec6& target = ct.base_twist_target.at(k);
-    for (int i = 0; i < 6; ++i) addScalarResidual(e, w.v[k][i] - target[i], ct.rho[i], n + i);
-  }
+  forEachTargetTerm(k, w, true, false, [&](int z, double r, double W) { addScalarResidual(e, r, W, z); });
   if (ct.sigma > 0.0 && !ct.proximal_q.empty()) {
-    model_.difference(ct.proximal_q.at(k), w.q[k], dq_prox_);
-    for (int i = 0; i < n; ++i) {
-      const int d = dofs_[i];
-      addScalarResidual(e, w.v[k][d] - ct.proximal_v.at(k)[d], ct.sigma, n + i);
-      if (nbase_ > 0 && i >= 3 && i < 6) continue;  // rotation below
-      addScalarResidual(e, dq_prox_[d], ct.sigma, i);
-    }
-    if (nbase_ > 0) {
-      const Vec3 r = dq_prox_.segment<3>(3);
-      addResidual(e, r, rightJacobianInverseSO3(r), Vec3::Constant(ct.sigma), 3);
-    }
+    forEachStateOffset(
+        k, w, ct.proximal_q.at(k), ct.proximal_v.at(k),
+        [&](int z, double offset) { addScalarResidual(e, offset, ct.sigma, z); },
+        [&](const Vec3& r) { addResidual(e, r, rightJacobianInverseSO3(r), Vec3::Constant(ct.sigma), 3); });
   }
 }
 
@@ -230,58 +253,38 @@ void OcpProblem::addSensitivityCost(int k, const OcpTrajectory& w, NodeEvaluatio
   const ConsensusTerms& ct = consensus_;
   if (!ct.active || k == 0 || ct.sensitivity_gradient.empty()) return;
   const VecX& g = ct.sensitivity_gradient.at(k);
-  const int n = ndof_;
-  model_.difference(ct.sensitivity_q.at(k), w.q[k], dq_prox_);
-  for (int i = 0; i < n; ++i) {
-    const int d = dofs_[i];
-    e.cost += g[n + i] * (w.v[k][d] - ct.sensitivity_v.at(k)[d]) + g[i] * dq_prox_[d];
-    e.gradient[n + i] += g[n + i];
-    if (nbase_ > 0 && i >= 3 && i < 6) continue;  // rotation below
-    e.gradient[i] += g[i];
-  }
-  if (nbase_ > 0) {  // d(r)/d(dq) of the rotation offset, as for the proximal term
-    const Vec3 r = dq_prox_.segment<3>(3);
-    e.gradient.segment<3>(3) += rightJacobianInverseSO3(r).transpose() * g.segment<3>(3);
-  }
+  forEachStateOffset(
+      k, w, ct.sensitivity_q.at(k), ct.sensitivity_v.at(k),
+      [&](int z, double offset) {
+        e.cost += g[z] * offset;
+        e.gradient[z] += g[z];
+      },
+      [&](const Vec3& r) {
+        e.cost += g.segment<3>(3).dot(r);
+        e.gradient.segment<3>(3) += rightJacobianInverseSO3(r).transpose() * g.segment<3>(3);
+      });
 }
 
 const std::vector<int>& OcpProblem::parameterDofs() const { return step_->parameterDofs(); }
 
 void OcpProblem::consensusTargetGradient(int k, const OcpTrajectory& w, VecX& g) const {
-  // The gradients that addConsensusCosts and addForceCosts give those terms.
-  const ConsensusTerms& ct = consensus_;
   g.setZero(nz(k));
-  if (!ct.active) return;
-  const int n = ndof_;
-  if (nbase_ == 6 && k > 0) {
-    const Vec6& target = ct.base_twist_target.at(k);
-    for (int i = 0; i < 6; ++i) g[n + i] = ct.rho[i] * (w.v[k][i] - target[i]);
-  }
-  if (k < horizon() && ct.rho_force > 0.0 && !ct.force_target.empty()) {
-    const int zl = 2 * n + static_cast<int>(own_joints_.size());
-    for (std::size_t cc = 0; cc < force_contacts_.size(); ++cc) {
-      const int c = force_contacts_[cc];
-      for (int a = 0; a < 3; ++a)
-        g[zl + 3 * static_cast<int>(cc) + a] =
-            ct.rho_force * (w.lambda[k][3 * c + a] - ct.force_target.at(k)[3 * c + a]);
-    }
-  }
+  forEachTargetTerm(k, w, true, true, [&](int z, double r, double W) { g[z] = W * r; });
 }
 
 void OcpProblem::addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+  // The regularisation, then the consensus terms: each entry's sum in this order (with
+  // fused multiply-adds the order shows in the last bit).
   const ConsensusTerms& ct = consensus_;
   const int zl = 2 * ndof_ + static_cast<int>(own_joints_.size());
-  const bool consensus = ct.active && ct.rho_force > 0.0 && !ct.force_target.empty();
   for (std::size_t cc = 0; cc < force_contacts_.size(); ++cc) {
     const int c = force_contacts_[cc];
     const double share = ct.force_share.empty() ? 1.0 : ct.force_share[c];
-    for (int a = 0; a < 3; ++a) {
-      const int zi = zl + 3 * static_cast<int>(cc) + a;
-      const double lam = w.lambda[k][3 * c + a];
-      addScalarResidual(e, lam, share * weights_.contact_force, zi);
-      if (consensus) addScalarResidual(e, lam - ct.force_target.at(k)[3 * c + a], ct.rho_force, zi);
-    }
+    for (int a = 0; a < 3; ++a)
+      addScalarResidual(e, w.lambda[k][3 * c + a], share * weights_.contact_force,
+                        zl + 3 * static_cast<int>(cc) + a);
   }
+  forEachTargetTerm(k, w, false, true, [&](int z, double r, double W) { addScalarResidual(e, r, W, z); });
 }
 
 void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) {

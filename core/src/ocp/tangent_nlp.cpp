@@ -102,10 +102,14 @@ void TangentNlp::forEachHessianBlock(const std::function<void(int, const MatX&)>
   }
 }
 
-int TangentNlp::defectRow(int k) const {
-  int row = ocp_.nx();  // the initial-state defect
-  for (int j = 0; j < k; ++j) row += rows_[j] + ocp_.nx();
-  return row + rows_[k];
+std::vector<int> TangentNlp::defectRows() const {
+  std::vector<int> first(ocp_.horizon());
+  int row = ocp_.nx();  // after the initial-state defect, node by node: path rows, defects
+  for (int k = 0; k < ocp_.horizon(); ++k) {
+    first[k] = row + rows_[k];
+    row = first[k] + ocp_.nx();
+  }
+  return first;
 }
 
 }  // namespace dwmpc

@@ -33,7 +33,8 @@ class EulerStep {
   bool compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau, const VecX& lambda,
                const VecX& a_other, double dt, bool with_derivatives);
   /// After compute(..., with_derivatives = true) on the same data: Fp() at that point.
-  /// Costs one tree sweep per parameter coordinate, as many as the whole body's columns.
+  /// Costs one tree sweep per parameter coordinate that can move the own rows (one on a
+  /// path to the root with an own body; the rest are structural zeros).
   void computeParameterDerivatives(RobotData& data, const VecX& lambda, double dt);
 
   int ndof() const { return static_cast<int>(dofs_.size()); }

@@ -124,6 +124,8 @@ class ConsensusEngine {
   /// Exchanged sensitivities: each subsystem's linear cost term from the others' dynamics
   /// multipliers and parameter Jacobians at their last linearisation.
   void exchangeSensitivities();
+  /// Subsystem i's prices, anchored at its current iterate.
+  void setPrices(std::size_t i, std::vector<VecX> gradient);
   void accelerationsFromVelocities();
 
   std::vector<ConsensusSubsystem> subsystems_;

@@ -31,11 +31,11 @@ struct ConsensusSettings {
   // Each subsystem's cost also prices what its motion does to the others' dynamics, with
   // their dynamics multipliers (ConsensusTerms): without it the consensus fixed point is
   // off the centralised optimum by the coupling through parameters. Every local
-  // evaluation then sweeps the tree once more per other coordinate (the centralised
-  // problem's derivative cost), and every backend must provide its multipliers.
+  // evaluation then sweeps the tree once more per other coordinate that can move its rows,
+  // and every backend must provide its multipliers.
   bool exchange_sensitivities = false;
   // Each exchange moves the prices this fraction of the way to the new ones. 1 works for
-  // front/back; the three-way split with the arm needs 0.1 (0.2 does not converge).
+  // front/back; the three-way split with the arm ships 0.15 (0.2 does not converge).
   double sensitivity_relaxation = 0.1;
   bool local_solve = false;  // false: one Newton step per iteration (the paper); true: solve
   bool parallel = true;      // local solves on worker threads

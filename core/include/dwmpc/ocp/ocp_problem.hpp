@@ -108,7 +108,6 @@ class OcpProblem {
   /// parameters (the other subsystems' coordinates, parameterDofs()): the consensus engine
   /// prices the others' motion with them. Costs a tree sweep per parameter coordinate.
   void setParameterJacobians(bool on) { parameter_jacobians_ = on; }
-  bool parameterJacobians() const { return parameter_jacobians_; }
   /// The coordinates that are parameters here, ascending in the full velocity vector.
   const std::vector<int>& parameterDofs() const;
   /// d defect_k / d(dq_P, v_P, a_P) at the last evaluate(), nx x 3 |P| (k < N; empty
@@ -129,6 +128,19 @@ class OcpProblem {
   void addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addSensitivityCost(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  /// The consensus terms whose targets the engine rewrites every iteration, as
+  /// f(z, residual, weight) with z the index in z_k: the base twist from node 1 on
+  /// (twist), the shared forces at k < N (forces). addConsensusCosts and addForceCosts add
+  /// them, consensusTargetGradient gives their gradient.
+  template <class F>
+  void forEachTargetTerm(int k, const OcpTrajectory& w, bool twist, bool forces, F&& f) const;
+  /// The own state's tangent offset at node k from an anchor state (q_anchor, v_anchor):
+  /// scalar(z, offset) for each velocity entry and each position entry but the base
+  /// rotation's (z: its index in z_k), then rotation(r) with the base rotation's offset
+  /// (d r / d dq_rotation = J_r^-1(r)) when the base is own. Uses dq_prox_.
+  template <class Scalar, class Rotation>
+  void forEachStateOffset(int k, const OcpTrajectory& w, const VecX& q_anchor, const VecX& v_anchor,
+                          Scalar&& scalar, Rotation&& rotation);
   /// cost += 1/2 ||p_frame - target||^2_W at the node being evaluated (its kinematics computed).
   void addFramePositionCost(int frame, const Vec3& target, const Vec3& W, NodeEvaluation& e);
   /// cost += 1/2 r^T diag(W) r with dr/dz = J on the columns [offset, offset + J.cols()).

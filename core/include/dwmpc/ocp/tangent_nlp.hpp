@@ -32,8 +32,8 @@ class TangentNlp {
   /// The same for the diagonal blocks of the Gauss-Newton Hessian of the cost.
   void forEachHessianBlock(const std::function<void(int, const MatX&)>& f, bool values = true) const;
 
-  /// The first row of node k's dynamics defects in g (k < N).
-  int defectRow(int k) const;
+  /// Per node k < N, the first row of its dynamics defects in g.
+  std::vector<int> defectRows() const;
 
   const OcpTrajectory& trajectory() const { return current_; }
   const OcpEvaluation& evaluation() const { return eval_; }
