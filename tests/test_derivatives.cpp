@@ -26,6 +26,19 @@ struct Robot {
 
 class Derivatives : public ::testing::TestWithParam<std::string> {};
 
+/// The own next state of the step just computed, as a tangent offset from (q1, v1).
+VecX ownNextOffset(const RobotModel& model, const EulerStep& step, const VecX& q1, const VecX& v1) {
+  const auto& dofs = step.dofs();
+  const int n = step.ndof();
+  const VecX dq1 = model.difference(q1, step.qNext());
+  VecX out(2 * n);
+  for (int i = 0; i < n; ++i) {
+    out[i] = dq1[dofs[i]];
+    out[n + i] = step.vNext()[dofs[i]] - v1[dofs[i]];
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST_P(Derivatives, RneaMatchesFiniteDifferences) {
@@ -151,13 +164,7 @@ TEST(SubsystemStep, DerivativesMatchFiniteDifferencesOverOwnVariables) {
     }
     for (int c = 0; c < 6; ++c) ll[c] += du[6 + c];
     step.compute(r.data, r.model.integrate(q, dq), vv, tt, ll, a_other, 0.01, false);
-    const VecX dq1 = r.model.difference(q1, step.qNext());
-    VecX out(2 * n);
-    for (int i = 0; i < n; ++i) {
-      out[i] = dq1[dofs[i]];
-      out[n + i] = step.vNext()[dofs[i]] - v1[dofs[i]];
-    }
-    return out;
+    return ownNextOffset(r.model, step, q1, v1);
   };
   const MatX fd_x = test::centralDifferences([&](const VecX& dx) { return own_next(dx, VecX::Zero(12)); },
                                              VecX::Zero(2 * n));
@@ -187,7 +194,6 @@ TEST(SubsystemStep, ParameterDerivativesMatchFiniteDifferences) {
     ASSERT_TRUE(step.compute(r.data, q, v, tau, lambda, a_other, 0.01, true));
     step.computeParameterDerivatives(r.data, lambda, 0.01);
     const MatX Fp = step.Fp();
-    const auto& dofs = step.dofs();
     const auto& params = step.parameterDofs();
     const int n = step.ndof(), np = static_cast<int>(params.size());
     ASSERT_EQ(n + np, r.model.nv);
@@ -201,13 +207,7 @@ TEST(SubsystemStep, ParameterDerivativesMatchFiniteDifferences) {
         aa[params[i]] += dp[2 * np + i];
       }
       step.compute(r.data, r.model.integrate(q, dq), vv, tau, lambda, aa, 0.01, false);
-      const VecX dq1 = r.model.difference(q1, step.qNext());
-      VecX out(2 * n);
-      for (int i = 0; i < n; ++i) {
-        out[i] = dq1[dofs[i]];
-        out[n + i] = step.vNext()[dofs[i]] - v1[dofs[i]];
-      }
-      return out;
+      return ownNextOffset(r.model, step, q1, v1);
     };
     // h = 1e-5: the arm's light links make M_DD^-1 large, and round-off grows as 1/h
     // (at 1e-6 it is 1e-5 of the entries; truncation is 1e-9 at 1e-4).

@@ -45,9 +45,19 @@ struct Scenario {
       }
     }
   }
+  /// The hind pair on three nodes, the subsystem of the consensus-term tests.
+  OcpProblem hindPair() const {
+    return OcpProblem(model, feet, model.jointsWithPrefix({"RL_", "RR_"}), {2, 3}, {0.01, 0.02, 0.02});
+  }
   RobotModel model;
   std::vector<int> feet;
 };
+
+OcpEvaluation evaluated(OcpProblem& ocp, const OcpTrajectory& w) {
+  OcpEvaluation e;
+  ocp.evaluate(w, e);
+  return e;
+}
 
 /// Finite differences of a node quantity over z_k via the problem's own retraction.
 MatX nodeFiniteDifferences(OcpProblem& ocp, const OcpTrajectory& w, int node, int at,
@@ -134,12 +144,11 @@ TEST(OcpProblem, SubsystemDerivativesMatchFiniteDifferences) {
 
 TEST(OcpProblem, ConsensusTermsMatchFiniteDifferences) {
   Scenario s;
-  OcpProblem hind(s.model, s.feet, s.model.jointsWithPrefix({"RL_", "RR_"}), {2, 3}, {0.01, 0.02, 0.02});
+  OcpProblem hind = s.hindPair();
   std::mt19937 rng(43);
   OcpTrajectory w;
   s.prepare(hind, w, rng);
-  OcpEvaluation plain;
-  hind.evaluate(w, plain);
+  const OcpEvaluation plain = evaluated(hind, w);
   ConsensusTerms& ct = hind.consensusTerms();
   ct.active = true;
   ct.rho << 300, 200, 100, 30, 20, 10;
@@ -279,7 +288,7 @@ TEST(OcpProblem, SubsystemWithTheBaseAsParameterMatchesFiniteDifferences) {
 // the trajectory holds them: a leg pair with the base, and the arm on a prescribed base.
 TEST(OcpProblem, ParameterJacobiansMatchFiniteDifferences) {
   Scenario s;
-  OcpProblem hind(s.model, s.feet, s.model.jointsWithPrefix({"RL_", "RR_"}), {2, 3}, {0.01, 0.02, 0.02});
+  OcpProblem hind = s.hindPair();
   OcpProblem arm(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, {0.01, 0.02}, {}, {}, false);
   for (OcpProblem* p : {&hind, &arm}) {
     SCOPED_TRACE(p->ownsBase() ? "hind" : "arm");
@@ -316,12 +325,11 @@ TEST(OcpProblem, ParameterJacobiansMatchFiniteDifferences) {
 // rotation's included, against finite differences.
 TEST(OcpProblem, SensitivityTermsMatchFiniteDifferences) {
   Scenario s;
-  OcpProblem hind(s.model, s.feet, s.model.jointsWithPrefix({"RL_", "RR_"}), {2, 3}, {0.01, 0.02, 0.02});
+  OcpProblem hind = s.hindPair();
   std::mt19937 rng(46);
   OcpTrajectory w;
   s.prepare(hind, w, rng);
-  OcpEvaluation plain;
-  hind.evaluate(w, plain);
+  const OcpEvaluation plain = evaluated(hind, w);
   ConsensusTerms& ct = hind.consensusTerms();
   ct.active = true;
   ct.rho.setZero();
