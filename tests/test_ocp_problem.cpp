@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <dwmpc/algorithms/euler_step.hpp>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/end_effector_path.hpp>
 #include <dwmpc/ocp/flat_nlp.hpp>
@@ -317,6 +318,71 @@ TEST(OcpProblem, ParameterJacobiansMatchFiniteDifferences) {
       };
       const MatX fd = test::centralDifferences(defect, VecX::Zero(3 * np), 1e-5);
       EXPECT_LT(test::relativeError(p->defectParameterJacobians()[k], fd), 1e-6) << "node " << k;
+    }
+  }
+}
+
+// The factored prices (what the consensus engine uses): a subsystem's defect adjoint times
+// the parameters' owners' coupling blocks gives its parameter Jacobians' prices exactly
+// when every subsystem is evaluated at one whole-body point: a leg pair priced by the other
+// pair and the arm, and the arm on a prescribed base priced by the base's owner too.
+TEST(OcpProblem, CouplingFactorsGiveTheParameterJacobiansPrices) {
+  Scenario s;
+  const std::vector<double> dt{0.01, 0.02};
+  OcpProblem front(s.model, s.feet, s.model.jointsWithPrefix({"FL_", "FR_"}), {0, 1}, dt);
+  OcpProblem hind(s.model, s.feet, s.model.jointsWithPrefix({"RL_", "RR_"}), {2, 3}, dt);
+  OcpProblem arm(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, dt);
+  OcpProblem carried(s.model, s.feet, s.model.jointsWithPrefix({"arm_"}), {}, dt, {}, {}, false);
+  struct Case {
+    OcpProblem* priced;
+    std::vector<OcpProblem*> owners;  // of every parameter, in this order of preference
+  };
+  for (const Case& c : {Case{&hind, {&front, &arm}}, Case{&carried, {&front, &hind}}}) {
+    SCOPED_TRACE(c.priced->ownsBase() ? "hind" : "arm on a prescribed base");
+    OcpTrajectory w;
+    for (OcpProblem* p : c.owners) {
+      std::mt19937 rng(47);
+      s.prepare(*p, w, rng);
+    }
+    std::mt19937 rng(47);
+    s.prepare(*c.priced, w, rng);
+    // One whole-body point: the parameters' accelerations are the whole body's.
+    EulerStep whole(s.model, s.feet);
+    RobotData data(s.model);
+    for (int k = 0; k < c.priced->horizon(); ++k) {
+      ASSERT_TRUE(whole.compute(data, w.q[k], w.v[k], w.tau[k], w.lambda[k], VecX(), dt[k], false));
+      w.a[k] = whole.acceleration();
+    }
+    const std::vector<int> rows = c.priced->pricedRows();
+    ASSERT_FALSE(rows.empty());
+    c.priced->setParameterJacobians(true);
+    c.priced->setCouplingRows({});
+    evaluated(*c.priced, w);
+    for (OcpProblem* p : c.owners) {
+      p->setCouplingRows(rows);
+      evaluated(*p, w);
+    }
+    const auto& params = c.priced->parameterDofs();
+    const int np = static_cast<int>(params.size());
+    for (int k = 0; k < c.priced->horizon(); ++k) {
+      const VecX nu = test::randomVector(rng, c.priced->nx());
+      const VecX exact = c.priced->defectParameterJacobians()[k].transpose() * nu;
+      const VecX u = c.priced->defectAdjoints()[k] * nu;
+      VecX factored = VecX::Zero(3 * np);
+      for (int i = 0; i < np; ++i) {
+        OcpProblem* owner = nullptr;
+        for (OcpProblem* p : c.owners)
+          if (!owner && std::find(p->dofs().begin(), p->dofs().end(), params[i]) != p->dofs().end())
+            owner = p;
+        ASSERT_NE(owner, nullptr);
+        const int slot = static_cast<int>(std::find(owner->dofs().begin(), owner->dofs().end(), params[i]) -
+                                          owner->dofs().begin());
+        const MatX& b = owner->couplingBlocks()[k];
+        for (int part = 0; part < 3; ++part)
+          factored[part * np + i] = b.col(part * owner->ndof() + slot).dot(u);
+      }
+      EXPECT_LT(test::relativeError(factored, exact), 1e-10) << "node " << k;
+      EXPECT_GT(exact.cwiseAbs().maxCoeff(), 1e-3);  // something to compare
     }
   }
 }

@@ -49,6 +49,11 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, s
     for (int d : dofs_) moves = moves || related(body(p), body(d));
     param_moves_own_.push_back(moves);
   }
+  for (std::size_t i = 0; i < dofs_.size(); ++i) {
+    bool moved = false;
+    for (int p : params_) moved = moved || related(body(p), body(dofs_[i]));
+    if (moved) priced_rows_.push_back(static_cast<int>(i));
+  }
   const int n = ndof();
   q_next_ = VecX::Zero(model.nq);
   v_next_ = VecX::Zero(model.nv);
@@ -154,7 +159,38 @@ bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
     Fx_.block<3, 3>(3, 3) += expSO3(w).transpose() - Mat3::Identity();
   }
   for (int i = 0; i < n; ++i) Fx_(i, i) += 1.0;
+
+  if (coupling_on_) {
+    for (std::size_t r = 0; r < coupling_rows_.size(); ++r) {
+      const int row = coupling_rows_[r];
+      for (int c = 0; c < n; ++c) {
+        coupling_(r, c) = data.dtau_dq(row, dofs_[c]);
+        coupling_(r, n + c) = data.dtau_dv(row, dofs_[c]);
+        coupling_(r, 2 * n + c) = data.M(row, dofs_[c]);
+      }
+    }
+    // Fp's rows: v+ = dt M_DD^-1 (.), q+ = dt Jr (v+ rows); M_DD^-1 is symmetric.
+    for (std::size_t r = 0; r < priced_rows_.size(); ++r) {
+      const int i = priced_rows_[r];
+      adjoint_.row(r).tail(n) = dt * Minv_.row(i);
+      adjoint_.row(r).head(n) = dt * adjoint_.row(r).tail(n);
+    }
+    if (nbv > 0) {
+      const Mat3 Jr = rightJacobianSO3(dt * v_next_.segment<3>(3));
+      const MatX cols = adjoint_.middleCols(3, 3) * Jr.transpose();
+      adjoint_.middleCols(3, 3) = cols;
+    }
+  }
   return true;
+}
+
+void EulerStep::setCouplingRows(std::vector<int> rows) {
+  for (int r : rows)
+    if (r < 0 || r >= model_.nv) throw ModelError(model_.source + ": coupling row out of range");
+  coupling_on_ = true;
+  coupling_rows_ = std::move(rows);
+  coupling_.setZero(static_cast<int>(coupling_rows_.size()), 3 * ndof());
+  adjoint_.setZero(static_cast<int>(priced_rows_.size()), 2 * ndof());
 }
 
 void EulerStep::computeParameterDerivatives(RobotData& data, const VecX& lambda, double dt) {

@@ -142,7 +142,19 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
                                     "' uses backend " + s.solver->name() +
                                     ", which does not provide the dynamics multipliers the exchange "
                                     "needs (use sqp or ipopt there, or set it false)");
-      s.problem->setParameterJacobians(true);
+    }
+    // Each subsystem keeps how its motion moves the rows the others' parameters move there.
+    coupling_slot_.assign(n, std::vector<int>(model.nv, -1));
+    for (int i = 0; i < n; ++i) {
+      std::vector<int> rows;
+      for (int j = 0; j < n; ++j)
+        if (j != i)
+          for (int r : subsystems_[j].problem->pricedRows())
+            if (coupling_slot_[i][r] < 0) {
+              coupling_slot_[i][r] = static_cast<int>(rows.size());
+              rows.push_back(r);
+            }
+      subsystems_[i].problem->setCouplingRows(rows);
     }
   }
 }
@@ -380,9 +392,13 @@ double ConsensusEngine::updateDuals() {
 void ConsensusEngine::exchangeSensitivities() {
   // Subsystem j's dynamics take the others' coordinates P_j as parameters: in the
   // centralised Lagrangian their owners' stationarity has the term
-  // (d defect_j / d x_P)^T nu_j. Each parameter's owner gets it on its own state (a
-  // parameter acceleration a_k = (v_k+1 - v_k) / dt_k spreads over two nodes; the base,
-  // which several subsystems own, is shared evenly among them).
+  // (d defect_j / d x_P)^T nu_j. It factors (OcpProblem::setCouplingRows) into j's
+  // adjoint u = A_j nu_j on the rows S_j that parameters move, and the owner's own
+  // derivative columns on those rows: s_p = [dID_S/dq_p, dID_S/dv_p, M_Sp]^T u. The owner
+  // has them from its own evaluation, so nobody sweeps the tree per parameter. Each
+  // parameter's owner gets the price on its own state (a parameter acceleration
+  // a_k = (v_k+1 - v_k) / dt_k spreads over two nodes; the base, which several subsystems
+  // own, is shared evenly among them).
   const int n = static_cast<int>(subsystems_.size());
   const OcpProblem& p0 = *subsystems_.front().problem;
   const int N = p0.horizon();
@@ -391,21 +407,28 @@ void ConsensusEngine::exchangeSensitivities() {
   for (int i = 0; i < n; ++i) g[i].assign(N + 1, VecX::Zero(subsystems_[i].problem->nx()));
   for (int j = 0; j < n; ++j) {
     const OcpProblem& pj = *subsystems_[j].problem;
-    const auto& jac = pj.defectParameterJacobians();
-    if (static_cast<int>(jac.size()) != N) continue;                   // not linearised yet
+    const auto& adjoint = pj.defectAdjoints();
+    if (static_cast<int>(adjoint.size()) != N || adjoint[0].size() == 0) continue;  // not linearised yet
     subsystems_[j].solver->dynamicsMultipliers(multipliers_scratch_);  // provided: checked at construction
-    const auto& params = pj.parameterDofs();
-    const int np = static_cast<int>(params.size());
+    const std::vector<int> rows = pj.pricedRows();
     for (int k = 0; k < N; ++k) {
-      const VecX s = jac[k].transpose() * multipliers_scratch_[k];
+      const VecX u = adjoint[k] * multipliers_scratch_[k];
       const double dt = p0.dt()[k];
-      for (int c = 0; c < np; ++c) {
-        const int d = params[c];
+      for (int d : pj.parameterDofs()) {
         auto give = [&](int i, double share) {
+          const MatX& b = subsystems_[i].problem->couplingBlocks()[k];
+          if (b.size() == 0) return;  // the owner has not been linearised
           const int slot = dof_slot_[i][d], ni = subsystems_[i].problem->ndof();
-          g[i][k][slot] += share * s[c];
-          g[i][k][ni + slot] += share * (s[np + c] - s[2 * np + c] / dt);
-          g[i][k + 1][ni + slot] += share * s[2 * np + c] / dt;
+          double sq = 0.0, sv = 0.0, sa = 0.0;
+          for (std::size_t r = 0; r < rows.size(); ++r) {
+            const int row = coupling_slot_[i][rows[r]];
+            sq += b(row, slot) * u[r];
+            sv += b(row, ni + slot) * u[r];
+            sa += b(row, 2 * ni + slot) * u[r];
+          }
+          g[i][k][slot] += share * sq;
+          g[i][k][ni + slot] += share * (sv - sa / dt);
+          g[i][k + 1][ni + slot] += share * sa / dt;
         };
         if (d < nbv) {
           for (int i : base_owners_) give(i, 1.0 / base_owners_.size());

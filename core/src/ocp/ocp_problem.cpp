@@ -267,6 +267,19 @@ void OcpProblem::addSensitivityCost(int k, const OcpTrajectory& w, NodeEvaluatio
 
 const std::vector<int>& OcpProblem::parameterDofs() const { return step_->parameterDofs(); }
 
+void OcpProblem::setCouplingRows(std::vector<int> rows) {
+  coupling_factors_ = true;
+  step_->setCouplingRows(std::move(rows));
+  coupling_.assign(horizon(), MatX());
+  adjoint_.assign(horizon(), MatX());
+}
+
+std::vector<int> OcpProblem::pricedRows() const {
+  std::vector<int> rows;
+  for (int i : step_->pricedRows()) rows.push_back(dofs_[i]);
+  return rows;
+}
+
 void OcpProblem::consensusTargetGradient(int k, const OcpTrajectory& w, VecX& g) const {
   g.setZero(nz(k));
   forEachTargetTerm(k, w, true, true, [&](int z, double r, double W) { g[z] = W * r; });
@@ -378,6 +391,14 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
         defect_p_[k].setZero(2 * n, 3 * static_cast<int>(st.parameterDofs().size()));
       }
     }
+    if (coupling_factors_) {
+      coupling_[k] = st.coupling();
+      adjoint_[k] = st.adjoint();
+      if (!e.dynamics_ok) {
+        coupling_[k].setZero();
+        adjoint_[k].setZero();
+      }
+    }
     if (nbase_ > 0) {
       const Vec3 r = e.defect.segment<3>(3);
       e.defect_next.block<3, 3>(3, 3) = rightJacobianInverseSO3(r);
@@ -387,6 +408,10 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
       if (parameter_jacobians_) {
         const MatX prows3 = jl * defect_p_[k].middleRows(3, 3);
         defect_p_[k].middleRows(3, 3) = prows3;
+      }
+      if (coupling_factors_) {  // defect_p = -T Fp, T = jl on the rotation rows
+        const MatX cols3 = adjoint_[k].middleCols(3, 3) * jl.transpose();
+        adjoint_[k].middleCols(3, 3) = cols3;
       }
     }
   } else {

@@ -37,6 +37,20 @@ class EulerStep {
   /// path to the root with an own body; the rest are structural zeros).
   void computeParameterDerivatives(RobotData& data, const VecX& lambda, double dt);
 
+  /// The factors of Fp that cost no extra sweep, for pricing across subsystems. With rows
+  /// R set (full velocity indices; may be empty), compute(..., true) keeps
+  ///   coupling() = [dID_R/dq_D, dID_R/dv_D, M_RD]   (|R| x 3 ndof)
+  /// over the own coordinates D: how the own motion moves the rows R of another
+  /// subsystem's dynamics. And with S = pricedRows(), the own rows that parameters move,
+  ///   adjoint() = rows S of C^T, where Fp = C [-dtau_P]   (|S| x 2 ndof)
+  /// so that Fp^T nu = [dID_S/dq_P, dID_S/dv_P, M_SP]^T adjoint() nu: another
+  /// subsystem's coupling() gives the rest, at its own point (equal at consensus).
+  void setCouplingRows(std::vector<int> rows);
+  /// Positions in dofs() of the own rows some parameter can move (the base for a leg pair).
+  const std::vector<int>& pricedRows() const { return priced_rows_; }
+  const MatX& coupling() const { return coupling_; }
+  const MatX& adjoint() const { return adjoint_; }
+
   int ndof() const { return static_cast<int>(dofs_.size()); }
   int nbase() const { return nbase_; }  // own base coordinates: 6 (floating, own) or 0
   int nu() const { return static_cast<int>(own_joints_.size() + 3 * own_contacts_.size()); }
@@ -63,9 +77,11 @@ class EulerStep {
   const RobotModel& model_;
   std::vector<int> contact_frames_, own_joints_, own_contacts_, dofs_, params_;
   std::vector<bool> param_moves_own_;  // per parameter: can it move the own rows at all
+  std::vector<int> priced_rows_, coupling_rows_;
+  bool coupling_on_ = false;
   int nbase_ = 0;
   VecX q_next_, v_next_, dq_, a_, rhs_, a_dd_;
-  MatX M_dd_, Minv_, L_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_, dtau_p_, Fp_;
+  MatX M_dd_, Minv_, L_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_, dtau_p_, Fp_, coupling_, adjoint_;
   Eigen::LLT<MatX> llt_;
 };
 

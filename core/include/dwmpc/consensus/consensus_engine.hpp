@@ -140,8 +140,9 @@ class ConsensusEngine {
   std::unique_ptr<WorkerPool> pool_;
   std::vector<std::vector<int>> assignment_;  // per worker: the subsystems it solves
   std::vector<Vec6> previous_twist_;
-  std::vector<int> base_owners_;            // consensus base twist of the last iterate
-  std::vector<std::vector<int>> dof_slot_;  // per subsystem, full dof -> own dof index (-1)
+  std::vector<int> base_owners_;                 // consensus base twist of the last iterate
+  std::vector<std::vector<int>> dof_slot_;       // per subsystem, full dof -> own dof index (-1)
+  std::vector<std::vector<int>> coupling_slot_;  // per subsystem, full row -> its coupling block's row
   std::vector<VecX> multipliers_scratch_;
 };
 

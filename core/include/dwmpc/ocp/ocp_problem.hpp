@@ -113,6 +113,19 @@ class OcpProblem {
   /// d defect_k / d(dq_P, v_P, a_P) at the last evaluate(), nx x 3 |P| (k < N; empty
   /// unless setParameterJacobians(true)).
   const std::vector<MatX>& defectParameterJacobians() const { return defect_p_; }
+
+  /// The same prices without a sweep per parameter (EulerStep::setCouplingRows): evaluate()
+  /// keeps per node k < N how the own motion moves the rows `rows` (full velocity indices)
+  /// of the other subsystems' dynamics, and the defect's adjoint on pricedRows(). With nu
+  /// this subsystem's dynamics multipliers at node k,
+  ///   defectParameterJacobians()[k]^T nu = B_P^T (defectAdjoints()[k] nu),
+  /// where B_P, the rows pricedRows() of [dID/dq_P, dID/dv_P, M_.P], are the parameters'
+  /// owners' couplingBlocks() at their own points (the same point at consensus).
+  void setCouplingRows(std::vector<int> rows);
+  /// Full velocity indices of the own rows some parameter moves.
+  std::vector<int> pricedRows() const;
+  const std::vector<MatX>& couplingBlocks() const { return coupling_; }  // |rows| x 3 ndof
+  const std::vector<MatX>& defectAdjoints() const { return adjoint_; }   // |priced| x nx
   /// w <- w (+) alpha dz on the own variables (dz: one vector per node, nz(k) each).
   void retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const;
   /// Recomputes the own state of nodes from + 1 .. N by the dynamics from node `from` on,
@@ -171,6 +184,8 @@ class OcpProblem {
   VecX dq_prox_;
   bool parameter_jacobians_ = false;
   std::vector<MatX> defect_p_;
+  bool coupling_factors_ = false;
+  std::vector<MatX> coupling_, adjoint_;
 };
 
 }  // namespace dwmpc
