@@ -15,7 +15,9 @@
 //   - BM_AdmmSlowest:   the engine's own record of one ADMM iteration on the worker
 //                       threads: the slowest subsystem's CPU time, with one update per
 //                       linearisation or two (inner_iterations: the second re-solves the
-//                       linearisation), as the closed loop reports it.
+//                       linearisation), as the closed loop reports it; and the same
+//                       engine running the subsystems one after another on one thread
+//                       (what running them side by side costs each of them).
 // Each benchmark has a fixture of its own: a step changes its solver's warm start.
 // Run with
 //   build/bench/bench_consensus --benchmark_repetitions=15 --benchmark_report_aggregates_only=true
@@ -126,15 +128,18 @@ void BM_AdmmIteration(benchmark::State& state, const char* problem, const char* 
   state.SetLabel(parallel ? "worker threads, at most one per CPU" : "subsystems one after another");
 }
 
-void BM_AdmmSlowest(benchmark::State& state, const char* problem, const char* split, int inner_iterations) {
-  Fixture& f = fixture("slowest " + std::to_string(inner_iterations) + problem + split, problem, split, true,
-                       inner_iterations);
+void BM_AdmmSlowest(benchmark::State& state, const char* problem, const char* split, int inner_iterations,
+                    bool parallel = true) {
+  Fixture& f =
+      fixture("slowest " + std::to_string(inner_iterations) + problem + split + (parallel ? "" : "seq"),
+              problem, split, parallel, inner_iterations);
   for (auto _ : state) {
     f.dist.engine->setInitialState(f.q0, f.nextMeasuredVelocity());
     state.SetIterationTime(f.dist.engine->iterate().history.front().slowest_seconds);
   }
   state.SetLabel(std::to_string(inner_iterations) + (inner_iterations == 1 ? " update" : " updates") +
-                 " per linearisation, slowest subsystem (CPU)");
+                 " per linearisation, slowest subsystem (CPU)" +
+                 (parallel ? "" : ", subsystems one after another on one thread"));
 }
 
 }  // namespace
@@ -158,6 +163,10 @@ BENCHMARK_CAPTURE(BM_AdmmSlowest, quadruped_1update, "quadruped_trot", "quadrupe
 BENCHMARK_CAPTURE(BM_AdmmSlowest, quadruped_2updates, "quadruped_trot", "quadruped_front_back", 2)
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime();
+BENCHMARK_CAPTURE(BM_AdmmSlowest, quadruped_1update_sequential, "quadruped_trot", "quadruped_front_back", 1,
+                  false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
 BENCHMARK_CAPTURE(BM_CentralRti, arm, "quadruped_arm_trot")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, arm_arm, "quadruped_arm_trot", "quadruped_arm_three", 0)
     ->Unit(benchmark::kMillisecond);
@@ -167,6 +176,9 @@ BENCHMARK_CAPTURE(BM_LocalRtiNoExchange, arm_front, "quadruped_arm_trot", "quadr
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, arm_hind, "quadruped_arm_trot", "quadruped_arm_three", 2)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AdmmSlowest, arm_1update, "quadruped_arm_trot", "quadruped_arm_three", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
 BENCHMARK_CAPTURE(BM_AdmmIteration, arm_threads, "quadruped_arm_trot", "quadruped_arm_three", true)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
