@@ -122,7 +122,8 @@ class ConsensusEngine {
   double updateForceDuals();
   bool hasCopy(std::size_t contact, int subsystem) const;
   /// Exchanged sensitivities: each subsystem's linear cost term from the others' dynamics
-  /// multipliers and parameter Jacobians at their last linearisation.
+  /// multipliers and defect adjoints and the owners' coupling blocks, all at their last
+  /// linearisation.
   void exchangeSensitivities();
   /// Subsystem i's prices, anchored at its current iterate.
   void setPrices(std::size_t i, std::vector<VecX> gradient);

@@ -105,8 +105,9 @@ class OcpProblem {
   /// its gradient by the change of this, as the Hessian stays as it is.
   void consensusTargetGradient(int k, const OcpTrajectory& w, VecX& g) const;
   /// When on, evaluate() also keeps each dynamics defect's Jacobian with respect to the
-  /// parameters (the other subsystems' coordinates, parameterDofs()): the consensus engine
-  /// prices the others' motion with them. Costs a tree sweep per parameter coordinate.
+  /// parameters (the other subsystems' coordinates, parameterDofs()): the exact form of
+  /// the prices the consensus engine computes from setCouplingRows' factors (the tests
+  /// compare the two). Costs a tree sweep per parameter coordinate.
   void setParameterJacobians(bool on) { parameter_jacobians_ = on; }
   /// The coordinates that are parameters here, ascending in the full velocity vector.
   const std::vector<int>& parameterDofs() const;
