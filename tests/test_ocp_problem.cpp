@@ -325,7 +325,8 @@ TEST(OcpProblem, ParameterJacobiansMatchFiniteDifferences) {
 // The factored prices (what the consensus engine uses): a subsystem's defect adjoint times
 // the parameters' owners' coupling blocks gives its parameter Jacobians' prices exactly
 // when every subsystem is evaluated at one whole-body point: a leg pair priced by the other
-// pair and the arm, and the arm on a prescribed base priced by the base's owner too.
+// pair and the arm, and the arm on a prescribed base priced by the base's owner too; the
+// forces of the feet a subsystem does not optimise, against finite differences.
 TEST(OcpProblem, CouplingFactorsGiveTheParameterJacobiansPrices) {
   Scenario s;
   const std::vector<double> dt{0.01, 0.02};
@@ -383,6 +384,35 @@ TEST(OcpProblem, CouplingFactorsGiveTheParameterJacobiansPrices) {
       }
       EXPECT_LT(test::relativeError(factored, exact), 1e-10) << "node " << k;
       EXPECT_GT(exact.cwiseAbs().maxCoeff(), 1e-3);  // something to compare
+      // The forces of the contacts it does not optimise push its rows too: their price
+      // from the owner's force columns, against finite differences of the defect.
+      const auto& own = c.priced->forceContacts();
+      for (int contact = 0; contact < static_cast<int>(s.feet.size()); ++contact) {
+        if (std::find(own.begin(), own.end(), contact) != own.end()) continue;
+        OcpProblem* owner = nullptr;
+        for (OcpProblem* p : c.owners) {
+          const auto& fc = p->forceContacts();
+          if (!owner && std::find(fc.begin(), fc.end(), contact) != fc.end()) owner = p;
+        }
+        ASSERT_NE(owner, nullptr);
+        const auto& fc = owner->forceContacts();
+        const int cc = static_cast<int>(std::find(fc.begin(), fc.end(), contact) - fc.begin());
+        auto defect = [&](const VecX& dl) {
+          OcpTrajectory x = w;
+          x.lambda[k].segment<3>(3 * contact) += dl;
+          OcpEvaluation ex;
+          c.priced->evaluate(x, ex);
+          return VecX(ex.nodes[k].defect);
+        };
+        const VecX by_differences = test::centralDifferences(defect, VecX::Zero(3), 1e-3).transpose() * nu;
+        const VecX by_factors =
+            owner->couplingBlocks()[k].middleCols(3 * owner->ndof() + 3 * cc, 3).transpose() * u;
+        EXPECT_LT(test::relativeError(by_factors, by_differences), 1e-7)
+            << "node " << k << ", contact " << contact;
+        if (c.priced->ownsBase()) {
+          EXPECT_GT(by_differences.cwiseAbs().maxCoeff(), 1e-3);
+        }
+      }
     }
   }
 }

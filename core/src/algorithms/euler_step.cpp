@@ -49,9 +49,14 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, s
     for (int d : dofs_) moves = moves || related(body(p), body(d));
     param_moves_own_.push_back(moves);
   }
+  std::vector<int> parameter_bodies;  // what moves the own rows from outside: the parameter
+  for (int p : params_) parameter_bodies.push_back(body(p));  // coordinates and the forces
+  for (std::size_t c = 0; c < contact_frames_.size(); ++c)    // of the contacts not owned here
+    if (std::find(own_contacts_.begin(), own_contacts_.end(), static_cast<int>(c)) == own_contacts_.end())
+      parameter_bodies.push_back(model.frames[contact_frames_[c]].body);
   for (std::size_t i = 0; i < dofs_.size(); ++i) {
     bool moved = false;
-    for (int p : params_) moved = moved || related(body(p), body(dofs_[i]));
+    for (int b : parameter_bodies) moved = moved || related(b, body(dofs_[i]));
     if (moved) priced_rows_.push_back(static_cast<int>(i));
   }
   const int n = ndof();
@@ -168,6 +173,8 @@ bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
         coupling_(r, n + c) = data.dtau_dv(row, dofs_[c]);
         coupling_(r, 2 * n + c) = data.M(row, dofs_[c]);
       }
+      for (std::size_t c = 0; c < own_contacts_.size(); ++c)  // ID - Jc^T lambda = S tau
+        for (int a = 0; a < 3; ++a) coupling_(r, 3 * n + 3 * c + a) = -Jc_(3 * own_contacts_[c] + a, row);
     }
     // Fp's rows: v+ = dt M_DD^-1 (.), q+ = dt Jr (v+ rows); M_DD^-1 is symmetric.
     for (std::size_t r = 0; r < priced_rows_.size(); ++r) {
@@ -189,7 +196,8 @@ void EulerStep::setCouplingRows(std::vector<int> rows) {
     if (r < 0 || r >= model_.nv) throw ModelError(model_.source + ": coupling row out of range");
   coupling_on_ = true;
   coupling_rows_ = std::move(rows);
-  coupling_.setZero(static_cast<int>(coupling_rows_.size()), 3 * ndof());
+  coupling_.setZero(static_cast<int>(coupling_rows_.size()),
+                    3 * ndof() + 3 * static_cast<int>(own_contacts_.size()));
   adjoint_.setZero(static_cast<int>(priced_rows_.size()), 2 * ndof());
 }
 

@@ -198,10 +198,11 @@ void ConsensusEngine::setSensitivities(const std::vector<std::vector<VecX>>& gra
     throw std::invalid_argument("ConsensusEngine::setSensitivities: expected one set per subsystem");
   for (std::size_t i = 0; i < subsystems_.size(); ++i) {
     const OcpProblem& p = *subsystems_[i].problem;
+    const int size = p.nx() + 3 * static_cast<int>(contact_owner_.size());
     if (!gradients[i].empty() &&
-        (static_cast<int>(gradients[i].size()) != p.horizon() + 1 || gradients[i].front().size() != p.nx()))
+        (static_cast<int>(gradients[i].size()) != p.horizon() + 1 || gradients[i].front().size() != size))
       throw std::invalid_argument("ConsensusEngine::setSensitivities: subsystem '" + subsystems_[i].name +
-                                  "': expected N + 1 gradients over its state");
+                                  "': expected N + 1 gradients over its state and the contact forces");
     setPrices(i, gradients[i]);
   }
 }
@@ -211,6 +212,7 @@ void ConsensusEngine::setPrices(std::size_t i, std::vector<VecX> gradient) {
   ct.sensitivity_gradient = std::move(gradient);
   ct.sensitivity_q = local_[i].q;  // the anchor of the linear terms: the current iterate
   ct.sensitivity_v = local_[i].v;
+  ct.sensitivity_lambda = local_[i].lambda;
 }
 
 void ConsensusEngine::setInitialState(const VecX& q0, const VecX& v0) {
@@ -403,8 +405,9 @@ void ConsensusEngine::exchangeSensitivities() {
   const OcpProblem& p0 = *subsystems_.front().problem;
   const int N = p0.horizon();
   const int nbv = p0.model().nbase_v;
+  const int nforce = 3 * static_cast<int>(contact_owner_.size());
   std::vector<std::vector<VecX>> g(n);
-  for (int i = 0; i < n; ++i) g[i].assign(N + 1, VecX::Zero(subsystems_[i].problem->nx()));
+  for (int i = 0; i < n; ++i) g[i].assign(N + 1, VecX::Zero(subsystems_[i].problem->nx() + nforce));
   for (int j = 0; j < n; ++j) {
     const OcpProblem& pj = *subsystems_[j].problem;
     const auto& adjoint = pj.defectAdjoints();
@@ -434,6 +437,24 @@ void ConsensusEngine::exchangeSensitivities() {
           for (int i : base_owners_) give(i, 1.0 / base_owners_.size());
         } else {
           give(joint_owner_[d - nbv], 1.0);
+        }
+      }
+      // The forces of the contacts j does not optimise push its rows too (Jc^T lambda):
+      // their price goes to the subsystems that do, shared among the copies.
+      for (std::size_t c = 0; c < contact_copies_.size(); ++c) {
+        if (hasCopy(c, j)) continue;
+        for (int i : contact_copies_[c]) {
+          const MatX& b = subsystems_[i].problem->couplingBlocks()[k];
+          if (b.size() == 0) continue;
+          const auto& fc = subsystems_[i].problem->forceContacts();
+          const int cc = static_cast<int>(std::find(fc.begin(), fc.end(), static_cast<int>(c)) - fc.begin());
+          const int col = 3 * subsystems_[i].problem->ndof() + 3 * cc, nxi = subsystems_[i].problem->nx();
+          const double share = 1.0 / contact_copies_[c].size();
+          for (int a = 0; a < 3; ++a) {
+            double sf = 0.0;
+            for (std::size_t r = 0; r < rows.size(); ++r) sf += b(coupling_slot_[i][rows[r]], col + a) * u[r];
+            g[i][k][nxi + 3 * static_cast<int>(c) + a] += share * sf;
+          }
         }
       }
     }
@@ -559,6 +580,7 @@ void ConsensusEngine::shift() {
     shiftVector(ct.sensitivity_gradient);
     shiftVector(ct.sensitivity_q);
     shiftVector(ct.sensitivity_v);
+    shiftVector(ct.sensitivity_lambda);
   }
 }
 

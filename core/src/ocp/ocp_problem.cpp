@@ -263,6 +263,16 @@ void OcpProblem::addSensitivityCost(int k, const OcpTrajectory& w, NodeEvaluatio
         e.cost += g.segment<3>(3).dot(r);
         e.gradient.segment<3>(3) += rightJacobianInverseSO3(r).transpose() * g.segment<3>(3);
       });
+  if (k == horizon() || g.size() == nx() || ct.sensitivity_lambda.empty()) return;
+  const int zl = 2 * ndof_ + static_cast<int>(own_joints_.size());
+  for (std::size_t cc = 0; cc < force_contacts_.size(); ++cc) {
+    const int c = force_contacts_[cc];
+    for (int a = 0; a < 3; ++a) {
+      const double price = g[nx() + 3 * c + a];
+      e.cost += price * (w.lambda[k][3 * c + a] - ct.sensitivity_lambda.at(k)[3 * c + a]);
+      e.gradient[zl + 3 * static_cast<int>(cc) + a] += price;
+    }
+  }
 }
 
 const std::vector<int>& OcpProblem::parameterDofs() const { return step_->parameterDofs(); }

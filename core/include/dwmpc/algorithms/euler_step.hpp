@@ -39,12 +39,14 @@ class EulerStep {
 
   /// The factors of Fp that cost no extra sweep, for pricing across subsystems. With rows
   /// R set (full velocity indices; may be empty), compute(..., true) keeps
-  ///   coupling() = [dID_R/dq_D, dID_R/dv_D, M_RD]   (|R| x 3 ndof)
-  /// over the own coordinates D: how the own motion moves the rows R of another
-  /// subsystem's dynamics. And with S = pricedRows(), the own rows that parameters move,
+  ///   coupling() = [dID_R/dq_D, dID_R/dv_D, M_RD, -Jc_R^T]   (|R| x (3 ndof + 3 own contacts))
+  /// over the own coordinates D and contact forces: how the own motion and forces move the
+  /// rows R of another subsystem's dynamics. And with S = pricedRows(), the own rows that
+  /// parameters (coordinates, or the forces of contacts not owned) move,
   ///   adjoint() = rows S of C^T, where Fp = C [-dtau_P]   (|S| x 2 ndof)
-  /// so that Fp^T nu = [dID_S/dq_P, dID_S/dv_P, M_SP]^T adjoint() nu: another
-  /// subsystem's coupling() gives the rest, at its own point (equal at consensus).
+  /// so that Fp^T nu = [dID_S/dq_P, dID_S/dv_P, M_SP]^T adjoint() nu (and likewise with
+  /// -Jc_S^T for a parameter force): another subsystem's coupling() gives the rest, at its
+  /// own point (equal at consensus).
   void setCouplingRows(std::vector<int> rows);
   /// Positions in dofs() of the own rows some parameter can move (the base for a leg pair).
   const std::vector<int>& pricedRows() const { return priced_rows_; }

@@ -31,16 +31,19 @@ namespace dwmpc {
 
 struct ConsensusTerms {
   bool active = false;
-  Vec6 rho = Vec6::Constant(2.0);                  // per base twist entry (world linear, body angular)
-  double sigma = 0.0;                              // per state entry (tangent space)
-  std::vector<Vec6> base_twist_target;             // N + 1 entries: vbar_k - y_k
-  std::vector<VecX> proximal_q, proximal_v;        // N + 1 full states; empty: no proximal term
-  double rho_force = 0.0;                          // per force entry [1/N^2]
-  std::vector<VecX> force_target;                  // N entries, 3 per contact frame: lambda_bar - y
-  double base_share = 1.0;                         // of the base tracking cost
-  std::vector<double> force_share;                 // per contact frame, of the force regularisation
-  std::vector<VecX> sensitivity_gradient;          // N + 1 entries over the own (dq, dv); empty: none
+  Vec6 rho = Vec6::Constant(2.0);            // per base twist entry (world linear, body angular)
+  double sigma = 0.0;                        // per state entry (tangent space)
+  std::vector<Vec6> base_twist_target;       // N + 1 entries: vbar_k - y_k
+  std::vector<VecX> proximal_q, proximal_v;  // N + 1 full states; empty: no proximal term
+  double rho_force = 0.0;                    // per force entry [1/N^2]
+  std::vector<VecX> force_target;            // N entries, 3 per contact frame: lambda_bar - y
+  double base_share = 1.0;                   // of the base tracking cost
+  std::vector<double> force_share;           // per contact frame, of the force regularisation
+  // Prices of the own motion in the other subsystems' dynamics: N + 1 entries, each over the
+  // own (dq, dv) and then, optionally, 3 per contact frame on the own forces; empty: none.
+  std::vector<VecX> sensitivity_gradient;
   std::vector<VecX> sensitivity_q, sensitivity_v;  // N + 1 full states: where g was taken
+  std::vector<VecX> sensitivity_lambda;            // N full force vectors: where g was taken
 };
 
 }  // namespace dwmpc
