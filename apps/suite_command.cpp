@@ -141,7 +141,10 @@ int runSuite(const SuiteArgs& a) {
   md << "\nMedian solve time, centralised / distributed (slowest subsystem): " << ratio << "\n"
      << "\nSolve time: per MPC tick, the CPU time of the slowest subsystem's local solves (what "
         "it costs on a core of its own). Wall: the tick's wall clock on this machine ("
-     << std::thread::hardware_concurrency() << " cores), exchange and dual update included.\n";
+     << std::thread::hardware_concurrency()
+     << " cores), exchange and dual update included. Where the CPUs share physical cores (as "
+        "virtual CPUs can), the distributed solves, which run side by side, take longer than "
+        "on independent cores; the centralised solve runs alone.\n";
   std::printf("median solve time centralised / distributed (slowest subsystem): %.2f\n", ratio);
   md.close();
   std::printf("wrote %s/summary.md, runs.csv, ticks.csv, log_distributed.csv, log_centralised.csv\n",

@@ -47,7 +47,9 @@ struct ConsensusIteration {
   /// Each local solve's compute time: the CPU time of the thread that ran it, which is what
   /// the subsystem costs on a core of its own. With more subsystems than cores (three on
   /// this 2-core machine) the wall clock of a solve also counts the time it waited for a
-  /// core; that shows in subsystem_wall_seconds and in wall_seconds.
+  /// core; that shows in subsystem_wall_seconds and in wall_seconds. CPUs that share a
+  /// physical core (virtual CPUs can) slow each other: then side-by-side solves also take
+  /// more CPU time than alone (up to 1.5x measured on this machine, docs/benchmarks.md).
   double slowest_seconds = 0.0;
   std::vector<double> subsystem_seconds;
   std::vector<double> subsystem_wall_seconds;
