@@ -417,18 +417,18 @@ void ConsensusEngine::exchangeSensitivities() {
     for (int k = 0; k < N; ++k) {
       const VecX u = adjoint[k] * multipliers_scratch_[k];
       const double dt = p0.dt()[k];
+      // Column col of subsystem i's coupling block on j's priced rows, times u.
+      auto price = [&](int i, const MatX& b, int col) {
+        double s = 0.0;
+        for (std::size_t r = 0; r < rows.size(); ++r) s += b(coupling_slot_[i][rows[r]], col) * u[r];
+        return s;
+      };
       for (int d : pj.parameterDofs()) {
         auto give = [&](int i, double share) {
           const MatX& b = subsystems_[i].problem->couplingBlocks()[k];
           if (b.size() == 0) return;  // the owner has not been linearised
           const int slot = dof_slot_[i][d], ni = subsystems_[i].problem->ndof();
-          double sq = 0.0, sv = 0.0, sa = 0.0;
-          for (std::size_t r = 0; r < rows.size(); ++r) {
-            const int row = coupling_slot_[i][rows[r]];
-            sq += b(row, slot) * u[r];
-            sv += b(row, ni + slot) * u[r];
-            sa += b(row, 2 * ni + slot) * u[r];
-          }
+          const double sq = price(i, b, slot), sv = price(i, b, ni + slot), sa = price(i, b, 2 * ni + slot);
           g[i][k][slot] += share * sq;
           g[i][k][ni + slot] += share * (sv - sa / dt);
           g[i][k + 1][ni + slot] += share * sa / dt;
@@ -450,11 +450,8 @@ void ConsensusEngine::exchangeSensitivities() {
           const int cc = static_cast<int>(std::find(fc.begin(), fc.end(), static_cast<int>(c)) - fc.begin());
           const int col = 3 * subsystems_[i].problem->ndof() + 3 * cc, nxi = subsystems_[i].problem->nx();
           const double share = 1.0 / contact_copies_[c].size();
-          for (int a = 0; a < 3; ++a) {
-            double sf = 0.0;
-            for (std::size_t r = 0; r < rows.size(); ++r) sf += b(coupling_slot_[i][rows[r]], col + a) * u[r];
-            g[i][k][nxi + 3 * static_cast<int>(c) + a] += share * sf;
-          }
+          for (int a = 0; a < 3; ++a)
+            g[i][k][nxi + 3 * static_cast<int>(c) + a] += share * price(i, b, col + a);
         }
       }
     }

@@ -278,7 +278,6 @@ void OcpProblem::addSensitivityCost(int k, const OcpTrajectory& w, NodeEvaluatio
 const std::vector<int>& OcpProblem::parameterDofs() const { return step_->parameterDofs(); }
 
 void OcpProblem::setCouplingRows(std::vector<int> rows) {
-  coupling_factors_ = true;
   step_->setCouplingRows(std::move(rows));
   coupling_.assign(horizon(), MatX());
   adjoint_.assign(horizon(), MatX());
@@ -401,7 +400,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
         defect_p_[k].setZero(2 * n, 3 * static_cast<int>(st.parameterDofs().size()));
       }
     }
-    if (coupling_factors_) {
+    if (!coupling_.empty()) {
       coupling_[k] = st.coupling();
       adjoint_[k] = st.adjoint();
       if (!e.dynamics_ok) {
@@ -419,7 +418,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
         const MatX prows3 = jl * defect_p_[k].middleRows(3, 3);
         defect_p_[k].middleRows(3, 3) = prows3;
       }
-      if (coupling_factors_) {  // defect_p = -T Fp, T = jl on the rotation rows
+      if (!coupling_.empty()) {  // defect_p = -T Fp, T = jl on the rotation rows
         const MatX cols3 = adjoint_[k].middleCols(3, 3) * jl.transpose();
         adjoint_[k].middleCols(3, 3) = cols3;
       }

@@ -185,8 +185,7 @@ class OcpProblem {
   VecX dq_prox_;
   bool parameter_jacobians_ = false;
   std::vector<MatX> defect_p_;
-  bool coupling_factors_ = false;
-  std::vector<MatX> coupling_, adjoint_;
+  std::vector<MatX> coupling_, adjoint_;  // per node once setCouplingRows is called
 };
 
 }  // namespace dwmpc
