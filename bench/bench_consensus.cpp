@@ -167,6 +167,10 @@ BENCHMARK_CAPTURE(BM_AdmmSlowest, quadruped_1update_sequential, "quadruped_trot"
                   false)
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime();
+BENCHMARK_CAPTURE(BM_AdmmSlowest, quadruped_2updates_sequential, "quadruped_trot", "quadruped_front_back", 2,
+                  false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
 BENCHMARK_CAPTURE(BM_CentralRti, arm, "quadruped_arm_trot")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, arm_arm, "quadruped_arm_trot", "quadruped_arm_three", 0)
     ->Unit(benchmark::kMillisecond);

@@ -64,7 +64,11 @@ struct SqpSolver::Impl {
     bool operator==(const FixedVariable& o) const { return row == o.row && var == o.var; }
   };
   struct Node {
-    std::vector<int> eq, in;                  // path-constraint rows: equalities, inequalities
+    std::vector<int> eq, in;  // path-constraint rows: equalities, inequalities
+    // The nonzero columns of each inequality row at the last condense(), inequality j's in
+    // in_cols[in_start[j] .. in_start[j + 1]): the rows are sparse (bounds, friction, one
+    // leg's velocity), and the slack steps need only these entries.
+    std::vector<int> in_start, in_cols;
     std::vector<FixedVariable> fixed;         // the equalities that fix a control variable
     std::vector<int> kept;                    // the other equalities: rows of A
     VecX fixed_step, nu_fixed, nu_fixed_new;  // the fixed variables' steps, their rows' multipliers
@@ -117,13 +121,15 @@ struct SqpSolver::Impl {
   std::vector<Node> nodes;
   OcpEvaluation ev, trial, qp;
   VecX nu, nu_new, rhs;
+  std::vector<VecX> step;            // the last solve's step per node, reordered as (u, x)
+  std::vector<VecX> start_residual;  // its stationarity rows at the step zero, per node
+  double start_constraints = 0.0;    // and its largest constraint residual there
   bool warm = false;
   double mu = 0.1;
   double dual_regularization = 1e-13;
   double theta_max = -1.0;     // filter's upper bound on infeasibility, set at the first step  // keeps Y
                                // definite when constraints are nearly dependent
   std::vector<int> structure;  // sizes that the symbolic factorisation was made for
-  std::vector<int> nonzero;    // scratch
   std::vector<char> is_fixed;  // scratch: per variable of a node
   std::vector<FixedVariable> fixed_before;  // scratch: a node's fixed variables before partition()
   MatX Ykk, Ynext;                          // scratch
@@ -168,9 +174,10 @@ struct SqpSolver::Impl {
 
   /// Back at the kept linearisation point with the consensus targets' new gradient: the
   /// warm start restored, the gradients moved by the change (the Hessian does not change).
-  void restoreLinearisation() {
+  void restoreLinearisation(std::vector<VecX>& delta_gp) {
     Linearisation& l = last_rti;
     VecX change;
+    delta_gp.resize(N + 1);
     for (int k = 0; k <= N; ++k) {
       Node& n = nodes[k];
       n.s = l.s[k];
@@ -182,7 +189,8 @@ struct SqpSolver::Impl {
       l.target_gradient[k] += change;
       ev.nodes[k].gradient += change;
       n.gt += change;
-      n.gp += change(n.perm);
+      delta_gp[k] = change(n.perm);
+      n.gp += delta_gp[k];
     }
     nu = l.nu;
   }
@@ -379,6 +387,8 @@ struct SqpSolver::Impl {
       n.Ht = ne.hessian;
       n.Ht.diagonal().array() += regularization;
       n.gt = ne.gradient;
+      n.in_start.clear();
+      n.in_cols.clear();
       for (std::size_t j = 0; j < n.in.size(); ++j) {
         const int i = n.in[j];
         const double lo = ne.lower[i], hi = ne.upper[i];
@@ -393,17 +403,21 @@ struct SqpSolver::Impl {
           sigma += n.zu[j] / tu;
           shift += mu / tu;
         }
-        // Rows are sparse (bounds, friction, one leg's velocity): update only their entries.
+        // Rows are sparse: update only their entries.
         const auto ci = ne.c_z.row(i);
-        nonzero.clear();
+        const int first = static_cast<int>(n.in_cols.size());
+        n.in_start.push_back(first);
         for (int a = 0; a < n.nz; ++a)
-          if (ci[a] != 0.0) nonzero.push_back(a);
+          if (ci[a] != 0.0) n.in_cols.push_back(a);
         const double gi = shift + sigma * (ne.c[i] - n.s[j]);
-        for (int a : nonzero) {
+        for (std::size_t p = first; p < n.in_cols.size(); ++p) {
+          const int a = n.in_cols[p];
           n.gt[a] += gi * ci[a];
-          for (int b : nonzero) n.Ht(a, b) += sigma * ci[a] * ci[b];
+          for (std::size_t q = first; q < n.in_cols.size(); ++q)
+            n.Ht(a, n.in_cols[q]) += sigma * ci[a] * ci[n.in_cols[q]];
         }
       }
+      n.in_start.push_back(static_cast<int>(n.in_cols.size()));
       // The fixed variables take their step now; the rest reordered as (u, x).
       n.fixed_step.resize(static_cast<int>(n.fixed.size()));
       n.gp = n.gt(n.perm);
@@ -550,45 +564,89 @@ struct SqpSolver::Impl {
   /// new equality multipliers.
   bool solveSchur(const OcpEvaluation& e, bool factorize = true) {
     if (factorize && !factorizeSchur()) return false;
-    // Solve, then refine: the barrier terms make Y ill-conditioned, and the linearised
-    // constraints must hold to the tolerance after a full step; near convergence the
-    // line search needs the direction to 1e-13 relative to the data. A real-time step has
-    // no line search: it stops once the solve's stationarity and constraint residuals are
-    // each below rti_solve_tolerance times their own at the linearisation point (an
-    // inexact Newton step whose error vanishes with them, so repeated steps settle where
-    // refined ones do, and feasibility is not traded for the consensus gradient; the
-    // consensus penalty would otherwise ask a round in most steps).
     // Everything below is in the reordered variables (u, x) of each node.
-    std::vector<VecX> g(N + 1), r(N + 1), dz(N + 1);
+    std::vector<VecX> g(N + 1), r(N + 1);
     for (int k = 0; k <= N; ++k) {
       g[k] = nodes[k].gp;
       r[k] = nodes[k].rp;
     }
-    if (!backsolve(g, r, dz, nu_new)) return false;
+    step.resize(N + 1);
+    if (!backsolve(g, r, step, nu_new)) return false;
+    if (!refine(e, g, r)) return false;
+    finishStep();
+    return true;
+  }
+
+  /// The kept linearisation solved again after its gradient moved by delta_g (reordered,
+  /// per node): the system is linear, so the new step is the kept one plus the solution
+  /// for delta_g alone. That solution is small, so the kept step's accuracy carries over
+  /// and refinement rarely needs a round (a solve from scratch needs one in most steps).
+  bool resolveSchur(const OcpEvaluation& e, const std::vector<VecX>& delta_g) {
+    std::vector<VecX> zero(N + 1), ddz(N + 1);
+    for (int k = 0; k <= N; ++k) zero[k].setZero(nodes[k].rp.size());
     VecX dnu;
-    std::vector<VecX> ddz(N + 1);
+    if (!backsolve(delta_g, zero, ddz, dnu)) return false;
+    for (int k = 0; k <= N; ++k) step[k] += ddz[k];
+    nu_new += dnu;
+    std::vector<VecX> g(N + 1), r(N + 1);  // scratch for refine()
+    if (!refine(e, g, r, &delta_g)) return false;
+    finishStep();
+    return true;
+  }
+
+  /// Refines (step, nu_new) on the condensed system of the nodes' gp and rp: the barrier
+  /// terms make Y ill-conditioned, and the linearised constraints must hold to the
+  /// tolerance after a full step; near convergence the line search needs the direction to
+  /// 1e-13 relative to the data. A real-time step has no line search: it stops once the
+  /// solve's stationarity and constraint residuals are each below rti_solve_tolerance times
+  /// their own at the linearisation point (an inexact Newton step whose error vanishes with
+  /// them, so repeated steps settle where refined ones do, and feasibility is not traded
+  /// for the consensus gradient; the consensus penalty would otherwise ask a round in most
+  /// steps). A re-solve passes the gradient's change: the residual at the linearisation
+  /// point is the kept one moved by it (the multipliers there are the same), which saves a
+  /// pass over the nodes. g and r are scratch.
+  bool refine(const OcpEvaluation& e, std::vector<VecX>& g, std::vector<VecX>& r,
+              const std::vector<VecX>* delta_g = nullptr) {
     double scale = 1.0;
     for (int k = 0; k <= N; ++k)
-      scale = std::max(
-          {scale, nodes[k].gp.cwiseAbs().maxCoeff(), r[k].size() ? r[k].cwiseAbs().maxCoeff() : 0.0});
+      scale = std::max({scale, nodes[k].gp.cwiseAbs().maxCoeff(),
+                        nodes[k].rp.size() ? nodes[k].rp.cwiseAbs().maxCoeff() : 0.0});
     double tolerance_g = kRefinementTolerance * scale, tolerance_r = tolerance_g;
     if (forcing_tolerance > 0.0) {
-      // g and r serve as scratch here: each round below computes them afresh.
-      const KktResidual start = condensedResidual(e, nullptr, nu, g, r);
+      KktResidual start;
+      if (delta_g && static_cast<int>(start_residual.size()) == N + 1) {
+        start.constraints = start_constraints;
+        for (int k = 0; k <= N; ++k) {
+          start_residual[k] += (*delta_g)[k];
+          start.stationarity = std::max(start.stationarity, start_residual[k].cwiseAbs().maxCoeff());
+        }
+      } else {
+        start = condensedResidual(e, nullptr, nu, g, r);
+        start_residual = g;
+        start_constraints = start.constraints;
+      }
       tolerance_g = std::max(tolerance_g, forcing_tolerance * start.stationarity);
       tolerance_r = std::max(tolerance_r, forcing_tolerance * start.constraints);
     }
+    VecX dnu;
+    std::vector<VecX> ddz(N + 1);
     for (int round = 0; round < 3; ++round) {
-      const KktResidual worst = condensedResidual(e, &dz, nu_new, g, r);
+      const KktResidual worst = condensedResidual(e, &step, nu_new, g, r);
       if (worst.stationarity <= tolerance_g && worst.constraints <= tolerance_r) break;
       if (!backsolve(g, r, ddz, dnu)) return false;
-      for (int k = 0; k <= N; ++k) dz[k] += ddz[k];
+      for (int k = 0; k <= N; ++k) step[k] += ddz[k];
       nu_new += dnu;
     }
+    return true;
+  }
+
+  /// The nodes' steps in their own variable order, the fixed variables' steps and the
+  /// fixed rows' multipliers, from the reordered step.
+  void finishStep() {
     for (int k = 0; k <= N; ++k) {
       Node& n = nodes[k];
       n.dz.resize(n.nz);
-      n.dz(n.perm) = dz[k];
+      n.dz(n.perm) = step[k];
       for (std::size_t j = 0; j < n.fixed.size(); ++j) n.dz[n.fixed[j].var] = n.fixed_step[j];
       // A fixed row's multiplier from its variable's stationarity (the row's only entry).
       n.nu_fixed_new.resize(n.fixed_step.size());
@@ -599,7 +657,6 @@ struct SqpSolver::Impl {
         n.nu_fixed_new[j] = -dual / f.coefficient;
       }
     }
-    return true;
   }
 
   /// One solve of the condensed KKT system with gradient g and equality residuals r,
@@ -649,7 +706,10 @@ struct SqpSolver::Impl {
       n.dzu.setZero(m);
       for (int j = 0; j < m; ++j) {
         const int i = n.in[j];
-        n.ds[j] = ne.c_z.row(i).dot(n.dz) + ne.c[i] - n.s[j];
+        double row_dz = 0.0;  // ne.c_z.row(i).dot(n.dz) over the row's nonzeros
+        for (int p = n.in_start[j]; p < n.in_start[j + 1]; ++p)
+          row_dz += ne.c_z(i, n.in_cols[p]) * n.dz[n.in_cols[p]];
+        n.ds[j] = row_dz + ne.c[i] - n.s[j];
         if (std::isfinite(ne.lower[i])) {
           const double tl = n.s[j] - ne.lower[i];
           n.dzl[j] = mu / tl - n.zl[j] - n.zl[j] / tl * n.ds[j];
@@ -868,8 +928,9 @@ SolverStatus SqpSolver::resolveStep(OcpTrajectory& w) {
   if (!m.last_rti.valid) return rtiStep(w);
   m.last_rti.valid = false;  // again below once the step is taken
   const auto t_start = std::chrono::steady_clock::now();
-  m.restoreLinearisation();
-  if (!m.solveSchur(m.ev, false)) return SolverStatus::LinearSolveFailed;
+  std::vector<VecX> delta_gp;
+  m.restoreLinearisation(delta_gp);
+  if (!m.resolveSchur(m.ev, delta_gp)) return SolverStatus::LinearSolveFailed;
   double alpha_p = 1.0, alpha_d = 1.0;
   m.slackSteps(m.ev, alpha_p, alpha_d);
   std::vector<VecX> dz(m.N + 1);
