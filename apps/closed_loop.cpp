@@ -109,6 +109,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   const MotionCommand& command = built.command;
   MpcController mpc(model, *dist.engine, config.gait, command, joints_nom,
                     referenceStartAt(model, built.contacts, q_nom), config.dt, sc.iterations_per_tick);
+  res.node_time.assign(1, 0.0);
+  for (double dt : config.dt) res.node_time.push_back(res.node_time.back() + dt);
   if (built.end_effector >= 0) mpc.setEndEffectorPath(built.end_effector_path, built.end_effector_origin);
   Simulator sim(model, sc.mjcf, config.contacts);
   sim.setState(q_nom, VecX::Zero(model.nv));
@@ -164,6 +166,12 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       res.slowest_ms.push_back(1e3 * tick.slowest_seconds);
       res.wall_ms.push_back(1e3 * tick.wall_seconds);
       res.residual.push_back(tick.residual);
+      if (tick.status != ConsensusStatus::SubsystemFailed && !tick.node_residual.empty()) {
+        res.node_residual_squared.resize(tick.node_residual.size(), 0.0);
+        for (std::size_t k = 0; k < tick.node_residual.size(); ++k)
+          res.node_residual_squared[k] += tick.node_residual[k] * tick.node_residual[k];
+        ++res.node_residual_ticks;
+      }
       ++res.ticks;
       if (tick.status == ConsensusStatus::SubsystemFailed) ++res.failed_ticks;
     }
@@ -234,6 +242,35 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     res.upright_distance = upright_distance;
   }
   return res;
+}
+
+std::vector<double> nodeResidualRms(const std::vector<double>& squared, int ticks) {
+  std::vector<double> rms;
+  if (ticks <= 0) return rms;
+  for (double s : squared) rms.push_back(std::sqrt(s / ticks));
+  return rms;
+}
+
+double tailResidualShare(const std::vector<double>& squared, double fraction) {
+  double total = 0.0, tail = 0.0;
+  const std::size_t n = squared.size();
+  const std::size_t first = n - static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(n)));
+  for (std::size_t k = 0; k < n; ++k) {
+    total += squared[k];
+    if (k >= first) tail += squared[k];
+  }
+  return total > 0.0 ? tail / total : NAN;
+}
+
+void writeNodeResidualCsv(const std::string& path, const std::vector<std::string>& labels,
+                          const std::vector<std::vector<double>>& rms, const std::vector<double>& node_time) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot write");
+  f << "mpc,node,time_ahead,rms_residual\n";
+  for (std::size_t l = 0; l < labels.size(); ++l)
+    for (std::size_t k = 0; k < rms[l].size(); ++k)
+      f << labels[l] << ',' << k << ',' << (k < node_time.size() ? node_time[k] : NAN) << ',' << rms[l][k]
+        << '\n';
 }
 
 }  // namespace dwmpc::app

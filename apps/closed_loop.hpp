@@ -29,6 +29,11 @@ struct ClosedLoopResult {
   double mean_forward_velocity = 0.0, commanded_velocity = 0.0;
   double velocity_rms_error = 0.0;  // base (vx, vy) against the command, after the first second
   std::vector<double> slowest_ms, wall_ms, residual;  // per MPC tick
+  // Where along the horizon the subsystems disagree: per node k = 0..N, the sum over the
+  // ticks of ||r_k||_2^2, and the ticks summed (those whose iteration did not fail).
+  std::vector<double> node_residual_squared;
+  int node_residual_ticks = 0;
+  std::vector<double> node_time;  // [s] node k's time ahead of the tick
   int ticks = 0, failed_ticks = 0, pushes = 0;
   double simulated_seconds = 0.0;
   std::string split;
@@ -43,5 +48,14 @@ struct ClosedLoopResult {
 };
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& scenario, const ClosedLoopOptions& options);
+
+/// Per node, the rms over the ticks of ||r_k||_2 (the run's node_residual_squared over its
+/// ticks); empty without ticks.
+std::vector<double> nodeResidualRms(const std::vector<double>& squared, int ticks);
+/// The share of the squared residual that the last `fraction` of the nodes hold.
+double tailResidualShare(const std::vector<double>& squared, double fraction);
+/// Writes node, time ahead and rms residual per node (CSV) for each labelled run set.
+void writeNodeResidualCsv(const std::string& path, const std::vector<std::string>& labels,
+                          const std::vector<std::vector<double>>& rms, const std::vector<double>& node_time);
 
 }  // namespace dwmpc::app

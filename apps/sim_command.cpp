@@ -48,7 +48,14 @@ int runSim(const SimArgs& a) {
                                "expected WIDTHxHEIGHT in pixels, e.g. 960x540, got '" + a.image_size + "'");
   if (!a.json) std::printf("sim %s (seed %u) ...\n", a.scenario.c_str(), a.seed);
   const ClosedLoopResult r = runClosedLoop(sc, o);
+  const std::string node_csv = (std::filesystem::path(a.out) / "residual_by_node.csv").string();
+  if (r.node_residual_ticks > 0 && r.subsystems.size() > 1)  // one subsystem has no consensus
+    writeNodeResidualCsv(node_csv, {std::filesystem::path(r.split).stem().string()},
+                         {nodeResidualRms(r.node_residual_squared, r.node_residual_ticks)}, r.node_time);
   const double res_med = quantile(r.residual, 0.5);
+  // Share of the squared residual on the plan's last fifth (NaN for one subsystem).
+  const double tail_share =
+      r.subsystems.size() > 1 ? tailResidualShare(r.node_residual_squared, 0.2) : std::nan("");
   if (a.json) {
     std::printf(
         "{\"scenario\": \"%s\", \"split\": \"%s\", \"seed\": %u, \"fell\": %s, \"simulated_s\": %.3f, "
@@ -56,14 +63,15 @@ int runSim(const SimArgs& a) {
         "\"solve_ms\": {\"min\": %.3f, \"median\": %.3f, \"p95\": %.3f, \"max\": %.3f}, "
         "\"wall_ms_median\": %.3f, \"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
         "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s, "
-        "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d}\n",
+        "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d, "
+        "\"residual_last_fifth_share\": %s}\n",
         a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
         jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
         jsonNumber(r.velocity_rms_error).c_str(), quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5),
         quantile(r.slowest_ms, 0.95), quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5),
         jsonNumber(res_med, "%.3e").c_str(), r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
         r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
-        jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns);
+        jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str());
   } else {
     std::printf("split          %s (%zu subsystems)\n", r.split.c_str(), r.subsystems.size());
     std::printf("result         %s after %.2f s simulated, %d pushes\n", r.fell ? "FELL" : "did not fall",
@@ -82,6 +90,11 @@ int runSim(const SimArgs& a) {
         quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5));
     std::printf("residual       median %.2e over %d MPC ticks (%d with a failed subsystem)\n", res_med,
                 r.ticks, r.failed_ticks);
+    if (std::isfinite(tail_share))
+      std::printf(
+          "               along the horizon: the plan's last fifth holds %.0f %% of the squared "
+          "residual (%s)\n",
+          100.0 * tail_share, node_csv.c_str());
     std::printf("log            %s\n", o.log_csv.c_str());
     for (const auto& s : r.snapshots) std::printf("snapshot       %s\n", s.c_str());
     if (!o.video_path.empty()) std::printf("video          %s\n", o.video_path.c_str());

@@ -33,6 +33,9 @@ struct SplitSummary {
   std::vector<double> end_effector_error;           // per run without a fall, when the problem has a path
   std::vector<double> max_pitch, upright_distance;  // per run, stand-up scenarios
   int stood_and_walked = 0;  // stand-up runs without a fall that reached both marks below
+  std::vector<double> node_residual_squared, node_time;  // summed over the runs' ticks
+  int node_residual_ticks = 0;
+  std::size_t subsystems = 0;
 };
 
 // The stand-up's acceptance marks (issue: "pitch >= 1.3 rad and >= 0.5 m walked").
@@ -81,6 +84,12 @@ int runSuite(const SuiteArgs& a) {
       s.slowest_ms.insert(s.slowest_ms.end(), res.slowest_ms.begin(), res.slowest_ms.end());
       s.wall_ms.insert(s.wall_ms.end(), res.wall_ms.begin(), res.wall_ms.end());
       s.residual.insert(s.residual.end(), res.residual.begin(), res.residual.end());
+      s.subsystems = res.subsystems.size();
+      s.node_time = res.node_time;
+      s.node_residual_squared.resize(res.node_residual_squared.size(), 0.0);
+      for (std::size_t k = 0; k < res.node_residual_squared.size(); ++k)
+        s.node_residual_squared[k] += res.node_residual_squared[k];
+      s.node_residual_ticks += res.node_residual_ticks;
       runs_csv << s.label << ',' << seed << ',' << res.fell << ',' << res.fell_at << ','
                << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
                << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
@@ -146,12 +155,37 @@ int runSuite(const SuiteArgs& a) {
         "virtual CPUs can), the distributed solves, which run side by side, take longer than "
         "on independent cores; the centralised solve runs alone.\n";
   std::printf("median solve time centralised / distributed (slowest subsystem): %.2f\n", ratio);
+  // Where along the horizon the split's subsystems disagree (the centralised MPC has no
+  // consensus): the rms over all ticks of each node's residual.
+  std::vector<std::string> node_labels;
+  std::vector<std::vector<double>> node_rms;
+  std::vector<double> node_time;
+  for (const auto& s : splits) {
+    if (s.subsystems < 2 || s.node_residual_ticks == 0) continue;
+    node_labels.push_back(s.label);
+    node_rms.push_back(nodeResidualRms(s.node_residual_squared, s.node_residual_ticks));
+    node_time = s.node_time;
+    char line[200];
+    std::snprintf(line, sizeof(line),
+                  "residual along the horizon, %s: its last fifth holds %.0f %% of the squared residual "
+                  "(residual_by_node.csv)\n",
+                  s.label.c_str(), 100.0 * tailResidualShare(s.node_residual_squared, 0.2));
+    md << "\n" << line;
+    std::printf("%s", line);
+  }
+  if (!node_labels.empty())
+    writeNodeResidualCsv((fs::path(a.out) / "residual_by_node.csv").string(), node_labels, node_rms,
+                         node_time);
   md.close();
-  std::printf("wrote %s/summary.md, runs.csv, ticks.csv, log_distributed.csv, log_centralised.csv\n",
-              a.out.c_str());
+  std::printf(
+      "wrote %s/summary.md, runs.csv, ticks.csv, residual_by_node.csv, log_distributed.csv, "
+      "log_centralised.csv\n",
+      a.out.c_str());
   if (a.plots && runPlotScript("plot_closed_loop.py", a.out))
-    std::printf("wrote %s/solve_time_histogram.png, residual_over_time.png, phase_plots.png\n",
-                a.out.c_str());
+    std::printf(
+        "wrote %s/solve_time_histogram.png, residual_over_time.png, residual_along_horizon.png, "
+        "phase_plots.png\n",
+        a.out.c_str());
   return 0;
 }
 

@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """The paper's closed-loop figures from a `dwmpc suite` run: solve-time histograms
 (relative frequencies) distributed against centralised, the consensus residual over time,
-and phase plots (q against dq per joint; centralised dashed, distributed solid) of the
-first seed. Uses Debian's python3-matplotlib.
+the residual along the horizon (rms per node), and phase plots (q against dq per joint;
+centralised dashed, distributed solid) of the first seed. Uses Debian's python3-matplotlib.
 
-usage: plot_closed_loop.py OUT_DIR   (reads ticks.csv, log_distributed.csv, log_centralised.csv)
+usage: plot_closed_loop.py OUT_DIR   (reads ticks.csv, residual_by_node.csv, log_distributed.csv,
+                                      log_centralised.csv)
 """
 import csv
 import math
@@ -68,6 +69,25 @@ def main(out):
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "residual_over_time.png"), dpi=130)
+
+    # Where along the horizon the subsystems disagree: rms over all ticks and seeds of each
+    # node's residual (the newest nodes have had the fewest ADMM iterations).
+    by_node_path = os.path.join(out, "residual_by_node.csv")
+    if os.path.exists(by_node_path):
+        by_node = read(by_node_path)
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        for m in sorted({r["mpc"] for r in by_node}):
+            pts = [(finite(r["time_ahead"]), finite(r["rms_residual"])) for r in by_node if r["mpc"] == m]
+            pts = [(t, v) for t, v in pts if t is not None and v is not None and v > 0]
+            if pts:
+                ax.plot([t for t, _ in pts], [v for _, v in pts], "o-", ms=3, color=COLORS.get(m, "tab:blue"),
+                        label=m)
+        ax.set_yscale("log")
+        ax.set_xlabel("node's time ahead of the tick [s]")
+        ax.set_ylabel("rms $||r_k||_2$ over ticks and seeds")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "residual_along_horizon.png"), dpi=130)
 
     logs = {}
     for m in labels:

@@ -120,6 +120,34 @@ TEST(ConsensusEngine, OneSubsystemIsTheCentralisedRtiStep) {
   }
 }
 
+TEST(ConsensusEngine, ResidualPerNodeIsEachNodesDisagreement) {
+  // From a start the subsystems disagree about, each node's residual is the norm over the
+  // subsystems of their base twist's distance from the consensus at that node, and the
+  // nodes' squares add up to the whole residual.
+  Case s("problems/quadruped_trot.toml", "splits/quadruped_front_back.toml");
+  SolverRegistry registry;
+  DistributedProblem d = makeDistributed(*s.built.ocp, s.split, registry);
+  d.engine->setTrajectory(s.built.initial_guess);
+  const ConsensusReport r = d.engine->iterate();
+  ASSERT_EQ(r.status, ConsensusStatus::IterationTaken);
+  const ConsensusIteration& rec = r.history.front();
+  const int N = s.built.ocp->horizon();
+  ASSERT_EQ(static_cast<int>(rec.node_residual.size()), N + 1);
+  EXPECT_EQ(rec.node_residual[0], 0.0);  // the measured state
+  ASSERT_GT(rec.residual, 1e-3);
+  double sum = 0.0;
+  const OcpTrajectory& z = d.engine->trajectory();
+  for (int k = 1; k <= N; ++k) {
+    double expected = 0.0;
+    for (std::size_t i = 0; i < d.problems.size(); ++i)
+      expected +=
+          (d.engine->localTrajectory(static_cast<int>(i)).v[k].head<6>() - z.v[k].head<6>()).squaredNorm();
+    EXPECT_NEAR(rec.node_residual[k], std::sqrt(expected), 1e-12 * (1.0 + rec.residual)) << "node " << k;
+    sum += rec.node_residual[k] * rec.node_residual[k];
+  }
+  EXPECT_NEAR(std::sqrt(sum), rec.residual, 1e-12 * rec.residual);
+}
+
 TEST(ConsensusEngine, FrontBackConvergesNearTheCentralisedSolution) {
   Case s("problems/quadruped_trot.toml", "splits/quadruped_front_back.toml");
   const OcpTrajectory central = s.centralSolution();

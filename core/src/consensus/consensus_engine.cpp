@@ -377,16 +377,21 @@ bool ConsensusEngine::hasCopy(std::size_t contact, int subsystem) const {
   return std::find(copies.begin(), copies.end(), subsystem) != copies.end();
 }
 
-double ConsensusEngine::updateDuals() {
+double ConsensusEngine::updateDuals(std::vector<double>& node_residual) {
   const int N = subsystems_.front().problem->horizon();
-  double sum = 0.0;
+  node_residual.assign(N + 1, 0.0);
   if (subsystems_.front().problem->model().nbase_v != 6) return 0.0;
   for (int i : base_owners_) {
     for (int k = 1; k <= N; ++k) {
       const Vec6 r = local_[i].v[k].head<6>() - consensus_.v[k].head<6>();
       duals_[i][k] += r;
-      sum += r.squaredNorm();
+      node_residual[k] += r.squaredNorm();
     }
+  }
+  double sum = 0.0;
+  for (double& r : node_residual) {
+    sum += r;
+    r = std::sqrt(r);
   }
   return std::sqrt(sum);
 }
@@ -523,7 +528,7 @@ ConsensusReport ConsensusEngine::iterate() {
     }
     combine();
     report.status = ConsensusStatus::IterationTaken;
-    rec.residual = updateDuals();
+    rec.residual = updateDuals(rec.node_residual);
     rec.force_residual = updateForceDuals();
   }
   if (settings_.exchange_sensitivities && count > 1 && report.status == ConsensusStatus::IterationTaken)

@@ -102,6 +102,7 @@ MpcTick MpcController::update(double t, const VecX& q, const VecX& v) {
     for (std::size_t j = 0; j < rec.subsystem_seconds.size(); ++j)
       tick.subsystem_seconds[j] += rec.subsystem_seconds[j];
     tick.residual = rec.residual;
+    tick.node_residual = rec.node_residual;
     tick.status = r.status;
     tick.violation = rec.worstViolation();
     if (r.status == ConsensusStatus::SubsystemFailed) {

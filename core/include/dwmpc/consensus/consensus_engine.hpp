@@ -41,7 +41,10 @@ const char* toString(ConsensusStatus status);
 
 /// One ADMM iteration's record.
 struct ConsensusIteration {
-  double residual = 0.0;        // ||r||_2 over subsystems and nodes (base twist)
+  double residual = 0.0;  // ||r||_2 over subsystems and nodes (base twist)
+  /// ||r_k||_2 per node k = 0..N over the subsystems (node 0 is the measurement: zero): where
+  /// along the horizon the subsystems disagree. Its squares sum to residual's square.
+  std::vector<double> node_residual;
   double force_residual = 0.0;  // the same for the shared contact forces [N]
   double wall_seconds = 0.0;    // the whole iteration: parallel solves, exchange, duals
   /// Each local solve's compute time: the CPU time of the thread that ran it, which is what
@@ -120,7 +123,8 @@ class ConsensusEngine {
   /// Which subsystems each worker solves this iteration (assignment_).
   void assignWorkers();
   void combine();
-  double updateDuals();
+  /// The scaled dual update; returns ||r||_2 and fills its norm per node.
+  double updateDuals(std::vector<double>& node_residual);
   double updateForceDuals();
   bool hasCopy(std::size_t contact, int subsystem) const;
   /// Exchanged sensitivities: each subsystem's linear cost term from the others' dynamics
