@@ -5,7 +5,8 @@
 # study the consensus residual over 20 randomized starts (out/study_fb), then the closed-loop
 # demo: 5 s of trot at 0.3 m/s under random pushes in MuJoCo with the distributed front/back
 # MPC (out/sim, with headless snapshots of the scene), and a two-seed suite against the centralised MPC with the paper's figures
-# (out/suite: summary.md, solve-time histograms, residual over time, phase plots).
+# (out/suite: summary.md, solve-time histograms, residual over time and along the horizon,
+# phase plots).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/setup.sh
