@@ -99,8 +99,9 @@ OcpTrajectory perturbedWarmStart(const RobotModel& m, const OcpTrajectory& nomin
 
 struct RunResult {
   std::vector<double> residual, slowest_ms, wall_ms;
-  int converged_at = -1;  // first iteration (1-based) with ||r|| < tol and feasible local iterates
-  int residual_at = -1;   // first iteration with ||r|| < tol (the paper's stopping criterion)
+  std::vector<double> violation;  // worst local constraint violation, at each step's linearisation point
+  int converged_at = -1;          // first iteration (1-based) with ||r|| < tol and feasible local iterates
+  int residual_at = -1;           // first iteration with ||r|| < tol (the paper's stopping criterion)
   double base_dev = NAN, joint_dev = NAN;
   int joint_dev_node = -1;  // where along the horizon the joints differ most
   std::string status;
@@ -175,6 +176,7 @@ int runConvergence(const StudyArgs& a) {
       res.residual.push_back(rec.residual);
       res.slowest_ms.push_back(1e3 * rec.slowest_seconds);
       res.wall_ms.push_back(1e3 * rec.wall_seconds);
+      res.violation.push_back(rec.worstViolation());
       if (rep.status == ConsensusStatus::SubsystemFailed) {
         res.status = "failed: " + rep.failure;
         break;
@@ -224,7 +226,7 @@ int runConvergence(const StudyArgs& a) {
   fs::create_directories(a.out);
   std::ofstream per_it(fs::path(a.out) / "residuals.csv"), runs(fs::path(a.out) / "runs.csv"),
       summary(fs::path(a.out) / "summary.csv");
-  per_it << "run,iteration,residual,slowest_subsystem_ms,wall_ms\n";
+  per_it << "run,iteration,residual,slowest_subsystem_ms,wall_ms,local_violation\n";
   runs << "run,status,converged_at,residual_below_tolerance_at,final_residual,max_base_position_deviation_m,"
           "max_joint_deviation_rad,max_joint_deviation_node\n";
   summary << "iteration,mean,std,min,max,runs\n";
@@ -234,7 +236,7 @@ int runConvergence(const StudyArgs& a) {
     const RunResult& x = results[r];
     for (std::size_t i = 0; i < x.residual.size(); ++i)
       per_it << r << ',' << i + 1 << ',' << x.residual[i] << ',' << x.slowest_ms[i] << ',' << x.wall_ms[i]
-             << '\n';
+             << ',' << x.violation[i] << '\n';
     runs << r << ',' << csvField(x.status) << ',' << x.converged_at << ',' << x.residual_at << ','
          << (x.residual.empty() ? NAN : x.residual.back()) << ',' << x.base_dev << ',' << x.joint_dev << ','
          << x.joint_dev_node << '\n';
@@ -278,6 +280,14 @@ int runConvergence(const StudyArgs& a) {
       "runs converged within %d iterations (also every local iterate feasible to %.0e) and matching "
       "the centralised solution (base <= %.0f mm, joints <= %.3f rad): %d of %d\n",
       a.within, viol_tol, 1e3 * a.max_base_deviation, a.max_joint_deviation, ok, a.runs);
+  std::vector<double> violation_within;  // each run's worst local violation at iteration `within`
+  for (const RunResult& x : results)
+    if (static_cast<int>(x.violation.size()) >= a.within)
+      violation_within.push_back(x.violation[a.within - 1]);
+  if (!violation_within.empty())
+    std::printf(
+        "worst local constraint violation at iteration %d (linearisation point): median %.2e, largest %.2e\n",
+        a.within, quantile(violation_within, 0.5), quantile(violation_within, 1.0));
   std::printf("largest deviation from the centralised solution: base position %.2e m, joints %.2e rad\n",
               worst_base, worst_joint);
   std::printf("wrote %s/residuals.csv, runs.csv, summary.csv\n", a.out.c_str());
