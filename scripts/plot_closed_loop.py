@@ -33,6 +33,15 @@ def finite(x):
     return v if math.isfinite(v) else None
 
 
+def save(fig, ax, path, xlabel, ylabel):
+    """Labels, a legend and the PNG of a one-axes figure."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+
+
 def main(out):
     ticks = read(os.path.join(out, "ticks.csv"))
     labels = [m for m in ("distributed", "centralised") if any(t["mpc"] == m for t in ticks)]
@@ -43,11 +52,7 @@ def main(out):
         if vals:
             ax.hist(vals, bins=40, weights=[1.0 / len(vals)] * len(vals), alpha=0.6, color=COLORS[m],
                     label="%s (median %.2f ms)" % (m, sorted(vals)[len(vals) // 2]))
-    ax.set_xlabel("solve time per MPC tick (slowest subsystem) [ms]")
-    ax.set_ylabel("relative frequency")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "solve_time_histogram.png"), dpi=130)
+    save(fig, ax, os.path.join(out, "solve_time_histogram.png"), "solve time per MPC tick (slowest subsystem) [ms]", "relative frequency")
 
     fig, ax = plt.subplots(figsize=(6, 3.6))
     rows = [t for t in ticks if t["mpc"] == "distributed"]
@@ -64,11 +69,7 @@ def main(out):
         ax.fill_between(times, lo, hi, color="tab:blue", alpha=0.3, label="10-90 % over seeds")
         ax.plot(times, med, color="tab:blue", label="median")
         ax.set_yscale("log")
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("$||r||_2$ (distributed MPC)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "residual_over_time.png"), dpi=130)
+    save(fig, ax, os.path.join(out, "residual_over_time.png"), "time [s]", "$||r||_2$ (distributed MPC)")
 
     # Where along the horizon the subsystems disagree: rms over all ticks and seeds of each
     # node's residual (the newest nodes have had the fewest ADMM iterations).
@@ -83,11 +84,7 @@ def main(out):
                 ax.plot([t for t, _ in pts], [v for _, v in pts], "o-", ms=3, color=COLORS.get(m, "tab:blue"),
                         label=m)
         ax.set_yscale("log")
-        ax.set_xlabel("node's time ahead of the tick [s]")
-        ax.set_ylabel("rms $||r_k||_2$ over ticks and seeds")
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "residual_along_horizon.png"), dpi=130)
+        save(fig, ax, os.path.join(out, "residual_along_horizon.png"), "node's time ahead of the tick [s]", "rms $||r_k||_2$ over ticks and seeds")
 
     logs = {}
     for m in labels:
