@@ -298,6 +298,24 @@ TEST(Sqp, ResolveStepIsTheStepOfTheNewTargetsFromTheSameLinearisation) {
   EXPECT_LT(largestDifference(repeated, old_step), 1e-12);  // the same step again
   EXPECT_GT(moved, 1e-3);                                   // the targets matter ...
   EXPECT_LT(off, 1e-9);                                     // ... as they do in a new step
+  // A third update on the same linearisation (inner_iterations = 3): each re-solve adds
+  // the change since the one before, so the step is again the direct one of its targets.
+  std::vector<Vec6> third_twist = new_twist;
+  third_twist[20][2] = -0.1;
+  third_twist[45][4] = 0.15;
+  OcpTrajectory direct_third = start;
+  {
+    sqp::SqpSolver solver3;
+    refinedSolver(solver3);
+    terms.base_twist_target = third_twist;
+    ASSERT_EQ(solver3.rtiStep(direct_third), SolverStatus::StepTaken);
+  }
+  OcpTrajectory w3 = old_step;
+  terms.base_twist_target = third_twist;
+  ASSERT_EQ(solver.resolveStep(w3), SolverStatus::StepTaken);
+  EXPECT_GT(largestDifference(w3, w), 1e-3);
+  EXPECT_LT(largestDifference(w3, direct_third), 1e-9);
+  terms.base_twist_target = new_twist;  // the direct step's targets again, for the cold case below
   // No step to reuse yet (or after a shift): a real-time step from the given point.
   sqp::SqpSolver fresh;
   refinedSolver(fresh);
