@@ -115,7 +115,8 @@ void addSimCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--duration", args->duration, "Simulated seconds (default: the scenario's)");
   cmd->add_option("--seed", args->seed, "Seed of the pushes")->capture_default_str();
-  cmd->add_option("--out", args->out, "Output directory (log.csv)")->capture_default_str();
+  cmd->add_option("--out", args->out, "Output directory (log.csv; residual_by_node.csv for a split)")
+      ->capture_default_str();
   cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_option("--snapshots", args->snapshots,

@@ -208,7 +208,9 @@ void addSuiteCommand(CLI::App& app) {
   cmd->add_option("--runs", args->runs, "Seeds per MPC")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--seed", args->seed, "First seed")->capture_default_str();
   cmd->add_option("--duration", args->duration, "Simulated seconds per run (default: the scenario's)");
-  cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
+  cmd->add_option("--out", args->out,
+                  "Output directory (summary.md, runs.csv, ticks.csv, residual_by_node.csv, logs, PNGs)")
+      ->capture_default_str();
   cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
   cmd->add_flag("!--no-plots", args->plots, "Skip the PNG figures");
   cmd->callback([args] { runSuite(*args); });
