@@ -109,8 +109,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   const MotionCommand& command = built.command;
   MpcController mpc(model, *dist.engine, config.gait, command, joints_nom,
                     referenceStartAt(model, built.contacts, q_nom), config.dt, sc.iterations_per_tick);
-  res.node_time.assign(1, 0.0);
-  for (double dt : config.dt) res.node_time.push_back(res.node_time.back() + dt);
+  res.node_residual.time.assign(1, 0.0);
+  for (double dt : config.dt) res.node_residual.time.push_back(res.node_residual.time.back() + dt);
   if (built.end_effector >= 0) mpc.setEndEffectorPath(built.end_effector_path, built.end_effector_origin);
   Simulator sim(model, sc.mjcf, config.contacts);
   sim.setState(q_nom, VecX::Zero(model.nv));
@@ -166,12 +166,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       res.slowest_ms.push_back(1e3 * tick.slowest_seconds);
       res.wall_ms.push_back(1e3 * tick.wall_seconds);
       res.residual.push_back(tick.residual);
-      if (tick.status != ConsensusStatus::SubsystemFailed && !tick.node_residual.empty()) {
-        res.node_residual_squared.resize(tick.node_residual.size(), 0.0);
-        for (std::size_t k = 0; k < tick.node_residual.size(); ++k)
-          res.node_residual_squared[k] += tick.node_residual[k] * tick.node_residual[k];
-        ++res.node_residual_ticks;
-      }
+      if (tick.status != ConsensusStatus::SubsystemFailed) res.node_residual.addTick(tick.node_residual);
       ++res.ticks;
       if (tick.status == ConsensusStatus::SubsystemFailed) ++res.failed_ticks;
     }
@@ -244,14 +239,28 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   return res;
 }
 
-std::vector<double> nodeResidualRms(const std::vector<double>& squared, int ticks) {
-  std::vector<double> rms;
-  if (ticks <= 0) return rms;
-  for (double s : squared) rms.push_back(std::sqrt(s / ticks));
-  return rms;
+void NodeResidualProfile::addTick(const std::vector<double>& node_residual) {
+  if (node_residual.empty()) return;
+  squared.resize(node_residual.size(), 0.0);
+  for (std::size_t k = 0; k < node_residual.size(); ++k) squared[k] += node_residual[k] * node_residual[k];
+  ++ticks;
 }
 
-double tailResidualShare(const std::vector<double>& squared, double fraction) {
+void NodeResidualProfile::add(const NodeResidualProfile& other) {
+  squared.resize(std::max(squared.size(), other.squared.size()), 0.0);
+  for (std::size_t k = 0; k < other.squared.size(); ++k) squared[k] += other.squared[k];
+  ticks += other.ticks;
+  if (time.empty()) time = other.time;
+}
+
+std::vector<double> NodeResidualProfile::rms() const {
+  std::vector<double> r;
+  if (ticks <= 0) return r;
+  for (double s : squared) r.push_back(std::sqrt(s / ticks));
+  return r;
+}
+
+double NodeResidualProfile::tailShare(double fraction) const {
   double total = 0.0, tail = 0.0;
   const std::size_t n = squared.size();
   const std::size_t first = n - static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(n)));
@@ -263,14 +272,16 @@ double tailResidualShare(const std::vector<double>& squared, double fraction) {
 }
 
 void writeNodeResidualCsv(const std::string& path, const std::vector<std::string>& labels,
-                          const std::vector<std::vector<double>>& rms, const std::vector<double>& node_time) {
+                          const std::vector<const NodeResidualProfile*>& profiles) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error(path + ": cannot write");
   f << "mpc,node,time_ahead,rms_residual\n";
-  for (std::size_t l = 0; l < labels.size(); ++l)
-    for (std::size_t k = 0; k < rms[l].size(); ++k)
-      f << labels[l] << ',' << k << ',' << (k < node_time.size() ? node_time[k] : NAN) << ',' << rms[l][k]
-        << '\n';
+  for (std::size_t l = 0; l < labels.size(); ++l) {
+    const NodeResidualProfile& p = *profiles[l];
+    const std::vector<double> rms = p.rms();
+    for (std::size_t k = 0; k < rms.size(); ++k)
+      f << labels[l] << ',' << k << ',' << (k < p.time.size() ? p.time[k] : NAN) << ',' << rms[k] << '\n';
+  }
 }
 
 }  // namespace dwmpc::app

@@ -23,17 +23,25 @@ struct ClosedLoopOptions {
   double video_fps = 30.0;
 };
 
+/// Where along the horizon the subsystems disagree, over ticks (and runs): per node
+/// k = 0..N the sum of ||r_k||_2^2 over the ticks whose iteration did not fail.
+struct NodeResidualProfile {
+  std::vector<double> squared;
+  int ticks = 0;
+  std::vector<double> time;  // [s] node k's time ahead of the tick
+  void addTick(const std::vector<double>& node_residual);
+  void add(const NodeResidualProfile& other);  // another run's ticks
+  std::vector<double> rms() const;             // per node, over the ticks; empty without ticks
+  double tailShare(double fraction) const;     // of the squared residual, on the last nodes
+};
+
 struct ClosedLoopResult {
   bool fell = false;
   double fell_at = -1.0;
   double mean_forward_velocity = 0.0, commanded_velocity = 0.0;
   double velocity_rms_error = 0.0;  // base (vx, vy) against the command, after the first second
   std::vector<double> slowest_ms, wall_ms, residual;  // per MPC tick
-  // Where along the horizon the subsystems disagree: per node k = 0..N, the sum over the
-  // ticks of ||r_k||_2^2, and the ticks summed (those whose iteration did not fail).
-  std::vector<double> node_residual_squared;
-  int node_residual_ticks = 0;
-  std::vector<double> node_time;  // [s] node k's time ahead of the tick
+  NodeResidualProfile node_residual;                  // where along the horizon the subsystems disagree
   int ticks = 0, failed_ticks = 0, pushes = 0;
   double simulated_seconds = 0.0;
   std::string split;
@@ -49,13 +57,8 @@ struct ClosedLoopResult {
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& scenario, const ClosedLoopOptions& options);
 
-/// Per node, the rms over the ticks of ||r_k||_2 (the run's node_residual_squared over its
-/// ticks); empty without ticks.
-std::vector<double> nodeResidualRms(const std::vector<double>& squared, int ticks);
-/// The share of the squared residual that the last `fraction` of the nodes hold.
-double tailResidualShare(const std::vector<double>& squared, double fraction);
-/// Writes node, time ahead and rms residual per node (CSV) for each labelled run set.
+/// Writes node, time ahead and rms residual per node (CSV) for each labelled profile.
 void writeNodeResidualCsv(const std::string& path, const std::vector<std::string>& labels,
-                          const std::vector<std::vector<double>>& rms, const std::vector<double>& node_time);
+                          const std::vector<const NodeResidualProfile*>& profiles);
 
 }  // namespace dwmpc::app

@@ -49,13 +49,12 @@ int runSim(const SimArgs& a) {
   if (!a.json) std::printf("sim %s (seed %u) ...\n", a.scenario.c_str(), a.seed);
   const ClosedLoopResult r = runClosedLoop(sc, o);
   const std::string node_csv = (std::filesystem::path(a.out) / "residual_by_node.csv").string();
-  if (r.node_residual_ticks > 0 && r.subsystems.size() > 1)  // one subsystem has no consensus
-    writeNodeResidualCsv(node_csv, {std::filesystem::path(r.split).stem().string()},
-                         {nodeResidualRms(r.node_residual_squared, r.node_residual_ticks)}, r.node_time);
+  const bool consensus = r.subsystems.size() > 1;  // one subsystem has nothing to agree on
+  if (consensus && r.node_residual.ticks > 0)
+    writeNodeResidualCsv(node_csv, {std::filesystem::path(r.split).stem().string()}, {&r.node_residual});
   const double res_med = quantile(r.residual, 0.5);
   // Share of the squared residual on the plan's last fifth (NaN for one subsystem).
-  const double tail_share =
-      r.subsystems.size() > 1 ? tailResidualShare(r.node_residual_squared, 0.2) : std::nan("");
+  const double tail_share = consensus ? r.node_residual.tailShare(0.2) : std::nan("");
   if (a.json) {
     std::printf(
         "{\"scenario\": \"%s\", \"split\": \"%s\", \"seed\": %u, \"fell\": %s, \"simulated_s\": %.3f, "

@@ -32,9 +32,8 @@ struct SplitSummary {
   std::vector<double> mean_velocity, velocity_error, slowest_ms, wall_ms, residual;
   std::vector<double> end_effector_error;           // per run without a fall, when the problem has a path
   std::vector<double> max_pitch, upright_distance;  // per run, stand-up scenarios
-  int stood_and_walked = 0;  // stand-up runs without a fall that reached both marks below
-  std::vector<double> node_residual_squared, node_time;  // summed over the runs' ticks
-  int node_residual_ticks = 0;
+  int stood_and_walked = 0;           // stand-up runs without a fall that reached both marks below
+  NodeResidualProfile node_residual;  // over the runs' ticks
   std::size_t subsystems = 0;
 };
 
@@ -85,11 +84,7 @@ int runSuite(const SuiteArgs& a) {
       s.wall_ms.insert(s.wall_ms.end(), res.wall_ms.begin(), res.wall_ms.end());
       s.residual.insert(s.residual.end(), res.residual.begin(), res.residual.end());
       s.subsystems = res.subsystems.size();
-      s.node_time = res.node_time;
-      s.node_residual_squared.resize(res.node_residual_squared.size(), 0.0);
-      for (std::size_t k = 0; k < res.node_residual_squared.size(); ++k)
-        s.node_residual_squared[k] += res.node_residual_squared[k];
-      s.node_residual_ticks += res.node_residual_ticks;
+      s.node_residual.add(res.node_residual);
       runs_csv << s.label << ',' << seed << ',' << res.fell << ',' << res.fell_at << ','
                << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
                << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
@@ -158,24 +153,21 @@ int runSuite(const SuiteArgs& a) {
   // Where along the horizon the split's subsystems disagree (the centralised MPC has no
   // consensus): the rms over all ticks of each node's residual.
   std::vector<std::string> node_labels;
-  std::vector<std::vector<double>> node_rms;
-  std::vector<double> node_time;
+  std::vector<const NodeResidualProfile*> node_profiles;
   for (const auto& s : splits) {
-    if (s.subsystems < 2 || s.node_residual_ticks == 0) continue;
+    if (s.subsystems < 2 || s.node_residual.ticks == 0) continue;
     node_labels.push_back(s.label);
-    node_rms.push_back(nodeResidualRms(s.node_residual_squared, s.node_residual_ticks));
-    node_time = s.node_time;
+    node_profiles.push_back(&s.node_residual);
     char line[200];
     std::snprintf(line, sizeof(line),
                   "residual along the horizon, %s: its last fifth holds %.0f %% of the squared residual "
                   "(residual_by_node.csv)\n",
-                  s.label.c_str(), 100.0 * tailResidualShare(s.node_residual_squared, 0.2));
+                  s.label.c_str(), 100.0 * s.node_residual.tailShare(0.2));
     md << "\n" << line;
     std::printf("%s", line);
   }
   if (!node_labels.empty())
-    writeNodeResidualCsv((fs::path(a.out) / "residual_by_node.csv").string(), node_labels, node_rms,
-                         node_time);
+    writeNodeResidualCsv((fs::path(a.out) / "residual_by_node.csv").string(), node_labels, node_profiles);
   md.close();
   std::printf(
       "wrote %s/summary.md, runs.csv, ticks.csv, residual_by_node.csv, log_distributed.csv, "
