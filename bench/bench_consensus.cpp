@@ -10,6 +10,9 @@
 //   - BM_LocalRti:      one subsystem's real-time iteration with its consensus terms (the
 //                       paper's metric is the slowest subsystem's), as the split files
 //                       ship (exchanged sensitivities); BM_LocalRtiNoExchange without them;
+//   - BM_LocalRtiInterleaved: BM_LocalRti's step with the other subsystems' steps run
+//                       between two of its own, as in the engine (its caches then hold
+//                       the others' data);
 //   - BM_AdmmIteration: the whole ADMM iteration, wall time: local steps on the worker
 //                       threads (or one after another), exchange, dual update.
 //   - BM_AdmmSlowest:   the engine's own record of one ADMM iteration on the worker
@@ -23,6 +26,7 @@
 //   build/bench/bench_consensus --benchmark_repetitions=15 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
 #include <map>
@@ -37,9 +41,10 @@ constexpr double kMeasurementOffset = 0.02;  // [m/s]
 /// A problem and a settled consensus engine on a split, built once per benchmark.
 struct Fixture {
   Fixture(const std::string& problem, const std::string& split_name, bool parallel, int inner_iterations,
-          bool exchange) {
+          bool exchange, int nodes) {
     const std::string dir = DWMPC_CONFIG_DIR;
     config = loadProblemConfig(dir + "/problems/" + problem + ".toml");
+    if (nodes > 0) config.dt.assign(nodes, config.dt.front());  // a shorter horizon, same dt
     built = buildProblem(config);
     split = loadSplitConfig(dir + "/splits/" + split_name + ".toml");
     resolveSplit(split, *built.model, config.contacts);
@@ -77,10 +82,10 @@ struct Fixture {
 };
 
 Fixture& fixture(const std::string& key, const std::string& problem, const std::string& split,
-                 bool parallel = true, int inner_iterations = 1, bool exchange = true) {
+                 bool parallel = true, int inner_iterations = 1, bool exchange = true, int nodes = 0) {
   static std::map<std::string, std::unique_ptr<Fixture>> cache;
   auto& f = cache[key];
-  if (!f) f = std::make_unique<Fixture>(problem, split, parallel, inner_iterations, exchange);
+  if (!f) f = std::make_unique<Fixture>(problem, split, parallel, inner_iterations, exchange, nodes);
   return *f;
 }
 
@@ -104,13 +109,45 @@ void BM_CentralRti(benchmark::State& state, const char* problem) {
   localTicks(state, fixture(std::string("central ") + problem, problem, "centralized"), 0);
 }
 
-void BM_LocalRti(benchmark::State& state, const char* problem, const char* split, int subsystem) {
-  Fixture& f = fixture("local " + std::to_string(subsystem) + problem + split, problem, split);
+void BM_LocalRti(benchmark::State& state, const char* problem, const char* split, int subsystem,
+                 int nodes = 0) {
+  Fixture& f = fixture("local " + std::to_string(subsystem) + problem + split + std::to_string(nodes),
+                       problem, split, true, 1, true, nodes);
   localTicks(state, f, subsystem);
-  state.SetLabel(f.split.subsystems[subsystem].name);
+  state.SetLabel(f.split.subsystems[subsystem].name + (nodes ? ", N = " + std::to_string(nodes) : ""));
 }
 
 /// The same without the exchanged sensitivities: what their parameter Jacobians cost.
+/// BM_LocalRti's step of one subsystem with the other subsystems' steps run between two of
+/// its own (untimed), as the engine runs them one after another: each step then finds its
+/// data pushed out of the caches by the others'. The consensus targets stay fixed, as in
+/// BM_LocalRti, so the difference between the two is what the interleaving costs.
+void BM_LocalRtiInterleaved(benchmark::State& state, const char* problem, const char* split, int subsystem,
+                            int nodes = 0) {
+  Fixture& f = fixture("interleaved " + std::to_string(subsystem) + problem + split + std::to_string(nodes),
+                       problem, split, true, 1, true, nodes);
+  const int n = static_cast<int>(f.dist.solvers.size());
+  std::vector<OcpTrajectory> w;
+  for (int i = 0; i < n; ++i) w.push_back(f.dist.engine->localTrajectory(i));
+  long failed = 0;
+  for (auto _ : state) {
+    const VecX& v = f.nextMeasuredVelocity();
+    for (int i = 0; i < n; ++i) {
+      w[i].v[0] = v;
+      f.dist.problems[i]->setInitialState(f.q0, v);
+      const auto t0 = std::chrono::steady_clock::now();
+      const SolverStatus status = f.dist.solvers[i]->rtiStep(w[i]);
+      if (i == subsystem) {
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        failed += status != SolverStatus::StepTaken;
+      }
+    }
+  }
+  state.counters["failed"] = static_cast<double>(failed);
+  state.SetLabel(f.split.subsystems[subsystem].name + ", the other subsystems' steps between" +
+                 (nodes ? ", N = " + std::to_string(nodes) : ""));
+}
+
 void BM_LocalRtiNoExchange(benchmark::State& state, const char* problem, const char* split, int subsystem) {
   Fixture& f = fixture("local no exchange " + std::to_string(subsystem) + problem + split, problem, split,
                        true, 1, false);
@@ -151,6 +188,17 @@ BENCHMARK_CAPTURE(BM_LocalRtiNoExchange, quadruped_front, "quadruped_trot", "qua
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LocalRti, quadruped_hind, "quadruped_trot", "quadruped_front_back", 1)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LocalRtiInterleaved, quadruped_front, "quadruped_trot", "quadruped_front_back", 0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+// Half the horizon: the two legs' data together (2 x 3.2 MB) then stay in this machine's
+// caches, and the interleaving costs (almost) nothing (docs/benchmarks.md).
+BENCHMARK_CAPTURE(BM_LocalRti, quadruped_front_N25, "quadruped_trot", "quadruped_front_back", 0, 25)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LocalRtiInterleaved, quadruped_front_N25, "quadruped_trot", "quadruped_front_back", 0,
+                  25)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
 BENCHMARK_CAPTURE(BM_AdmmIteration, quadruped_threads, "quadruped_trot", "quadruped_front_back", true)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
@@ -181,6 +229,13 @@ BENCHMARK_CAPTURE(BM_LocalRtiNoExchange, arm_front, "quadruped_arm_trot", "quadr
 BENCHMARK_CAPTURE(BM_LocalRti, arm_hind, "quadruped_arm_trot", "quadruped_arm_three", 2)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AdmmSlowest, arm_1update, "quadruped_arm_trot", "quadruped_arm_three", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_LocalRtiInterleaved, arm_front, "quadruped_arm_trot", "quadruped_arm_three", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+BENCHMARK_CAPTURE(BM_AdmmSlowest, arm_1update_sequential, "quadruped_arm_trot", "quadruped_arm_three", 1,
+                  false)
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime();
 BENCHMARK_CAPTURE(BM_AdmmIteration, arm_threads, "quadruped_arm_trot", "quadruped_arm_three", true)
