@@ -429,6 +429,10 @@ TEST(ConsensusEngine, RecedingHorizonShiftMovesEveryNodeForward) {
     EXPECT_EQ(after.q[k], before.q[k + 1]);
     EXPECT_EQ(d.engine->duals()[0][k], duals[0][k + 1]);
   }
+  // The node entering the plan carries the old last node's price, scaled.
+  ASSERT_GT(duals[0][N].norm(), 0.0);
+  EXPECT_EQ(d.engine->duals()[0][N], d.engine->settings().shifted_dual_scale * duals[0][N]);
+  EXPECT_NE(d.engine->duals()[0][N], duals[0][N]);  // the shipped scale is not 1
   // A new measurement is node 0 of every trajectory: the others' joints there are
   // parameters of each local problem.
   VecX q_meas = after.q[0], v_meas = after.v[0];

@@ -101,6 +101,10 @@ TEST(SplitConfig, MistakesAreNamed) {
                 quad);
   EXPECT_NE(msg.find("consensus.sensitivity_relaxation"), std::string::npos) << msg;
   msg = errorOf("[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\n" + hind +
+                    "[consensus]\nshifted_dual_scale = 1.5\n",
+                quad);
+  EXPECT_NE(msg.find("consensus.shifted_dual_scale"), std::string::npos) << msg;
+  msg = errorOf("[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\n" + hind +
                     "[consensus]\nexchange_sensitivities = 1\n",
                 quad);
   EXPECT_NE(msg.find("consensus.exchange_sensitivities"), std::string::npos) << msg;

@@ -17,7 +17,7 @@ void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
   c.allowOnly({"rho", "rho_linear", "rho_angular", "sigma", "tolerance", "local_violation_tolerance",
                "max_iterations", "inner_iterations", "local", "parallel", "threads", "pin_threads",
                "share_contact_forces", "rho_force", "share_costs", "force_tolerance",
-               "exchange_sensitivities", "sensitivity_relaxation"});
+               "exchange_sensitivities", "sensitivity_relaxation", "shifted_dual_scale"});
   const double rho = c.number("rho", cs.rho_linear, 0.0);
   cs.rho_linear = c.number("rho_linear", rho, 0.0);
   cs.rho_angular = c.number("rho_angular", rho, 0.0);
@@ -42,6 +42,7 @@ void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
   cs.pin_threads = c.boolean("pin_threads", cs.pin_threads);
   cs.exchange_sensitivities = c.boolean("exchange_sensitivities", cs.exchange_sensitivities);
   cs.sensitivity_relaxation = c.number("sensitivity_relaxation", cs.sensitivity_relaxation, 1e-6, 1.0);
+  cs.shifted_dual_scale = c.number("shifted_dual_scale", cs.shifted_dual_scale, 0.0, 1.0);
 }
 
 SplitConfig loadSplitConfig(const std::string& path) {

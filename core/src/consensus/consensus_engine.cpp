@@ -575,7 +575,10 @@ void ConsensusEngine::shift() {
     subsystems_[i].solver->shiftWarmStart(1);
   }
   combine();  // the consensus follows from the shifted local iterates
-  for (auto& y : duals_) shiftVector(y);
+  for (auto& y : duals_) {
+    shiftVector(y);
+    if (y.size() >= 2) y.back() *= settings_.shifted_dual_scale;
+  }
   for (auto& y : force_duals_) shiftVector(y);
   for (auto& s : subsystems_) {  // the sensitivities move with the plans they priced
     ConsensusTerms& ct = s.problem->consensusTerms();

@@ -98,7 +98,8 @@ class ConsensusEngine {
   ConsensusReport iterate();
   /// Iterates until converged, failed or at max_iterations.
   ConsensusReport solve();
-  /// Receding horizon: drops node 0, repeats the last node, shifts the duals.
+  /// Receding horizon: drops node 0, repeats the last node, shifts the duals (the new last
+  /// node's scaled by settings().shifted_dual_scale).
   void shift();
   /// Duals to zero (e.g. after a failure).
   void resetDuals();

@@ -37,6 +37,13 @@ struct ConsensusSettings {
   // Each exchange moves the prices this fraction of the way to the new ones. 1 works for
   // front/back; the three-way split with the arm ships 0.15 (0.2 does not converge).
   double sensitivity_relaxation = 0.1;
+  // At a receding-horizon shift the node that enters the plan repeats the last node, and
+  // its scaled base-twist dual is the last node's times this (0: the new node starts
+  // unpriced, 1: a plain repeat). The repeated price pulls the fresh tail to where the old
+  // last node had to go; pushed trot, 10 seeds (docs/benchmarks.md): closed-loop residual
+  // median 0.0092 with 1, 0.0082 with 0, 0.0080 with 0.5 (one update per tick: 0.0165,
+  // 0.0147, 0.0141; 0.3 and 0.7 as 0.5).
+  double shifted_dual_scale = 0.5;
   bool local_solve = false;  // false: one Newton step per iteration (the paper); true: solve
   bool parallel = true;      // local solves on worker threads
   // Worker threads when parallel; 0: one per subsystem, at most one per CPU. With more
