@@ -89,16 +89,23 @@ Fixture& fixture(const std::string& key, const std::string& problem, const std::
   return *f;
 }
 
+/// One real-time iteration of subsystem i from the measured velocity v; false on failure.
+bool localStep(Fixture& f, int i, OcpTrajectory& w, const VecX& v) {
+  w.v[0] = v;
+  f.dist.problems[i]->setInitialState(f.q0, v);
+  return f.dist.solvers[i]->rtiStep(w) == SolverStatus::StepTaken;
+}
+
+/// The label's note of a horizon override.
+std::string horizonNote(int nodes) { return nodes ? ", N = " + std::to_string(nodes) : ""; }
+
 /// Real-time iterations of one subsystem of the fixture's engine, one per tick.
 void localTicks(benchmark::State& state, Fixture& f, int subsystem) {
-  SubsystemSolver& solver = *f.dist.solvers[subsystem];
   OcpProblem& local = *f.dist.problems[subsystem];
   OcpTrajectory w = f.dist.engine->localTrajectory(subsystem);
   long failed = 0;
   for (auto _ : state) {
-    w.v[0] = f.nextMeasuredVelocity();
-    local.setInitialState(f.q0, w.v[0]);
-    failed += solver.rtiStep(w) != SolverStatus::StepTaken;
+    failed += !localStep(f, subsystem, w, f.nextMeasuredVelocity());
     benchmark::DoNotOptimize(w.q.back().data());
   }
   state.counters["failed"] = static_cast<double>(failed);  // steps that returned a failure
@@ -114,10 +121,9 @@ void BM_LocalRti(benchmark::State& state, const char* problem, const char* split
   Fixture& f = fixture("local " + std::to_string(subsystem) + problem + split + std::to_string(nodes),
                        problem, split, true, 1, true, nodes);
   localTicks(state, f, subsystem);
-  state.SetLabel(f.split.subsystems[subsystem].name + (nodes ? ", N = " + std::to_string(nodes) : ""));
+  state.SetLabel(f.split.subsystems[subsystem].name + horizonNote(nodes));
 }
 
-/// The same without the exchanged sensitivities: what their parameter Jacobians cost.
 /// BM_LocalRti's step of one subsystem with the other subsystems' steps run between two of
 /// its own (untimed), as the engine runs them one after another: each step then finds its
 /// data pushed out of the caches by the others'. The consensus targets stay fixed, as in
@@ -133,21 +139,20 @@ void BM_LocalRtiInterleaved(benchmark::State& state, const char* problem, const 
   for (auto _ : state) {
     const VecX& v = f.nextMeasuredVelocity();
     for (int i = 0; i < n; ++i) {
-      w[i].v[0] = v;
-      f.dist.problems[i]->setInitialState(f.q0, v);
       const auto t0 = std::chrono::steady_clock::now();
-      const SolverStatus status = f.dist.solvers[i]->rtiStep(w[i]);
+      const bool ok = localStep(f, i, w[i], v);
       if (i == subsystem) {
         state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        failed += status != SolverStatus::StepTaken;
+        failed += !ok;
       }
     }
   }
   state.counters["failed"] = static_cast<double>(failed);
   state.SetLabel(f.split.subsystems[subsystem].name + ", the other subsystems' steps between" +
-                 (nodes ? ", N = " + std::to_string(nodes) : ""));
+                 horizonNote(nodes));
 }
 
+/// BM_LocalRti without the exchanged sensitivities: what their parameter Jacobians cost.
 void BM_LocalRtiNoExchange(benchmark::State& state, const char* problem, const char* split, int subsystem) {
   Fixture& f = fixture("local no exchange " + std::to_string(subsystem) + problem + split, problem, split,
                        true, 1, false);
