@@ -27,7 +27,8 @@ class BlockTridiagonalCholesky {
     lower_.resize(n);  // lower_[k]: block k against block k-1's last columns (k >= 1)
     for (std::size_t k = 0; k < n; ++k) {
       work_ = diagonal[k];
-      if (k > 0 && lower_[k].size()) work_.noalias() -= lower_[k] * lower_[k].transpose();
+      // The factorisation reads the lower triangle only: a symmetric rank update.
+      if (k > 0 && lower_[k].size()) work_.selfadjointView<Eigen::Lower>().rankUpdate(lower_[k], -1.0);
       factors_[k].compute(work_);
       if (factors_[k].info() != Eigen::Success) return false;
       if (k + 1 < n) {

@@ -477,13 +477,16 @@ struct SqpSolver::Impl {
 
   /// Y's blocks from the node factors: diagonal V^T V (+ Ux^T Ux of the next node on the
   /// dynamics rows), below the diagonal V_x^T Ux (rows of group k+1, columns of group k's
-  /// dynamics rows).
+  /// dynamics rows). Both factorisations read the diagonal block's lower triangle only, so
+  /// only that is formed (a symmetric rank update: a third fewer operations than the
+  /// product at these sizes).
   void schurBlocks(int k, MatX& diagonal, MatX& below) const {
     const Node& g = nodes[k];
-    diagonal.noalias() = g.V.transpose() * g.V;
+    diagonal.setZero(g.m, g.m);
+    diagonal.selfadjointView<Eigen::Lower>().rankUpdate(g.V.transpose());
     if (k < N) {
       const Node& h = nodes[k + 1];
-      diagonal.bottomRightCorner(nx, nx).noalias() += h.Ux.transpose() * h.Ux;
+      diagonal.bottomRightCorner(nx, nx).selfadjointView<Eigen::Lower>().rankUpdate(h.Ux.transpose());
       below.noalias() = h.V.bottomRows(nx).transpose() * h.Ux;
     }
     diagonal.diagonal().array() += dual_regularization;
@@ -979,8 +982,11 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
     for (int k = 0; k <= m.N; ++k) m.assembleEqualities(k, m.ev);
     stats_.cost = m.ev.cost;
     stats_.violation = m.ev.violation();
-    stats_.stationarity = m.stationarity(m.ev);
-    stats_.complementarity = m.complementarity(m.ev);
+    // A real-time iteration tests no convergence: it skips these two passes over the nodes
+    // (-1: not computed) unless it prints them.
+    const bool measure_optimality = !rti || settings_.print_level > 0;
+    stats_.stationarity = measure_optimality ? m.stationarity(m.ev) : -1.0;
+    stats_.complementarity = measure_optimality ? m.complementarity(m.ev) : -1.0;
     stats_.cost_history.push_back(stats_.cost);
     stats_.violation_history.push_back(stats_.violation);
     stats_.stationarity_history.push_back(stats_.stationarity);

@@ -38,9 +38,9 @@ inline bool isFailure(SolverStatus s) {
 struct SolverStatistics {
   int iterations = 0;
   double cost = 0.0;
-  double violation = 0.0;     // max constraint violation
-  double stationarity = 0.0;  // scaled max |gradient of the Lagrangian|
-  double complementarity = 0.0;
+  double violation = 0.0;        // max constraint violation
+  double stationarity = 0.0;     // scaled max |gradient of the Lagrangian|; < 0: not computed
+  double complementarity = 0.0;  // < 0: not computed (e.g. the sqp backend's real-time steps)
   double total_seconds = 0.0;
   std::vector<double> iteration_seconds, cost_history, violation_history, stationarity_history;
 };
