@@ -151,6 +151,7 @@ int runConvergence(const StudyArgs& a) {
               nominal_iterations + 1);
 
   std::vector<RunResult> results;
+  ProgressPrinter progress(a.runs);
   for (int r = 0; r < a.runs; ++r) {
     std::mt19937 rng(a.seed + static_cast<unsigned>(r));
     VecX q0 = q_nom, v0 = v_nom;
@@ -216,11 +217,12 @@ int runConvergence(const StudyArgs& a) {
     }
     if (res.converged_at > 0 && res.status == "max iterations") res.status = "converged";
     results.push_back(res);
-    std::printf("\r%s  last: ||r|| %.2e, %s", progressBar(r + 1, a.runs).c_str(),
-                res.residual.empty() ? NAN : res.residual.back(), res.status.c_str());
-    std::fflush(stdout);
+    char text[160];
+    std::snprintf(text, sizeof text, "last: ||r|| %.2e, %s", res.residual.empty() ? NAN : res.residual.back(),
+                  res.status.c_str());
+    progress.update(r + 1, text);
   }
-  std::printf("\n");
+  progress.finish();
 
   // Tables.
   fs::create_directories(a.out);

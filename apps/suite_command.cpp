@@ -56,6 +56,7 @@ int runSuite(const SuiteArgs& a) {
   ticks_csv << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
   const int total = 2 * a.runs;
   int done = 0;
+  ProgressPrinter progress(total);
   for (int r = 0; r < a.runs; ++r) {
     const unsigned seed = a.seed + static_cast<unsigned>(r);
     for (auto& s : splits) {
@@ -94,12 +95,11 @@ int runSuite(const SuiteArgs& a) {
         ticks_csv << s.label << ',' << seed << ',' << t + 1 << ',' << (t + 1) / sc.mpc_rate << ','
                   << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
       ++done;
-      std::printf("\r%s  seed %u %s: %s", progressBar(done, total).c_str(), seed, s.label.c_str(),
-                  res.fell ? "fell" : "ok  ");
-      std::fflush(stdout);
+      progress.update(done,
+                      "seed " + std::to_string(seed) + " " + s.label + ": " + (res.fell ? "fell" : "ok"));
     }
   }
-  std::printf("\n");
+  progress.finish();
   runs_csv.close();
   ticks_csv.close();
 

@@ -20,6 +20,8 @@ dwmpc_test(test_config)
 dwmpc_test(test_split_config)
 dwmpc_test(test_strings)
 dwmpc_test(test_renderer)
+dwmpc_test(test_progress)
+target_include_directories(test_progress PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 
 # The command line as a user runs it.
@@ -101,8 +103,10 @@ add_test(NAME cli.study_convergence
   COMMAND dwmpc study convergence --problem ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_stand.toml
           --split ${PROJECT_SOURCE_DIR}/configs/splits/quadruped_front_back.toml --runs 3 --iterations 10
           --out ${CMAKE_CURRENT_BINARY_DIR}/study_convergence)
+# Its output is not a terminal here: the progress is a line per run, not one line of
+# carriage returns.
 set_tests_properties(cli.study_convergence PROPERTIES
-  PASS_REGULAR_EXPRESSION "wrote .*residual_convergence.png")
+  PASS_REGULAR_EXPRESSION "\\] 1/3  last[^\r]*\n[^\r]*\\] 2/3  last[^\r]*\n[^\r]*\\] 3/3  last.*wrote .*residual_convergence.png")
 # A perturbed start (seed 7) from which the centralised sqp solve used to fail its line
 # search (Armijo below phi's round-off): the reference must come from sqp itself.
 add_test(NAME cli.study_sqp_reference_from_a_hard_start
