@@ -132,6 +132,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   res.pushes = static_cast<int>(pushes.pushes.size());
   res.commanded_velocity = command.base_velocity.x();
   const double h = sim.timestep(), period = 1.0 / sc.mpc_rate;
+  res.deadline_ms = 1e3 * period;
   const int steps = static_cast<int>(std::round(duration / h));
   const int steps_per_tick = std::max(1, static_cast<int>(std::round(period / h)));
   const double nominal_height = q_nom[2];
@@ -165,6 +166,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       tick = mpc.update(t, q, v);
       res.slowest_ms.push_back(1e3 * tick.slowest_seconds);
       res.wall_ms.push_back(1e3 * tick.wall_seconds);
+      if (res.wall_ms.back() > res.deadline_ms) ++res.deadline_misses;
       res.residual.push_back(tick.residual);
       if (tick.status != ConsensusStatus::SubsystemFailed) res.node_residual.addTick(tick.node_residual);
       ++res.ticks;

@@ -43,6 +43,11 @@ struct ClosedLoopResult {
   std::vector<double> slowest_ms, wall_ms, residual;  // per MPC tick
   NodeResidualProfile node_residual;                  // where along the horizon the subsystems disagree
   int ticks = 0, failed_ticks = 0, pushes = 0;
+  // A tick's plan is due by the next tick: the MPC period is its deadline. The simulation
+  // waits for every plan, so a tick over it would have arrived late in real time on this
+  // machine; counted on the tick's wall time (exchange and dual update included).
+  double deadline_ms = NAN;
+  int deadline_misses = 0;
   double simulated_seconds = 0.0;
   std::string split;
   std::vector<std::string> subsystems;

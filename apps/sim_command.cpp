@@ -60,7 +60,8 @@ int runSim(const SimArgs& a) {
         "{\"scenario\": \"%s\", \"split\": \"%s\", \"seed\": %u, \"fell\": %s, \"simulated_s\": %.3f, "
         "\"mean_forward_velocity\": %s, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %s, "
         "\"solve_ms\": {\"min\": %.3f, \"median\": %.3f, \"p95\": %.3f, \"max\": %.3f}, "
-        "\"wall_ms_median\": %.3f, \"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
+        "\"wall_ms_median\": %.3f, \"wall_ms_max\": %.3f, \"deadline_ms\": %.3f, \"deadline_misses\": %d, "
+        "\"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
         "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s, "
         "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d, "
         "\"residual_last_fifth_share\": %s}\n",
@@ -68,8 +69,9 @@ int runSim(const SimArgs& a) {
         jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
         jsonNumber(r.velocity_rms_error).c_str(), quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5),
         quantile(r.slowest_ms, 0.95), quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5),
-        jsonNumber(res_med, "%.3e").c_str(), r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
-        r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
+        quantile(r.wall_ms, 1), r.deadline_ms, r.deadline_misses, jsonNumber(res_med, "%.3e").c_str(),
+        r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(), r.snapshots.size(),
+        jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
         jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str());
   } else {
     std::printf("split          %s (%zu subsystems)\n", r.split.c_str(), r.subsystems.size());
@@ -87,6 +89,9 @@ int runSim(const SimArgs& a) {
         "%.2f ms\n",
         quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5), quantile(r.slowest_ms, 0.95),
         quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5));
+    std::printf(
+        "deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %.2f ms)\n",
+        r.deadline_ms, r.deadline_misses, r.ticks, quantile(r.wall_ms, 1));
     std::printf("residual       median %.2e over %d MPC ticks (%d with a failed subsystem)\n", res_med,
                 r.ticks, r.failed_ticks);
     if (std::isfinite(tail_share))

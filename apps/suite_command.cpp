@@ -32,7 +32,9 @@ struct SplitSummary {
   std::vector<double> mean_velocity, velocity_error, slowest_ms, wall_ms, residual;
   std::vector<double> end_effector_error;           // per run without a fall, when the problem has a path
   std::vector<double> max_pitch, upright_distance;  // per run, stand-up scenarios
-  int stood_and_walked = 0;           // stand-up runs without a fall that reached both marks below
+  int stood_and_walked = 0;  // stand-up runs without a fall that reached both marks below
+  int ticks = 0,
+      deadline_misses = 0;            // over the runs: ticks, and those whose wall time passed the MPC period
   NodeResidualProfile node_residual;  // over the runs' ticks
   std::size_t subsystems = 0;
 };
@@ -52,7 +54,8 @@ int runSuite(const SuiteArgs& a) {
   std::ofstream runs_csv(fs::path(a.out) / "runs.csv"), ticks_csv(fs::path(a.out) / "ticks.csv");
   runs_csv
       << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
-         "median_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_distance,lifted_touchdowns\n";
+         "median_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_distance,lifted_touchdowns,"
+         "deadline_misses\n";
   ticks_csv << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
   const int total = 2 * a.runs;
   int done = 0;
@@ -90,7 +93,10 @@ int runSuite(const SuiteArgs& a) {
                << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
                << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
                << quantile(res.residual, 0.5) << ',' << res.failed_ticks << ',' << res.end_effector_rms_error
-               << ',' << res.max_pitch << ',' << res.upright_distance << ',' << res.lifted_touchdowns << '\n';
+               << ',' << res.max_pitch << ',' << res.upright_distance << ',' << res.lifted_touchdowns << ','
+               << res.deadline_misses << '\n';
+      s.ticks += res.ticks;
+      s.deadline_misses += res.deadline_misses;
       for (std::size_t t = 0; t < res.slowest_ms.size(); ++t)
         ticks_csv << s.label << ',' << seed << ',' << t + 1 << ',' << (t + 1) / sc.mpc_rate << ','
                   << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
@@ -112,9 +118,9 @@ int runSuite(const SuiteArgs& a) {
   md << "# " << fs::path(a.scenario).filename().string() << ": " << a.runs << " seeded runs\n\n"
      << "| MPC | split | runs without a fall | mean forward velocity [m/s] | velocity rms error [m/s] | "
         "solve "
-        "median [ms] | solve p95 [ms] | wall median [ms] | residual median | end-effector rms error, mean / "
-        "worst run [m] |\n"
-     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "median [ms] | solve p95 [ms] | wall median [ms] | ticks over the deadline | residual median | "
+        "end-effector rms error, mean / worst run [m] |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& s : splits) {
     char line[600];
     char ee[64] = "-";
@@ -122,10 +128,11 @@ int runSuite(const SuiteArgs& a) {
       std::snprintf(ee, sizeof(ee), "%.4f / %.4f", mean(s.end_effector_error),
                     quantile(s.end_effector_error, 1.0));
     std::snprintf(line, sizeof(line),
-                  "| %s | %s | %d / %d | %.3f | %.3f | %.2f | %.2f | %.2f | %.2e | %s |\n", s.label.c_str(),
-                  fs::path(s.split).filename().c_str(), s.runs - s.falls, s.runs, mean(s.mean_velocity),
-                  mean(s.velocity_error), quantile(s.slowest_ms, 0.5), quantile(s.slowest_ms, 0.95),
-                  quantile(s.wall_ms, 0.5), quantile(s.residual, 0.5), ee);
+                  "| %s | %s | %d / %d | %.3f | %.3f | %.2f | %.2f | %.2f | %d / %d | %.2e | %s |\n",
+                  s.label.c_str(), fs::path(s.split).filename().c_str(), s.runs - s.falls, s.runs,
+                  mean(s.mean_velocity), mean(s.velocity_error), quantile(s.slowest_ms, 0.5),
+                  quantile(s.slowest_ms, 0.95), quantile(s.wall_ms, 0.5), s.deadline_misses, s.ticks,
+                  quantile(s.residual, 0.5), ee);
     md << line;
     std::printf("%s", line);
   }
@@ -148,7 +155,10 @@ int runSuite(const SuiteArgs& a) {
      << std::thread::hardware_concurrency()
      << " cores), exchange and dual update included. Where the CPUs share physical cores (as "
         "virtual CPUs can), the distributed solves, which run side by side, take longer than "
-        "on independent cores; the centralised solve runs alone.\n";
+        "on independent cores; the centralised solve runs alone. Deadline: the MPC period ("
+     << 1e3 / sc.mpc_rate
+     << " ms): a tick's plan is due by the next tick; the simulation waits for every plan, so a tick "
+        "over it (wall time) would have arrived late in real time on this machine.\n";
   std::printf("median solve time centralised / distributed (slowest subsystem): %.2f\n", ratio);
   // Where along the horizon the split's subsystems disagree (the centralised MPC has no
   // consensus): the rms over all ticks of each node's residual.

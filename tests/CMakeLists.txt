@@ -126,9 +126,10 @@ function(dwmpc_sim_test name scenario duration pass_regex)
             --duration ${duration} --json --out ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
   set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pass_regex}")
 endfunction()
-# The scenario's distributed front/back MPC, 0.5 s at 100 Hz: 49 ticks after the first plan.
+# The scenario's distributed front/back MPC, 0.5 s at 100 Hz: 49 ticks after the first plan,
+# each due within the 10 ms period (how many were late depends on the machine: not tested).
 dwmpc_sim_test(sim_short quadruped_trot_push 0.5
-  "\"fell\": false.*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+}")
+  "\"fell\": false.*\"deadline_ms\": 10\\.000, \"deadline_misses\": [0-9]+, .*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+}")
 # Pictures rendered headless during a run (EGL, no display).
 add_test(NAME cli.sim_snapshot
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
@@ -150,10 +151,10 @@ add_test(NAME cli.suite_short
   COMMAND dwmpc suite --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
           --baseline ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml --runs 1 --duration 0.4
           --out ${CMAKE_CURRENT_BINARY_DIR}/suite_short)
-# ... with where along the horizon the split's subsystems disagree (the centralised MPC has
-# no consensus, so one line).
+# ... with the ticks over the deadline of the 39 (0.4 s at 100 Hz) and where along the
+# horizon the split's subsystems disagree (the centralised MPC has no consensus, so one line).
 set_tests_properties(cli.suite_short PROPERTIES PASS_REGULAR_EXPRESSION
-  "residual along the horizon, distributed: its last fifth holds [0-9]+ % of the squared residual.*wrote .*residual_along_horizon.png, phase_plots.png")
+  "\\| distributed \\| quadruped_front_back.toml \\| 1 / 1 \\|[^\n]*\\| [0-9]+ / 39 \\|.*residual along the horizon, distributed: its last fifth holds [0-9]+ % of the squared residual.*wrote .*residual_along_horizon.png, phase_plots.png")
 # The quadruped manipulator: the three-way MPC trots and tracks the end-effector spiral
 # for 1.5 s, the rms error after the first second below 3 cm (0.0xx with xx < 30).
 dwmpc_sim_test(sim_arm_spiral quadruped_arm_spiral 1.5
