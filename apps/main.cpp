@@ -7,6 +7,7 @@
 
 #include "compare_command.hpp"
 #include "model_commands.hpp"
+#include "report_command.hpp"
 #include "sim_command.hpp"
 #include "solve_command.hpp"
 #include "study_command.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   dwmpc::app::addStudyCommand(app);
   dwmpc::app::addSimCommand(app);
   dwmpc::app::addSuiteCommand(app);
+  dwmpc::app::addReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

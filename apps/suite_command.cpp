@@ -149,7 +149,9 @@ int runSuite(const SuiteArgs& a) {
     std::printf("%s", line);
   }
   const double ratio = quantile(splits[1].slowest_ms, 0.5) / quantile(splits[0].slowest_ms, 0.5);
-  md << "\nMedian solve time, centralised / distributed (slowest subsystem): " << ratio << "\n"
+  char ratio_text[32];
+  std::snprintf(ratio_text, sizeof ratio_text, "%.2f", ratio);
+  md << "\nMedian solve time, centralised / distributed (slowest subsystem): " << ratio_text << "\n"
      << "\nSolve time: per MPC tick, the CPU time of the slowest subsystem's local solves (what "
         "it costs on a core of its own). Wall: the tick's wall clock on this machine ("
      << std::thread::hardware_concurrency()

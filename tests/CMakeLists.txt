@@ -78,7 +78,7 @@ add_dependencies(test_backends_agree dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc
 # The smoke comparison suite end to end: every backend, tables and plots.
 add_test(NAME cli.compare_smoke_suite
   COMMAND dwmpc compare --suite ${PROJECT_SOURCE_DIR}/configs/suites/smoke.toml --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_suite)
-set_tests_properties(cli.compare_smoke_suite PROPERTIES
+set_tests_properties(cli.compare_smoke_suite PROPERTIES FIXTURES_SETUP compare_output
   PASS_REGULAR_EXPRESSION "wrote .*time_per_backend.png" FAIL_REGULAR_EXPRESSION "failed|warning: plots not made")
 
 # A bad backend option in a problem file names the file and the key.
@@ -102,11 +102,17 @@ set_tests_properties(cli.solve_split_json PROPERTIES
 add_test(NAME cli.study_convergence
   COMMAND dwmpc study convergence --problem ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_stand.toml
           --split ${PROJECT_SOURCE_DIR}/configs/splits/quadruped_front_back.toml --runs 3 --iterations 10
-          --out ${CMAKE_CURRENT_BINARY_DIR}/study_convergence)
+          --within 10 --out ${CMAKE_CURRENT_BINARY_DIR}/study_convergence)
 # Its output is not a terminal here: the progress is a line per run, not one line of
 # carriage returns.
-set_tests_properties(cli.study_convergence PROPERTIES
+set_tests_properties(cli.study_convergence PROPERTIES FIXTURES_SETUP study_output
   PASS_REGULAR_EXPRESSION "\\] 1/3  last[^\r]*\n[^\r]*\\] 2/3  last[^\r]*\n[^\r]*\\] 3/3  last.*wrote .*residual_convergence.png")
+add_test(NAME cli.study_within_beyond_iterations
+  COMMAND dwmpc study convergence --problem ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_stand.toml
+          --split ${PROJECT_SOURCE_DIR}/configs/splits/quadruped_front_back.toml --runs 1 --iterations 10
+          --within 20 --out ${CMAKE_CURRENT_BINARY_DIR}/study_within)
+set_tests_properties(cli.study_within_beyond_iterations PROPERTIES
+  PASS_REGULAR_EXPRESSION "--within: expected at most --iterations \\(10\\)")
 # A perturbed start (seed 7) from which the centralised sqp solve used to fail its line
 # search (Armijo below phi's round-off): the reference must come from sqp itself.
 add_test(NAME cli.study_sqp_reference_from_a_hard_start
@@ -153,8 +159,21 @@ add_test(NAME cli.suite_short
           --out ${CMAKE_CURRENT_BINARY_DIR}/suite_short)
 # ... with the ticks over the deadline of the 39 (0.4 s at 100 Hz) and where along the
 # horizon the split's subsystems disagree (the centralised MPC has no consensus, so one line).
-set_tests_properties(cli.suite_short PROPERTIES PASS_REGULAR_EXPRESSION
+set_tests_properties(cli.suite_short PROPERTIES FIXTURES_SETUP suite_output PASS_REGULAR_EXPRESSION
   "\\| distributed \\| quadruped_front_back.toml \\| 1 / 1 \\|[^\n]*\\| [0-9]+ / 39 \\|.*residual along the horizon, distributed: its last fifth holds [0-9]+ % of the squared residual.*wrote .*residual_along_horizon.png, phase_plots.png")
+# One report from the three outputs above: sections in order, summaries quoted, figures
+# copied next to it; and a directory that is no command's output is refused by name.
+add_test(NAME cli.report
+  COMMAND dwmpc report ${CMAKE_CURRENT_BINARY_DIR}/study_convergence ${CMAKE_CURRENT_BINARY_DIR}/smoke_suite
+          ${CMAKE_CURRENT_BINARY_DIR}/suite_short --out ${CMAKE_CURRENT_BINARY_DIR}/report)
+set_tests_properties(cli.report PROPERTIES FIXTURES_REQUIRED "study_output;compare_output;suite_output"
+  FIXTURES_SETUP report_output PASS_REGULAR_EXPRESSION "wrote .*report.md: 3 sections, [0-9]+ figures")
+add_test(NAME cli.report_contents
+  COMMAND ${CMAKE_COMMAND} -DREPORT_DIR=${CMAKE_CURRENT_BINARY_DIR}/report -P ${CMAKE_CURRENT_SOURCE_DIR}/report_check.cmake)
+set_tests_properties(cli.report_contents PROPERTIES FIXTURES_REQUIRED report_output)
+add_test(NAME cli.report_not_an_output COMMAND dwmpc report ${CMAKE_CURRENT_SOURCE_DIR}/data --out ${CMAKE_CURRENT_BINARY_DIR}/report_refused)
+set_tests_properties(cli.report_not_an_output PROPERTIES
+  PASS_REGULAR_EXPRESSION "tests/data: not the output of dwmpc compare, study convergence or suite")
 # The quadruped manipulator: the three-way MPC trots and tracks the end-effector spiral
 # for 1.5 s, the rms error after the first second below 3 cm (0.0xx with xx < 30).
 dwmpc_sim_test(sim_arm_spiral quadruped_arm_spiral 1.5
