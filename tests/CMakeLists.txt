@@ -15,6 +15,8 @@ dwmpc_test(test_derivatives)
 dwmpc_test(test_against_mujoco)
 dwmpc_test(test_model_files)
 dwmpc_test(test_no_allocation)
+target_link_libraries(test_no_allocation PRIVATE dwmpc_sqp dwmpc_subsystems)
+add_dependencies(test_no_allocation dwmpc_backend_sqp)  # the engine loads the plugin
 dwmpc_test(test_ocp_problem)
 dwmpc_test(test_config)
 dwmpc_test(test_split_config)

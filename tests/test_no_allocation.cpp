@@ -1,11 +1,16 @@
-// The per-tick hot path allocates nothing after warm-up: the step with its derivatives,
-// whole body and subsystem. malloc is interposed (glibc) to count every allocation,
-// including Eigen's.
+// The per-tick hot path allocates nothing after warm-up: the step with its derivatives
+// (whole body and subsystem), the OCP's evaluation, the sqp backend's real-time step and
+// its re-solve, and a consensus iteration but for its report. malloc is interposed
+// (glibc) to count every allocation, including Eigen's.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <dwmpc/algorithms/euler_step.hpp>
+#include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/subsystems/distributed_problem.hpp>
+#include <functional>
+#include <sqp_solver.hpp>
 
 #include "test_helpers.hpp"
 
@@ -31,6 +36,18 @@ extern "C" void* realloc(void* p, std::size_t n) {
 }
 
 using namespace dwmpc;
+
+namespace {
+long allocationsDuring(const std::function<void()>& f) {
+  const long before = g_allocations.load();
+  f();
+  return g_allocations.load() - before;
+}
+
+BuiltProblem shippedProblem(const std::string& name) {
+  return buildProblem(loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/" + name + ".toml"));
+}
+}  // namespace
 
 TEST(NoAllocation, EulerStepAfterWarmUp) {
   const RobotModel model = loadUrdf(test::robotPath("quadruped_arm"));
@@ -64,4 +81,51 @@ TEST(NoAllocation, CounterSeesAllocations) {
   Eigen::VectorXd x = Eigen::VectorXd::Ones(1000);
   EXPECT_GT(g_allocations.load() - before, 0);
   EXPECT_EQ(x.sum(), 1000.0);
+}
+
+TEST(NoAllocation, SqpRealTimeStepAfterWarmUp) {
+  // The centralised trot with the shipped splits' options: evaluation, step, re-solve.
+  BuiltProblem built = shippedProblem("quadruped_trot");
+  sqp::SqpSolver solver;
+  solver.setOptions({{"mu_rti", 1e-2}, {"schur_factorization", std::string("block_tridiagonal")}});
+  solver.setup(*built.ocp);
+  OcpTrajectory w = built.initial_guess;
+  OcpEvaluation evaluation;
+  for (int i = 0; i < 5; ++i) {  // warm-up: every workspace reaches its size
+    ASSERT_EQ(solver.rtiStep(w), SolverStatus::StepTaken);
+    ASSERT_EQ(solver.resolveStep(w), SolverStatus::StepTaken);
+    built.ocp->evaluate(w, evaluation);
+  }
+  EXPECT_EQ(allocationsDuring([&] { built.ocp->evaluate(w, evaluation); }), 0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(allocationsDuring([&] { solver.rtiStep(w); }), 0) << "step " << i;
+    EXPECT_EQ(allocationsDuring([&] { solver.resolveStep(w); }), 0) << "re-solve " << i;
+  }
+}
+
+TEST(NoAllocation, ConsensusIterationAllocatesOnlyItsReport) {
+  // The local steps, the exchange of sensitivities and the dual update allocate nothing;
+  // the returned report holds a few vectors (per subsystem, per node), however long the
+  // horizon: at most 8 allocations, where one per node and subsystem would be hundreds.
+  for (const auto& [problem, split_name] : {std::pair{"quadruped_trot", "quadruped_front_back"},
+                                            std::pair{"quadruped_arm_trot", "quadruped_arm_three"}}) {
+    for (bool parallel : {false, true}) {
+      const ProblemConfig config =
+          loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/" + problem + ".toml");
+      BuiltProblem built = buildProblem(config);
+      SplitConfig split = loadSplitConfig(std::string(DWMPC_CONFIG_DIR) + "/splits/" + split_name + ".toml");
+      resolveSplit(split, *built.model, config.contacts);
+      split.consensus.parallel = parallel;
+      SolverRegistry registry;
+      DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
+      dist.engine->setTrajectory(built.initial_guess);
+      for (int i = 0; i < 10; ++i) dist.engine->iterate();
+      for (int i = 0; i < 3; ++i) {
+        ConsensusReport report;
+        const long count = allocationsDuring([&] { report = dist.engine->iterate(); });
+        ASSERT_EQ(report.status, ConsensusStatus::IterationTaken) << split_name;
+        EXPECT_LE(count, 8) << split_name << (parallel ? " on threads" : " one after another");
+      }
+    }
+  }
 }

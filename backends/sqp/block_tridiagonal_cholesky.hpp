@@ -26,18 +26,21 @@ class BlockTridiagonalCholesky {
     factors_.resize(n);
     lower_.resize(n);  // lower_[k]: block k against block k-1's last columns (k >= 1)
     for (std::size_t k = 0; k < n; ++k) {
-      work_ = diagonal[k];
+      // Each block factorised in place in its own storage (the sizes differ from node to
+      // node: one scratch would be reallocated at every change).
+      Mat& f = factors_[k];
+      f = diagonal[k];
       // The factorisation reads the lower triangle only: a symmetric rank update.
-      if (k > 0 && lower_[k].size()) work_.selfadjointView<Eigen::Lower>().rankUpdate(lower_[k], -1.0);
-      factors_[k].compute(work_);
-      if (factors_[k].info() != Eigen::Success) return false;
+      if (k > 0 && lower_[k].size()) f.selfadjointView<Eigen::Lower>().rankUpdate(lower_[k], -1.0);
+      Eigen::LLT<Eigen::Ref<Mat>> llt(f);
+      if (llt.info() != Eigen::Success) return false;
       if (k + 1 < n) {
         const int m = static_cast<int>(diagonal[k].rows());
         if (coupling > m) return false;
         // L_{k+1,k} = Y_{k+1,k} L_kk^-T; only the last columns are nonzero, and there
         // L_kk^-T is the inverse transpose of L_kk's bottom-right corner.
         lower_[k + 1] = below[k];
-        const auto corner = factors_[k].matrixLLT().bottomRightCorner(coupling, coupling);
+        const auto corner = f.bottomRightCorner(coupling, coupling);
         corner.triangularView<Eigen::Lower>().transpose().template solveInPlace<Eigen::OnTheRight>(
             lower_[k + 1]);
       }
@@ -50,19 +53,18 @@ class BlockTridiagonalCholesky {
     const std::size_t n = factors_.size();
     for (std::size_t k = 0; k < n; ++k) {  // forward: L y = b
       if (k > 0) rhs[k].noalias() -= lower_[k] * rhs[k - 1].tail(coupling_);
-      factors_[k].matrixL().solveInPlace(rhs[k]);
+      factors_[k].triangularView<Eigen::Lower>().solveInPlace(rhs[k]);
     }
     for (std::size_t k = n; k-- > 0;) {  // backward: L^T x = y
       if (k + 1 < n) rhs[k].tail(coupling_).noalias() -= lower_[k + 1].transpose() * rhs[k + 1];
-      factors_[k].matrixU().solveInPlace(rhs[k]);
+      factors_[k].triangularView<Eigen::Lower>().transpose().solveInPlace(rhs[k]);
     }
   }
 
  private:
   int coupling_ = 0;
-  std::vector<Eigen::LLT<Mat>> factors_;
+  std::vector<Mat> factors_;  // L_kk in the lower triangles
   std::vector<Mat> lower_;
-  Mat work_;
 };
 
 }  // namespace dwmpc::sqp

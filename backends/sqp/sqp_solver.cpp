@@ -78,7 +78,12 @@ struct SqpSolver::Impl {
     // The same with the variables reordered as (u, x), so that the previous node's
     // dynamics rows touch only the last block: their Schur factor is then L_xx^-1 D^T.
     std::vector<int> perm;  // permuted position -> original variable
-    MatX Hp, Ap, V, Ux;     // P Ht P^T, A P^T, V = L^-1 Ap^T, Ux = L_xx^-1 D_{k-1}^T
+    /// perm as Eigen indices: an indexed view over a std::vector copies it to the heap,
+    /// over a Map it does not.
+    Eigen::Map<const Eigen::ArrayXi> permutation() const {
+      return Eigen::Map<const Eigen::ArrayXi>(perm.data(), static_cast<Eigen::Index>(perm.size()));
+    }
+    MatX Hp, Ap, V, Ux;  // P Ht P^T, A P^T, V = L^-1 Ap^T, Ux = L_xx^-1 D_{k-1}^T
     // Hp = L L^T, L in the lower triangle. The cost couples no control with a state (and
     // the inequality rows touch one or the other), so Hp is usually block diagonal in
     // (u, x): then L is too, and each block is factorised and solved apart.
@@ -133,6 +138,11 @@ struct SqpSolver::Impl {
   std::vector<char> is_fixed;  // scratch: per variable of a node
   std::vector<FixedVariable> fixed_before;  // scratch: a node's fixed variables before partition()
   MatX Ykk, Ynext;                          // scratch
+  // Scratch of a step, kept so that a real-time step allocates nothing once warm.
+  std::vector<int> eq_scratch, in_scratch;
+  std::vector<VecX> kkt_g, kkt_r, delta_step, step_out, delta_gp;
+  std::vector<VecX> change_scratch;
+  VecX delta_nu;
 
   bool block_factorization = false;  // SchurFactorization::BlockTridiagonal
   static constexpr double kRefinementTolerance =
@@ -176,10 +186,11 @@ struct SqpSolver::Impl {
   /// warm start restored, the gradients moved by the change (the Hessian does not change).
   void restoreLinearisation(std::vector<VecX>& delta_gp) {
     Linearisation& l = last_rti;
-    VecX change;
-    delta_gp.resize(N + 1);
+    change_scratch.resize(N + 1);  // per node: the last node has no controls, a shared one
+    delta_gp.resize(N + 1);        // would be reallocated
     for (int k = 0; k <= N; ++k) {
       Node& n = nodes[k];
+      VecX& change = change_scratch[k];
       n.s = l.s[k];
       n.zl = l.zl[k];
       n.zu = l.zu[k];
@@ -189,7 +200,7 @@ struct SqpSolver::Impl {
       l.target_gradient[k] += change;
       ev.nodes[k].gradient += change;
       n.gt += change;
-      delta_gp[k] = change(n.perm);
+      delta_gp[k] = change(n.permutation());
       n.gp += delta_gp[k];
     }
     nu = l.nu;
@@ -231,13 +242,15 @@ struct SqpSolver::Impl {
     for (int k = 0; k <= N; ++k) {
       Node& n = nodes[k];
       const NodeEvaluation& ne = e.nodes[k];
-      std::vector<int> eq, in;
+      std::vector<int>&eq = eq_scratch, &in = in_scratch;
+      eq.clear();
+      in.clear();
       for (int i = 0; i < ne.c.size(); ++i) (ne.lower[i] == ne.upper[i] ? eq : in).push_back(i);
       const bool changed = eq != n.eq || in != n.in;
       n.eq = eq;
       n.in = in;
       n.nz = ocp->nz(k);
-      fixed_before.swap(n.fixed);
+      fixed_before = n.fixed;  // a copy into the scratch: each node keeps its own storage
       findFixedVariables(n, ne);
       if (n.fixed != fixed_before || !warm) n.nu_fixed = VecX::Zero(static_cast<int>(n.fixed.size()));
       n.m = initRows(k) + static_cast<int>(n.kept.size()) + dynRows(k);
@@ -420,18 +433,19 @@ struct SqpSolver::Impl {
       n.in_start.push_back(static_cast<int>(n.in_cols.size()));
       // The fixed variables take their step now; the rest reordered as (u, x).
       n.fixed_step.resize(static_cast<int>(n.fixed.size()));
-      n.gp = n.gt(n.perm);
+      const auto P = n.permutation();
+      n.gp = n.gt(P);
       n.rp = n.r;
       for (std::size_t j = 0; j < n.fixed.size(); ++j) {
         const FixedVariable& f = n.fixed[j];
         const double step = -(ne.c[f.row] - ne.lower[f.row]) / f.coefficient;
         n.fixed_step[j] = step;
         if (step == 0.0) continue;
-        n.gp.noalias() += step * n.Ht(n.perm, f.var);
+        n.gp.noalias() += step * n.Ht(P, f.var);
         n.rp.noalias() += step * n.A.col(f.var);
       }
-      n.Hp = n.Ht(n.perm, n.perm);
-      n.Ap = n.A(Eigen::all, n.perm);
+      n.Hp = n.Ht(P, P);
+      n.Ap = n.A(Eigen::all, P);
       if (!factorNode(n)) return false;
       // With Hp = L L^T the Schur blocks are V^T V, Ux^T Ux and V_x^T Ux.
       n.V = n.Ap.transpose();
@@ -568,7 +582,9 @@ struct SqpSolver::Impl {
   bool solveSchur(const OcpEvaluation& e, bool factorize = true) {
     if (factorize && !factorizeSchur()) return false;
     // Everything below is in the reordered variables (u, x) of each node.
-    std::vector<VecX> g(N + 1), r(N + 1);
+    std::vector<VecX>&g = kkt_g, &r = kkt_r;
+    g.resize(N + 1);
+    r.resize(N + 1);
     for (int k = 0; k <= N; ++k) {
       g[k] = nodes[k].gp;
       r[k] = nodes[k].rp;
@@ -585,13 +601,16 @@ struct SqpSolver::Impl {
   /// for delta_g alone. That solution is small, so the kept step's accuracy carries over
   /// and refinement rarely needs a round (a solve from scratch needs one in most steps).
   bool resolveSchur(const OcpEvaluation& e, const std::vector<VecX>& delta_g) {
-    std::vector<VecX> zero(N + 1), ddz(N + 1);
+    std::vector<VecX>&zero = kkt_r, &ddz = delta_step;
+    zero.resize(N + 1);
+    ddz.resize(N + 1);
     for (int k = 0; k <= N; ++k) zero[k].setZero(nodes[k].rp.size());
-    VecX dnu;
+    VecX& dnu = delta_nu;
     if (!backsolve(delta_g, zero, ddz, dnu)) return false;
     for (int k = 0; k <= N; ++k) step[k] += ddz[k];
     nu_new += dnu;
-    std::vector<VecX> g(N + 1), r(N + 1);  // scratch for refine()
+    std::vector<VecX>&g = kkt_g, &r = kkt_r;  // scratch for refine()
+    g.resize(N + 1);
     if (!refine(e, g, r, &delta_g)) return false;
     finishStep();
     return true;
@@ -631,8 +650,9 @@ struct SqpSolver::Impl {
       tolerance_g = std::max(tolerance_g, forcing_tolerance * start.stationarity);
       tolerance_r = std::max(tolerance_r, forcing_tolerance * start.constraints);
     }
-    VecX dnu;
-    std::vector<VecX> ddz(N + 1);
+    VecX& dnu = delta_nu;
+    std::vector<VecX>& ddz = delta_step;
+    ddz.resize(N + 1);
     for (int round = 0; round < 3; ++round) {
       const KktResidual worst = condensedResidual(e, &step, nu_new, g, r);
       if (worst.stationarity <= tolerance_g && worst.constraints <= tolerance_r) break;
@@ -649,7 +669,7 @@ struct SqpSolver::Impl {
     for (int k = 0; k <= N; ++k) {
       Node& n = nodes[k];
       n.dz.resize(n.nz);
-      n.dz(n.perm) = step[k];
+      n.dz(n.permutation()) = step[k];
       for (std::size_t j = 0; j < n.fixed.size(); ++j) n.dz[n.fixed[j].var] = n.fixed_step[j];
       // A fixed row's multiplier from its variable's stationarity (the row's only entry).
       n.nu_fixed_new.resize(n.fixed_step.size());
@@ -914,7 +934,8 @@ void SqpSolver::shiftWarmStart(int nodes) {
 bool SqpSolver::dynamicsMultipliers(std::vector<VecX>& nu) const {
   const Impl& m = *impl_;
   if (!m.ocp) return false;
-  nu.assign(m.N, VecX::Zero(m.ocp->nx()));
+  nu.resize(m.N);  // the caller's storage, kept from call to call
+  for (VecX& nk : nu) nk.setZero(m.ocp->nx());
   if (!m.warm || m.nu.size() == 0) return true;  // no step yet
   for (int k = 0; k < m.N; ++k) nu[k] = m.nu.segment(m.nodes[k].offset + m.nodes[k].m - m.nx, m.nx);
   return true;
@@ -931,12 +952,13 @@ SolverStatus SqpSolver::resolveStep(OcpTrajectory& w) {
   if (!m.last_rti.valid) return rtiStep(w);
   m.last_rti.valid = false;  // again below once the step is taken
   const auto t_start = std::chrono::steady_clock::now();
-  std::vector<VecX> delta_gp;
+  std::vector<VecX>& delta_gp = m.delta_gp;
   m.restoreLinearisation(delta_gp);
   if (!m.resolveSchur(m.ev, delta_gp)) return SolverStatus::LinearSolveFailed;
   double alpha_p = 1.0, alpha_d = 1.0;
   m.slackSteps(m.ev, alpha_p, alpha_d);
-  std::vector<VecX> dz(m.N + 1);
+  std::vector<VecX>& dz = m.step_out;
+  dz.resize(m.N + 1);
   for (int k = 0; k <= m.N; ++k) dz[k] = m.nodes[k].dz;
   w = m.last_rti.point;
   takeStep(w, dz, alpha_p, alpha_p, alpha_d, false);
@@ -951,7 +973,17 @@ SolverStatus SqpSolver::solve(OcpTrajectory& w) {
 }
 
 SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_search, bool rti) {
-  stats_ = SolverStatistics();
+  {  // fresh statistics in the histories' storage: a real-time step allocates nothing once warm
+    SolverStatistics fresh;
+    fresh.iteration_seconds.swap(stats_.iteration_seconds);
+    fresh.cost_history.swap(stats_.cost_history);
+    fresh.violation_history.swap(stats_.violation_history);
+    fresh.stationarity_history.swap(stats_.stationarity_history);
+    for (auto* history : {&fresh.iteration_seconds, &fresh.cost_history, &fresh.violation_history,
+                          &fresh.stationarity_history})
+      history->clear();
+    stats_ = std::move(fresh);
+  }
   if (!impl_->ocp) return SolverStatus::NotSetUp;
   limitLibraryThreads();  // OpenMP's dynamic mode is per calling thread
   Impl& m = *impl_;
@@ -960,7 +992,8 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
   m.forcing_tolerance = rti && !settings_.rti_line_search ? settings_.rti_solve_tolerance : 0.0;
   const auto t_start = std::chrono::steady_clock::now();
   SolverStatus status = SolverStatus::MaxIterations;
-  std::vector<VecX> dz(m.N + 1);
+  std::vector<VecX>& dz = m.step_out;
+  dz.resize(m.N + 1);
   m.last_rti.valid = false;
 
   for (int it = 0;; ++it) {

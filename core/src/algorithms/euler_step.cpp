@@ -184,8 +184,8 @@ bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const Vec
     }
     if (nbv > 0) {
       const Mat3 Jr = rightJacobianSO3(dt * v_next_.segment<3>(3));
-      const MatX cols = adjoint_.middleCols(3, 3) * Jr.transpose();
-      adjoint_.middleCols(3, 3) = cols;
+      adjoint_cols3_.noalias() = adjoint_.middleCols(3, 3) * Jr.transpose();
+      adjoint_.middleCols(3, 3) = adjoint_cols3_;
     }
   }
   return true;
@@ -223,8 +223,8 @@ void EulerStep::computeParameterDerivatives(RobotData& data, const VecX& lambda,
   Fp_.topRows(n) = dt * Fp_.bottomRows(n);               // q+ = q (+) dt v+
   if (nbase_ > 0) {
     const Mat3 Jr = rightJacobianSO3(dt * v_next_.segment<3>(3));
-    const MatX rows = Jr * Fp_.middleRows(3, 3);
-    Fp_.middleRows(3, 3) = rows;
+    parameter_rows3_.noalias() = Jr * Fp_.middleRows(3, 3);
+    Fp_.middleRows(3, 3) = parameter_rows3_;
   }
 }
 

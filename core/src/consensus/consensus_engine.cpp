@@ -207,10 +207,10 @@ void ConsensusEngine::setSensitivities(const std::vector<std::vector<VecX>>& gra
   }
 }
 
-void ConsensusEngine::setPrices(std::size_t i, std::vector<VecX> gradient) {
+void ConsensusEngine::setPrices(std::size_t i, const std::vector<VecX>& gradient) {
   ConsensusTerms& ct = subsystems_[i].problem->consensusTerms();
-  ct.sensitivity_gradient = std::move(gradient);
-  ct.sensitivity_q = local_[i].q;  // the anchor of the linear terms: the current iterate
+  ct.sensitivity_gradient = gradient;  // a copy into the storage it had
+  ct.sensitivity_q = local_[i].q;      // the anchor of the linear terms: the current iterate
   ct.sensitivity_v = local_[i].v;
   ct.sensitivity_lambda = local_[i].lambda;
 }
@@ -411,16 +411,28 @@ void ConsensusEngine::exchangeSensitivities() {
   const int N = p0.horizon();
   const int nbv = p0.model().nbase_v;
   const int nforce = 3 * static_cast<int>(contact_owner_.size());
-  std::vector<std::vector<VecX>> g(n);
-  for (int i = 0; i < n; ++i) g[i].assign(N + 1, VecX::Zero(subsystems_[i].problem->nx() + nforce));
+  std::vector<std::vector<VecX>>& g = price_scratch_;  // kept: an iteration allocates nothing once warm
+  g.resize(n);
+  for (int i = 0; i < n; ++i) {
+    g[i].resize(N + 1);
+    for (VecX& gk : g[i]) gk.setZero(subsystems_[i].problem->nx() + nforce);
+  }
+  if (priced_rows_.size() != static_cast<std::size_t>(n)) {  // structural: set once
+    priced_rows_.clear();
+    for (int j = 0; j < n; ++j) priced_rows_.push_back(subsystems_[j].problem->pricedRows());
+  }
   for (int j = 0; j < n; ++j) {
     const OcpProblem& pj = *subsystems_[j].problem;
     const auto& adjoint = pj.defectAdjoints();
     if (static_cast<int>(adjoint.size()) != N || adjoint[0].size() == 0) continue;  // not linearised yet
-    subsystems_[j].solver->dynamicsMultipliers(multipliers_scratch_);  // provided: checked at construction
-    const std::vector<int> rows = pj.pricedRows();
+    // One scratch per subsystem: their sizes differ (a shared one would be reallocated).
+    multipliers_by_subsystem_.resize(n);
+    std::vector<VecX>& multipliers = multipliers_by_subsystem_[j];
+    subsystems_[j].solver->dynamicsMultipliers(multipliers);  // provided: checked at construction
+    const std::vector<int>& rows = priced_rows_[j];
     for (int k = 0; k < N; ++k) {
-      const VecX u = adjoint[k] * multipliers_scratch_[k];
+      VecX& u = adjoint_times_nu_;
+      u.noalias() = adjoint[k] * multipliers[k];
       const double dt = p0.dt()[k];
       // Column col of subsystem i's coupling block on j's priced rows, times u.
       auto price = [&](int i, const MatX& b, int col) {
@@ -469,18 +481,20 @@ void ConsensusEngine::exchangeSensitivities() {
     const std::vector<VecX>& old = subsystems_[i].problem->consensusTerms().sensitivity_gradient;
     if (old.size() == g[i].size())
       for (std::size_t k = 0; k < g[i].size(); ++k) g[i][k] = theta * g[i][k] + (1.0 - theta) * old[k];
-    setPrices(i, std::move(g[i]));
+    setPrices(i, g[i]);
   }
 }
 
 void ConsensusEngine::assignWorkers() {
   // Longest processing time first: each subsystem, by its last solve time, to the least
   // loaded worker. The first iteration (no times yet) deals them out in order.
-  std::vector<int> order(subsystems_.size());
+  std::vector<int>& order = order_scratch_;
+  order.resize(subsystems_.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [this](int a, int b) { return workers_[a]->seconds > workers_[b]->seconds; });
-  std::vector<double> load(assignment_.size(), 0.0);
+  std::vector<double>& load = load_scratch_;
+  load.assign(assignment_.size(), 0.0);
   for (auto& a : assignment_) a.clear();
   for (int i : order) {
     const auto w = std::min_element(load.begin(), load.end()) - load.begin();
@@ -535,7 +549,7 @@ ConsensusReport ConsensusEngine::iterate() {
     exchangeSensitivities();
   for (double t : rec.subsystem_seconds) rec.slowest_seconds = std::max(rec.slowest_seconds, t);
   rec.wall_seconds = secondsSince(t0);
-  report.history.push_back(rec);
+  report.history.push_back(std::move(rec));
   report.iterations = 1;
   return report;
 }

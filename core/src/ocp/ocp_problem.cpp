@@ -20,6 +20,10 @@ std::vector<int> range(int n) {
 
 Vec3 weights3(const Vec3& w, double scale = 1.0) { return scale * w; }
 
+// A plain matrix, not the Identity() expression: a Ref<const MatX> binds to it in place,
+// while an expression would be evaluated into a heap temporary at every call.
+const Mat3 kIdentity3 = Mat3::Identity();
+
 /// Writes constraint rows lower <= c <= upper straight into a node's evaluation; the
 /// number of rows is known in advance, so nothing is allocated once sizes settle.
 class ConstraintRows {
@@ -170,12 +174,12 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
     // Subsystems that share the base share its cost (ConsensusTerms::base_share).
     const double bs = scale * consensus_.base_share;
     const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-    addResidual(e, q.head<3>() - ref.base_position, Mat3::Identity(), weights3(W.base_position, bs), 0);
+    addResidual(e, q.head<3>() - ref.base_position, kIdentity3, weights3(W.base_position, bs), 0);
     const Vec3 r_ori = logSO3(ref.base_orientation.normalized().toRotationMatrix().transpose() * R);
     addResidual(e, r_ori, rightJacobianInverseSO3(r_ori), weights3(W.base_orientation, bs), 3);
-    addResidual(e, v.head<3>() - ref.base_linear_velocity, Mat3::Identity(),
-                weights3(W.base_linear_velocity, bs), n);
-    addResidual(e, v.segment<3>(3) - ref.base_angular_velocity, Mat3::Identity(),
+    addResidual(e, v.head<3>() - ref.base_linear_velocity, kIdentity3, weights3(W.base_linear_velocity, bs),
+                n);
+    addResidual(e, v.segment<3>(3) - ref.base_angular_velocity, kIdentity3,
                 weights3(W.base_angular_velocity, bs), n + 3);
   }
   for (std::size_t t = 0; t < own_joints_.size(); ++t) {
@@ -374,13 +378,14 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
 
   if (k < N) {
     // Dynamics: defect = x_{k+1} (-) f(x_k, u_k) on the own coordinates.
-    VecX tau_own(nt);
-    for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
+    tau_own_.resize(nt);
+    for (int t = 0; t < nt; ++t) tau_own_[t] = w.tau[k][own_joints_[t]];
     const VecX none;
     EulerStep& st = *step_;
     e.dynamics_ok =
-        st.compute(d, w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k], true);
-    const VecX dq = model_.difference(st.qNext(), w.q[k + 1]);
+        st.compute(d, w.q[k], w.v[k], tau_own_, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k], true);
+    VecX& dq = dq_node_;
+    model_.difference(st.qNext(), w.q[k + 1], dq);
     e.defect.resize(2 * n);
     for (int i = 0; i < n; ++i) {
       e.defect[i] = dq[dofs_[i]];
@@ -412,15 +417,15 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
       const Vec3 r = e.defect.segment<3>(3);
       e.defect_next.block<3, 3>(3, 3) = rightJacobianInverseSO3(r);
       const Mat3 jl = rightJacobianInverseSO3(-r);
-      const MatX rows3 = jl * e.defect_z.middleRows(3, 3);
-      e.defect_z.middleRows(3, 3) = rows3;
+      rows3_.noalias() = jl * e.defect_z.middleRows(3, 3);
+      e.defect_z.middleRows(3, 3) = rows3_;
       if (parameter_jacobians_) {
-        const MatX prows3 = jl * defect_p_[k].middleRows(3, 3);
-        defect_p_[k].middleRows(3, 3) = prows3;
+        parameter_rows3_.noalias() = jl * defect_p_[k].middleRows(3, 3);
+        defect_p_[k].middleRows(3, 3) = parameter_rows3_;
       }
       if (!coupling_.empty()) {  // defect_p = -T Fp, T = jl on the rotation rows
-        const MatX cols3 = adjoint_[k].middleCols(3, 3) * jl.transpose();
-        adjoint_[k].middleCols(3, 3) = cols3;
+        adjoint_cols3_.noalias() = adjoint_[k].middleCols(3, 3) * jl.transpose();
+        adjoint_[k].middleCols(3, 3) = adjoint_cols3_;
       }
     }
   } else {
@@ -493,27 +498,30 @@ void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out) {
     evaluateNode(k, w, out.nodes[k]);
     out.cost += out.nodes[k].cost;
   }
-  const VecX dq = model_.difference(q0_, w.q[0]);
+  VecX& dq = dq_node_;
+  model_.difference(q0_, w.q[0], dq);
   out.initial_defect.resize(2 * n);
   for (int i = 0; i < n; ++i) {
     out.initial_defect[i] = dq[dofs_[i]];
     out.initial_defect[n + i] = w.v[0][dofs_[i]] - v0_[dofs_[i]];
   }
-  out.initial_defect_z = MatX::Identity(2 * n, 2 * n);
+  out.initial_defect_z.setIdentity(2 * n, 2 * n);
   if (nbase_ > 0)
     out.initial_defect_z.block<3, 3>(3, 3) = rightJacobianInverseSO3(out.initial_defect.segment<3>(3));
 }
 
 void OcpProblem::retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const {
   const int N = horizon(), n = ndof_, nt = static_cast<int>(own_joints_.size());
-  VecX dq_full = VecX::Zero(model_.nv);
+  VecX& dq_full = retract_dq_;
+  dq_full.setZero(model_.nv);
   for (int k = 0; k <= N; ++k) {
     dq_full.setZero();
     for (int i = 0; i < n; ++i) {
       dq_full[dofs_[i]] = alpha * dz[k][i];
       w.v[k][dofs_[i]] += alpha * dz[k][n + i];
     }
-    w.q[k] = model_.integrate(w.q[k], dq_full);
+    model_.integrate(w.q[k], dq_full, retract_q_);
+    w.q[k] = retract_q_;
     if (k == N) break;
     for (int t = 0; t < nt; ++t) w.tau[k][own_joints_[t]] += alpha * dz[k][2 * n + t];
     for (std::size_t c = 0; c < force_contacts_.size(); ++c)

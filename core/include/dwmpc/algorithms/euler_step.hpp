@@ -84,6 +84,7 @@ class EulerStep {
   int nbase_ = 0;
   VecX q_next_, v_next_, dq_, a_, rhs_, a_dd_;
   MatX M_dd_, Minv_, L_, Jc_, dtau_, da_, Fx_, Fu_, rot_rows_, dtau_p_, Fp_, coupling_, adjoint_;
+  MatX adjoint_cols3_, parameter_rows3_;  // scratch: the rotated columns of adjoint_, rows of Fp_
   Eigen::LLT<MatX> llt_;
 };
 

@@ -133,7 +133,7 @@ class ConsensusEngine {
   /// linearisation.
   void exchangeSensitivities();
   /// Subsystem i's prices, anchored at its current iterate.
-  void setPrices(std::size_t i, std::vector<VecX> gradient);
+  void setPrices(std::size_t i, const std::vector<VecX>& gradient);
   void accelerationsFromVelocities();
 
   std::vector<ConsensusSubsystem> subsystems_;
@@ -152,6 +152,12 @@ class ConsensusEngine {
   std::vector<std::vector<int>> dof_slot_;       // per subsystem, full dof -> own dof index (-1)
   std::vector<std::vector<int>> coupling_slot_;  // per subsystem, full row -> its coupling block's row
   std::vector<VecX> multipliers_scratch_;
+  // Scratch of exchangeSensitivities() and assignWorkers(), kept between iterations.
+  std::vector<std::vector<VecX>> price_scratch_, multipliers_by_subsystem_;
+  std::vector<std::vector<int>> priced_rows_;  // per subsystem, OcpProblem::pricedRows()
+  VecX adjoint_times_nu_;
+  std::vector<int> order_scratch_;
+  std::vector<double> load_scratch_;
 };
 
 }  // namespace dwmpc

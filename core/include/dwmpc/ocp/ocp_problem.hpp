@@ -182,7 +182,10 @@ class OcpProblem {
   std::unique_ptr<EulerStep> step_;
   std::unique_ptr<RobotData> data_;
   MatX J_, Jq_, dvdq_, Jslip_;
-  VecX dq_prox_;
+  MatX rows3_, parameter_rows3_, adjoint_cols3_;  // scratch of the base rotation's rows and columns,
+                                                  // one per shape (a shared one would be reallocated)
+  VecX dq_prox_, tau_own_, dq_node_;
+  mutable VecX retract_dq_, retract_q_;  // retract() is const: its scratch
   bool parameter_jacobians_ = false;
   std::vector<MatX> defect_p_;
   std::vector<MatX> coupling_, adjoint_;  // per node once setCouplingRows is called
