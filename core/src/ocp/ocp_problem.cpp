@@ -124,7 +124,7 @@ void OcpProblem::setEndEffector(int frame) {
   carries_end_effector_ = body == 0 ? nbase_ > 0 : own_joint_slot_[body - 1] >= 0;
 }
 
-void OcpProblem::setReferences(std::vector<NodeReference> references) {
+void OcpProblem::setReferences(const std::vector<NodeReference>& references) {
   if (static_cast<int>(references.size()) != horizon() + 1)
     throw std::invalid_argument("OcpProblem: expected " + std::to_string(horizon() + 1) +
                                 " node references, got " + std::to_string(references.size()));
@@ -133,7 +133,7 @@ void OcpProblem::setReferences(std::vector<NodeReference> references) {
         r.foot_positions.size() != contact_frames_.size())
       throw std::invalid_argument("OcpProblem: a node reference has the wrong number of joints or contacts");
   }
-  references_ = std::move(references);
+  references_ = references;  // into the last ones' storage: no allocation once the sizes settle
 }
 
 void OcpProblem::setInitialState(const VecX& q0, const VecX& v0) {

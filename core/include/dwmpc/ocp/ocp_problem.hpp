@@ -86,7 +86,7 @@ class OcpProblem {
   void setEndEffector(int frame);
   int endEffector() const { return end_effector_; }
   /// N + 1 references (contact schedule included). Throws std::invalid_argument on sizes.
-  void setReferences(std::vector<NodeReference> references);
+  void setReferences(const std::vector<NodeReference>& references);
   const std::vector<NodeReference>& references() const { return references_; }
   void setInitialState(const VecX& q0, const VecX& v0);
   const VecX& initialConfiguration() const { return q0_; }
