@@ -242,7 +242,8 @@ struct SqpSolver::Impl {
     for (int k = 0; k <= N; ++k) {
       Node& n = nodes[k];
       const NodeEvaluation& ne = e.nodes[k];
-      std::vector<int>&eq = eq_scratch, &in = in_scratch;
+      std::vector<int>& eq = eq_scratch;
+      std::vector<int>& in = in_scratch;
       eq.clear();
       in.clear();
       for (int i = 0; i < ne.c.size(); ++i) (ne.lower[i] == ne.upper[i] ? eq : in).push_back(i);
@@ -582,7 +583,8 @@ struct SqpSolver::Impl {
   bool solveSchur(const OcpEvaluation& e, bool factorize = true) {
     if (factorize && !factorizeSchur()) return false;
     // Everything below is in the reordered variables (u, x) of each node.
-    std::vector<VecX>&g = kkt_g, &r = kkt_r;
+    std::vector<VecX>& g = kkt_g;
+    std::vector<VecX>& r = kkt_r;
     g.resize(N + 1);
     r.resize(N + 1);
     for (int k = 0; k <= N; ++k) {
@@ -601,7 +603,8 @@ struct SqpSolver::Impl {
   /// for delta_g alone. That solution is small, so the kept step's accuracy carries over
   /// and refinement rarely needs a round (a solve from scratch needs one in most steps).
   bool resolveSchur(const OcpEvaluation& e, const std::vector<VecX>& delta_g) {
-    std::vector<VecX>&zero = kkt_r, &ddz = delta_step;
+    std::vector<VecX>& zero = kkt_r;  // free until refine() below takes it as scratch
+    std::vector<VecX>& ddz = delta_step;
     zero.resize(N + 1);
     ddz.resize(N + 1);
     for (int k = 0; k <= N; ++k) zero[k].setZero(nodes[k].rp.size());
@@ -609,7 +612,8 @@ struct SqpSolver::Impl {
     if (!backsolve(delta_g, zero, ddz, dnu)) return false;
     for (int k = 0; k <= N; ++k) step[k] += ddz[k];
     nu_new += dnu;
-    std::vector<VecX>&g = kkt_g, &r = kkt_r;  // scratch for refine()
+    std::vector<VecX>& g = kkt_g;  // scratch for refine()
+    std::vector<VecX>& r = kkt_r;
     g.resize(N + 1);
     if (!refine(e, g, r, &delta_g)) return false;
     finishStep();
