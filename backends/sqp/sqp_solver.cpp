@@ -142,7 +142,7 @@ struct SqpSolver::Impl {
   std::vector<int> eq_scratch, in_scratch;
   std::vector<VecX> kkt_g, kkt_r, delta_step, step_out, delta_gp;
   std::vector<VecX> change_scratch;
-  VecX delta_nu;
+  VecX delta_nu, nu_before_shift;
 
   bool block_factorization = false;  // SchurFactorization::BlockTridiagonal
   static constexpr double kRefinementTolerance =
@@ -915,24 +915,35 @@ void SqpSolver::shiftWarmStart(int nodes) {
   // Slacks, bound duals and equality multipliers move with their nodes; the last control
   // node repeats like the trajectory does, and node N (state only) keeps its own. Where a
   // node's rows change with the new references, partition() starts its slacks afresh.
-  std::vector<VecX> segment(m.N + 1);
-  for (int k = 0; k <= m.N; ++k) segment[k] = m.nu.segment(m.nodes[k].offset, m.nodes[k].m);
-  for (int shift = 0; shift < nodes; ++shift) {
+  for (int shift = 0; shift < nodes && m.N >= 2; ++shift) {
+    // Multipliers: each node's from the next one's, where the sizes agree (node 0 also
+    // carries the initial-state rows: its multipliers keep their size), read from a copy.
+    m.nu_before_shift = m.nu;
     for (int k = 0; k + 1 < m.N; ++k) {
-      Impl::Node& to = m.nodes[k];
-      const Impl::Node& from = m.nodes[k + 1];
-      to.eq = from.eq;
-      to.in = from.in;
-      to.fixed = from.fixed;
-      to.nu_fixed = from.nu_fixed;
-      to.s = from.s;
-      to.zl = from.zl;
-      to.zu = from.zu;
-      // Node 0 also carries the initial-state rows: its multipliers keep their size.
-      if (segment[k + 1].size() == segment[k].size()) segment[k] = segment[k + 1];
+      const Impl::Node &to = m.nodes[k], &from = m.nodes[k + 1];
+      if (from.m == to.m) m.nu.segment(to.offset, to.m) = m.nu_before_shift.segment(from.offset, from.m);
     }
+    // The rest moves down by swaps (a copy between nodes of different sizes would
+    // reallocate), which leaves node 0's old data at node N - 1; that node repeats instead.
+    for (int k = 0; k + 1 < m.N; ++k) {
+      Impl::Node &to = m.nodes[k], &from = m.nodes[k + 1];
+      to.eq.swap(from.eq);
+      to.in.swap(from.in);
+      to.fixed.swap(from.fixed);
+      to.nu_fixed.swap(from.nu_fixed);
+      to.s.swap(from.s);
+      to.zl.swap(from.zl);
+      to.zu.swap(from.zu);
+    }
+    Impl::Node &last = m.nodes[m.N - 1], &repeated = m.nodes[m.N - 2];
+    last.eq = repeated.eq;
+    last.in = repeated.in;
+    last.fixed = repeated.fixed;
+    last.nu_fixed = repeated.nu_fixed;
+    last.s = repeated.s;
+    last.zl = repeated.zl;
+    last.zu = repeated.zu;
   }
-  for (int k = 0; k <= m.N; ++k) m.nu.segment(m.nodes[k].offset, m.nodes[k].m) = segment[k];
 }
 
 bool SqpSolver::dynamicsMultipliers(std::vector<VecX>& nu) const {

@@ -25,8 +25,9 @@ void MpcController::prepare(double t, const VecX& q, const VecX& v) {
   start.time = t;
   start.base_position = q.head<3>();
   const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-  start.yaw = headingOf(R);  // defined upright too (stand-up)
-  std::vector<NodeReference> refs = gaitReferences(gait_, motion_, start, nominal_joints_, dt_);
+  start.yaw = headingOf(R);                        // defined upright too (stand-up)
+  std::vector<NodeReference>& refs = references_;  // kept: rebuilt in place every tick
+  gaitReferences(gait_, motion_, start, nominal_joints_, dt_, refs);
   // A foot standing now stays where it stands until it lifts off: the height constraint of
   // its stance takes the measured height, not the nominal ground. (A simulated contact sinks
   // a little; with the nominal height and the no-slip bound the first nodes are infeasible.)

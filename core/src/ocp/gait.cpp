@@ -101,6 +101,14 @@ bool inStance(const GaitSettings& gait, int c, double t) {
 std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const MotionCommand& command,
                                           const ReferenceStart& start, const VecX& nominal_joints,
                                           const std::vector<double>& dt) {
+  std::vector<NodeReference> refs;
+  gaitReferences(gait, command, start, nominal_joints, dt, refs);
+  return refs;
+}
+
+void gaitReferences(const GaitSettings& gait, const MotionCommand& command, const ReferenceStart& start,
+                    const VecX& nominal_joints, const std::vector<double>& dt,
+                    std::vector<NodeReference>& refs) {
   const int N = static_cast<int>(dt.size());
   const int nc = static_cast<int>(start.nominal_feet.size());
   const StandUpSettings& su = gait.stand_up;
@@ -145,10 +153,12 @@ std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const Motion
     return p;
   };
 
-  std::vector<NodeReference> refs(N + 1);
+  refs.resize(N + 1);
   double t = start.time;
   for (int k = 0; k <= N; ++k) {
     NodeReference& r = refs[k];
+    r.track_end_effector = false;  // setEndEffectorReferences sets it where a path is tracked
+    r.end_effector_position.setZero();
     r.base_position = base_at(t);
     r.base_orientation =
         Quat(Eigen::AngleAxisd(yaw_at(t), Vec3::UnitZ()) * Eigen::AngleAxisd(-pitch_at(t), Vec3::UnitY()));
@@ -181,7 +191,6 @@ std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const Motion
     }
     if (k < N) t += dt[k];
   }
-  return refs;
 }
 
 }  // namespace dwmpc

@@ -531,20 +531,24 @@ void OcpProblem::retract(OcpTrajectory& w, const std::vector<VecX>& dz, double a
 
 void OcpProblem::rollout(OcpTrajectory& w, int from) {
   const int N = horizon(), nt = static_cast<int>(own_joints_.size());
-  VecX tau_own(nt);
+  VecX& tau_own = tau_own_;  // the evaluation's scratch: a shift allocates nothing
+  tau_own.resize(nt);
   const VecX none;
   for (int k = std::max(0, from); k < N; ++k) {
     for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
     EulerStep& st = *step_;
     if (!st.compute(*data_, w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k], false))
       return;  // leave the rest as it is: the solver will see the defect
-    const VecX dq = model_.difference(w.q[k + 1], st.qNext());
-    VecX dq_own = VecX::Zero(model_.nv);
+    VecX& dq = dq_node_;
+    model_.difference(w.q[k + 1], st.qNext(), dq);
+    VecX& dq_own = retract_dq_;
+    dq_own.setZero(model_.nv);
     for (int d : dofs_) {
       dq_own[d] = dq[d];
       w.v[k + 1][d] = st.vNext()[d];
     }
-    w.q[k + 1] = model_.integrate(w.q[k + 1], dq_own);
+    model_.integrate(w.q[k + 1], dq_own, retract_q_);
+    w.q[k + 1] = retract_q_;
   }
 }
 

@@ -64,6 +64,7 @@ class MpcController {
   int iterations_per_tick_;
   std::vector<int> contacts_;
   RobotData data_;
+  std::vector<NodeReference> references_;  // the last tick's, rebuilt in place
   double last_time_ = 0.0, carried_ = 0.0;
   int command_node_ = 0;
   MpcCommand command_;

@@ -51,5 +51,10 @@ bool isLifted(const GaitSettings& gait, int c, double t);
 std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const MotionCommand& command,
                                           const ReferenceStart& start, const VecX& nominal_joints,
                                           const std::vector<double>& dt);
+/// The same into refs, in the storage it has (an MPC tick: no allocation once the sizes
+/// settle). Every field is set; the end-effector target is cleared.
+void gaitReferences(const GaitSettings& gait, const MotionCommand& command, const ReferenceStart& start,
+                    const VecX& nominal_joints, const std::vector<double>& dt,
+                    std::vector<NodeReference>& refs);
 
 }  // namespace dwmpc
