@@ -51,6 +51,7 @@ const std::vector<OutputKind>& outputKinds() {
        "ticks.csv",
        {"solve_time_histogram.png", "residual_over_time.png", "residual_along_horizon.png",
         "phase_plots.png"}},
+      {"Closed-loop run (dwmpc sim)", "summary.md", "log.csv", {}},  // its snapshots, sorted by time
   };
   return kinds;
 }
@@ -59,9 +60,10 @@ const OutputKind& kindOf(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw std::runtime_error(dir.string() + ": no such directory");
   for (const OutputKind& k : outputKinds())
     if (fs::is_regular_file(dir / k.summary) && fs::is_regular_file(dir / k.marker)) return k;
-  throw std::runtime_error(dir.string() +
-                           ": not the output of dwmpc compare, study convergence or suite (expected "
-                           "results.md with results.csv, or summary.md with residuals.csv or ticks.csv)");
+  throw std::runtime_error(
+      dir.string() +
+      ": not the output of dwmpc compare, study convergence, suite or sim (expected "
+      "results.md with results.csv, or summary.md with residuals.csv, ticks.csv or log.csv)");
 }
 
 /// The Markdown file with its headings two levels down, under the report's section heading.
@@ -150,8 +152,8 @@ void addReportCommand(CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
       "report",
-      "One Markdown report from output directories of compare, study convergence and suite: their "
-      "summaries and figures, and the machine they ran on");
+      "One Markdown report from output directories of compare, study convergence, suite and sim: "
+      "their summaries and figures, and the machine they ran on");
   cmd->add_option("dirs", args->dirs, "Output directories, in the order of the report's sections")
       ->required();
   cmd->add_option("--out", args->out, "Report directory (report.md and its figures)")->capture_default_str();

@@ -6,7 +6,8 @@
 # demo: 5 s of trot at 0.3 m/s under random pushes in MuJoCo with the distributed front/back
 # MPC (out/sim, with headless snapshots of the scene), and a two-seed suite against the centralised MPC with the paper's figures
 # (out/suite: summary.md, solve-time histograms, residual over time and along the horizon,
-# phase plots); last, one report of the study and the suite (out/report/report.md).
+# phase plots); last, one report of the study, the run with its snapshots and the suite
+# (out/report/report.md).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/setup.sh
@@ -28,4 +29,4 @@ echo
   --baseline configs/splits/centralized.toml --runs 2 --out out/suite
 cat out/suite/summary.md
 echo
-./build/apps/dwmpc report out/study_fb out/suite --out out/report
+./build/apps/dwmpc report out/study_fb out/sim out/suite --out out/report

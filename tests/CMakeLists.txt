@@ -142,7 +142,7 @@ dwmpc_sim_test(sim_short quadruped_trot_push 0.5
 add_test(NAME cli.sim_snapshot
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
           --duration 0.1 --snapshots 0.05 --image-size 320x240 --json --out ${CMAKE_CURRENT_BINARY_DIR}/sim_snapshot)
-set_tests_properties(cli.sim_snapshot PROPERTIES PASS_REGULAR_EXPRESSION "\"snapshots\": 1,")
+set_tests_properties(cli.sim_snapshot PROPERTIES FIXTURES_SETUP sim_output PASS_REGULAR_EXPRESSION "\"snapshots\": 1,")
 add_test(NAME cli.sim_bad_image_size
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
           --duration 0.1 --snapshots 0.05 --image-size big --out ${CMAKE_CURRENT_BINARY_DIR}/sim_bad_size)
@@ -167,15 +167,16 @@ set_tests_properties(cli.suite_short PROPERTIES FIXTURES_SETUP suite_output PASS
 # copied next to it; and a directory that is no command's output is refused by name.
 add_test(NAME cli.report
   COMMAND dwmpc report ${CMAKE_CURRENT_BINARY_DIR}/study_convergence ${CMAKE_CURRENT_BINARY_DIR}/smoke_suite
-          ${CMAKE_CURRENT_BINARY_DIR}/suite_short --out ${CMAKE_CURRENT_BINARY_DIR}/report)
-set_tests_properties(cli.report PROPERTIES FIXTURES_REQUIRED "study_output;compare_output;suite_output"
-  FIXTURES_SETUP report_output PASS_REGULAR_EXPRESSION "wrote .*report.md: 3 sections, [0-9]+ figures")
+          ${CMAKE_CURRENT_BINARY_DIR}/suite_short ${CMAKE_CURRENT_BINARY_DIR}/sim_snapshot
+          --out ${CMAKE_CURRENT_BINARY_DIR}/report)
+set_tests_properties(cli.report PROPERTIES FIXTURES_REQUIRED "study_output;compare_output;suite_output;sim_output"
+  FIXTURES_SETUP report_output PASS_REGULAR_EXPRESSION "wrote .*report.md: 4 sections, [0-9]+ figures")
 add_test(NAME cli.report_contents
   COMMAND ${CMAKE_COMMAND} -DREPORT_DIR=${CMAKE_CURRENT_BINARY_DIR}/report -P ${CMAKE_CURRENT_SOURCE_DIR}/report_check.cmake)
 set_tests_properties(cli.report_contents PROPERTIES FIXTURES_REQUIRED report_output)
 add_test(NAME cli.report_not_an_output COMMAND dwmpc report ${CMAKE_CURRENT_SOURCE_DIR}/data --out ${CMAKE_CURRENT_BINARY_DIR}/report_refused)
 set_tests_properties(cli.report_not_an_output PROPERTIES
-  PASS_REGULAR_EXPRESSION "tests/data: not the output of dwmpc compare, study convergence or suite")
+  PASS_REGULAR_EXPRESSION "tests/data: not the output of dwmpc compare, study convergence, suite or sim")
 # The quadruped manipulator: the three-way MPC trots and tracks the end-effector spiral
 # for 1.5 s, the rms error after the first second below 3 cm (0.0xx with xx < 30).
 dwmpc_sim_test(sim_arm_spiral quadruped_arm_spiral 1.5

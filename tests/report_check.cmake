@@ -2,7 +2,8 @@
 # present next to it. Run as cmake -DREPORT_DIR=... -P report_check.cmake.
 file(READ "${REPORT_DIR}/report.md" report)
 set(position 0)
-foreach(heading "## 1. Consensus convergence" "## 2. Solver comparison" "## 3. Closed loop")
+foreach(heading "## 1. Consensus convergence" "## 2. Solver comparison" "## 3. Closed loop (dwmpc suite)"
+        "## 4. Closed-loop run (dwmpc sim)")
   string(FIND "${report}" "${heading}" found)
   if(found LESS position)
     message(FATAL_ERROR "${REPORT_DIR}/report.md: section '${heading}' missing or out of order")
@@ -10,7 +11,8 @@ foreach(heading "## 1. Consensus convergence" "## 2. Solver comparison" "## 3. C
   set(position ${found})
 endforeach()
 # The sections quote their commands' summaries (headings demoted under the section's).
-foreach(quoted "### study convergence: " "| quadruped_stand (N=4) | sqp |" "ticks over the deadline")
+foreach(quoted "### study convergence: " "| quadruped_stand (N=4) | sqp |" "ticks over the deadline"
+        "### sim quadruped_trot_push.toml" "4-snapshot_0.05s.png")
   string(FIND "${report}" "${quoted}" found)
   if(found EQUAL -1)
     message(FATAL_ERROR "${REPORT_DIR}/report.md: does not quote '${quoted}'")
@@ -19,7 +21,7 @@ endforeach()
 # (Without the link's "]": CMake lists do not split inside unbalanced brackets.)
 string(REGEX MATCHALL "\\(figures/[^)]+\\)" links "${report}")
 list(LENGTH links count)
-if(count LESS 3)
+if(count LESS 4)
   message(FATAL_ERROR "${REPORT_DIR}/report.md: ${count} figures, expected one per section at least")
 endif()
 foreach(link ${links})
