@@ -9,6 +9,7 @@
 
 #include "closed_loop.hpp"
 #include "solver_setup.hpp"
+#include "summary_lines.hpp"
 
 namespace dwmpc::app {
 
@@ -77,42 +78,38 @@ int runSim(const SimArgs& a) {
         jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str());
   }
   // The summary: printed unless --json, and kept in summary.md for `dwmpc report`.
-  std::vector<std::string> lines;
-  auto say = [&lines](const char* format, auto... values) {
-    char line[600];
-    std::snprintf(line, sizeof line, format, values...);
-    lines.emplace_back(line);
-  };
-  say("split          %s (%zu subsystems)", r.split.c_str(), r.subsystems.size());
-  say("result         %s after %.2f s simulated, %d pushes", r.fell ? "FELL" : "did not fall",
-      r.simulated_seconds, r.pushes);
-  say("velocity       mean forward %.3f m/s (command %.3f), rms error %.3f m/s (after 1 s)",
-      r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error);
+  SummaryLines lines;
+  lines.add("split          %s (%zu subsystems)", r.split.c_str(), r.subsystems.size());
+  lines.add("result         %s after %.2f s simulated, %d pushes", r.fell ? "FELL" : "did not fall",
+            r.simulated_seconds, r.pushes);
+  lines.add("velocity       mean forward %.3f m/s (command %.3f), rms error %.3f m/s (after 1 s)",
+            r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error);
   if (!std::isnan(r.end_effector_rms_error))
-    say("end effector   rms error %.4f m along its path (after 1 s)", r.end_effector_rms_error);
+    lines.add("end effector   rms error %.4f m along its path (after 1 s)", r.end_effector_rms_error);
   if (!std::isnan(r.max_pitch))
-    say("stand-up       max pitch %.3f rad, %.3f m walked upright, lifted feet down in %d steps", r.max_pitch,
-        r.upright_distance, r.lifted_touchdowns);
-  say("solve time     slowest subsystem (CPU) min %.2f / median %.2f / p95 %.2f / max %.2f ms; wall median "
+    lines.add("stand-up       max pitch %.3f rad, %.3f m walked upright, lifted feet down in %d steps",
+              r.max_pitch, r.upright_distance, r.lifted_touchdowns);
+  lines.add(
+      "solve time     slowest subsystem (CPU) min %.2f / median %.2f / p95 %.2f / max %.2f ms; wall median "
       "%.2f ms",
       quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5), quantile(r.slowest_ms, 0.95),
       quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5));
-  say("deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %.2f ms)",
+  lines.add(
+      "deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %.2f ms)",
       r.deadline_ms, r.deadline_misses, r.ticks, quantile(r.wall_ms, 1));
-  say("residual       median %.2e over %d MPC ticks (%d with a failed subsystem)", res_med, r.ticks,
-      r.failed_ticks);
+  lines.add("residual       median %.2e over %d MPC ticks (%d with a failed subsystem)", res_med, r.ticks,
+            r.failed_ticks);
   if (std::isfinite(tail_share))
-    say("               along the horizon: the plan's last fifth holds %.0f %% of the squared residual (%s)",
+    lines.add(
+        "               along the horizon: the plan's last fifth holds %.0f %% of the squared residual (%s)",
         100.0 * tail_share, node_csv.c_str());
-  say("log            %s", o.log_csv.c_str());
-  for (const auto& s : r.snapshots) say("snapshot       %s", s.c_str());
-  if (!o.video_path.empty()) say("video          %s", o.video_path.c_str());
+  lines.add("log            %s", o.log_csv.c_str());
+  for (const auto& s : r.snapshots) lines.add("snapshot       %s", s.c_str());
+  if (!o.video_path.empty()) lines.add("video          %s", o.video_path.c_str());
   std::ofstream md(std::filesystem::path(a.out) / "summary.md");
   md << "# sim " << std::filesystem::path(a.scenario).filename().string() << " (seed " << a.seed << ")\n\n";
-  for (const std::string& line : lines)  // an indented line continues the one before
-    md << (line.rfind(' ', 0) == 0 ? "  " + line.substr(line.find_first_not_of(' ')) : "- " + line) << "\n";
-  if (!a.json)
-    for (const std::string& line : lines) std::printf("%s\n", line.c_str());
+  lines.writeMarkdown(md);
+  if (!a.json) lines.print();
   return r.fell ? 1 : 0;
 }
 

@@ -14,6 +14,7 @@
 #include "plot_script.hpp"
 #include "progress_bar.hpp"
 #include "solver_setup.hpp"
+#include "summary_lines.hpp"
 
 namespace dwmpc::app {
 
@@ -275,20 +276,16 @@ int runConvergence(const StudyArgs& a) {
   runs.close();
   summary.close();
   // The headline figures: printed, and kept in summary.md for `dwmpc report`.
-  std::vector<std::string> headline;
-  auto say = [&headline](const char* format, auto... values) {
-    char line[400];
-    std::snprintf(line, sizeof line, format, values...);
-    headline.emplace_back(line);
-    std::printf("%s\n", line);
-  };
-  say("mean ||r||_2 at iteration %d: %.3e (tolerance %.1e)", a.within, mean_within, tol);
-  say("runs with ||r||_2 < %.1e within %d iterations: %d of %d", tol, a.within, residual_ok, a.runs);
-  say("runs matching the centralised solution (base <= %.0f mm, joints <= %.3f rad) after %d iterations: %d "
+  SummaryLines headline;
+  headline.add("mean ||r||_2 at iteration %d: %.3e (tolerance %.1e)", a.within, mean_within, tol);
+  headline.add("runs with ||r||_2 < %.1e within %d iterations: %d of %d", tol, a.within, residual_ok, a.runs);
+  headline.add(
+      "runs matching the centralised solution (base <= %.0f mm, joints <= %.3f rad) after %d iterations: %d "
       "of the %d with a centralised reference (its solve failed in %d)",
       1e3 * a.max_base_deviation, a.max_joint_deviation, a.iterations, matching, with_reference,
       a.runs - with_reference);
-  say("runs converged within %d iterations (also every local iterate feasible to %.0e) and matching "
+  headline.add(
+      "runs converged within %d iterations (also every local iterate feasible to %.0e) and matching "
       "the centralised solution (base <= %.0f mm, joints <= %.3f rad): %d of %d",
       a.within, viol_tol, 1e3 * a.max_base_deviation, a.max_joint_deviation, ok, a.runs);
   std::vector<double> violation_within;  // each run's worst local violation at iteration `within`
@@ -296,10 +293,12 @@ int runConvergence(const StudyArgs& a) {
     if (static_cast<int>(x.violation.size()) >= a.within)
       violation_within.push_back(x.violation[a.within - 1]);
   if (!violation_within.empty())
-    say("worst local constraint violation at iteration %d (linearisation point): median %.2e, largest %.2e",
+    headline.add(
+        "worst local constraint violation at iteration %d (linearisation point): median %.2e, largest %.2e",
         a.within, quantile(violation_within, 0.5), quantile(violation_within, 1.0));
-  say("largest deviation from the centralised solution: base position %.2e m, joints %.2e rad", worst_base,
-      worst_joint);
+  headline.add("largest deviation from the centralised solution: base position %.2e m, joints %.2e rad",
+               worst_base, worst_joint);
+  headline.print();
   std::ofstream md(fs::path(a.out) / "summary.md");
   md << "# study convergence: " << fs::path(a.split).filename().string() << " on "
      << fs::path(a.problem).filename().string() << ", " << a.runs << " runs x " << a.iterations
@@ -307,7 +306,7 @@ int runConvergence(const StudyArgs& a) {
      << "Nominal distributed solution: ||r|| below " << 0.01 * tol << " after " << nominal_iterations + 1
      << " iterations. Per iteration: residuals.csv (every run), summary.csv (mean, std, min, max); per run: "
         "runs.csv.\n\n";
-  for (const std::string& line : headline) md << "- " << line << "\n";
+  headline.writeMarkdown(md);
   md.close();
   std::printf("wrote %s/residuals.csv, runs.csv, summary.csv, summary.md\n", a.out.c_str());
   if (a.plots && runPlotScript("plot_convergence.py", a.out))

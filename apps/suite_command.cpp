@@ -32,9 +32,9 @@ struct SplitSummary {
   std::vector<double> mean_velocity, velocity_error, slowest_ms, wall_ms, residual;
   std::vector<double> end_effector_error;           // per run without a fall, when the problem has a path
   std::vector<double> max_pitch, upright_distance;  // per run, stand-up scenarios
-  int stood_and_walked = 0;  // stand-up runs without a fall that reached both marks below
-  int ticks = 0,
-      deadline_misses = 0;            // over the runs: ticks, and those whose wall time passed the MPC period
+  int stood_and_walked = 0;           // stand-up runs without a fall that reached both marks below
+  int ticks = 0;                      // over the runs
+  int deadline_misses = 0;            // ticks whose wall time passed the MPC period, over the runs
   NodeResidualProfile node_residual;  // over the runs' ticks
   std::size_t subsystems = 0;
 };

@@ -136,20 +136,23 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
     for (std::size_t s = 0; s < dofs.size(); ++s) dof_slot_[i][dofs[s]] = static_cast<int>(s);
   }
   if (settings_.exchange_sensitivities && n > 1) {
-    for (auto& s : subsystems_) {
-      if (!s.solver->dynamicsMultipliers(multipliers_scratch_))
+    multipliers_by_subsystem_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const ConsensusSubsystem& s = subsystems_[i];
+      if (!s.solver->dynamicsMultipliers(multipliers_by_subsystem_[i]))
         throw std::invalid_argument("consensus.exchange_sensitivities: subsystem '" + s.name +
                                     "' uses backend " + s.solver->name() +
                                     ", which does not provide the dynamics multipliers the exchange "
                                     "needs (use sqp or ipopt there, or set it false)");
     }
     // Each subsystem keeps how its motion moves the rows the others' parameters move there.
+    for (int j = 0; j < n; ++j) priced_rows_.push_back(subsystems_[j].problem->pricedRows());
     coupling_slot_.assign(n, std::vector<int>(model.nv, -1));
     for (int i = 0; i < n; ++i) {
       std::vector<int> rows;
       for (int j = 0; j < n; ++j)
         if (j != i)
-          for (int r : subsystems_[j].problem->pricedRows())
+          for (int r : priced_rows_[j])
             if (coupling_slot_[i][r] < 0) {
               coupling_slot_[i][r] = static_cast<int>(rows.size());
               rows.push_back(r);
@@ -417,17 +420,11 @@ void ConsensusEngine::exchangeSensitivities() {
     g[i].resize(N + 1);
     for (VecX& gk : g[i]) gk.setZero(subsystems_[i].problem->nx() + nforce);
   }
-  if (priced_rows_.size() != static_cast<std::size_t>(n)) {  // structural: set once
-    priced_rows_.clear();
-    for (int j = 0; j < n; ++j) priced_rows_.push_back(subsystems_[j].problem->pricedRows());
-  }
   for (int j = 0; j < n; ++j) {
     const OcpProblem& pj = *subsystems_[j].problem;
     const auto& adjoint = pj.defectAdjoints();
     if (static_cast<int>(adjoint.size()) != N || adjoint[0].size() == 0) continue;  // not linearised yet
-    // One scratch per subsystem: their sizes differ (a shared one would be reallocated).
-    multipliers_by_subsystem_.resize(n);
-    std::vector<VecX>& multipliers = multipliers_by_subsystem_[j];
+    std::vector<VecX>& multipliers = multipliers_by_subsystem_[j];                  // sized at construction
     subsystems_[j].solver->dynamicsMultipliers(multipliers);  // provided: checked at construction
     const std::vector<int>& rows = priced_rows_[j];
     for (int k = 0; k < N; ++k) {

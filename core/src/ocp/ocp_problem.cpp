@@ -513,7 +513,7 @@ void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out) {
 void OcpProblem::retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const {
   const int N = horizon(), n = ndof_, nt = static_cast<int>(own_joints_.size());
   VecX& dq_full = retract_dq_;
-  dq_full.setZero(model_.nv);
+  dq_full.resize(model_.nv);
   for (int k = 0; k <= N; ++k) {
     dq_full.setZero();
     for (int i = 0; i < n; ++i) {

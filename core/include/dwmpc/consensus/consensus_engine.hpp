@@ -151,10 +151,12 @@ class ConsensusEngine {
   std::vector<int> base_owners_;                 // consensus base twist of the last iterate
   std::vector<std::vector<int>> dof_slot_;       // per subsystem, full dof -> own dof index (-1)
   std::vector<std::vector<int>> coupling_slot_;  // per subsystem, full row -> its coupling block's row
-  std::vector<VecX> multipliers_scratch_;
+  // With the exchange: per subsystem, OcpProblem::pricedRows() (structural) and the dynamics
+  // multipliers' storage (one each: their sizes differ, a shared one would be reallocated).
+  std::vector<std::vector<int>> priced_rows_;
+  std::vector<std::vector<VecX>> multipliers_by_subsystem_;
   // Scratch of exchangeSensitivities() and assignWorkers(), kept between iterations.
-  std::vector<std::vector<VecX>> price_scratch_, multipliers_by_subsystem_;
-  std::vector<std::vector<int>> priced_rows_;  // per subsystem, OcpProblem::pricedRows()
+  std::vector<std::vector<VecX>> price_scratch_;
   VecX adjoint_times_nu_;
   std::vector<int> order_scratch_;
   std::vector<double> load_scratch_;

@@ -1,0 +1,33 @@
+#pragma once
+// The headline lines of a command's result (study convergence, sim): printed, and kept as
+// the Markdown list of its summary.md, which `dwmpc report` quotes.
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace dwmpc::app {
+
+class SummaryLines {
+ public:
+  /// One line, printf-formatted; a line that starts with spaces continues the one before.
+  template <typename... Values>
+  void add(const char* format, Values... values) {
+    char line[600];
+    std::snprintf(line, sizeof line, format, values...);
+    lines_.emplace_back(line);
+  }
+  void print() const {
+    for (const std::string& line : lines_) std::printf("%s\n", line.c_str());
+  }
+  void writeMarkdown(std::ostream& out) const {
+    for (const std::string& line : lines_)
+      out << (line.rfind(' ', 0) == 0 ? "  " + line.substr(line.find_first_not_of(' ')) : "- " + line)
+          << "\n";
+  }
+
+ private:
+  std::vector<std::string> lines_;
+};
+
+}  // namespace dwmpc::app
