@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <tuple>
 
 #include "block_tridiagonal_cholesky.hpp"
 
@@ -74,6 +75,9 @@ struct SqpSolver::Impl {
     VecX fixed_step, nu_fixed, nu_fixed_new;  // the fixed variables' steps, their rows' multipliers
     VecX s, zl, zu;                           // slacks of the inequalities and their bound duals
     VecX ds, dzl, dzu;
+    /// The warm start that shiftWarmStart() moves from node to node (the multipliers of the
+    /// equality rows apart: they live in one vector).
+    auto warmStart() { return std::tie(eq, in, fixed, nu_fixed, s, zl, zu); }
     MatX Ht, A;  // condensed Hessian and equality Jacobian on this node
     // The same with the variables reordered as (u, x), so that the previous node's
     // dynamics rows touch only the last block: their Schur factor is then L_xx^-1 D^T.
@@ -926,23 +930,10 @@ void SqpSolver::shiftWarmStart(int nodes) {
     // The rest moves down by swaps (a copy between nodes of different sizes would
     // reallocate), which leaves node 0's old data at node N - 1; that node repeats instead.
     for (int k = 0; k + 1 < m.N; ++k) {
-      Impl::Node &to = m.nodes[k], &from = m.nodes[k + 1];
-      to.eq.swap(from.eq);
-      to.in.swap(from.in);
-      to.fixed.swap(from.fixed);
-      to.nu_fixed.swap(from.nu_fixed);
-      to.s.swap(from.s);
-      to.zl.swap(from.zl);
-      to.zu.swap(from.zu);
+      auto to = m.nodes[k].warmStart(), from = m.nodes[k + 1].warmStart();
+      to.swap(from);  // swaps what the references refer to
     }
-    Impl::Node &last = m.nodes[m.N - 1], &repeated = m.nodes[m.N - 2];
-    last.eq = repeated.eq;
-    last.in = repeated.in;
-    last.fixed = repeated.fixed;
-    last.nu_fixed = repeated.nu_fixed;
-    last.s = repeated.s;
-    last.zl = repeated.zl;
-    last.zu = repeated.zu;
+    m.nodes[m.N - 1].warmStart() = m.nodes[m.N - 2].warmStart();
   }
 }
 
