@@ -2,6 +2,7 @@ add_executable(dwmpc main.cpp model_commands.cpp solve_command.cpp compare_comma
   study_command.cpp sim_command.cpp suite_command.cpp report_command.cpp closed_loop.cpp solver_setup.cpp
   plot_script.cpp)
 target_compile_definitions(dwmpc PRIVATE DWMPC_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts"
+  DWMPC_BUILD_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   DWMPC_VERSION="${PROJECT_VERSION}")
 add_dependencies(dwmpc dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)  # backends are plugins
 target_link_libraries(dwmpc PRIVATE dwmpc_core dwmpc_subsystems dwmpc_mujoco CLI11::CLI11 spdlog::spdlog)

@@ -32,10 +32,12 @@ struct PushSchedule {
       pushes.push_back({t, t + s.duration, Vec3(f * std::cos(a), f * std::sin(a), 0.0)});
     }
   }
-  Vec3 at(double t) const {
-    for (const auto& p : pushes)
-      if (t >= p.begin && t < p.end) return p.force;
-    return Vec3::Zero();
+  Vec3 at(double t) const {  // pushes are in time order and do not overlap
+    auto it = std::upper_bound(pushes.begin(), pushes.end(), t,
+                               [](double x, const Push& p) { return x < p.begin; });
+    if (it == pushes.begin()) return Vec3::Zero();
+    --it;
+    return t < it->end ? it->force : Vec3::Zero();
   }
   struct Push {
     double begin, end;
@@ -128,6 +130,13 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   mpc.start(q_nom, VecX::Zero(model.nv), first_plan, sc.startup_iterations);
 
   const double duration = o.duration > 0 ? o.duration : sc.duration;
+  if (duration < 1.0 / sc.mpc_rate)
+    throw std::runtime_error("duration " + std::to_string(duration) + " s is shorter than one MPC period (" +
+                             std::to_string(1.0 / sc.mpc_rate) + " s at " + sc.file + ": scenario.mpc_rate)");
+  for (double t : o.snapshot_times)
+    if (t > duration)
+      throw std::runtime_error("--snapshots: " + std::to_string(t) + " s is past the end of the run (" +
+                               std::to_string(duration) + " s)");
   const PushSchedule pushes(sc.pushes, duration, o.seed);
   res.pushes = static_cast<int>(pushes.pushes.size());
   res.commanded_velocity = command.base_velocity.x();
@@ -231,6 +240,9 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   }
   pictures.close();
   res.simulated_seconds = res.fell ? res.fell_at : duration;
+  if (res.fell)  // the pushes the robot received, not those scheduled after its fall
+    res.pushes = static_cast<int>(std::count_if(pushes.pushes.begin(), pushes.pushes.end(),
+                                                [&](const auto& p) { return p.begin < res.fell_at; }));
   res.mean_forward_velocity = vel_samples ? vx_sum / vel_samples : NAN;
   res.velocity_rms_error = vel_samples ? std::sqrt(err_sq / vel_samples) : NAN;
   if (built.end_effector >= 0 && vel_samples) res.end_effector_rms_error = std::sqrt(ee_err_sq / vel_samples);

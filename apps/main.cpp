@@ -2,6 +2,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <dwmpc/model/model_error.hpp>
 #include <iostream>
 
@@ -14,6 +15,8 @@
 #include "suite_command.hpp"
 
 int main(int argc, char** argv) {
+  // Line-buffered even into a pipe or a log: what was printed before a failure is not lost.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   CLI::App app{"dwmpc: distributed whole-body model predictive control for legged robots"};
   app.require_subcommand(1);
   bool verbose = false;

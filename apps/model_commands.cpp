@@ -12,6 +12,8 @@
 #include <memory>
 #include <sstream>
 
+#include "cli_checks.hpp"
+
 namespace dwmpc::app {
 
 namespace {
@@ -116,7 +118,7 @@ void addModelCommands(CLI::App& app) {
       "derivatives with central finite differences; exits 1 when a bound is exceeded");
   addUrdfArgs(check, *check_args);
   check->add_option("--samples", check_opts->samples, "Random states")
-      ->check(CLI::PositiveNumber)
+      ->check(integerIn(1, 1000000))
       ->capture_default_str();
   check->add_option("--seed", check_opts->seed, "Random seed")->capture_default_str();
   check
@@ -140,9 +142,14 @@ void addModelCommands(CLI::App& app) {
   mjcf->add_option("-o,--output", *out, "Output file (default: standard output)");
   mjcf->add_option("--feet", mjcf_opts->foot_frames, "Links that get a contact sphere")->delimiter(',');
   mjcf->add_option("--foot-radius", mjcf_opts->foot_radius, "Contact sphere radius [m]")
+      ->check(finiteIn(1e-4, 1.0, "metres"))
       ->capture_default_str();
-  mjcf->add_option("--friction", mjcf_opts->foot_friction, "Foot and floor friction")->capture_default_str();
-  mjcf->add_option("--timestep", mjcf_opts->timestep, "Physics time step [s]")->capture_default_str();
+  mjcf->add_option("--friction", mjcf_opts->foot_friction, "Foot and floor friction")
+      ->check(finiteIn(1e-3, 10.0))
+      ->capture_default_str();
+  mjcf->add_option("--timestep", mjcf_opts->timestep, "Physics time step [s]")
+      ->check(finiteIn(1e-6, 0.1, "seconds"))
+      ->capture_default_str();
   mjcf->callback([mjcf_args, mjcf_opts, out] {
     mjcf_opts->urdf = toOptions(*mjcf_args);
     const std::string text = mjcfFromUrdf(mjcf_args->path, *mjcf_opts);

@@ -3,28 +3,28 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <vector>
 
 #ifndef DWMPC_SCRIPT_DIR
 #define DWMPC_SCRIPT_DIR "scripts"
+#endif
+#ifndef DWMPC_BUILD_BIN_DIR
+#define DWMPC_BUILD_BIN_DIR ""
 #endif
 
 namespace dwmpc::app {
 
 namespace {
-/// The plot scripts: an install's share/dwmpc/scripts next to the executable's bin/, else
-/// the source tree the build came from, else ./scripts.
+/// The plot scripts: an install's share/dwmpc/scripts next to the executable's bin/; the
+/// source tree's for the build tree's executable. Nothing else: an install moved elsewhere
+/// uses its own, not those of a source tree that happens to remain.
 std::filesystem::path findScript(const std::string& name) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  std::vector<fs::path> candidates;
-  if (!ec) candidates.push_back(exe.parent_path().parent_path() / "share" / "dwmpc" / "scripts" / name);
-  candidates.push_back(fs::path(DWMPC_SCRIPT_DIR) / name);
-  candidates.push_back(fs::path("scripts") / name);
-  for (const auto& c : candidates)
-    if (fs::exists(c)) return c;
-  return candidates.back();
+  if (ec) return fs::path("scripts") / name;
+  if (exe.parent_path() == fs::weakly_canonical(DWMPC_BUILD_BIN_DIR, ec))
+    return fs::path(DWMPC_SCRIPT_DIR) / name;
+  return exe.parent_path().parent_path() / "share" / "dwmpc" / "scripts" / name;
 }
 }  // namespace
 

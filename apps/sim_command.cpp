@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "closed_loop.hpp"
 #include "solver_setup.hpp"
 #include "summary_lines.hpp"
@@ -124,7 +125,8 @@ void addSimCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--split", args->split, "Split definition (default: the scenario's)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--duration", args->duration, "Simulated seconds (default: the scenario's)");
+  cmd->add_option("--duration", args->duration, "Simulated seconds (default: the scenario's)")
+      ->check(finiteIn(kMinScenarioDuration, kMaxScenarioDuration, "seconds"));
   cmd->add_option("--seed", args->seed, "Seed of the pushes")->capture_default_str();
   cmd->add_option("--out", args->out, "Output directory (log.csv; residual_by_node.csv for a split)")
       ->capture_default_str();
@@ -133,7 +135,7 @@ void addSimCommand(CLI::App& app) {
   cmd->add_option("--snapshots", args->snapshots,
                   "Times [s] of PNG snapshots of the scene (rendered headless), e.g. 0.5,2.5")
       ->delimiter(',')
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteIn(0.0, kMaxScenarioDuration, "seconds"));
   cmd->add_flag("--video", args->video, "Also write OUT/sim.mp4 (30 fps, through ffmpeg)");
   cmd->add_option("--image-size", args->image_size, "Snapshot and video size WIDTHxHEIGHT")
       ->capture_default_str();

@@ -9,7 +9,15 @@ namespace dwmpc::app {
 SolverHandle makeSolver(const SolverRegistry& registry, const std::string& backend,
                         const ProblemConfig& config, const SolverOptions* extra,
                         const std::string& extra_where) {
-  SolverHandle solver = registry.create(backend);
+  SolverHandle solver;
+  try {
+    solver = registry.create(backend);
+  } catch (const PluginError& e) {
+    // The problem file's key that asked for it (a backend from the command line or a suite
+    // is named by its caller).
+    if (backend != config.backend) throw;
+    throw ConfigError(config.file + ": solver.backend: " + e.what());
+  }
   try {
     if (backend == config.backend) solver->setOptions(config.solver_options);
   } catch (const SolverError& e) {

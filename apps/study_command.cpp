@@ -11,6 +11,7 @@
 #include <fstream>
 #include <random>
 
+#include "cli_checks.hpp"
 #include "plot_script.hpp"
 #include "progress_bar.hpp"
 #include "solver_setup.hpp"
@@ -331,18 +332,18 @@ void addStudyCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--runs", args->runs, "Randomized runs")
-      ->check(CLI::Range(1, 100000))
+      ->check(integerIn(1, 100000))
       ->capture_default_str();
   cmd->add_option("--iterations", args->iterations, "ADMM iterations per run")
-      ->check(CLI::Range(1, 10000))
+      ->check(integerIn(1, 10000))
       ->capture_default_str();
   cmd->add_option("--within", args->within,
                   "A run converges when ||r|| < tolerance within this many iterations")
-      ->check(CLI::Range(1, 10000))
+      ->check(integerIn(1, 10000))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the first run (run r uses seed + r)")->capture_default_str();
   cmd->add_option("--noise", args->state_noise, "Scale of the initial-state and warm-start perturbations")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finiteIn(0.0, 10.0))
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
   cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <thread>
 
+#include "cli_checks.hpp"
 #include "closed_loop.hpp"
 #include "plot_script.hpp"
 #include "progress_bar.hpp"
@@ -209,9 +210,10 @@ void addSuiteCommand(CLI::App& app) {
   cmd->add_option("--baseline", args->baseline, "Split of the centralised MPC")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--runs", args->runs, "Seeds per MPC")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--runs", args->runs, "Seeds per MPC")->check(integerIn(1, 100000))->capture_default_str();
   cmd->add_option("--seed", args->seed, "First seed")->capture_default_str();
-  cmd->add_option("--duration", args->duration, "Simulated seconds per run (default: the scenario's)");
+  cmd->add_option("--duration", args->duration, "Simulated seconds per run (default: the scenario's)")
+      ->check(finiteIn(kMinScenarioDuration, kMaxScenarioDuration, "seconds"));
   cmd->add_option("--out", args->out,
                   "Output directory (summary.md, runs.csv, ticks.csv, residual_by_node.csv, logs, PNGs)")
       ->capture_default_str();

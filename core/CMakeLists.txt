@@ -4,6 +4,7 @@ add_library(dwmpc_core SHARED
   src/util_small_dense.cpp
   src/model/robot_model.cpp
   src/model/robot_data.cpp
+  src/model/urdf_checks.cpp
   src/model/urdf_tree.cpp
   src/model/urdf_loader.cpp
   src/model/mjcf_writer.cpp
@@ -39,6 +40,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(dwmpc_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE spdlog::spdlog tomlplusplus::tomlplusplus ${urdfdom_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(dwmpc_core PRIVATE
   DWMPC_BUILD_PLUGIN_DIR="${DWMPC_PLUGIN_OUTPUT_DIR}"
+  DWMPC_BUILD_CORE_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   DWMPC_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/dwmpc/plugins")
 target_include_directories(dwmpc_core PRIVATE ${urdfdom_INCLUDE_DIRS})
 

@@ -9,19 +9,23 @@ packages=(
   libeigen3-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
   libmujoco-dev libqhull-dev libspdlog-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libsuitesparse-dev libopenblas-dev coinor-libipopt-dev libnlopt-dev python3-matplotlib
+  libsuitesparse-dev coinor-libipopt-dev libnlopt-dev python3-matplotlib
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev ffmpeg
+  # The BLAS variant Debian installs by default, named so that every machine builds what a
+  # fresh one does (the OpenMP variant would bring a libgomp that hides plugin-unload bugs).
+  libopenblas-dev libopenblas0-pthread libopenblas-pthread-dev
 )
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+source scripts/install_packages.sh
+install_packages "${packages[@]}"
+# A machine that also has the OpenMP variant may have chosen it: use the pthread one.
+for lib in libblas.so.3 liblapack.so.3; do
+  alt=/usr/lib/x86_64-linux-gnu/openblas-pthread/$lib
+  current=$(update-alternatives --query "$lib-x86_64-linux-gnu" 2>/dev/null | sed -n 's/^Value: //p')
+  if [[ -e $alt && -n $current && $current != "$alt" ]]; then
+    echo "==> $lib: the pthread OpenBLAS instead of $current"
+    update-alternatives --set "$lib-x86_64-linux-gnu" "$alt" >/dev/null
+  fi
 done
-if ((${#missing[@]})); then
-  echo "==> installing: ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
 
 echo "==> building dwmpc in ./build"
 mkdir -p build

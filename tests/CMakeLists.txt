@@ -40,7 +40,7 @@ add_test(NAME cli.missing_file COMMAND dwmpc model check ${CMAKE_CURRENT_BINARY_
 set_tests_properties(cli.missing_file PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.bad_urdf_message COMMAND dwmpc model info ${CMAKE_CURRENT_SOURCE_DIR}/data/negative_mass.urdf)
 set_tests_properties(cli.bad_urdf_message PROPERTIES
-  PASS_REGULAR_EXPRESSION "negative_mass.urdf: link 'pole' <inertial> <mass value>")
+  PASS_REGULAR_EXPRESSION "negative_mass.urdf: link 'pole' <inertial> <mass value=\"-1.0\">: -1 is out of range")
 add_test(NAME cli.help COMMAND dwmpc model check --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--samples")
 
@@ -65,6 +65,15 @@ foreach(bad bad_abi throwing)
 endforeach()
 add_library(not_a_plugin MODULE plugins/no_entry_points.cpp)
 set_target_properties(not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DWMPC_TEST_PLUGIN_DIR})
+
+# Unloading a plugin whose libraries start threads (CHOLMOD's OpenMP team): dwmpc_core
+# alone, so that libgomp can only come with the plugin; exports its idle getloadavg.
+add_executable(test_plugin_unload test_plugin_unload.cpp)
+target_link_libraries(test_plugin_unload PRIVATE dwmpc_core GTest::gtest_main)
+target_compile_definitions(test_plugin_unload PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+set_target_properties(test_plugin_unload PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(test_plugin_unload dwmpc_backend_sqp)
+gtest_discover_tests(test_plugin_unload DISCOVERY_TIMEOUT 60)
 
 dwmpc_test(test_plugins)
 add_dependencies(test_plugins dwmpc_backend_sqp dwmpc_backend_bad_abi dwmpc_backend_throwing not_a_plugin)
@@ -192,3 +201,12 @@ set(biped_walks_regex
 dwmpc_sim_test(sim_biped_walks biped_stand_up 7.0 "${biped_walks_regex}")
 dwmpc_sim_test(sim_biped_walks_centralised biped_stand_up 7.0 "${biped_walks_regex}"
   --split ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml)
+
+# A relocated install: installed, moved to another prefix, it finds its own plugins and
+# plot scripts (none from the build tree), and solves and compares.
+# Outside the build tree, so that any file loaded from the build tree shows.
+string(MD5 build_tree_hash "${PROJECT_BINARY_DIR}")
+add_test(NAME install.relocated
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=/tmp/dwmpc_relocated_${build_tree_hash}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/relocated_install.cmake)
+set_tests_properties(install.relocated PROPERTIES TIMEOUT 600)

@@ -110,4 +110,17 @@ TEST(SplitConfig, MistakesAreNamed) {
   EXPECT_NE(msg.find("consensus.exchange_sensitivities"), std::string::npos) << msg;
   msg = errorOf("[subsystems.front]\njoint_prefix = [\"FL_\"]\n" + hind, quad);
   EXPECT_NE(msg.find("subsystems.front.joint_prefix: unknown key"), std::string::npos) << msg;
+  // A subsystem that owns nothing, and backend options the backends would misread.
+  msg = errorOf(
+      "[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\ncontacts = [\"FL_foot\", \"FR_foot\"]\n" +
+          hind + "[subsystems.idle]\nbackend = \"sqp\"\n",
+      quad);
+  EXPECT_NE(msg.find("subsystems.idle: no joints and no contacts"), std::string::npos) << msg;
+  msg = errorOf(
+      "[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\nbackend = \"ipopt\"\n"
+      "[subsystems.front.options]\ntolerance = nan\n" +
+          hind,
+      quad);
+  EXPECT_NE(msg.find("subsystems.front.options.tolerance: expected a finite number"), std::string::npos)
+      << msg;
 }

@@ -166,7 +166,9 @@ TEST(UrdfLoader, UnknownFrameAndJointNames) {
 TEST(UrdfLoader, NegativeMassNamesTheLink) {
   const std::string pole = std::string("<inertial><mass value=\"-2\"/>") + kInertia + "</inertial>";
   const std::string msg = errorOf([&] { loadUrdfString(armWith("", pole), "neg.urdf"); });
-  EXPECT_NE(msg.find("neg.urdf: link 'pole' <inertial> <mass value>"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("neg.urdf: link 'pole' <inertial> <mass value=\"-2\">: -2 is out of range"),
+            std::string::npos)
+      << msg;
 }
 
 TEST(UrdfLoader, InertiaThatIsNotPositiveDefiniteNamesTheLink) {
@@ -213,7 +215,7 @@ TEST(UrdfLoader, BadJointsNameTheJoint) {
       "<robot name=\"r\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\"><parent "
       "link=\"a\"/><child link=\"ghost\"/></joint></robot>";
   msg = errorOf([&] { loadUrdfString(no_child, "ghost.urdf"); });
-  EXPECT_NE(msg.find("ghost.urdf: invalid URDF"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("ghost.urdf: joint 'j' <child link=\"ghost\">: no such link"), std::string::npos) << msg;
 }
 
 TEST(UrdfLoader, ShippedQuadrupedLayout) {
@@ -227,4 +229,109 @@ TEST(UrdfLoader, ShippedQuadrupedLayout) {
   const VecX effort = model.effortLimits();
   EXPECT_DOUBLE_EQ(effort.maxCoeff(), 44.0);
   EXPECT_DOUBLE_EQ(model.lowerLimits()[model.jointIndex("FL_calf_joint")], -2.775);
+}
+
+namespace {
+
+/// A chain of `links` links joined by joints of `type` below a base with mass.
+std::string chain(int links, const char* type) {
+  std::string xml = std::string("<robot name=\"chain\"><link name=\"l0\"><inertial><mass value=\"1\"/>") +
+                    kInertia + "</inertial></link>";
+  for (int i = 1; i < links; ++i) {
+    const std::string a = "l" + std::to_string(i - 1), b = "l" + std::to_string(i);
+    xml += "<link name=\"" + b + "\"><inertial><mass value=\"0.1\"/>" + kInertia + "</inertial></link>";
+    xml += "<joint name=\"j" + std::to_string(i) + "\" type=\"" + type + "\"><parent link=\"" + a +
+           "\"/><child link=\"" + b + "\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"0 1 0\"/></joint>";
+  }
+  return xml + "</robot>";
+}
+
+}  // namespace
+
+// Input depth never becomes recursion depth: a long chain loads (iteratively) up to the
+// tree-depth bound and is refused beyond it, as is XML nested deeper than a URDF needs.
+TEST(UrdfLoader, LongChainsAndDeepXmlAreBoundedNotRecursive) {
+  const RobotModel model = loadUrdfString(chain(1000, "fixed"), "long.urdf");
+  EXPECT_EQ(model.frames.size(), 1000u);
+  EXPECT_EQ(model.bodies.size(), 1u);
+  std::string msg = errorOf([&] { loadUrdfString(chain(20000, "fixed"), "deep_chain.urdf"); });
+  EXPECT_NE(msg.find("deep_chain.urdf: link 'l1001' is 1001 links below its root (at most 1000"),
+            std::string::npos)
+      << msg;
+  std::string nested = "<robot name=\"r\"><link name=\"a\">";
+  for (int i = 0; i < 100000; ++i) nested += "<visual>";
+  msg = errorOf([&] { loadUrdfString(nested, "nested.urdf"); });
+  EXPECT_NE(msg.find("nested.urdf:1: XML elements nested more than 64 deep"), std::string::npos) << msg;
+  msg = errorOf([&] { loadUrdfString(chain(1200, "revolute"), "many_joints.urdf"); });
+  EXPECT_NE(msg.find("many_joints.urdf: link 'l1001' is 1001 links below"), std::string::npos) << msg;
+}
+
+// Values urdfdom would drop, demote or misread are errors naming the element.
+TEST(UrdfLoader, BadNumbersNameTheElementAndTheAttribute) {
+  const std::string good = armWith("", goodPole());
+  struct Case {
+    std::string from, to, expect;
+  };
+  const std::vector<Case> cases = {
+      {"<mass value=\"1\"/>", "<mass value=\"inf\"/>",
+       "link 'pole' <inertial> <mass value=\"inf\">: inf is out of range (expected a finite number in [0, "
+       "1e+06] kg)"},
+      {"<mass value=\"1\"/>", "<mass value=\"heavy\"/>",
+       "link 'pole' <inertial> <mass value=\"heavy\">: not a number"},
+      {"<mass value=\"1\"/>", "<mass value=\"1 2\"/>",
+       "link 'pole' <inertial> <mass value=\"1 2\">: 2 numbers"},
+      {"ixx=\"0.01\"", "ixx=\"nan\"", "link 'pole' <inertial> <inertia ixx=\"nan\">"},
+      {"ixx=\"0.01\"", "", "link 'pole' <inertial> <inertia ixx>: missing"},
+      {"<origin xyz=\"0 0 -0.5\"/>", "<origin xyz=\"0 0 1e308\"/>",
+       "link 'pole' <inertial> <origin xyz=\"0 0 1e308\">: 1e+308 is out of range"},
+      {"<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1\"/>", "joint 'shoulder' <axis xyz=\"0 1\">: 2 numbers"},
+      {"lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\"",
+       "joint 'shoulder' <limit>: lower 1 > upper -1 (expected lower <= upper)"},
+      {"effort=\"5\"", "effort=\"-5\"", "joint 'shoulder' <limit effort=\"-5\">: -5 is out of range"},
+      {"<parent link=\"world\"/>", "<parent link=\"wrold\"/>",
+       "joint 'shoulder' <parent link=\"wrold\">: no such link in the file (closest: 'world'"},
+  };
+  for (const auto& c : cases) {
+    std::string xml = good;
+    ASSERT_NE(xml.find(c.from), std::string::npos) << c.from;
+    xml.replace(xml.find(c.from), c.from.size(), c.to);
+    const std::string msg = errorOf([&] { loadUrdfString(xml, "bad.urdf"); });
+    EXPECT_NE(msg.find("bad.urdf: " + c.expect), std::string::npos) << c.to << ": " << msg;
+  }
+}
+
+TEST(UrdfLoader, CyclesTwoParentsAndDuplicatesAreErrors) {
+  const std::string links = "<link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>";
+  auto joint = [](const char* name, const char* parent, const char* child) {
+    return std::string("<joint name=\"") + name + "\" type=\"fixed\"><parent link=\"" + parent +
+           "\"/><child link=\"" + child + "\"/></joint>";
+  };
+  std::string msg = errorOf([&] {
+    loadUrdfString("<robot name=\"r\">" + links + joint("ab", "a", "b") + joint("bc", "b", "c") +
+                       joint("ca", "c", "a") + "</robot>",
+                   "cycle.urdf");
+  });
+  EXPECT_NE(msg.find("cycle.urdf: the joints "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("form a cycle"), std::string::npos) << msg;
+  msg = errorOf([&] {
+    loadUrdfString("<robot name=\"r\">" + links + joint("ab", "a", "b") + joint("cb", "c", "b") + "</robot>",
+                   "two_parents.urdf");
+  });
+  EXPECT_NE(msg.find("two_parents.urdf: link 'b' is the child of joints 'ab' and 'cb'"), std::string::npos)
+      << msg;
+  msg = errorOf(
+      [&] { loadUrdfString("<robot name=\"r\">" + links + "<link name=\"a\"/></robot>", "dup.urdf"); });
+  EXPECT_NE(msg.find("dup.urdf:1: link 'a' is defined twice"), std::string::npos) << msg;
+}
+
+TEST(UrdfLoader, DirectoriesDevicesAndHugeFilesAreRefusedBeforeReading) {
+  std::string msg = errorOf([] { loadUrdf(DWMPC_CONFIG_DIR); });
+  EXPECT_NE(msg.find(": is a directory (expected a URDF file)"), std::string::npos) << msg;
+  msg = errorOf([] { loadUrdf("/dev/zero"); });
+  EXPECT_NE(msg.find("/dev/zero: not a regular file"), std::string::npos) << msg;
+  const std::string path = test::writeTemp("huge.urdf", "");
+  std::filesystem::resize_file(path, (64u << 20) + 1);  // sparse: nothing written
+  msg = errorOf([&] { loadUrdf(path); });
+  EXPECT_NE(msg.find("huge.urdf: 67108865 bytes (a URDF file is at most 64 MiB)"), std::string::npos) << msg;
+  std::filesystem::remove(path);
 }

@@ -52,11 +52,15 @@ class BlockTridiagonalCholesky {
   void solveInPlace(std::vector<Vec>& rhs) const {
     const std::size_t n = factors_.size();
     for (std::size_t k = 0; k < n; ++k) {  // forward: L y = b
-      if (k > 0) rhs[k].noalias() -= lower_[k] * rhs[k - 1].tail(coupling_);
+      // Empty blocks are skipped: Eigen's kernels bind references to their null data.
+      if (rhs[k].size() == 0) continue;
+      if (k > 0 && lower_[k].size()) rhs[k].noalias() -= lower_[k] * rhs[k - 1].tail(coupling_);
       factors_[k].triangularView<Eigen::Lower>().solveInPlace(rhs[k]);
     }
     for (std::size_t k = n; k-- > 0;) {  // backward: L^T x = y
-      if (k + 1 < n) rhs[k].tail(coupling_).noalias() -= lower_[k + 1].transpose() * rhs[k + 1];
+      if (rhs[k].size() == 0) continue;
+      if (k + 1 < n && lower_[k + 1].size())
+        rhs[k].tail(coupling_).noalias() -= lower_[k + 1].transpose() * rhs[k + 1];
       factors_[k].triangularView<Eigen::Lower>().transpose().solveInPlace(rhs[k]);
     }
   }

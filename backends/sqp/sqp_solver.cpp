@@ -94,19 +94,22 @@ struct SqpSolver::Impl {
     MatX L;
     int free = 0;        // controls left in the factor: the (u) block's size
     bool split = false;  // Hp has no (x, u) entries
+    // Empty blocks are skipped: Eigen's kernels bind references to their null data.
     template <typename M>
     void solveL(M&& x) const {  // x <- L^-1 x
+      if (x.size() == 0) return;
       if (split) {
         const int s = static_cast<int>(L.rows()) - free;
         if (free > 0)
           L.topLeftCorner(free, free).triangularView<Eigen::Lower>().solveInPlace(x.topRows(free));
-        L.bottomRightCorner(s, s).triangularView<Eigen::Lower>().solveInPlace(x.bottomRows(s));
+        if (s > 0) L.bottomRightCorner(s, s).triangularView<Eigen::Lower>().solveInPlace(x.bottomRows(s));
       } else {
         L.triangularView<Eigen::Lower>().solveInPlace(x);
       }
     }
     template <typename M>
     void solveLt(M&& x) const {  // x <- L^-T x
+      if (x.size() == 0) return;
       if (split) {
         const int s = static_cast<int>(L.rows()) - free;
         if (free > 0)
@@ -114,7 +117,8 @@ struct SqpSolver::Impl {
               .triangularView<Eigen::Lower>()
               .transpose()
               .solveInPlace(x.topRows(free));
-        L.bottomRightCorner(s, s).triangularView<Eigen::Lower>().transpose().solveInPlace(x.bottomRows(s));
+        if (s > 0)
+          L.bottomRightCorner(s, s).triangularView<Eigen::Lower>().transpose().solveInPlace(x.bottomRows(s));
       } else {
         L.triangularView<Eigen::Lower>().transpose().solveInPlace(x);
       }
@@ -502,10 +506,11 @@ struct SqpSolver::Impl {
   void schurBlocks(int k, MatX& diagonal, MatX& below) const {
     const Node& g = nodes[k];
     diagonal.setZero(g.m, g.m);
-    diagonal.selfadjointView<Eigen::Lower>().rankUpdate(g.V.transpose());
+    if (g.V.size()) diagonal.selfadjointView<Eigen::Lower>().rankUpdate(g.V.transpose());
     if (k < N) {
       const Node& h = nodes[k + 1];
-      diagonal.bottomRightCorner(nx, nx).selfadjointView<Eigen::Lower>().rankUpdate(h.Ux.transpose());
+      if (h.Ux.size())
+        diagonal.bottomRightCorner(nx, nx).selfadjointView<Eigen::Lower>().rankUpdate(h.Ux.transpose());
       below.noalias() = h.V.bottomRows(nx).transpose() * h.Ux;
     }
     diagonal.diagonal().array() += dual_regularization;

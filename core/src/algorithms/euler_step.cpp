@@ -75,7 +75,8 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, s
   rot_rows_ = MatX::Zero(3, std::max(2 * n, nu()));
   Fx_ = MatX::Zero(2 * n, 2 * n);
   Fu_ = MatX::Zero(2 * n, nu());
-  llt_ = Eigen::LLT<MatX>(n);
+  // Storage sized by a first factorisation: LLT(Index) leaves its status uninitialised.
+  llt_.compute(MatX::Identity(n, n));
 }
 
 bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau, const VecX& lambda,

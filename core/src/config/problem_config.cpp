@@ -1,10 +1,12 @@
 #include <algorithm>
+#include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <filesystem>
+#include <limits>
 
 #include "toml_file.hpp"
 
@@ -13,6 +15,10 @@ namespace dwmpc {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// How far above the ground a contact frame may be at the nominal posture (feet of uneven
+/// legs); beyond, it is no foot and the solver cannot place it.
+constexpr double kContactReach = 0.05;
 
 }  // namespace
 
@@ -24,11 +30,19 @@ SolverOptions solverOptionsFrom(const TomlTable& t) {
     const std::string key(k.str());
     if (auto b = v.value_exact<bool>())
       out[key] = *b;
-    else if (auto i = v.value_exact<int64_t>())
+    else if (auto i = v.value_exact<int64_t>()) {
+      // Backends read counts as int: a wider value would be truncated, not refused.
+      if (*i < std::numeric_limits<int>::min() || *i > std::numeric_limits<int>::max())
+        throw ConfigError(t.where(key) + ": " + std::to_string(*i) +
+                          " is out of range (expected an integer in [" +
+                          std::to_string(std::numeric_limits<int>::min()) + ", " +
+                          std::to_string(std::numeric_limits<int>::max()) + "])");
       out[key] = static_cast<long>(*i);
-    else if (auto d = v.value_exact<double>())
+    } else if (auto d = v.value_exact<double>()) {
+      if (!std::isfinite(*d))
+        throw ConfigError(t.where(key) + ": expected a finite number, got " + std::to_string(*d));
       out[key] = *d;
-    else if (auto s = v.value_exact<std::string>())
+    } else if (auto s = v.value_exact<std::string>())
       out[key] = *s;
     else
       throw ConfigError(t.where(key) + ": expected a boolean, number or string");
@@ -39,8 +53,7 @@ SolverOptions solverOptionsFrom(const TomlTable& t) {
 namespace {
 
 Vec3 weight3(const TomlTable& t, const std::string& key, const Vec3& fallback) {
-  const Vec3 v = t.vec3(key, fallback);
-  if ((v.array() < 0).any()) throw ConfigError(t.where(key) + ": weights must be >= 0");
+  const Vec3 v = t.vec3(key, fallback, 0.0, 1e12);
   return v;
 }
 
@@ -58,28 +71,34 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   robot.allowOnly({"urdf", "contacts", "nominal_joints", "ground_height"});
   c.urdf = pathBeside(path, robot.requiredString("urdf"));
   c.contacts = robot.strings("contacts");
-  c.nominal_joints = robot.numbers("nominal_joints");
-  c.ground_height = robot.number("ground_height", 0.0);
+  if (c.contacts.empty())
+    throw ConfigError(robot.where("contacts") + ": expected at least one contact frame");
+  for (std::size_t i = 0; i < c.contacts.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (c.contacts[i] == c.contacts[k])
+        throw ConfigError(robot.where("contacts") + ": '" + c.contacts[i] + "' is listed twice");
+  c.nominal_joints = robot.numbers("nominal_joints", 0, -1e3, 1e3);
+  c.ground_height = robot.number("ground_height", 0.0, -100.0, 100.0);
 
   const TomlTable horizon = top.table("horizon");
   horizon.allowOnly({"nodes", "dt"});
   const long nodes = horizon.integer("nodes", 0, 1, 10000);
   if (nodes == 0) throw ConfigError(horizon.where("nodes") + ": missing (expected an integer >= 1)");
   const auto* ht = static_cast<const toml::table*>(horizon.raw());
+  // An interval beyond a second is no MPC step: the Euler dynamics and the gait need small ones.
   if (ht && (*ht)["dt"].is_array()) {
-    c.dt = horizon.numbers("dt", static_cast<std::size_t>(nodes));
+    c.dt = horizon.numbers("dt", static_cast<std::size_t>(nodes), 1e-6, 1.0);
   } else {
-    c.dt.assign(nodes, horizon.number("dt", 0.01, 1e-6, 10.0));
+    c.dt.assign(nodes, horizon.number("dt", 0.01, 1e-6, 1.0));
   }
-  for (double h : c.dt)
-    if (!(h > 0)) throw ConfigError(horizon.where("dt") + ": every interval must be positive");
 
   const TomlTable gait = top.table("gait");
   gait.allowOnly({"duty_factor", "step_frequency", "step_height", "phase_offsets"});
   c.gait.duty_factor = gait.number("duty_factor", 0.65, 0.0, 1.0);
   c.gait.step_frequency = gait.number("step_frequency", 1.35, 0.0, 20.0);
   c.gait.step_height = gait.number("step_height", 0.10, 0.0, 1.0);
-  if (gait.has("phase_offsets")) c.gait.phase_offsets = gait.numbers("phase_offsets", c.contacts.size());
+  if (gait.has("phase_offsets"))
+    c.gait.phase_offsets = gait.numbers("phase_offsets", c.contacts.size(), -1e3, 1e3);
 
   const TomlTable up = top.table("stand_up");
   up.allowOnly({"start", "pitch", "rise_time", "lifted", "lift_off", "walk_start", "walk_duty_factor",
@@ -106,9 +125,9 @@ ProblemConfig loadProblemConfig(const std::string& path) {
     su.walk_step_frequency = up.number("walk_step_frequency", su.walk_step_frequency, 0.0, 20.0);
     su.walk_step_height = up.number("walk_step_height", su.walk_step_height, 0.0, 1.0);
     if (up.has("walk_phase_offsets"))
-      su.walk_phase_offsets = up.numbers("walk_phase_offsets", c.contacts.size());
+      su.walk_phase_offsets = up.numbers("walk_phase_offsets", c.contacts.size(), -1e3, 1e3);
     if (up.has("upright_joints")) {
-      const std::vector<double> j = up.numbers("upright_joints");
+      const std::vector<double> j = up.numbers("upright_joints", 0, -1e3, 1e3);
       su.upright_joints = Eigen::Map<const VecX>(j.data(), static_cast<Eigen::Index>(j.size()));
     }
     su.upright_base_height = up.number("upright_base_height", 0.0, 0.0, 10.0);
@@ -116,7 +135,7 @@ ProblemConfig loadProblemConfig(const std::string& path) {
 
   const TomlTable cmd = top.table("command");
   cmd.allowOnly({"base_velocity", "yaw_rate", "base_height"});
-  c.command.base_velocity = cmd.vec3("base_velocity", Vec3::Zero());
+  c.command.base_velocity = cmd.vec3("base_velocity", Vec3::Zero(), -20.0, 20.0);
   c.command.yaw_rate = cmd.number("yaw_rate", 0.0, -10.0, 10.0);
   c.base_height_given = cmd.has("base_height");
   c.command.base_height = cmd.number("base_height", 0.0, 0.0, 10.0);
@@ -154,7 +173,7 @@ ProblemConfig loadProblemConfig(const std::string& path) {
     s.size = ee.number("size", s.size, 0.0, 10.0);
     s.period = ee.number("period", s.period, 1e-3, 1e4);
     // By default the spiral advances with the commanded velocity: the robot keeps up.
-    s.axis = ee.vec3("axis", Vec3::UnitX());
+    s.axis = ee.vec3("axis", Vec3::UnitX(), -1e3, 1e3);
     if (s.axis.norm() < 1e-9) throw ConfigError(ee.where("axis") + ": expected a non-zero direction");
     s.pitch = ee.number("pitch", c.command.base_velocity.dot(s.axis.normalized()) * s.period, -100.0, 100.0);
   } else if (ee.has("weight") || ee.has("path") || ee.has("size") || ee.has("period") || ee.has("pitch") ||
@@ -200,7 +219,30 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
   const VecX joints = Eigen::Map<const VecX>(c.nominal_joints.data(), model.nj);
   const VecX& upright_joints = c.gait.stand_up.upright_joints;
   if (upright_joints.size()) checkJointCount("stand_up.upright_joints", upright_joints.size());
+  auto checkWithinLimits = [&](const char* key, const VecX& posture) {
+    const std::vector<std::string> names = model.jointNames();
+    const VecX lower = model.lowerLimits(), upper = model.upperLimits();
+    for (int j = 0; j < model.nj; ++j)
+      if (posture[j] < lower[j] || posture[j] > upper[j])
+        throw ConfigError(c.file + ": " + key + "[" + std::to_string(j) + "]: " + std::to_string(posture[j]) +
+                          " for joint '" + names[j] + "' is outside its limits [" + std::to_string(lower[j]) +
+                          ", " + std::to_string(upper[j]) + "] in " + c.urdf);
+  };
+  checkWithinLimits("robot.nominal_joints", joints);
+  if (upright_joints.size()) checkWithinLimits("stand_up.upright_joints", upright_joints);
   const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);
+  {  // every contact must reach the ground at the nominal posture: the lowest one sets the base height
+    RobotData data(model);
+    forwardKinematics(model, data, q0);
+    for (std::size_t k = 0; k < b.contacts.size(); ++k) {
+      const double above = framePlacement(model, data, b.contacts[k]).p.z() - c.ground_height;
+      if (above > kContactReach)
+        throw ConfigError(
+            c.file + ": robot.contacts: '" + c.contacts[k] + "' is " + std::to_string(above) +
+            " m above the ground at robot.nominal_joints (expected every contact frame within " +
+            std::to_string(kContactReach) + " m of the ground: a foot, not a link above it)");
+    }
+  }
   b.command = c.command;
   if (!c.base_height_given) b.command.base_height = q0[2];
   const MotionCommand& cmd = b.command;

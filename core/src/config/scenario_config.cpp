@@ -25,19 +25,19 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
                                   {"mjcf", &c.mjcf}})
     if (!std::filesystem::exists(*file)) throw ConfigError(s.where(key) + ": no file " + *file);
   c.iterations_per_tick = static_cast<int>(s.integer("iterations_per_tick", 1, 1, 1000));
-  c.duration = s.number("duration", c.duration, 1e-3, 1e5);
+  c.duration = s.number("duration", c.duration, kMinScenarioDuration, kMaxScenarioDuration);
   c.mpc_rate = s.number("mpc_rate", c.mpc_rate, 1.0, 1e4);
   c.startup_iterations = static_cast<int>(s.integer("startup_iterations", c.startup_iterations, 1, 100000));
   const TomlTable ll = top.table("low_level");
   ll.allowOnly({"kp", "kd"});
-  c.kp = ll.number("kp", c.kp, 0.0);
-  c.kd = ll.number("kd", c.kd, 0.0);
+  c.kp = ll.number("kp", c.kp, 0.0, 1e6);
+  c.kd = ll.number("kd", c.kd, 0.0, 1e6);
   const TomlTable p = top.table("pushes");
   p.allowOnly({"max_force", "duration", "interval", "start"});
-  c.pushes.max_force = p.number("max_force", c.pushes.max_force, 0.0);
-  c.pushes.duration = p.number("duration", c.pushes.duration, 0.0);
-  c.pushes.interval = p.number("interval", c.pushes.interval, 1e-3);
-  c.pushes.start = p.number("start", c.pushes.start, 0.0);
+  c.pushes.max_force = p.number("max_force", c.pushes.max_force, 0.0, 1e6);
+  c.pushes.duration = p.number("duration", c.pushes.duration, 0.0, kMaxScenarioDuration);
+  c.pushes.interval = p.number("interval", c.pushes.interval, kMinPushInterval, kMaxScenarioDuration);
+  c.pushes.start = p.number("start", c.pushes.start, 0.0, kMaxScenarioDuration);
   if (c.pushes.duration > c.pushes.interval)
     throw ConfigError(p.where("duration") + ": a push lasts longer than the interval between pushes");
   ConsensusSettings check;  // the MPC's consensus overrides, validated now, applied later

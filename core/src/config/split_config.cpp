@@ -100,6 +100,8 @@ void resolveSplit(SplitConfig& split, const RobotModel& model,
       }
     }
     s.joints = expanded;
+    if (s.joints.empty() && s.contacts.empty())
+      throw ConfigError(where + ": no joints and no contacts (expected joints, joint_prefixes or contacts)");
     for (const auto& j : s.joints) {
       int idx = -1;
       for (int i = 0; i < model.nj; ++i)

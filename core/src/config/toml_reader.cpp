@@ -99,7 +99,8 @@ std::string TomlTable::requiredString(const std::string& key) const {
   return string(key, "");
 }
 
-std::vector<double> TomlTable::numbers(const std::string& key, std::size_t expected_size) const {
+std::vector<double> TomlTable::numbers(const std::string& key, std::size_t expected_size, double min,
+                                       double max) const {
   if (!has(key)) throw ConfigError(where(key) + ": missing (expected an array of numbers)");
   const toml::array* a = (*tbl(table_))[key].as_array();
   if (!a) throw ConfigError(where(key) + ": expected an array of numbers");
@@ -115,6 +116,10 @@ std::vector<double> TomlTable::numbers(const std::string& key, std::size_t expec
   if (expected_size && out.size() != expected_size)
     throw ConfigError(where(key) + ": expected " + std::to_string(expected_size) + " numbers, got " +
                       std::to_string(out.size()));
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!(out[i] >= min && out[i] <= max))
+      throw ConfigError(where(key) + "[" + std::to_string(i) + "]: " + std::to_string(out[i]) +
+                        " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   return out;
 }
 
@@ -131,9 +136,9 @@ std::vector<std::string> TomlTable::strings(const std::string& key) const {
   return out;
 }
 
-Vec3 TomlTable::vec3(const std::string& key, const Vec3& fallback) const {
+Vec3 TomlTable::vec3(const std::string& key, const Vec3& fallback, double min, double max) const {
   if (!has(key)) return fallback;
-  const auto v = numbers(key, 3);
+  const auto v = numbers(key, 3, min, max);
   return Vec3(v[0], v[1], v[2]);
 }
 

@@ -8,6 +8,7 @@
 #include <dwmpc/util/strings.hpp>
 #include <set>
 
+#include "urdf_checks.hpp"
 #include "urdf_tree.hpp"
 
 namespace dwmpc {
@@ -64,7 +65,7 @@ class TreeBuilder {
     b.name = root->name;
     model_.bodies.push_back(b);
     sums_.emplace_back();
-    visit(*root, 0, Transform());
+    visitTree(*root);
     for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
       Body& body = model_.bodies[i];
       const InertiaSum& s = sums_[i];
@@ -76,54 +77,84 @@ class TreeBuilder {
   }
 
  private:
-  void visit(const urdf::Link& link, int body, const Transform& T_body_link) {
-    model_.frames.push_back({link.name, body, T_body_link, link.child_links.empty()});
-    if (link.inertial) {
-      validateInertial(*link.inertial, link.name, tree_.source, options_.balance_inertia, *warnings_);
-      const Transform T = T_body_link * detail::toTransform(link.inertial->origin);
-      const auto& in = *link.inertial;
-      const Mat3 I = detail::linkInertia(in, options_.balance_inertia);
-      sums_[body].add(in.mass, T.p, T.R * I * T.R.transpose());
-    }
-    for (const auto& joint : link.child_joints) {
-      const auto child = tree_.model->getLink(joint->child_link_name);
-      if (!child) continue;
-      checkJointType(*joint);
-      const Transform T_joint = T_body_link * detail::toTransform(joint->parent_to_joint_origin_transform);
-      if (detail::isKeptJoint(*joint, options_)) {
-        const Vec3 axis(joint->axis.x, joint->axis.y, joint->axis.z);
-        if (!(axis.norm() > 1e-12))
-          throw ModelError(tree_.source + ": joint '" + joint->name +
-                           "' <axis xyz>: zero vector, expected a direction");
-        Body b;
-        b.name = child->name;
-        b.parent = body;
-        b.joint_name = joint->name;
-        b.joint_type = joint->type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
-        b.axis = axis.normalized();
-        b.placement = T_joint;
-        if (joint->limits) {
-          if (joint->type != urdf::Joint::CONTINUOUS && joint->limits->lower < joint->limits->upper) {
-            b.lower = joint->limits->lower;
-            b.upper = joint->limits->upper;
-          }
-          if (joint->limits->effort > 0) b.effort = joint->limits->effort;
-          if (joint->limits->velocity > 0) b.velocity = joint->limits->velocity;
+  /// A link to visit: reached through `joint` (none for the root) from the body
+  /// `parent_body`, at T in that body's frame (the joint's origin when the joint is kept).
+  struct Pending {
+    const urdf::Link* link;
+    const urdf::Joint* joint;
+    int parent_body;
+    Transform T;
+  };
+
+  /// Depth first, children in the URDF's order, with an explicit stack (a long chain must
+  /// not exhaust the call stack): bodies and frames come out in the recursive pre-order.
+  void visitTree(const urdf::Link& root) {
+    std::vector<Pending> open{{&root, nullptr, 0, Transform()}};
+    while (!open.empty()) {
+      const Pending at = open.back();
+      open.pop_back();
+      int body = at.parent_body;
+      Transform T_body_link = at.T;
+      if (at.joint && detail::isKeptJoint(*at.joint, options_)) {
+        body = addJointBody(*at.joint, *at.link, at.parent_body, at.T);
+        T_body_link = Transform();
+      }
+      const urdf::Link& link = *at.link;
+      model_.frames.push_back({link.name, body, T_body_link, link.child_links.empty()});
+      if (link.inertial) {
+        validateInertial(*link.inertial, link.name, tree_.source, options_.balance_inertia, *warnings_);
+        const Transform T = T_body_link * detail::toTransform(link.inertial->origin);
+        const auto& in = *link.inertial;
+        const Mat3 I = detail::linkInertia(in, options_.balance_inertia);
+        sums_[body].add(in.mass, T.p, T.R * I * T.R.transpose());
+      }
+      for (auto it = link.child_joints.rbegin(); it != link.child_joints.rend(); ++it) {
+        const urdf::Joint& joint = **it;
+        const auto child = tree_.model->getLink(joint.child_link_name);
+        if (!child) continue;
+        checkJointType(joint);
+        Transform T_joint = T_body_link * detail::toTransform(joint.parent_to_joint_origin_transform);
+        if (!detail::isKeptJoint(joint, options_)) {
+          double q = 0.0;
+          if (auto l = options_.locked_positions.find(joint.name); l != options_.locked_positions.end())
+            q = l->second;
+          T_joint = T_joint * detail::jointMotion(joint, q);
         }
-        if (joint->mimic)
-          warnings_->push_back(tree_.source + ": joint '" + joint->name +
-                               "' <mimic> is ignored; it moves independently");
-        const int idx = static_cast<int>(model_.bodies.size());
-        model_.bodies.push_back(b);
-        sums_.emplace_back();
-        visit(*child, idx, Transform());
-      } else {
-        double q = 0.0;
-        if (auto it = options_.locked_positions.find(joint->name); it != options_.locked_positions.end())
-          q = it->second;
-        visit(*child, body, T_joint * detail::jointMotion(*joint, q));
+        open.push_back({child.get(), &joint, body, T_joint});
       }
     }
+  }
+
+  /// A body for a kept joint; returns its index.
+  int addJointBody(const urdf::Joint& joint, const urdf::Link& child, int parent, const Transform& T_joint) {
+    const Vec3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!(axis.norm() > 1e-12))
+      throw ModelError(tree_.source + ": joint '" + joint.name +
+                       "' <axis xyz>: zero vector, expected a direction");
+    if (static_cast<int>(model_.bodies.size()) > detail::kMaxMovingJoints)
+      throw ModelError(tree_.source + ": more than " + std::to_string(detail::kMaxMovingJoints) +
+                       " moving joints (lock some with --joints)");
+    Body b;
+    b.name = child.name;
+    b.parent = parent;
+    b.joint_name = joint.name;
+    b.joint_type = joint.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
+    b.axis = axis.normalized();
+    b.placement = T_joint;
+    if (joint.limits) {
+      if (joint.type != urdf::Joint::CONTINUOUS && joint.limits->lower < joint.limits->upper) {
+        b.lower = joint.limits->lower;
+        b.upper = joint.limits->upper;
+      }
+      if (joint.limits->effort > 0) b.effort = joint.limits->effort;
+      if (joint.limits->velocity > 0) b.velocity = joint.limits->velocity;
+    }
+    if (joint.mimic)
+      warnings_->push_back(tree_.source + ": joint '" + joint.name +
+                           "' <mimic> is ignored; it moves independently");
+    model_.bodies.push_back(b);
+    sums_.emplace_back();
+    return static_cast<int>(model_.bodies.size()) - 1;
   }
 
   void checkJointType(const urdf::Joint& joint) const {

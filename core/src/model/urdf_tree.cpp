@@ -1,6 +1,7 @@
 #include "urdf_tree.hpp"
 
 #include <console_bridge/console.h>
+#include <sys/stat.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -8,22 +9,27 @@
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <fstream>
-#include <functional>
 #include <set>
 #include <sstream>
+
+#include "urdf_checks.hpp"
 
 namespace dwmpc::detail {
 
 namespace {
 
 /// Collects urdfdom's console_bridge messages so that they reach our error message
-/// instead of stderr.
+/// instead of stderr. urdfdom logs some failures as errors and goes on without the element
+/// (an unparseable inertial, say): those are kept apart and refuse the file.
 class CapturingOutput : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      errors.push_back(text);
+    else if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      messages.push_back(text);
   }
-  std::vector<std::string> messages;
+  std::vector<std::string> messages, errors;
 };
 
 struct LinkGraph {
@@ -42,7 +48,7 @@ LinkGraph readGraph(TiXmlElement* robot) {
     auto* c = e->FirstChildElement("child");
     const char* pn = p ? p->Attribute("link") : nullptr;
     const char* cn = c ? c->Attribute("link") : nullptr;
-    if (!pn || !cn) continue;  // urdfdom reports it with the joint's name
+    if (!pn || !cn) continue;  // checkUrdfDocument has refused it
     g.parent_of[cn] = pn;
     g.children[pn].push_back(cn);
     g.joint_of_child[cn] = e;
@@ -52,13 +58,14 @@ LinkGraph readGraph(TiXmlElement* robot) {
 
 std::set<std::string> subtreeOf(const LinkGraph& g, const std::string& root) {
   std::set<std::string> out;
-  std::function<void(const std::string&)> visit = [&](const std::string& l) {
-    if (!out.insert(l).second) return;
-    auto it = g.children.find(l);
-    if (it != g.children.end())
-      for (const auto& c : it->second) visit(c);
-  };
-  visit(root);
+  std::vector<std::string> open{root};  // iterative: a long chain must not exhaust the stack
+  while (!open.empty()) {
+    const std::string l = std::move(open.back());
+    open.pop_back();
+    if (!out.insert(l).second) continue;
+    if (auto it = g.children.find(l); it != g.children.end())
+      open.insert(open.end(), it->second.begin(), it->second.end());
+  }
   return out;
 }
 
@@ -71,6 +78,13 @@ std::vector<std::string> keysOf(const std::map<std::string, TiXmlElement*>& m) {
 }  // namespace
 
 std::string readTextFile(const std::string& path, const std::string& what) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw ModelError("cannot open " + what + " file '" + path + "'");
+  if (S_ISDIR(st.st_mode)) throw ModelError(path + ": is a directory (expected a " + what + " file)");
+  if (!S_ISREG(st.st_mode)) throw ModelError(path + ": not a regular file (expected a " + what + " file)");
+  if (static_cast<std::size_t>(st.st_size) > kMaxUrdfBytes)
+    throw ModelError(path + ": " + std::to_string(st.st_size) + " bytes (a " + what + " file is at most " +
+                     std::to_string(kMaxUrdfBytes >> 20) + " MiB)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelError("cannot open " + what + " file '" + path + "'");
   std::ostringstream ss;
@@ -81,6 +95,10 @@ std::string readTextFile(const std::string& path, const std::string& what) {
 UrdfTree parseUrdfTree(const std::string& xml, const std::string& source, const UrdfOptions& options) {
   UrdfTree tree;
   tree.source = source;
+  if (xml.size() > kMaxUrdfBytes)
+    throw ModelError(source + ": " + std::to_string(xml.size()) + " bytes (a URDF is at most " +
+                     std::to_string(kMaxUrdfBytes >> 20) + " MiB)");
+  checkXmlDepth(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
@@ -88,6 +106,8 @@ UrdfTree parseUrdfTree(const std::string& xml, const std::string& source, const 
                      ": malformed XML: " + doc.ErrorDesc());
   TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw ModelError(source + ": no <robot> element: not a URDF file");
+
+  checkUrdfDocument(*robot, source);
 
   // Choose the root and drop every link that is not below it.
   const LinkGraph g = readGraph(robot);
@@ -133,6 +153,12 @@ UrdfTree parseUrdfTree(const std::string& xml, const std::string& source, const 
     tree.model.reset();
   }
   console_bridge::restorePreviousOutputHandler();
+  if (tree.model && !capture.errors.empty()) {
+    std::string why;
+    for (const auto& m : capture.errors) why += (why.empty() ? "" : "; ") + m;
+    throw ModelError(source + ": invalid URDF: " + why);
+  }
+  capture.messages.insert(capture.messages.end(), capture.errors.begin(), capture.errors.end());
   if (!tree.model) {
     std::string why;
     for (const auto& m : capture.messages) why += (why.empty() ? "" : "; ") + m;

@@ -12,6 +12,9 @@
 #ifndef DWMPC_INSTALL_PLUGIN_DIR
 #define DWMPC_INSTALL_PLUGIN_DIR ""
 #endif
+#ifndef DWMPC_BUILD_CORE_DIR
+#define DWMPC_BUILD_CORE_DIR ""
+#endif
 
 namespace dwmpc {
 
@@ -109,9 +112,20 @@ std::vector<std::string> SolverRegistry::searchPath() const {
     while (std::getline(ss, dir, ':'))
       if (!dir.empty()) out.push_back(dir);
   }
-  for (const char* d : {DWMPC_BUILD_PLUGIN_DIR, DWMPC_INSTALL_PLUGIN_DIR})
-    if (*d) out.push_back(d);
+  out.push_back(bundledPluginDir());
   return out;
+}
+
+std::string SolverRegistry::bundledPluginDir() {
+  // Found from where this library is, not from where it was built or meant to be
+  // installed: an install moved elsewhere, with the build tree gone, still finds its own.
+  Dl_info info{};
+  if (!dladdr(reinterpret_cast<void*>(&SolverRegistry::bundledPluginDir), &info) || !info.dli_fname)
+    return DWMPC_INSTALL_PLUGIN_DIR;
+  std::error_code ec;
+  const fs::path here = fs::weakly_canonical(info.dli_fname, ec).parent_path();
+  if (!ec && here == fs::weakly_canonical(DWMPC_BUILD_CORE_DIR, ec)) return DWMPC_BUILD_PLUGIN_DIR;
+  return (here / "dwmpc" / "plugins").string();  // an install: <libdir>/dwmpc/plugins
 }
 
 std::vector<BackendInfo> SolverRegistry::available() const {
@@ -148,7 +162,10 @@ SolverHandle SolverRegistry::create(const std::string& name) const {
 SolverHandle SolverRegistry::load(const std::string& path) const {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw PluginError(path + ": plugin file not found");
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // RTLD_NODELETE: a plugin and the libraries it brings stay mapped for the process's life.
+  // Unmapping them is never safe: a plugin's CHOLMOD may bring the only libgomp of the
+  // process, whose idle worker threads outlive the solver and fault once it is unmapped.
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
   if (!handle) throw PluginError(path + ": cannot load plugin: " + dlerror());
   std::shared_ptr<void> lib(handle, [](void* h) { dlclose(h); });
   const int abi = symbol<AbiFn>(handle, "dwmpc_plugin_abi_version", path)();

@@ -8,6 +8,12 @@
 
 namespace dwmpc {
 
+/// Simulated seconds a run may last, in the file and on the command line: a few hours of
+/// simulation is far beyond any study, and bounds the push schedule and the log.
+constexpr double kMinScenarioDuration = 1e-3, kMaxScenarioDuration = 1e4;
+/// The shortest interval between pushes [s]: bounds the schedule to a million pushes.
+constexpr double kMinPushInterval = 1e-2;
+
 struct PushSettings {
   double max_force = 30.0;  // [N]
   double duration = 0.1;    // [s]

@@ -29,9 +29,11 @@ class TomlTable {
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key, const std::string& fallback) const;
   std::string requiredString(const std::string& key) const;
-  std::vector<double> numbers(const std::string& key, std::size_t expected_size = 0) const;  // required
-  std::vector<std::string> strings(const std::string& key) const;                            // required
-  Vec3 vec3(const std::string& key, const Vec3& fallback) const;
+  /// Required; every entry finite and in [min, max].
+  std::vector<double> numbers(const std::string& key, std::size_t expected_size = 0, double min = -1e300,
+                              double max = 1e300) const;
+  std::vector<std::string> strings(const std::string& key) const;  // required
+  Vec3 vec3(const std::string& key, const Vec3& fallback, double min = -1e300, double max = 1e300) const;
   /// "file: key" for messages.
   std::string where(const std::string& key) const;
   const void* raw() const { return table_; }

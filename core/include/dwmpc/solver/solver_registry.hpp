@@ -34,6 +34,9 @@ class SolverRegistry {
   SolverRegistry();
   void addSearchPath(const std::string& directory);  // searched before the defaults
   std::vector<std::string> searchPath() const;
+  /// The backends that come with dwmpc: the build tree's plugin directory when this
+  /// library is the build tree's, else <the directory of libdwmpc_core>/dwmpc/plugins.
+  static std::string bundledPluginDir();
   /// Backends found on the search path (first occurrence of each name wins).
   std::vector<BackendInfo> available() const;
   /// Creates the backend called name; throws PluginError listing what was found where.

@@ -1,0 +1,20 @@
+// libFuzzer harness: the scenario file reader, with its consensus overrides applied.
+// Any input must be accepted or refused with a ConfigError.
+#include <spdlog/spdlog.h>
+
+#include <dwmpc/config/scenario_config.hpp>
+#include <dwmpc/config/toml_reader.hpp>
+
+#include "fuzz_input_file.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  spdlog::set_level(spdlog::level::off);
+  const dwmpc::fuzz::InputFile file(data, size, ".scenario.toml");
+  try {
+    const dwmpc::ScenarioConfig scenario = dwmpc::loadScenarioConfig(file.path());
+    dwmpc::ConsensusSettings settings;
+    dwmpc::applyScenarioConsensus(scenario, settings);
+  } catch (const dwmpc::ConfigError&) {
+  }
+  return 0;
+}
