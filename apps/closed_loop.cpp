@@ -104,7 +104,22 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   applyScenarioConsensus(sc, split.consensus);
   for (const auto& s : split.subsystems) res.subsystems.push_back(s.name);
   const SolverRegistry registry = makeRegistry(o.plugin_path, config);
-  DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
+  int tick_index = 0;  // MPC ticks since the start, for fault injection
+  SolverDecorator decorate;
+  if (o.fault) {
+    bool found = false;
+    for (const auto& s : split.subsystems) found |= s.name == o.fault->subsystem;
+    if (!found)
+      throw std::invalid_argument("--fault: no subsystem '" + o.fault->subsystem + "' in " + res.split +
+                                  " (closest: " + closestNames(o.fault->subsystem, res.subsystems) + ")");
+    // Late by one and a half MPC periods: past the tick's deadline whatever the solve costs.
+    const double late = 1.5 / sc.mpc_rate;
+    decorate = [&, late](const SubsystemSpec& spec, SolverHandle solver) {
+      return spec.name == o.fault->subsystem ? injectFault(std::move(solver), *o.fault, &tick_index, late)
+                                             : std::move(solver);
+    };
+  }
+  DistributedProblem dist = makeDistributed(*built.ocp, split, registry, decorate);
 
   const VecX q_nom = built.ocp->initialConfiguration();
   const VecX joints_nom = q_nom.tail(model.nj);
@@ -172,6 +187,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     const bool is_tick = i % steps_per_tick == 0;
     const bool solved = is_tick && i > 0;  // the first plan was made before the clock ran
     if (solved) {
+      ++tick_index;
       tick = mpc.update(t, q, v);
       res.slowest_ms.push_back(1e3 * tick.slowest_seconds);
       res.wall_ms.push_back(1e3 * tick.wall_seconds);
@@ -179,7 +195,11 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       res.residual.push_back(tick.residual);
       if (tick.status != ConsensusStatus::SubsystemFailed) res.node_residual.addTick(tick.node_residual);
       ++res.ticks;
-      if (tick.status == ConsensusStatus::SubsystemFailed) ++res.failed_ticks;
+      if (tick.status == ConsensusStatus::SubsystemFailed) {
+        ++res.failed_ticks;
+        if (res.failures.find(tick.failure) == std::string::npos)
+          res.failures += (res.failures.empty() ? "" : "; ") + tick.failure;
+      }
     }
     const MpcCommand& cmd = mpc.commandAt(t);
     tau = cmd.tau_ff + sc.kp * (cmd.q_des - q.tail(model.nj)) + sc.kd * (cmd.v_des - v.tail(model.nj));

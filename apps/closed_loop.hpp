@@ -4,8 +4,11 @@
 // does not depend on compute time; every solve time is recorded.
 #include <cmath>
 #include <dwmpc/config/scenario_config.hpp>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "fault_injection.hpp"
 
 namespace dwmpc::app {
 
@@ -21,6 +24,7 @@ struct ClosedLoopOptions {
   std::string picture_dir = ".";
   int image_width = 960, image_height = 540;
   double video_fps = 30.0;
+  std::optional<FaultSpec> fault;  // a subsystem's backend misbehaving during some ticks
 };
 
 /// Where along the horizon the subsystems disagree, over ticks (and runs): per node
@@ -43,6 +47,7 @@ struct ClosedLoopResult {
   std::vector<double> slowest_ms, wall_ms, residual;  // per MPC tick
   NodeResidualProfile node_residual;                  // where along the horizon the subsystems disagree
   int ticks = 0, failed_ticks = 0, pushes = 0;
+  std::string failures;  // what failed at the failed ticks: each distinct report once, in order
   // A tick's plan is due by the next tick: the MPC period is its deadline. The simulation
   // waits for every plan, so a tick over it would have arrived late in real time on this
   // machine; counted on the tick's wall time (exchange and dual update included).

@@ -24,7 +24,19 @@ struct SimArgs {
   std::vector<std::string> plugin_path;
   std::vector<double> snapshots;
   std::string image_size = "960x540";
+  std::string fault;
 };
+
+/// A JSON string literal.
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;
+    out += c;
+  }
+  return out + "\"";
+}
 
 /// A JSON number, or null for NaN (JSON has no NaN).
 std::string jsonNumber(double x, const char* format = "%.5f") {
@@ -50,6 +62,13 @@ int runSim(const SimArgs& a) {
       o.image_width <= 0 || o.image_height <= 0 || o.image_width > 8192 || o.image_height > 8192)
     throw CLI::ValidationError("--image-size",
                                "expected WIDTHxHEIGHT in pixels, e.g. 960x540, got '" + a.image_size + "'");
+  if (!a.fault.empty()) {
+    try {
+      o.fault = parseFaultSpec(a.fault);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--fault", e.what());
+    }
+  }
   if (!a.json) std::printf("sim %s (seed %u) ...\n", a.scenario.c_str(), a.seed);
   const ClosedLoopResult r = runClosedLoop(sc, o);
   const std::string node_csv = (std::filesystem::path(a.out) / "residual_by_node.csv").string();
@@ -68,7 +87,7 @@ int runSim(const SimArgs& a) {
         "\"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
         "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s, "
         "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d, "
-        "\"residual_last_fifth_share\": %s}\n",
+        "\"residual_last_fifth_share\": %s, \"fault\": %s, \"failures\": %s}\n",
         a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
         jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
         jsonNumber(r.velocity_rms_error).c_str(), quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5),
@@ -76,13 +95,18 @@ int runSim(const SimArgs& a) {
         quantile(r.wall_ms, 1), r.deadline_ms, r.deadline_misses, jsonNumber(res_med, "%.3e").c_str(),
         r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(), r.snapshots.size(),
         jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
-        jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str());
+        jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str(),
+        o.fault ? jsonString(o.fault->describe()).c_str() : "null", jsonString(r.failures).c_str());
   }
   // The summary: printed unless --json, and kept in summary.md for `dwmpc report`.
   SummaryLines lines;
   lines.add("split          %s (%zu subsystems)", r.split.c_str(), r.subsystems.size());
   lines.add("result         %s after %.2f s simulated, %d pushes", r.fell ? "FELL" : "did not fall",
             r.simulated_seconds, r.pushes);
+  if (o.fault) lines.add("fault          injected: %s", o.fault->describe().c_str());
+  if (!r.failures.empty())
+    lines.add("failures       %d ticks with a failed subsystem (plan kept): %s", r.failed_ticks,
+              r.failures.c_str());
   lines.add("velocity       mean forward %.3f m/s (command %.3f), rms error %.3f m/s (after 1 s)",
             r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error);
   if (!std::isnan(r.end_effector_rms_error))
@@ -136,6 +160,9 @@ void addSimCommand(CLI::App& app) {
                   "Times [s] of PNG snapshots of the scene (rendered headless), e.g. 0.5,2.5")
       ->delimiter(',')
       ->check(finiteIn(0.0, kMaxScenarioDuration, "seconds"));
+  cmd->add_option("--fault", args->fault,
+                  "Inject a fault: SUBSYSTEM:KIND@TICK[-LAST], KIND nan (a non-finite iterate), throw, or "
+                  "late (1.5 MPC periods late); e.g. front:throw@30-34");
   cmd->add_flag("--video", args->video, "Also write OUT/sim.mp4 (30 fps, through ffmpeg)");
   cmd->add_option("--image-size", args->image_size, "Snapshot and video size WIDTHxHEIGHT")
       ->capture_default_str();

@@ -8,13 +8,14 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 jobs=$(nproc)
 
 # Not run instrumented, by name:
-#  - NoAllocation: it interposes malloc, which the sanitizers' runtimes own.
+#  - NoAllocation: it interposes malloc, which the sanitizers' runtimes own (not built
+#    instrumented: tests/CMakeLists.txt).
 #  - install.consumer_and_out_of_tree_plugin: it builds an uninstrumented consumer against
 #    the instrumented install (the sanitizer runtime would not come first); the plain
 #    stage runs it.
 #  - cli.sim_biped_walks*: the 7 s stand-up-and-walk runs take too long instrumented for
 #    CI's budget; cli.sim_stand_up runs the same code (stand-up scenario, both MPCs' paths).
-asan_skip='NoAllocation|install\.consumer|cli\.sim_biped_walks'
+asan_skip='install\.consumer|cli\.sim_biped_walks'
 
 echo "==> sanitizer stage: AddressSanitizer + UndefinedBehaviorSanitizer (build-asan)"
 mkdir -p build-asan

@@ -14,9 +14,12 @@ dwmpc_test(test_urdf_loader)
 dwmpc_test(test_derivatives)
 dwmpc_test(test_against_mujoco)
 dwmpc_test(test_model_files)
-dwmpc_test(test_no_allocation)
-target_link_libraries(test_no_allocation PRIVATE dwmpc_sqp dwmpc_subsystems)
-add_dependencies(test_no_allocation dwmpc_backend_sqp)  # the engine loads the plugin
+# It interposes malloc, which a sanitizer's runtime owns: not built instrumented.
+if(NOT DWMPC_SANITIZE)
+  dwmpc_test(test_no_allocation)
+  target_link_libraries(test_no_allocation PRIVATE dwmpc_sqp dwmpc_subsystems)
+  add_dependencies(test_no_allocation dwmpc_backend_sqp)  # the engine loads the plugin
+endif()
 dwmpc_test(test_ocp_problem)
 dwmpc_test(test_config)
 dwmpc_test(test_split_config)
@@ -210,3 +213,57 @@ add_test(NAME install.relocated
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=/tmp/dwmpc_relocated_${build_tree_hash}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/relocated_install.cmake)
 set_tests_properties(install.relocated PROPERTIES TIMEOUT 600)
+
+# Fault injection: a subsystem's backend throws, returns a non-finite iterate, or is late
+# at chosen ticks of a 1 s trot; the robot stays up and the summary names the fault and
+# what the engine reported (each failed tick keeps the last good plan).
+dwmpc_sim_test(sim_fault_throw quadruped_trot_push 1.0
+  "\"fell\": false.*\"failed_ticks\": 5,.*\"fault\": \"front throws at ticks 30-34\", \"failures\": \"front: exception: injected fault"
+  --fault front:throw@30-34)
+dwmpc_sim_test(sim_fault_nan quadruped_trot_push 1.0
+  "\"fell\": false.*\"failed_ticks\": 3,.*\"fault\": \"hind returns nan at ticks 40-42\", \"failures\": \"hind: the solver returned a non-finite iterate\""
+  --fault hind:nan@40-42)
+# Late by 1.5 periods at ticks 20-22: at least those three ticks pass the deadline.
+dwmpc_sim_test(sim_fault_late quadruped_trot_push 1.0
+  "\"fell\": false.*\"deadline_misses\": ([3-9]|[1-9][0-9]), .*\"failed_ticks\": 0,.*\"fault\": \"front is late at ticks 20-22\""
+  --fault front:late@20-22)
+add_test(NAME cli.sim_fault_bad_spec
+  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml --fault front:melt@3)
+set_tests_properties(cli.sim_fault_bad_spec PROPERTIES PASS_REGULAR_EXPRESSION "--fault.*expected SUBSYSTEM:KIND@TICK")
+add_test(NAME cli.sim_fault_unknown_subsystem
+  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml --duration 0.1
+          --fault frnt:throw@3 --out ${CMAKE_CURRENT_BINARY_DIR}/sim_fault_unknown)
+set_tests_properties(cli.sim_fault_unknown_subsystem PROPERTIES
+  PASS_REGULAR_EXPRESSION "--fault: no subsystem 'frnt' in .*quadruped_front_back.toml \\(closest: 'front'")
+
+# Options are checked with the ranges the files use, and say what was expected.
+add_test(NAME cli.sim_duration_nan
+  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml --duration nan)
+set_tests_properties(cli.sim_duration_nan PROPERTIES
+  PASS_REGULAR_EXPRESSION "--duration.*'nan': expected a finite number in \\[0.001, 10000\\] seconds")
+add_test(NAME cli.suite_duration_huge
+  COMMAND dwmpc suite --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
+          --baseline ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml --duration 1e9)
+set_tests_properties(cli.suite_duration_huge PROPERTIES PASS_REGULAR_EXPRESSION "--duration.*'1e9': expected a finite number")
+add_test(NAME cli.sim_duration_below_a_tick
+  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml --duration 0.001
+          --out ${CMAKE_CURRENT_BINARY_DIR}/sim_below_tick)
+set_tests_properties(cli.sim_duration_below_a_tick PROPERTIES
+  PASS_REGULAR_EXPRESSION "duration 0.001000 s is shorter than one MPC period")
+add_test(NAME cli.sim_snapshot_past_end
+  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml --duration 0.1
+          --snapshots 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/sim_snapshot_past_end)
+set_tests_properties(cli.sim_snapshot_past_end PROPERTIES
+  PASS_REGULAR_EXPRESSION "--snapshots: 0.500000 s is past the end of the run \\(0.100000 s\\)")
+add_test(NAME cli.mjcf_negative_foot_radius
+  COMMAND dwmpc model mjcf ${PROJECT_SOURCE_DIR}/configs/robots/quadruped.urdf --feet FL_foot --foot-radius -1)
+set_tests_properties(cli.mjcf_negative_foot_radius PROPERTIES
+  PASS_REGULAR_EXPRESSION "--foot-radius.*'-1': expected a finite number in \\[0.0001, 1\\] metres")
+add_test(NAME cli.check_zero_samples
+  COMMAND dwmpc model check ${PROJECT_SOURCE_DIR}/configs/robots/quadruped.urdf --samples 0)
+set_tests_properties(cli.check_zero_samples PROPERTIES
+  PASS_REGULAR_EXPRESSION "--samples.*'0': expected an integer in \\[1, 1000000\\]")
+add_test(NAME cli.problem_unknown_backend
+  COMMAND dwmpc solve --problem ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_backend_problem.toml)
+set_tests_properties(cli.problem_unknown_backend PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown_backend_problem.toml: solver.backend: unknown backend 'sqpp'; found: .*sqp")

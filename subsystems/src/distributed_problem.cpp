@@ -22,7 +22,7 @@ std::unique_ptr<OcpProblem> makeLocalProblem(const OcpProblem& whole, const Subs
 }
 
 DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& split,
-                                   const SolverRegistry& registry) {
+                                   const SolverRegistry& registry, const SolverDecorator& decorate) {
   DistributedProblem d;
   std::vector<ConsensusSubsystem> subsystems;
   for (const SubsystemSpec& spec : split.subsystems) {
@@ -44,6 +44,7 @@ DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& s
       throw ConfigError(split.file + ": subsystems." + spec.name + ": backend '" + spec.backend +
                         "' cannot serve this subsystem: " + e.what());
     }
+    if (decorate) solver = decorate(spec, std::move(solver));
     subsystems.push_back({
         spec.name,
         d.problems.back().get(),

@@ -7,6 +7,7 @@
 #include <dwmpc/config/split_config.hpp>
 #include <dwmpc/consensus/consensus_engine.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
+#include <functional>
 #include <memory>
 
 namespace dwmpc {
@@ -27,7 +28,9 @@ struct DistributedProblem {
 /// split must be resolved (resolveSplit). Backends come from the registry (an unknown name
 /// is a PluginError listing what was found where); bad backend options are ConfigErrors
 /// naming the split file and the subsystem's options table.
+/// decorate, when given, wraps each subsystem's solver once it is set up (fault injection).
+using SolverDecorator = std::function<SolverHandle(const SubsystemSpec&, SolverHandle)>;
 DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& split,
-                                   const SolverRegistry& registry);
+                                   const SolverRegistry& registry, const SolverDecorator& decorate = {});
 
 }  // namespace dwmpc

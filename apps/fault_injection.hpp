@@ -1,0 +1,26 @@
+#pragma once
+// Fault injection for the closed loop (`dwmpc sim --fault`): one subsystem's backend
+// misbehaves during chosen MPC ticks, so that the control loop's handling of a failing
+// solver can be tested: it returns a non-finite iterate, throws, or overruns its deadline.
+#include <dwmpc/solver/solver_registry.hpp>
+#include <string>
+
+namespace dwmpc::app {
+
+struct FaultSpec {
+  enum class Kind { Nan, Throw, Late };
+  std::string subsystem;
+  Kind kind = Kind::Throw;
+  int first_tick = 0, last_tick = 0;  // MPC ticks, counted from 1 (the first after the start)
+  std::string describe() const;       // "front throws at ticks 30-34"
+};
+
+/// Parses SUBSYSTEM:KIND@TICK or SUBSYSTEM:KIND@FIRST-LAST, KIND one of nan, throw, late;
+/// throws std::invalid_argument saying what was expected.
+FaultSpec parseFaultSpec(const std::string& text);
+
+/// Wraps `inner` so that it misbehaves as `spec` says while *tick is in its range. `late`
+/// sleeps `late_seconds` before the real step.
+SolverHandle injectFault(SolverHandle inner, const FaultSpec& spec, const int* tick, double late_seconds);
+
+}  // namespace dwmpc::app
