@@ -149,7 +149,7 @@ endfunction()
 # The scenario's distributed front/back MPC, 0.5 s at 100 Hz: 49 ticks after the first plan,
 # each due within the 10 ms period (how many were late depends on the machine: not tested).
 dwmpc_sim_test(sim_short quadruped_trot_push 0.5
-  "\"fell\": false.*\"deadline_ms\": 10\\.000, \"deadline_misses\": [0-9]+, .*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+}")
+  "\"fell\": false.*\"deadline_ms\": 10\\.000, \"deadline_misses\": [0-9]+, .*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+, \"fault\": null, \"failures\": \"\"}")
 # Pictures rendered headless during a run (EGL, no display).
 add_test(NAME cli.sim_snapshot
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml

@@ -522,7 +522,9 @@ TEST(OcpProblem, FlattenedNlpAgreesWithTheNodeBlocks) {
   for (int i = 0; i < nlp.g.size(); ++i)
     viol = std::max({viol, nlp.lower[i] - nlp.g[i], nlp.g[i] - nlp.upper[i]});
   EXPECT_NEAR(viol, e.violation(), 1e-12);
-  EXPECT_LT((MatX(nlp.hessian) - MatX(nlp.hessian).transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  // Symmetric to round-off, relative to the Hessian's largest entry.
+  const MatX H(nlp.hessian);
+  EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-14 * H.cwiseAbs().maxCoeff());
 }
 
 TEST(TriangularSpiral, GoesAroundATriangleWhileAdvancing) {

@@ -41,8 +41,9 @@ class BlockTridiagonalCholesky {
         // L_kk^-T is the inverse transpose of L_kk's bottom-right corner.
         lower_[k + 1] = below[k];
         const auto corner = f.bottomRightCorner(coupling, coupling);
-        corner.triangularView<Eigen::Lower>().transpose().template solveInPlace<Eigen::OnTheRight>(
-            lower_[k + 1]);
+        if (lower_[k + 1].size())  // Eigen's kernels bind references to an empty block's null data
+          corner.triangularView<Eigen::Lower>().transpose().template solveInPlace<Eigen::OnTheRight>(
+              lower_[k + 1]);
       }
     }
     return true;
