@@ -2,6 +2,7 @@
 add_library(dwmpc_core SHARED
   src/util_strings.cpp
   src/util_small_dense.cpp
+  src/util_input_file.cpp
   src/model/robot_model.cpp
   src/model/robot_data.cpp
   src/model/urdf_checks.cpp

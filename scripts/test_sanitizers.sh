@@ -35,7 +35,7 @@ mkdir -p build-tsan
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DDWMPC_SANITIZE=thread -DDWMPC_BUILD_BENCHMARKS=OFF > build-tsan/setup.log 2>&1 \
   || { cat build-tsan/setup.log; exit 1; }
-cmake --build build-tsan -j"$jobs" --target test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt \
+cmake --build build-tsan -j"$jobs" --target test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt \
   >> build-tsan/setup.log 2>&1 || { tail -50 build-tsan/setup.log; exit 1; }
 (
   cd build-tsan

@@ -58,7 +58,7 @@ dwmpc_test(test_sqp)
 target_link_libraries(test_sqp PRIVATE dwmpc_sqp)
 dwmpc_test(test_consensus)
 target_link_libraries(test_consensus PRIVATE dwmpc_sqp dwmpc_subsystems)
-add_dependencies(test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt)  # loaded by the registry
+add_dependencies(test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)  # loaded by the registry
 
 # Plugins that misbehave, for the registry's error paths (not on the default search path).
 set(DWMPC_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/misbehaving_plugins)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <fstream>
 #include <sstream>
@@ -214,4 +215,30 @@ TEST(Config, StandUpReferencesPitchLiftAndWalk) {
     const Mat3 level = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
     EXPECT_NEAR(headingOf(level), yaw, 1e-9);
   }
+}
+
+// Paths that are no configuration file are refused before they are read, naming the key.
+TEST(Config, DirectoriesAndDevicesAreRefusedBeforeReading) {
+  std::string msg;
+  try {
+    loadProblemConfig(DWMPC_CONFIG_DIR);
+  } catch (const ConfigError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find(": is a directory (expected a TOML file)"), std::string::npos) << msg;
+  const std::string scenario = test::writeTemp(
+      "device_scenario.toml", std::string("[scenario]\nproblem = \"") + DWMPC_CONFIG_DIR +
+                                  "/problems/quadruped_trot_mpc.toml\"\nsplit = \"" + DWMPC_CONFIG_DIR +
+                                  "/splits/centralized.toml\"\nmjcf = \"/dev/zero\"\n");
+  msg.clear();
+  try {
+    loadScenarioConfig(scenario);
+  } catch (const ConfigError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(
+      msg.find(
+          "device_scenario.toml: scenario.mjcf: /dev/zero: not a regular file (expected a MuJoCo XML file)"),
+      std::string::npos)
+      << msg;
 }

@@ -422,7 +422,8 @@ TEST(Sqp, SchurFactorizationsGiveTheSameIterates) {
     // Relative to the costs the step went between: a step's round-off scales with the step,
     // and the first steps fall by orders of magnitude (code generation, e.g. FMA
     // contraction, moves their round-off).
-    const double scale = std::max(std::abs(a.stats.cost_history[i]), std::abs(a.stats.cost_history[i ? i - 1 : 0]));
+    const double scale =
+        std::max(std::abs(a.stats.cost_history[i]), std::abs(a.stats.cost_history[i ? i - 1 : 0]));
     EXPECT_NEAR(a.stats.cost_history[i], b.stats.cost_history[i], 1e-9 * scale)
         << "iteration " << i << " (cost before it " << a.stats.cost_history[i ? i - 1 : 0] << ")";
     EXPECT_NEAR(a.stats.stationarity_history[i], b.stats.stationarity_history[i],

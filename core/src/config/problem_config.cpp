@@ -82,7 +82,8 @@ ProblemConfig loadProblemConfig(const std::string& path) {
 
   const TomlTable horizon = top.table("horizon");
   horizon.allowOnly({"nodes", "dt"});
-  const long nodes = horizon.integer("nodes", 0, 1, 10000);
+  // A thousand nodes is ten seconds at 0.01 s: far beyond any MPC horizon, and bounds memory.
+  const long nodes = horizon.integer("nodes", 0, 1, 1000);
   if (nodes == 0) throw ConfigError(horizon.where("nodes") + ": missing (expected an integer >= 1)");
   const auto* ht = static_cast<const toml::table*>(horizon.raw());
   // An interval beyond a second is no MPC step: the Euler dynamics and the gait need small ones.
@@ -303,7 +304,7 @@ SuiteConfig loadSuiteConfig(const std::string& path) {
     SuiteCase sc;
     sc.suite_file = path;
     sc.problem = pathBeside(path, c.requiredString("problem"));
-    sc.nodes = static_cast<int>(c.integer("nodes", 0, 1, 10000));
+    sc.nodes = static_cast<int>(c.integer("nodes", 0, 1, 1000));
     sc.backends = c.strings("backends");
     if (sc.backends.empty()) throw ConfigError(c.where("backends") + ": expected at least one backend");
     const TomlTable opts = c.table("options");

@@ -1,5 +1,6 @@
 #include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/util/input_file.hpp>
 #include <filesystem>
 
 #include "consensus_table.hpp"
@@ -23,11 +24,14 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   for (const auto& [key, file] : {std::pair<const char*, const std::string*>{"problem", &c.problem},
                                   {"split", &c.split},
                                   {"mjcf", &c.mjcf}})
-    if (!std::filesystem::exists(*file)) throw ConfigError(s.where(key) + ": no file " + *file);
+    if (const std::string problem =
+            inputFileProblem(*file, key == std::string("mjcf") ? "MuJoCo XML" : "TOML", 64u << 20);
+        !problem.empty())
+      throw ConfigError(s.where(key) + ": " + problem);
   c.iterations_per_tick = static_cast<int>(s.integer("iterations_per_tick", 1, 1, 1000));
   c.duration = s.number("duration", c.duration, kMinScenarioDuration, kMaxScenarioDuration);
   c.mpc_rate = s.number("mpc_rate", c.mpc_rate, 1.0, 1e4);
-  c.startup_iterations = static_cast<int>(s.integer("startup_iterations", c.startup_iterations, 1, 100000));
+  c.startup_iterations = static_cast<int>(s.integer("startup_iterations", c.startup_iterations, 1, 10000));
   const TomlTable ll = top.table("low_level");
   ll.allowOnly({"kp", "kd"});
   c.kp = ll.number("kp", c.kp, 0.0, 1e6);

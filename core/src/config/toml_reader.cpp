@@ -1,4 +1,5 @@
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/util/input_file.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <filesystem>
 
@@ -11,6 +12,9 @@ const toml::table* tbl(const void* p) { return static_cast<const toml::table*>(p
 }  // namespace
 
 toml::table parseTomlFile(const std::string& path) {
+  // Configuration files are small; a larger one is no configuration.
+  if (const std::string problem = inputFileProblem(path, "TOML", 16u << 20); !problem.empty())
+    throw ConfigError(problem);
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {

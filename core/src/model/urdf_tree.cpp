@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <dwmpc/model/model_error.hpp>
+#include <dwmpc/util/input_file.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <fstream>
 #include <set>
@@ -78,13 +79,8 @@ std::vector<std::string> keysOf(const std::map<std::string, TiXmlElement*>& m) {
 }  // namespace
 
 std::string readTextFile(const std::string& path, const std::string& what) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw ModelError("cannot open " + what + " file '" + path + "'");
-  if (S_ISDIR(st.st_mode)) throw ModelError(path + ": is a directory (expected a " + what + " file)");
-  if (!S_ISREG(st.st_mode)) throw ModelError(path + ": not a regular file (expected a " + what + " file)");
-  if (static_cast<std::size_t>(st.st_size) > kMaxUrdfBytes)
-    throw ModelError(path + ": " + std::to_string(st.st_size) + " bytes (a " + what + " file is at most " +
-                     std::to_string(kMaxUrdfBytes >> 20) + " MiB)");
+  if (const std::string problem = inputFileProblem(path, what, kMaxUrdfBytes); !problem.empty())
+    throw ModelError(problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelError("cannot open " + what + " file '" + path + "'");
   std::ostringstream ss;
