@@ -142,22 +142,17 @@ struct Names {
 
 Names collectNames(const TiXmlElement& robot, const std::string& source) {
   Names n;
-  for (auto* e = robot.FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
-    const char* name = e->Attribute("name");
-    if (!name || !*name)
-      throw ModelError(source + ":" + std::to_string(e->Row()) + ": <link> without a name");
-    if (!n.links.emplace(name, e).second)
-      throw ModelError(source + ":" + std::to_string(e->Row()) + ": link '" + name +
-                       "' is defined twice (expected unique link names)");
-  }
-  for (auto* e = robot.FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
-    const char* name = e->Attribute("name");
-    if (!name || !*name)
-      throw ModelError(source + ":" + std::to_string(e->Row()) + ": <joint> without a name");
-    if (!n.joints.emplace(name, e).second)
-      throw ModelError(source + ":" + std::to_string(e->Row()) + ": joint '" + name +
-                       "' is defined twice (expected unique joint names)");
-  }
+  const auto collect = [&](const char* tag, std::map<std::string, const TiXmlElement*>& into) {
+    for (auto* e = robot.FirstChildElement(tag); e; e = e->NextSiblingElement(tag)) {
+      const std::string at = source + ":" + std::to_string(e->Row()) + ": ";
+      const char* name = e->Attribute("name");
+      if (!name || !*name) throw ModelError(at + "<" + tag + "> without a name");
+      if (!into.emplace(name, e).second)
+        throw ModelError(at + tag + " '" + name + "' is defined twice (expected unique " + tag + " names)");
+    }
+  };
+  collect("link", n.links);
+  collect("joint", n.joints);
   return n;
 }
 
