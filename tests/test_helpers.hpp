@@ -2,9 +2,12 @@
 // Shared test helpers: shipped model paths, random states, finite differences.
 #include <dwmpc/model/robot_model.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
+#include <dwmpc/ocp/gait.hpp>
+#include <dwmpc/ocp/ocp_problem.hpp>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -20,6 +23,27 @@ inline std::string writeTemp(const std::string& name, const std::string& text) {
   std::ofstream(path) << text;
   return path.string();
 }
+
+/// The shipped quadruped standing still: N = 8, all feet in stance.
+struct Stand {
+  Stand() : model(loadUrdf(test::robotPath("quadruped"))) {
+    for (const char* f : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"}) feet.push_back(model.frameId(f));
+    VecX joints(12);
+    joints << 0.2, 0.8, -1.8, -0.2, 0.8, -1.8, 0.2, 0.8, -1.8, -0.2, 0.8, -1.8;
+    q = standingConfiguration(model, feet, joints, 0.0265);
+    ocp = std::make_unique<OcpProblem>(OcpProblem::wholeBody(model, feet, std::vector<double>(8, 0.01)));
+    GaitSettings stand;
+    stand.duty_factor = 1.0;
+    MotionCommand cmd;
+    cmd.base_height = q[2];
+    ocp->setReferences(gaitReferences(stand, cmd, referenceStartAt(model, feet, q), joints, ocp->dt()));
+    ocp->setInitialState(q, VecX::Zero(model.nv));
+  }
+  RobotModel model;
+  std::vector<int> feet;
+  VecX q;
+  std::unique_ptr<OcpProblem> ocp;
+};
 
 inline VecX randomVector(std::mt19937& rng, int n, double scale = 1.0) {
   std::normal_distribution<double> d(0.0, scale);

@@ -11,7 +11,6 @@
 
 #include <chrono>
 #include <cstring>
-#include <dwmpc/ocp/gait.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
 #include <filesystem>
 #include <set>
@@ -54,21 +53,9 @@ std::set<std::string> threadIds() {
 }
 
 SolverStatus solveStand(SolverHandle& solver) {
-  const RobotModel model = loadUrdf(test::robotPath("quadruped"));
-  std::vector<int> feet;
-  for (const char* f : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"}) feet.push_back(model.frameId(f));
-  VecX joints(12);
-  joints << 0.2, 0.8, -1.8, -0.2, 0.8, -1.8, 0.2, 0.8, -1.8, -0.2, 0.8, -1.8;
-  const VecX q = standingConfiguration(model, feet, joints, 0.0265);
-  OcpProblem ocp = OcpProblem::wholeBody(model, feet, std::vector<double>(8, 0.01));
-  GaitSettings stand;
-  stand.duty_factor = 1.0;
-  MotionCommand cmd;
-  cmd.base_height = q[2];
-  ocp.setReferences(gaitReferences(stand, cmd, referenceStartAt(model, feet, q), joints, ocp.dt()));
-  ocp.setInitialState(q, VecX::Zero(model.nv));
-  solver->setup(ocp);
-  OcpTrajectory w = ocp.constantTrajectory(q, VecX::Zero(model.nv));
+  test::Stand s;
+  solver->setup(*s.ocp);
+  OcpTrajectory w = s.ocp->constantTrajectory(s.q, VecX::Zero(s.model.nv));
   return solver->solve(w);
 }
 

@@ -25,26 +25,6 @@ std::string errorOf(F&& f) {
   return "";
 }
 
-struct Stand {
-  Stand() : model(loadUrdf(test::robotPath("quadruped"))) {
-    for (const char* f : {"FL_foot", "FR_foot", "RL_foot", "RR_foot"}) feet.push_back(model.frameId(f));
-    VecX joints(12);
-    joints << 0.2, 0.8, -1.8, -0.2, 0.8, -1.8, 0.2, 0.8, -1.8, -0.2, 0.8, -1.8;
-    q = standingConfiguration(model, feet, joints, 0.0265);
-    ocp = std::make_unique<OcpProblem>(OcpProblem::wholeBody(model, feet, std::vector<double>(8, 0.01)));
-    GaitSettings stand;
-    stand.duty_factor = 1.0;
-    MotionCommand cmd;
-    cmd.base_height = q[2];
-    ocp->setReferences(gaitReferences(stand, cmd, referenceStartAt(model, feet, q), joints, ocp->dt()));
-    ocp->setInitialState(q, VecX::Zero(model.nv));
-  }
-  RobotModel model;
-  std::vector<int> feet;
-  VecX q;
-  std::unique_ptr<OcpProblem> ocp;
-};
-
 }  // namespace
 
 TEST(Plugins, ShippedSqpLoadsByNameAndSolves) {
@@ -54,7 +34,7 @@ TEST(Plugins, ShippedSqpLoadsByNameAndSolves) {
   ASSERT_TRUE(found);
   SolverHandle solver = registry.create("sqp");
   EXPECT_EQ(solver->name(), "sqp");
-  Stand s;
+  test::Stand s;
   solver->setup(*s.ocp);
   OcpTrajectory w = s.ocp->constantTrajectory(s.q, VecX::Zero(s.model.nv));
   EXPECT_EQ(solver->solve(w), SolverStatus::Converged);
@@ -68,7 +48,7 @@ TEST(Plugins, EveryCallReachesThePlugin) {
   // backend linked in must therefore give the same iterates through every call.
   SolverHandle plugin = SolverRegistry().create("sqp");
   sqp::SqpSolver linked;
-  Stand a, b;
+  test::Stand a, b;
   const SolverOptions options = {{"mu_rti", 1e-2}};
   plugin->setOptions(options);
   linked.setOptions(options);
@@ -148,7 +128,7 @@ TEST(Plugins, ThrowingSetupNamesTheFileAndSolveBecomesAStatus) {
   SolverRegistry registry;
   registry.addSearchPath(kTestPlugins);
   SolverHandle solver = registry.create("throwing");
-  Stand s;
+  test::Stand s;
   const std::string msg = errorOf([&] { solver->setup(*s.ocp); });
   EXPECT_NE(msg.find(path + ": setup failed: this backend always fails in setup"), std::string::npos) << msg;
   OcpTrajectory w = s.ocp->constantTrajectory(s.q, VecX::Zero(s.model.nv));

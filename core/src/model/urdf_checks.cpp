@@ -112,20 +112,14 @@ void checkJoint(const TiXmlElement& joint, const std::string& where) {
                   {{"damping", kDamping}, {"friction", kDamping}});
   if (const TiXmlElement* limit = joint.FirstChildElement("limit")) {
     const std::string w = where + " <limit";
-    checkAttributes(limit, w,
-                    {{"lower", kPositionLimit},
-                     {"upper", kPositionLimit},
-                     {"effort", kRateLimit},
-                     {"velocity", kRateLimit}});
+    checkAttributes(limit, w, {{"effort", kRateLimit}, {"velocity", kRateLimit}});
     const char* lo = limit->Attribute("lower");
     const char* hi = limit->Attribute("upper");
-    if (lo && hi) {
-      const double lower = numbers(lo, kPositionLimit, w, "lower")[0];
-      const double upper = numbers(hi, kPositionLimit, w, "upper")[0];
-      if (lower > upper)
-        throw ModelError(w + ">: lower " + numberText(lower) + " > upper " + numberText(upper) +
-                         " (expected lower <= upper)");
-    }
+    const double lower = lo ? numbers(lo, kPositionLimit, w, "lower")[0] : 0.0;
+    const double upper = hi ? numbers(hi, kPositionLimit, w, "upper")[0] : 0.0;
+    if (lo && hi && lower > upper)
+      throw ModelError(w + ">: lower " + numberText(lower) + " > upper " + numberText(upper) +
+                       " (expected lower <= upper)");
   }
 }
 

@@ -1,7 +1,6 @@
 #include "urdf_tree.hpp"
 
 #include <console_bridge/console.h>
-#include <sys/stat.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
