@@ -1,5 +1,5 @@
 add_executable(dwmpc main.cpp model_commands.cpp solve_command.cpp compare_command.cpp
-  study_command.cpp sim_command.cpp suite_command.cpp report_command.cpp closed_loop.cpp solver_setup.cpp
+  study_command.cpp sim_command.cpp suite_command.cpp report_command.cpp closed_loop.cpp run_health.cpp push_study_command.cpp solver_setup.cpp
   plot_script.cpp fault_injection.cpp)
 target_compile_definitions(dwmpc PRIVATE DWMPC_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts"
   DWMPC_BUILD_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
@@ -9,4 +9,4 @@ target_link_libraries(dwmpc PRIVATE dwmpc_core dwmpc_subsystems dwmpc_mujoco CLI
 install(TARGETS dwmpc EXPORT dwmpcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The plot scripts the commands run (found next to the installed executable).
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_closed_loop.py ${PROJECT_SOURCE_DIR}/scripts/plot_convergence.py
-  ${PROJECT_SOURCE_DIR}/scripts/plot_suite.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dwmpc/scripts)
+  ${PROJECT_SOURCE_DIR}/scripts/plot_suite.py ${PROJECT_SOURCE_DIR}/scripts/plot_pushes.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dwmpc/scripts)

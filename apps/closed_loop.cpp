@@ -4,6 +4,8 @@
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/control/joint_gains.hpp>
 #include <dwmpc/control/mpc_controller.hpp>
 #include <dwmpc/mujoco/renderer.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
@@ -23,15 +25,16 @@ namespace {
 /// Seeded pushes: one per interval at a random time within it, uniform magnitude in
 /// [0, max], random horizontal direction.
 struct PushSchedule {
-  PushSchedule(const PushSettings& s, double duration, unsigned seed) {
+  PushSchedule(const PushSettings& s, double max_force, double duration, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (double t0 = s.start; s.max_force > 0 && t0 + s.duration <= duration; t0 += s.interval) {
+    for (double t0 = s.start; max_force > 0 && t0 + s.duration <= duration; t0 += s.interval) {
       const double t = t0 + u(rng) * (s.interval - s.duration);
-      const double a = 2 * M_PI * u(rng), f = s.max_force * u(rng);
+      const double a = 2 * M_PI * u(rng), f = max_force * u(rng);
       pushes.push_back({t, t + s.duration, Vec3(f * std::cos(a), f * std::sin(a), 0.0)});
     }
   }
+  explicit PushSchedule(const ScheduledPush& only) : pushes{only} {}
   Vec3 at(double t) const {  // pushes are in time order and do not overlap
     auto it = std::upper_bound(pushes.begin(), pushes.end(), t,
                                [](double x, const Push& p) { return x < p.begin; });
@@ -39,10 +42,7 @@ struct PushSchedule {
     --it;
     return t < it->end ? it->force : Vec3::Zero();
   }
-  struct Push {
-    double begin, end;
-    Vec3 force;
-  };
+  using Push = ScheduledPush;
   std::vector<Push> pushes;
 };
 
@@ -91,7 +91,26 @@ class ScenePictures {
   std::unique_ptr<VideoWriter> video_;
 };
 
+/// Why the robot counts as fallen after this step, or empty: the trunk below half its
+/// nominal height, or tipped over (a stand-up may pitch the nose up to vertical, and 0.5
+/// rad past it, but not roll or dive).
+std::string fallReason(const VecX& q, double nominal_height, bool stand_up) {
+  if (!q.allFinite()) return "the simulated state is not finite";
+  const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  const double pitch = noseUpPitch(R);
+  const bool tipped = stand_up ? std::abs(R(2, 1)) > std::sin(1.0) || pitch < -1.0 || R(2, 2) < -std::sin(0.5)
+                               : R(2, 2) < std::cos(1.0);
+  if (tipped) return "tipped over";
+  if (q[2] < 0.5 * nominal_height) return "trunk below half its standing height";
+  return "";
+}
+
 }  // namespace
+
+double pushForceBound(const PushSettings& pushes, double robot_mass) {
+  if (pushes.max_force > 0.0) return pushes.max_force;
+  return pushes.duration > 0.0 ? pushes.max_velocity_change * robot_mass / pushes.duration : 0.0;
+}
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions& o) {
   const ProblemConfig config = loadProblemConfig(sc.problem);
@@ -131,6 +150,18 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   if (built.end_effector >= 0) mpc.setEndEffectorPath(built.end_effector_path, built.end_effector_origin);
   Simulator sim(model, sc.mjcf, config.contacts);
   sim.setState(q_nom, VecX::Zero(model.nv));
+  // Joint-level gains from the simulated robot's inertia at the standing pose, checked
+  // against the physics step before anything runs.
+  const MatX mass_matrix = sim.massMatrix();
+  const JointGains gains = jointGains(model, mass_matrix, sc.low_level);
+  if (const std::string unstable = unstableGains(model, mass_matrix, gains, sim.timestep()); !unstable.empty())
+    throw ConfigError(sc.file + ": low_level: " + unstable);
+  res.kp = gains.kp;
+  res.kd = gains.kd;
+  res.reflected_inertia = gains.inertia;
+  VecX tau_lower, tau_upper;
+  sim.torqueRange(tau_lower, tau_upper);
+  JointHealthMonitor health(model, tau_lower, tau_upper, sim.timestep());
   // The robot stands still before the clock runs: the first plan is a full solve of the
   // whole-body problem (the problem's own backend), then the split's ADMM iterations from it.
   OcpTrajectory first_plan = built.initial_guess;
@@ -152,7 +183,11 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     if (t > duration)
       throw std::runtime_error("--snapshots: " + std::to_string(t) + " s is past the end of the run (" +
                                std::to_string(duration) + " s)");
-  const PushSchedule pushes(sc.pushes, duration, o.seed);
+  res.robot_mass = model.totalMass();
+  res.push_max_force = pushForceBound(sc.pushes, res.robot_mass);
+  res.push_duration = sc.pushes.duration;
+  const PushSchedule pushes =
+      o.only_push ? PushSchedule(*o.only_push) : PushSchedule(sc.pushes, res.push_max_force, duration, o.seed);
   res.pushes = static_cast<int>(pushes.pushes.size());
   res.commanded_velocity = command.base_velocity.x();
   const double h = sim.timestep(), period = 1.0 / sc.mpc_rate;
@@ -167,7 +202,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     log << "time,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz";
     for (int j = 0; j < model.nj; ++j) log << ",q_" << model.bodies[j + 1].joint_name;
     for (int j = 0; j < model.nj; ++j) log << ",dq_" << model.bodies[j + 1].joint_name;
-    for (int j = 0; j < model.nj; ++j) log << ",tau_" << model.bodies[j + 1].joint_name;
+    for (int j = 0; j < model.nj; ++j) log << ",tau_cmd_" << model.bodies[j + 1].joint_name;
+    for (int j = 0; j < model.nj; ++j) log << ",tau_" << model.bodies[j + 1].joint_name;  // applied
     for (const auto& c : config.contacts) log << ",contact_" << c;
     log << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,residual";
     for (const auto& sub : dist.engine->subsystems()) log << ",solve_ms_" << sub.name;
@@ -176,7 +212,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   ScenePictures pictures(sim, o);
   const StandUpSettings& stand_up = config.gait.stand_up;
   double max_pitch = -M_PI, upright_distance = 0.0, last_x = q_nom[0];
-  VecX q, v, tau(model.nj);
+  VecX q, v, tau(model.nj), tau_applied;
+  std::vector<bool> contacts_now;
   double vx_sum = 0.0, err_sq = 0.0, ee_err_sq = 0.0;
   int vel_samples = 0;
   RobotData kinematics(model);
@@ -184,6 +221,13 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   for (int i = 0; i < steps; ++i) {
     const double t = i * h;
     sim.state(q, v);
+    if (!q.allFinite() || !v.allFinite()) {
+      res.fell = true;
+      res.fell_at = t;
+      res.fall_reason = "the simulated state is not finite";
+      res.stopped = true;
+      break;
+    }
     const bool is_tick = i % steps_per_tick == 0;
     const bool solved = is_tick && i > 0;  // the first plan was made before the clock ran
     if (solved) {
@@ -197,15 +241,36 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       ++res.ticks;
       if (tick.status == ConsensusStatus::SubsystemFailed) {
         ++res.failed_ticks;
+        res.last_failed_tick_time = t;
         if (res.failures.find(tick.failure) == std::string::npos)
           res.failures += (res.failures.empty() ? "" : "; ") + tick.failure;
       }
     }
     const MpcCommand& cmd = mpc.commandAt(t);
-    tau = cmd.tau_ff + sc.kp * (cmd.q_des - q.tail(model.nj)) + sc.kd * (cmd.v_des - v.tail(model.nj));
+    tau = cmd.tau_ff + gains.kp.cwiseProduct(cmd.q_des - q.tail(model.nj)) +
+          gains.kd.cwiseProduct(cmd.v_des - v.tail(model.nj));
+    if (!tau.allFinite()) {
+      res.fell = true;
+      res.fell_at = t;
+      res.fall_reason = "the commanded joint torques are not finite";
+      res.stopped = true;
+      break;
+    }
     const Vec3 push = pushes.at(t);
     sim.setJointTorques(tau);
     sim.setTrunkForce(push);
+    pictures.at(sim, i, t, res.snapshots);
+    if (log.is_open()) contacts_now = sim.footContacts();
+    sim.step();
+    if (std::string diverged = sim.divergence(); !diverged.empty()) {
+      res.fell = true;
+      res.fell_at = t;
+      res.fall_reason = std::move(diverged);
+      res.stopped = true;
+      break;
+    }
+    tau_applied = sim.appliedJointTorques();
+    health.sample(tau, tau_applied, v.tail(model.nj));
     if (log.is_open()) {
       log << t;
       for (int k = 0; k < 7; ++k) log << ',' << q[k];
@@ -213,7 +278,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       for (int j = 0; j < model.nj; ++j) log << ',' << q[7 + j];
       for (int j = 0; j < model.nj; ++j) log << ',' << v[6 + j];
       for (int j = 0; j < model.nj; ++j) log << ',' << tau[j];
-      for (bool c : sim.footContacts()) log << ',' << c;
+      for (int j = 0; j < model.nj; ++j) log << ',' << tau_applied[j];
+      for (bool c : contacts_now) log << ',' << c;
       log << ',' << push.x() << ',' << push.y() << ',' << push.z() << ',' << is_tick << ','
           << (solved ? res.slowest_ms.back() : NAN) << ',' << (solved ? res.wall_ms.back() : NAN) << ','
           << (solved ? res.residual.back() : NAN);
@@ -224,16 +290,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
                      : std::string())
           << '\n';
     }
-    pictures.at(sim, i, t, res.snapshots);
-    sim.step();
-    // Fallen: trunk below half its nominal height, or tipped over (a stand-up may pitch the
-    // nose up to vertical, and 0.5 rad past it, but not roll or dive).
-    const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-    const double pitch = noseUpPitch(R);
-    const bool tipped = stand_up.enabled
-                            ? std::abs(R(2, 1)) > std::sin(1.0) || pitch < -1.0 || R(2, 2) < -std::sin(0.5)
-                            : R(2, 2) < std::cos(1.0);
     if (stand_up.enabled) {
+      const double pitch = noseUpPitch(Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix());
       max_pitch = std::max(max_pitch, pitch);
       bool lifted_down = false;
       const std::vector<bool> touching = sim.footContacts();
@@ -242,9 +300,10 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       if (pitch >= 1.0 && !lifted_down) upright_distance += q[0] - last_x;
       last_x = q[0];
     }
-    if (q[2] < 0.5 * nominal_height || tipped || !q.allFinite()) {
+    if (std::string reason = fallReason(q, nominal_height, stand_up.enabled); !reason.empty()) {
       res.fell = true;
       res.fell_at = t;
+      res.fall_reason = std::move(reason);
       break;
     }
     if (t >= 1.0) {
@@ -270,6 +329,19 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     res.max_pitch = max_pitch;
     res.upright_distance = upright_distance;
   }
+  res.joints = health.joints();
+  RunFacts facts;
+  facts.fell = res.fell;
+  facts.fall_reason = res.fall_reason;
+  facts.fell_at = res.fell_at;
+  facts.ticks = res.ticks;
+  facts.failed_ticks = res.failed_ticks;
+  facts.deadline_misses = res.deadline_misses;
+  facts.failed_in_quiet_tail =
+      res.failed_ticks > 0 && res.last_failed_tick_time >= res.simulated_seconds - HealthLimits::kQuietTail;
+  facts.consensus = res.subsystems.size() > 1;
+  facts.residual_median = quantile(res.residual, 0.5);
+  res.verdict = judgeHealth(res.joints, facts);
   return res;
 }
 

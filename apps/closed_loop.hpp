@@ -9,8 +9,15 @@
 #include <vector>
 
 #include "fault_injection.hpp"
+#include "run_health.hpp"
 
 namespace dwmpc::app {
+
+/// A force on the trunk's centre of mass over [begin, end).
+struct ScheduledPush {
+  double begin = 0.0, end = 0.0;  // [s]
+  Vec3 force = Vec3::Zero();      // [N] world frame
+};
 
 struct ClosedLoopOptions {
   std::string split;     // empty: the scenario's
@@ -25,6 +32,7 @@ struct ClosedLoopOptions {
   int image_width = 960, image_height = 540;
   double video_fps = 30.0;
   std::optional<FaultSpec> fault;  // a subsystem's backend misbehaving during some ticks
+  std::optional<ScheduledPush> only_push;  // instead of the scenario's pushes
 };
 
 /// Where along the horizon the subsystems disagree, over ticks (and runs): per node
@@ -42,6 +50,8 @@ struct NodeResidualProfile {
 struct ClosedLoopResult {
   bool fell = false;
   double fell_at = -1.0;
+  std::string fall_reason;  // trunk low, tipped over, or the state not finite
+  bool stopped = false;     // fell: the run ended on a non-finite state or torque, not a fall
   double mean_forward_velocity = 0.0, commanded_velocity = 0.0;
   double velocity_rms_error = 0.0;  // base (vx, vy) against the command, after the first second
   std::vector<double> slowest_ms, wall_ms, residual;  // per MPC tick
@@ -63,7 +73,19 @@ struct ClosedLoopResult {
   double upright_distance = NAN;  // [m] forward base travel while upright (pitch >= 1 rad) with
                                   // the lifted feet off the ground
   int lifted_touchdowns = 0;      // physics steps in which a lifted foot touched the floor
+  // Health (run_health.hpp): per joint, then the verdict over everything above.
+  std::vector<JointHealth> joints;
+  VecX kp, kd;                       // the joint-level gains the run used
+  VecX reflected_inertia;            // [kg m^2] per joint, that the derived gains stand on
+  double last_failed_tick_time = -1;  // [s]
+  HealthVerdict verdict;
+  double push_max_force = 0.0;  // [N] the pushes' bound on this robot
+  double push_duration = 0.0;   // [s]
+  double robot_mass = 0.0;      // [kg]
 };
+
+/// The force bound of a scenario's pushes on a robot of this mass.
+double pushForceBound(const PushSettings& pushes, double robot_mass);
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& scenario, const ClosedLoopOptions& options);
 

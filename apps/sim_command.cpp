@@ -1,6 +1,7 @@
 #include "sim_command.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +47,60 @@ std::string jsonNumber(double x, const char* format = "%.5f") {
   return s;
 }
 
+/// A figure for the text summary, "-" when there is none (NaN).
+std::string figure(double x, const char* format = "%.3f") {
+  if (!std::isfinite(x)) return "-";
+  char s[32];
+  std::snprintf(s, sizeof(s), format, x);
+  return s;
+}
+
+/// The joints' health as a JSON array.
+std::string jointsJson(const ClosedLoopResult& r) {
+  std::string out = "[";
+  for (std::size_t j = 0; j < r.joints.size(); ++j) {
+    const JointHealth& h = r.joints[j];
+    char item[400];
+    std::snprintf(item, sizeof(item),
+                  "%s{\"name\": \"%s\", \"kp\": %s, \"kd\": %s, \"torque_limit\": %s, "
+                  "\"at_limit_share\": %.5f, \"max_commanded\": %.3f, \"velocity_limit\": %s, "
+                  "\"max_velocity_overrun\": %.4f, \"reversals_per_second\": %.2f}",
+                  j ? ", " : "", h.name.c_str(), jsonNumber(r.kp[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
+                  jsonNumber(r.kd[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
+                  jsonNumber(h.torque_limit, "%.3f").c_str(), h.at_limit_share, h.max_commanded,
+                  jsonNumber(h.velocity_limit, "%.3f").c_str(), std::max(0.0, h.max_velocity_overrun),
+                  h.reversals_per_second);
+    out += item;
+  }
+  return out + "]";
+}
+
+/// Per joint: gains, limits and health (joints.csv).
+void writeJointsCsv(const std::string& path, const ClosedLoopResult& r) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot write");
+  f << "joint,reflected_inertia,kp,kd,torque_limit,at_limit_share,max_commanded,velocity_limit,max_velocity_overrun,"
+       "reversals_per_second\n";
+  for (std::size_t j = 0; j < r.joints.size(); ++j) {
+    const JointHealth& h = r.joints[j];
+    f << h.name << ',' << r.reflected_inertia[static_cast<Eigen::Index>(j)] << ',' << r.kp[static_cast<Eigen::Index>(j)] << ',' << r.kd[static_cast<Eigen::Index>(j)] << ','
+      << h.torque_limit << ',' << h.at_limit_share << ',' << h.max_commanded << ',' << h.velocity_limit << ','
+      << std::max(0.0, h.max_velocity_overrun) << ',' << h.reversals_per_second << '\n';
+  }
+}
+
+/// The joint that comes worst by one measure, as "name value".
+template <typename Measure>
+std::string worstJoint(const ClosedLoopResult& r, Measure measure, const char* format) {
+  std::size_t worst = 0;
+  for (std::size_t j = 1; j < r.joints.size(); ++j)
+    if (measure(r.joints[j]) > measure(r.joints[worst])) worst = j;
+  if (r.joints.empty()) return "-";
+  char s[120];
+  std::snprintf(s, sizeof(s), format, measure(r.joints[worst]));
+  return r.joints[worst].name + " " + s;
+}
+
 int runSim(const SimArgs& a) {
   const ScenarioConfig sc = loadScenarioConfig(a.scenario);
   std::filesystem::create_directories(a.out);
@@ -82,48 +137,66 @@ int runSim(const SimArgs& a) {
     std::printf(
         "{\"scenario\": \"%s\", \"split\": \"%s\", \"seed\": %u, \"fell\": %s, \"simulated_s\": %.3f, "
         "\"mean_forward_velocity\": %s, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %s, "
-        "\"solve_ms\": {\"min\": %.3f, \"median\": %.3f, \"p95\": %.3f, \"max\": %.3f}, "
-        "\"wall_ms_median\": %.3f, \"wall_ms_max\": %.3f, \"deadline_ms\": %.3f, \"deadline_misses\": %d, "
+        "\"solve_ms\": {\"min\": %s, \"median\": %s, \"p95\": %s, \"max\": %s}, "
+        "\"wall_ms_median\": %s, \"wall_ms_max\": %s, \"deadline_ms\": %.3f, \"deadline_misses\": %d, "
         "\"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
         "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s, "
         "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d, "
-        "\"residual_last_fifth_share\": %s, \"fault\": %s, \"failures\": %s}\n",
+        "\"residual_last_fifth_share\": %s, \"fault\": %s, \"failures\": %s, "
+        "\"healthy\": %s, \"verdict\": %s, \"on_time\": %s, \"lateness\": %s, \"fall_reason\": %s, "
+        "\"push_max_force\": %.3f, \"push_duration\": %.3f, \"robot_mass\": %.3f, \"joints\": %s}\n",
         a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
         jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
-        jsonNumber(r.velocity_rms_error).c_str(), quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5),
-        quantile(r.slowest_ms, 0.95), quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5),
-        quantile(r.wall_ms, 1), r.deadline_ms, r.deadline_misses, jsonNumber(res_med, "%.3e").c_str(),
+        jsonNumber(r.velocity_rms_error).c_str(), jsonNumber(quantile(r.slowest_ms, 0), "%.3f").c_str(),
+        jsonNumber(quantile(r.slowest_ms, 0.5), "%.3f").c_str(), jsonNumber(quantile(r.slowest_ms, 0.95), "%.3f").c_str(),
+        jsonNumber(quantile(r.slowest_ms, 1), "%.3f").c_str(), jsonNumber(quantile(r.wall_ms, 0.5), "%.3f").c_str(),
+        jsonNumber(quantile(r.wall_ms, 1), "%.3f").c_str(), r.deadline_ms, r.deadline_misses, jsonNumber(res_med, "%.3e").c_str(),
         r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(), r.snapshots.size(),
         jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
         jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str(),
-        o.fault ? jsonString(o.fault->describe()).c_str() : "null", jsonString(r.failures).c_str());
+        o.fault ? jsonString(o.fault->describe()).c_str() : "null", jsonString(r.failures).c_str(),
+        r.verdict.healthy ? "true" : "false", jsonString(r.verdict.text()).c_str(),
+        r.verdict.on_time ? "true" : "false", jsonString(r.verdict.lateness).c_str(),
+        jsonString(r.fall_reason).c_str(), r.push_max_force, r.push_duration, r.robot_mass, jointsJson(r).c_str());
   }
   // The summary: printed unless --json, and kept in summary.md for `dwmpc report`.
   SummaryLines lines;
   lines.add("split          %s (%zu subsystems)", r.split.c_str(), r.subsystems.size());
-  lines.add("result         %s after %.2f s simulated, %d pushes", r.fell ? "FELL" : "did not fall",
-            r.simulated_seconds, r.pushes);
+  lines.add("result         %s after %.2f s simulated, %d pushes (up to %.1f N x %.2f s: %.3f m/s on %.1f kg)",
+            r.fell ? ((r.stopped ? "STOPPED (" : "FELL (") + r.fall_reason + ")").c_str() : "did not fall", r.simulated_seconds, r.pushes,
+            r.push_max_force, r.push_duration, r.push_max_force * r.push_duration / r.robot_mass, r.robot_mass);
+  lines.add("health         %s", r.verdict.text().c_str());
+  lines.add("real time      %s", r.verdict.on_time ? "on time (at most 1 % of ticks past the deadline)"
+                                                    : ("LATE: " + r.verdict.lateness).c_str());
+  const std::string joints_csv = (std::filesystem::path(a.out) / "joints.csv").string();
+  writeJointsCsv(joints_csv, r);
+  lines.add("joints         most at the torque limit %s; largest velocity overrun %s; most torque reversals %s (%s)",
+            worstJoint(r, [](const JointHealth& h) { return 100.0 * h.at_limit_share; }, "%.1f %%").c_str(),
+            worstJoint(r, [](const JointHealth& h) { return std::max(0.0, h.max_velocity_overrun); }, "%.2f rad/s")
+                .c_str(),
+            worstJoint(r, [](const JointHealth& h) { return h.reversals_per_second; }, "%.0f /s").c_str(),
+            joints_csv.c_str());
   if (o.fault) lines.add("fault          injected: %s", o.fault->describe().c_str());
   if (!r.failures.empty())
     lines.add("failures       %d ticks with a failed subsystem (plan kept): %s", r.failed_ticks,
               r.failures.c_str());
-  lines.add("velocity       mean forward %.3f m/s (command %.3f), rms error %.3f m/s (after 1 s)",
-            r.mean_forward_velocity, r.commanded_velocity, r.velocity_rms_error);
+  lines.add("velocity       mean forward %s m/s (command %.3f), rms error %s m/s (after 1 s)",
+            figure(r.mean_forward_velocity).c_str(), r.commanded_velocity, figure(r.velocity_rms_error).c_str());
   if (!std::isnan(r.end_effector_rms_error))
     lines.add("end effector   rms error %.4f m along its path (after 1 s)", r.end_effector_rms_error);
   if (!std::isnan(r.max_pitch))
     lines.add("stand-up       max pitch %.3f rad, %.3f m walked upright, lifted feet down in %d steps",
               r.max_pitch, r.upright_distance, r.lifted_touchdowns);
   lines.add(
-      "solve time     slowest subsystem (CPU) min %.2f / median %.2f / p95 %.2f / max %.2f ms; wall median "
-      "%.2f ms",
-      quantile(r.slowest_ms, 0), quantile(r.slowest_ms, 0.5), quantile(r.slowest_ms, 0.95),
-      quantile(r.slowest_ms, 1), quantile(r.wall_ms, 0.5));
+      "solve time     slowest subsystem (CPU) min %s / median %s / p95 %s / max %s ms; wall median %s ms",
+      figure(quantile(r.slowest_ms, 0), "%.2f").c_str(), figure(quantile(r.slowest_ms, 0.5), "%.2f").c_str(),
+      figure(quantile(r.slowest_ms, 0.95), "%.2f").c_str(), figure(quantile(r.slowest_ms, 1), "%.2f").c_str(),
+      figure(quantile(r.wall_ms, 0.5), "%.2f").c_str());
   lines.add(
-      "deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %.2f ms)",
-      r.deadline_ms, r.deadline_misses, r.ticks, quantile(r.wall_ms, 1));
-  lines.add("residual       median %.2e over %d MPC ticks (%d with a failed subsystem)", res_med, r.ticks,
-            r.failed_ticks);
+      "deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %s ms)",
+      r.deadline_ms, r.deadline_misses, r.ticks, figure(quantile(r.wall_ms, 1), "%.2f").c_str());
+  lines.add("residual       median %s over %d MPC ticks (%d with a failed subsystem)",
+            figure(res_med, "%.2e").c_str(), r.ticks, r.failed_ticks);
   if (std::isfinite(tail_share))
     lines.add(
         "               along the horizon: the plan's last fifth holds %.0f %% of the squared residual (%s)",

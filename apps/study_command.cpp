@@ -14,6 +14,7 @@
 #include "cli_checks.hpp"
 #include "plot_script.hpp"
 #include "progress_bar.hpp"
+#include "push_study_command.hpp"
 #include "solver_setup.hpp"
 #include "summary_lines.hpp"
 
@@ -356,6 +357,7 @@ void addStudyCommand(CLI::App& app) {
     const int code = runConvergence(*args);
     if (code != 0) throw CLI::RuntimeError(code);
   });
+  addPushStudy(study);
 }
 
 }  // namespace dwmpc::app

@@ -30,6 +30,7 @@ add_library(dwmpc_core SHARED
   src/consensus/worker_pool.cpp
   src/consensus/consensus_engine.cpp
   src/control/mpc_controller.cpp
+  src/control/joint_gains.cpp
 )
 add_library(dwmpc::core ALIAS dwmpc_core)
 target_compile_options(dwmpc_core PUBLIC ${DWMPC_SIMD_FLAGS})

@@ -25,6 +25,7 @@ dwmpc_test(test_config)
 dwmpc_test(test_split_config)
 dwmpc_test(test_strings)
 dwmpc_test(test_renderer)
+dwmpc_test(test_joint_gains)
 dwmpc_test(test_progress)
 target_include_directories(test_progress PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
@@ -148,8 +149,10 @@ function(dwmpc_sim_test name scenario duration pass_regex)
 endfunction()
 # The scenario's distributed front/back MPC, 0.5 s at 100 Hz: 49 ticks after the first plan,
 # each due within the 10 ms period (how many were late depends on the machine: not tested).
+# Pushes are a velocity change of the robot: 0.12 m/s over 0.1 s is 29.9 N on its 24.9 kg
+# (30.2 kg with the arm: 36.2 N, sim_arm_spiral).
 dwmpc_sim_test(sim_short quadruped_trot_push 0.5
-  "\"fell\": false.*\"deadline_ms\": 10\\.000, \"deadline_misses\": [0-9]+, .*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+, \"fault\": null, \"failures\": \"\"}")
+  "\"fell\": false.*\"deadline_ms\": 10\\.000, \"deadline_misses\": [0-9]+, .*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+, \"fault\": null, \"failures\": \"\", .*\"fall_reason\": \"\", \"push_max_force\": 29\\.9[0-9]*, \"push_duration\": 0\\.100, \"robot_mass\": 24\\.9[0-9]*, \"joints\": \\[{\"name\": \"FL_hip_joint\"")
 # Pictures rendered headless during a run (EGL, no display).
 add_test(NAME cli.sim_snapshot
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
@@ -192,7 +195,7 @@ set_tests_properties(cli.report_not_an_output PROPERTIES
 # The quadruped manipulator: the three-way MPC trots and tracks the end-effector spiral
 # for 1.5 s, the rms error after the first second below 3 cm (0.0xx with xx < 30).
 dwmpc_sim_test(sim_arm_spiral quadruped_arm_spiral 1.5
-  "\"fell\": false.*\"failed_ticks\": 0.*\"end_effector_rms_error_m\": 0\\.0[0-2][0-9]*,")
+  "\"fell\": false.*\"failed_ticks\": 0.*\"end_effector_rms_error_m\": 0\\.0[0-2][0-9]*,.*\"push_max_force\": 36\\.[0-9]*, \"push_duration\": 0\\.100, \"robot_mass\": 30\\.[0-9]*,")
 # The biped stand-up runs in closed loop (distributed) and reports its figures: the trunk
 # has pitched nose-up by more than 0.1 rad 0.7 s in (the pitch ramp starts at 0.5 s).
 dwmpc_sim_test(sim_stand_up biped_stand_up 0.7
@@ -204,6 +207,38 @@ set(biped_walks_regex
 dwmpc_sim_test(sim_biped_walks biped_stand_up 7.0 "${biped_walks_regex}")
 dwmpc_sim_test(sim_biped_walks_centralised biped_stand_up 7.0 "${biped_walks_regex}"
   --split ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml)
+
+# The joint-level loop: gains unstable at the physics step are refused before the run, with
+# the joint named; a gain for no joint names the key and the closest joints; a motor too
+# weak for the trot (the front-left calf's range cut to 2 Nm in a copy of the MJCF) makes
+# the run unhealthy with the joint named, whether or not the robot stays up.
+add_test(NAME cli.sim_unstable_gains
+  COMMAND dwmpc sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/unstable_gains_scenario.toml --duration 0.1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/sim_unstable_gains)
+set_tests_properties(cli.sim_unstable_gains PROPERTIES PASS_REGULAR_EXPRESSION
+  "unstable_gains_scenario.toml: low_level: arm_joint6: kp [0-9.]+, kd 3 are unstable at the physics step 1 ms.*take kd below")
+add_test(NAME cli.sim_gain_unknown_joint
+  COMMAND dwmpc sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_gain_joint_scenario.toml --duration 0.1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/sim_gain_unknown_joint)
+set_tests_properties(cli.sim_gain_unknown_joint PROPERTIES PASS_REGULAR_EXPRESSION
+  "unknown_gain_joint_scenario.toml: low_level.kp.FL_knee: no joint .* \\(closest: .*FL_")
+file(READ ${PROJECT_SOURCE_DIR}/configs/robots/quadruped.xml weak_calf_mjcf)
+string(REPLACE "joint=\"FL_calf_joint\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"-44 44\""
+  "joint=\"FL_calf_joint\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"-2 2\"" weak_calf_mjcf "${weak_calf_mjcf}")
+if(NOT weak_calf_mjcf MATCHES "ctrlrange=\"-2 2\"")
+  message(FATAL_ERROR "cli.sim_weak_motor: the FL_calf_joint motor of quadruped.xml was not found")
+endif()
+set(weak_dir ${CMAKE_CURRENT_BINARY_DIR}/weak_motor)
+file(WRITE ${weak_dir}/quadruped_weak_calf.xml "${weak_calf_mjcf}")
+file(WRITE ${weak_dir}/scenario.toml "[scenario]
+problem = \"${PROJECT_SOURCE_DIR}/configs/problems/quadruped_trot_mpc.toml\"
+split = \"${PROJECT_SOURCE_DIR}/configs/splits/quadruped_front_back.toml\"
+mjcf = \"quadruped_weak_calf.xml\"
+")
+add_test(NAME cli.sim_weak_motor
+  COMMAND dwmpc sim --scenario ${weak_dir}/scenario.toml --duration 1.0 --json --out ${weak_dir}/out)
+set_tests_properties(cli.sim_weak_motor PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"healthy\": false, \"verdict\": \"UNHEALTHY: [^\"]*FL_calf_joint at its torque limit \\(2 Nm\\)")
 
 # A relocated install: installed, moved to another prefix, it finds its own plugins and
 # plot scripts (none from the build tree), and solves and compares.

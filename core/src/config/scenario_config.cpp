@@ -8,6 +8,21 @@
 
 namespace dwmpc {
 
+namespace {
+
+/// low_level.kp / kd: one number for every joint, or a table of joint names or prefixes.
+std::vector<GainOverride> gainOverrides(const TomlTable& low_level, const std::string& key) {
+  constexpr double kMaxGain = 1e6;
+  if (!low_level.has(key)) return {};
+  if (!low_level.isTable(key)) return {{"", low_level.number(key, 0.0, 0.0, kMaxGain), low_level.where(key)}};
+  const TomlTable t = low_level.table(key);
+  std::vector<GainOverride> out;
+  for (const std::string& prefix : t.keys()) out.push_back({prefix, t.number(prefix, 0.0, 0.0, kMaxGain), t.where(prefix)});
+  return out;
+}
+
+}  // namespace
+
 ScenarioConfig loadScenarioConfig(const std::string& path) {
   const toml::table root = parseTomlFile(path);
   const TomlTable top(&root, path, "");
@@ -33,12 +48,19 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   c.mpc_rate = s.number("mpc_rate", c.mpc_rate, 1.0, 1e4);
   c.startup_iterations = static_cast<int>(s.integer("startup_iterations", c.startup_iterations, 1, 10000));
   const TomlTable ll = top.table("low_level");
-  ll.allowOnly({"kp", "kd"});
-  c.kp = ll.number("kp", c.kp, 0.0, 1e6);
-  c.kd = ll.number("kd", c.kd, 0.0, 1e6);
+  ll.allowOnly({"bandwidth", "damping_ratio", "kp", "kd"});
+  c.low_level.bandwidth_hz = ll.number("bandwidth", c.low_level.bandwidth_hz, 0.01, 1e4);
+  c.low_level.damping_ratio = ll.number("damping_ratio", c.low_level.damping_ratio, 0.0, 100.0);
+  c.low_level.kp = gainOverrides(ll, "kp");
+  c.low_level.kd = gainOverrides(ll, "kd");
   const TomlTable p = top.table("pushes");
-  p.allowOnly({"max_force", "duration", "interval", "start"});
+  p.allowOnly({"max_velocity_change", "max_force", "duration", "interval", "start"});
+  if (p.has("max_velocity_change") && p.has("max_force"))
+    throw ConfigError(p.where("max_force") +
+                      ": give pushes either as a velocity change (max_velocity_change) or as a force, not both");
   c.pushes.max_force = p.number("max_force", c.pushes.max_force, 0.0, 1e6);
+  if (p.has("max_force")) c.pushes.max_velocity_change = 0.0;
+  c.pushes.max_velocity_change = p.number("max_velocity_change", c.pushes.max_velocity_change, 0.0, 100.0);
   c.pushes.duration = p.number("duration", c.pushes.duration, 0.0, kMaxScenarioDuration);
   c.pushes.interval = p.number("interval", c.pushes.interval, kMinPushInterval, kMaxScenarioDuration);
   c.pushes.start = p.number("start", c.pushes.start, 0.0, kMaxScenarioDuration);

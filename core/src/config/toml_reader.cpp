@@ -58,6 +58,15 @@ TomlTable TomlTable::table(const std::string& key) const {
   return TomlTable(t, file_, path_.empty() ? key : path_ + "." + key);
 }
 
+bool TomlTable::isTable(const std::string& key) const { return has(key) && (*tbl(table_))[key].is_table(); }
+
+std::vector<std::string> TomlTable::keys() const {
+  std::vector<std::string> out;
+  if (table_)
+    for (const auto& [k, v] : *tbl(table_)) out.emplace_back(k.str());
+  return out;
+}
+
 double TomlTable::number(const std::string& key, double fallback, double min, double max) const {
   if (!has(key)) return fallback;
   const auto node = (*tbl(table_))[key];

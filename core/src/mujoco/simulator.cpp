@@ -1,6 +1,8 @@
 #include <mujoco/mujoco.h>
 
 #include <dwmpc/model/model_error.hpp>
+#include <algorithm>
+#include <cmath>
 #include <dwmpc/mujoco/simulator.hpp>
 
 #include "simulator_impl.hpp"
@@ -66,12 +68,62 @@ void Simulator::setJointTorques(const VecX& tau) {
   for (int j = 0; j < tau.size(); ++j) impl_->d->ctrl[impl_->actuator[j]] = tau[j];
 }
 
+VecX Simulator::appliedJointTorques() const {
+  VecX tau(static_cast<Eigen::Index>(impl_->actuator.size()));
+  for (std::size_t j = 0; j < impl_->actuator.size(); ++j) {
+    const int a = impl_->actuator[j];
+    tau[static_cast<Eigen::Index>(j)] = impl_->m->actuator_gear[6 * a] * impl_->d->actuator_force[a];
+  }
+  return tau;
+}
+
+void Simulator::torqueRange(VecX& lower, VecX& upper) const {
+  const mjModel* m = impl_->m;
+  const auto n = static_cast<Eigen::Index>(impl_->actuator.size());
+  lower.setConstant(n, -INFINITY);
+  upper.setConstant(n, INFINITY);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const int a = impl_->actuator[static_cast<std::size_t>(j)];
+    if (!m->actuator_ctrllimited[a]) continue;
+    const double gear = m->actuator_gear[6 * a], lo = gear * m->actuator_ctrlrange[2 * a],
+                 hi = gear * m->actuator_ctrlrange[2 * a + 1];
+    lower[j] = std::min(lo, hi);
+    upper[j] = std::max(lo, hi);
+  }
+}
+
+MatX Simulator::massMatrix() const {
+  const mjModel* m = impl_->m;
+  mjData* d = impl_->d;
+  mj_forward(m, d);  // qM of the current state
+  std::vector<mjtNum> full(static_cast<std::size_t>(m->nv) * m->nv);
+  mj_fullM(m, full.data(), d->qM);
+  const auto nv = static_cast<Eigen::Index>(impl_->vmap.size());
+  MatX M(nv, nv);
+  for (Eigen::Index r = 0; r < nv; ++r)
+    for (Eigen::Index c = 0; c < nv; ++c)
+      M(r, c) = full[static_cast<std::size_t>(impl_->vmap[r] * m->nv + impl_->vmap[c])];
+  return M;
+}
+
 void Simulator::setTrunkForce(const Vec3& force) {
   mjtNum* f = impl_->d->xfrc_applied + 6 * impl_->trunk;
   for (int a = 0; a < 3; ++a) f[a] = force[a];
 }
 
 void Simulator::step() { mj_step(impl_->m, impl_->d); }
+
+std::string Simulator::divergence() const {
+  const mjData* d = impl_->d;
+  const std::pair<int, const char*> checks[] = {
+      {mjWARN_BADQPOS, "the simulation diverged: its positions were not finite (MuJoCo reset its state)"},
+      {mjWARN_BADQVEL, "the simulation diverged: its velocities were not finite (MuJoCo reset its state)"},
+      {mjWARN_BADQACC, "the simulation diverged: its accelerations were not finite (MuJoCo reset its state)"},
+      {mjWARN_BADCTRL, "the joint torques were not finite (MuJoCo zeroed them)"}};
+  for (const auto& [warning, what] : checks)
+    if (d->warning[warning].number > 0) return what;
+  return "";
+}
 
 std::vector<bool> Simulator::footContacts() const {
   std::vector<bool> touching(impl_->foot_geom.size(), false);

@@ -5,6 +5,7 @@
 
 #include <dwmpc/consensus/consensus_settings.hpp>
 #include <string>
+#include <vector>
 
 namespace dwmpc {
 
@@ -14,9 +15,29 @@ constexpr double kMinScenarioDuration = 1e-3, kMaxScenarioDuration = 1e4;
 /// The shortest interval between pushes [s]: bounds the schedule to a million pushes.
 constexpr double kMinPushInterval = 1e-2;
 
+/// A gain for the joints whose name starts with `prefix` (a full name is its own prefix).
+struct GainOverride {
+  std::string prefix;
+  double value = 0.0;
+  std::string where;  // "file: low_level.kp.prefix", for messages
+};
+
+/// The joint-level loop (dwmpc/control/joint_gains.hpp): gains derived per joint for a
+/// bandwidth and damping ratio, overridden per joint or prefix.
+struct LowLevelSettings {
+  // Over-damped at 15 Hz: the trot's consensus residual and velocity of the former uniform
+  // kp 60 / kd 3, and the arm's wrist stable (docs/benchmarks.md).
+  double bandwidth_hz = 15.0;
+  double damping_ratio = 1.5;
+  std::vector<GainOverride> kp, kd;  // the longest matching prefix wins
+};
+
+/// Pushes are sized by the velocity change they give the robot's centre of mass (an
+/// impulse per kg), so that one scenario pushes a 2.5 kg and a 50 kg robot alike.
 struct PushSettings {
-  double max_force = 30.0;  // [N]
-  double duration = 0.1;    // [s]
+  double max_velocity_change = 0.12;  // [m/s]: 30 N x 0.1 s on the shipped 24.9 kg quadruped
+  double max_force = 0.0;              // [N] > 0: a force whatever the robot, instead
+  double duration = 0.1;               // [s]
   double interval = 1.0;    // [s] one push per interval
   double start = 0.5;       // [s]
 };
@@ -28,7 +49,7 @@ struct ScenarioConfig {
   double mpc_rate = 50.0;
   int startup_iterations = 30;
   int iterations_per_tick = 1;  // ADMM iterations per MPC tick (the paper: one)
-  double kp = 20.0, kd = 1.0;
+  LowLevelSettings low_level;
   PushSettings pushes;
 };
 

@@ -24,6 +24,8 @@ class TomlTable {
   /// Throws naming the first key not in `allowed`.
   void allowOnly(const std::vector<std::string>& allowed) const;
   TomlTable table(const std::string& key) const;  // empty view when absent
+  bool isTable(const std::string& key) const;
+  std::vector<std::string> keys() const;  // sorted
   double number(const std::string& key, double fallback, double min = -1e300, double max = 1e300) const;
   long integer(const std::string& key, long fallback, long min, long max) const;
   bool boolean(const std::string& key, bool fallback) const;

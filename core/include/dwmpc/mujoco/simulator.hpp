@@ -24,9 +24,20 @@ class Simulator {
   void state(VecX& q, VecX& v) const;
   /// Joint torques (nj, dwmpc order), clipped to the actuators' ranges by MuJoCo.
   void setJointTorques(const VecX& tau);
+  /// The joint torques MuJoCo applied in the last step (after its clamping), dwmpc order.
+  VecX appliedJointTorques() const;
+  /// Per joint: the torque range of its motor (gear times the control range; +-inf where
+  /// the MJCF leaves it unlimited).
+  void torqueRange(VecX& lower, VecX& upper) const;
+  /// The joint-space inertia matrix (nv x nv, dwmpc order) of the simulated model at its
+  /// current state, armature included.
+  MatX massMatrix() const;
   /// A force at the trunk's centre of mass, world frame, until changed.
   void setTrunkForce(const Vec3& force);
   void step();
+  /// Empty while MuJoCo's state is sound; else why the simulation diverged (MuJoCo then
+  /// resets the state rather than carry a non-finite one, so the state alone does not show it).
+  std::string divergence() const;
   /// Per foot: touching the floor.
   std::vector<bool> footContacts() const;
 

@@ -1,0 +1,76 @@
+#pragma once
+// The health of a closed-loop run, what a controls engineer looks at before "it did not
+// fall": per joint, how often its motor clipped the command, how far it ran past its
+// velocity limit, and whether its torque chatters; failed solves; the consensus residual;
+// and, apart, whether the MPC kept its real-time deadline on this machine.
+#include <cmath>
+#include <dwmpc/model/robot_model.hpp>
+#include <string>
+#include <vector>
+
+namespace dwmpc::app {
+
+/// The verdict's thresholds.
+struct HealthLimits {
+  static constexpr double kMaxAtLimitShare = 0.02;       // of physics samples at the torque limit
+  // Physics steps per second that close an alternation of three steps of the applied torque
+  // (up, down, up or the reverse, each over 1 % of its limit): a limit cycle at the physics
+  // rate gives one per step (1000/s at 1 ms); the MPC's plan updates (a jump, then a
+  // recovery, after small steps) and contacts give next to none.
+  static constexpr double kMaxReversalsPerSecond = 50;
+  static constexpr double kMaxResidualMedian = 0.02;     // the trot's consensus quality
+  static constexpr double kMaxLateShare = 0.01;          // of ticks past the deadline
+  static constexpr double kQuietTail = 1.0;              // [s] at the end of a run with no failed tick
+};
+
+struct JointHealth {
+  std::string name;
+  double torque_limit = INFINITY;      // [Nm] the motor's bound (the larger side)
+  double at_limit_share = 0.0;         // of physics samples whose command the motor clipped
+  double max_commanded = 0.0;          // [Nm] largest |commanded torque|
+  double velocity_limit = INFINITY;    // [rad/s] the URDF's
+  double max_velocity_overrun = 0.0;   // [rad/s] largest |dq| - limit, 0 when never over
+  double reversals_per_second = 0.0;   // chatter: see kMaxReversalsPerSecond
+};
+
+/// Accumulates JointHealth over the physics samples of a run.
+class JointHealthMonitor {
+ public:
+  JointHealthMonitor(const RobotModel& model, const VecX& tau_lower, const VecX& tau_upper, double h);
+  void sample(const VecX& tau_commanded, const VecX& tau_applied, const VecX& joint_velocity);
+  std::vector<JointHealth> joints() const;
+
+ private:
+  std::vector<JointHealth> joints_;
+  VecX lower_, upper_, step_threshold_, last_applied_;
+  std::vector<int> at_limit_, reversals_, last_sign_, before_last_sign_;
+  int samples_ = 0;
+  double h_;
+};
+
+/// What was wrong with a run, or "healthy"; real time judged apart (a machine's property,
+/// not the controller's).
+struct HealthVerdict {
+  bool healthy = true;
+  std::string problems;  // "; "-joined, empty when healthy
+  bool on_time = true;
+  std::string lateness;  // empty when on time
+  std::string text() const { return healthy ? "healthy" : "UNHEALTHY: " + problems; }
+};
+
+struct RunFacts {  // what the verdict reads besides the joints
+  bool fell = false;
+  std::string fall_reason;
+  double fell_at = -1.0;
+  int ticks = 0, failed_ticks = 0, deadline_misses = 0;
+  bool failed_in_quiet_tail = false;  // a failed tick in the run's last kQuietTail seconds
+  bool consensus = false;             // more than one subsystem
+  double residual_median = NAN;
+};
+
+HealthVerdict judgeHealth(const std::vector<JointHealth>& joints, const RunFacts& facts);
+
+/// The joints the verdict faults, one short phrase each ("arm_joint6 at its torque limit in 99.8 % ...").
+std::vector<std::string> jointProblems(const std::vector<JointHealth>& joints);
+
+}  // namespace dwmpc::app
