@@ -154,7 +154,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   // against the physics step before anything runs.
   const MatX mass_matrix = sim.massMatrix();
   const JointGains gains = jointGains(model, mass_matrix, sc.low_level);
-  if (const std::string unstable = unstableGains(model, mass_matrix, gains, sim.timestep()); !unstable.empty())
+  if (const std::string unstable = unstableGains(model, mass_matrix, gains, sim.timestep());
+      !unstable.empty())
     throw ConfigError(sc.file + ": low_level: " + unstable);
   res.kp = gains.kp;
   res.kd = gains.kd;
@@ -186,8 +187,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   res.robot_mass = model.totalMass();
   res.push_max_force = pushForceBound(sc.pushes, res.robot_mass);
   res.push_duration = sc.pushes.duration;
-  const PushSchedule pushes =
-      o.only_push ? PushSchedule(*o.only_push) : PushSchedule(sc.pushes, res.push_max_force, duration, o.seed);
+  const PushSchedule pushes = o.only_push ? PushSchedule(*o.only_push)
+                                          : PushSchedule(sc.pushes, res.push_max_force, duration, o.seed);
   res.pushes = static_cast<int>(pushes.pushes.size());
   res.commanded_velocity = command.base_velocity.x();
   const double h = sim.timestep(), period = 1.0 / sc.mpc_rate;

@@ -31,7 +31,7 @@ struct ClosedLoopOptions {
   std::string picture_dir = ".";
   int image_width = 960, image_height = 540;
   double video_fps = 30.0;
-  std::optional<FaultSpec> fault;  // a subsystem's backend misbehaving during some ticks
+  std::optional<FaultSpec> fault;          // a subsystem's backend misbehaving during some ticks
   std::optional<ScheduledPush> only_push;  // instead of the scenario's pushes
 };
 
@@ -75,8 +75,8 @@ struct ClosedLoopResult {
   int lifted_touchdowns = 0;      // physics steps in which a lifted foot touched the floor
   // Health (run_health.hpp): per joint, then the verdict over everything above.
   std::vector<JointHealth> joints;
-  VecX kp, kd;                       // the joint-level gains the run used
-  VecX reflected_inertia;            // [kg m^2] per joint, that the derived gains stand on
+  VecX kp, kd;                        // the joint-level gains the run used
+  VecX reflected_inertia;             // [kg m^2] per joint, that the derived gains stand on
   double last_failed_tick_time = -1;  // [s]
   HealthVerdict verdict;
   double push_max_force = 0.0;  // [N] the pushes' bound on this robot

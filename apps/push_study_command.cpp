@@ -76,12 +76,13 @@ int runPushStudy(const PushStudyArgs& a) {
           o.plugin_path = a.plugin_path;
           o.seed = a.seed + static_cast<unsigned>(s);
           const double t0 = push_time[static_cast<std::size_t>(s)], f = mass * dv / push_duration;
-          o.only_push = ScheduledPush{t0, t0 + push_duration, f * Vec3(std::cos(r.direction), std::sin(r.direction), 0)};
+          o.only_push = ScheduledPush{t0, t0 + push_duration,
+                                      f * Vec3(std::cos(r.direction), std::sin(r.direction), 0)};
           o.duration = t0 + a.after;
           const ClosedLoopResult res = runClosedLoop(sc, o);
-          runs_csv << label << ',' << r.direction * 180.0 / M_PI << ',' << o.seed << ',' << t0 << ',' << dv << ','
-                   << mass * dv << ',' << f << ',' << res.fell << ',' << res.fell_at << ',' << res.verdict.healthy
-                   << '\n';
+          runs_csv << label << ',' << r.direction * 180.0 / M_PI << ',' << o.seed << ',' << t0 << ',' << dv
+                   << ',' << mass * dv << ',' << f << ',' << res.fell << ',' << res.fell_at << ','
+                   << res.verdict.healthy << '\n';
           char text[160];
           std::snprintf(text, sizeof(text), "%s %.0f deg, %.3f m/s, seed %u: %s", label.c_str(),
                         r.direction * 180.0 / M_PI, dv, o.seed, res.fell ? "fell" : "stood");
@@ -124,20 +125,23 @@ int runPushStudy(const PushStudyArgs& a) {
   csv.close();
 
   SummaryLines lines;
-  lines.add("robot          %.2f kg; pushes of %.2f s at the trunk's centre of mass, one per run, %.1f-%.1f s "
-            "into the run (seeded), %.1f s simulated after",
-            mass, push_duration, a.settle, a.settle + 0.5, a.after);
-  lines.add("survived       the largest velocity change every one of %d seeds survived, per direction "
-            "(bisection, %d steps from %.2f m/s; resolution %.3f m/s)",
-            a.seeds, a.steps, a.max_velocity_change, a.max_velocity_change / std::pow(2.0, a.steps));
+  lines.add(
+      "robot          %.2f kg; pushes of %.2f s at the trunk's centre of mass, one per run, %.1f-%.1f s "
+      "into the run (seeded), %.1f s simulated after",
+      mass, push_duration, a.settle, a.settle + 0.5, a.after);
+  lines.add(
+      "survived       the largest velocity change every one of %d seeds survived, per direction "
+      "(bisection, %d steps from %.2f m/s; resolution %.3f m/s)",
+      a.seeds, a.steps, a.max_velocity_change, a.max_velocity_change / std::pow(2.0, a.steps));
   for (const auto& [label, split] : mpcs) {
     double worst = INFINITY;
     for (const auto& r : results)
       if (r.mpc == label) {
         worst = std::min(worst, r.survived);
         lines.add("  %-12s %4.0f deg: %.3f m/s = %.2f N s (%.0f N x %.2f s)%s", label.c_str(),
-                  r.direction * 180.0 / M_PI, r.survived, mass * r.survived, mass * r.survived / push_duration,
-                  push_duration, r.survived_upper ? ", the upper end: more may be survived" : "");
+                  r.direction * 180.0 / M_PI, r.survived, mass * r.survived,
+                  mass * r.survived / push_duration, push_duration,
+                  r.survived_upper ? ", the upper end: more may be survived" : "");
       }
     lines.add("%-14s every direction: %.3f m/s = %.2f N s (%.0f N x %.2f s) (%s)", label.c_str(), worst,
               mass * worst, mass * worst / push_duration, push_duration, fs::path(split).filename().c_str());
@@ -148,7 +152,8 @@ int runPushStudy(const PushStudyArgs& a) {
   md.close();
   lines.print();
   std::printf("wrote %s/pushes.csv, runs.csv, summary.md\n", a.out.c_str());
-  if (a.plots && runPlotScript("plot_pushes.py", a.out)) std::printf("wrote %s/pushes_polar.png\n", a.out.c_str());
+  if (a.plots && runPlotScript("plot_pushes.py", a.out))
+    std::printf("wrote %s/pushes_polar.png\n", a.out.c_str());
   return 0;
 }
 
@@ -159,7 +164,8 @@ void addPushStudy(CLI::App* study) {
   CLI::App* cmd = study->add_subcommand(
       "pushes",
       "Push recovery: per direction, the largest push (a velocity change of the robot, so an impulse per kg) "
-      "that the scenario's MPC and the centralised one survive in every seed; bisection, CSV and a polar plot");
+      "that the scenario's MPC and the centralised one survive in every seed; bisection, CSV and a polar "
+      "plot");
   cmd->add_option("--scenario", args->scenario, "Scenario file (configs/scenarios/*.toml)")
       ->required()
       ->check(CLI::ExistingFile);

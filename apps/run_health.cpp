@@ -65,13 +65,15 @@ std::vector<std::string> jointProblems(const std::vector<JointHealth>& joints) {
   std::vector<std::string> out;
   for (const JointHealth& j : joints) {
     if (j.at_limit_share > HealthLimits::kMaxAtLimitShare)
-      out.push_back(j.name + format(" at its torque limit (%.0f Nm) in %.1f %% of samples (commanded up to %.0f Nm)",
-                                    j.torque_limit, 100.0 * j.at_limit_share, j.max_commanded));
+      out.push_back(j.name +
+                    format(" at its torque limit (%.0f Nm) in %.1f %% of samples (commanded up to %.0f Nm)",
+                           j.torque_limit, 100.0 * j.at_limit_share, j.max_commanded));
     if (j.max_velocity_overrun > 0.0)
-      out.push_back(j.name + format(" %.2f rad/s past its velocity limit (%.2f rad/s)", j.max_velocity_overrun,
-                                    j.velocity_limit));
+      out.push_back(j.name + format(" %.2f rad/s past its velocity limit (%.2f rad/s)",
+                                    j.max_velocity_overrun, j.velocity_limit));
     if (j.reversals_per_second > HealthLimits::kMaxReversalsPerSecond)
-      out.push_back(j.name + format(" chatters: its torque turns back %.0f times per second", j.reversals_per_second));
+      out.push_back(j.name +
+                    format(" chatters: its torque turns back %.0f times per second", j.reversals_per_second));
   }
   return out;
 }

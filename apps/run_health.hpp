@@ -12,25 +12,25 @@ namespace dwmpc::app {
 
 /// The verdict's thresholds.
 struct HealthLimits {
-  static constexpr double kMaxAtLimitShare = 0.02;       // of physics samples at the torque limit
+  static constexpr double kMaxAtLimitShare = 0.02;  // of physics samples at the torque limit
   // Physics steps per second that close an alternation of three steps of the applied torque
   // (up, down, up or the reverse, each over 1 % of its limit): a limit cycle at the physics
   // rate gives one per step (1000/s at 1 ms); the MPC's plan updates (a jump, then a
   // recovery, after small steps) and contacts give next to none.
   static constexpr double kMaxReversalsPerSecond = 50;
-  static constexpr double kMaxResidualMedian = 0.02;     // the trot's consensus quality
-  static constexpr double kMaxLateShare = 0.01;          // of ticks past the deadline
-  static constexpr double kQuietTail = 1.0;              // [s] at the end of a run with no failed tick
+  static constexpr double kMaxResidualMedian = 0.02;  // the trot's consensus quality
+  static constexpr double kMaxLateShare = 0.01;       // of ticks past the deadline
+  static constexpr double kQuietTail = 1.0;           // [s] at the end of a run with no failed tick
 };
 
 struct JointHealth {
   std::string name;
-  double torque_limit = INFINITY;      // [Nm] the motor's bound (the larger side)
-  double at_limit_share = 0.0;         // of physics samples whose command the motor clipped
-  double max_commanded = 0.0;          // [Nm] largest |commanded torque|
-  double velocity_limit = INFINITY;    // [rad/s] the URDF's
-  double max_velocity_overrun = 0.0;   // [rad/s] largest |dq| - limit, 0 when never over
-  double reversals_per_second = 0.0;   // chatter: see kMaxReversalsPerSecond
+  double torque_limit = INFINITY;     // [Nm] the motor's bound (the larger side)
+  double at_limit_share = 0.0;        // of physics samples whose command the motor clipped
+  double max_commanded = 0.0;         // [Nm] largest |commanded torque|
+  double velocity_limit = INFINITY;   // [rad/s] the URDF's
+  double max_velocity_overrun = 0.0;  // [rad/s] largest |dq| - limit, 0 when never over
+  double reversals_per_second = 0.0;  // chatter: see kMaxReversalsPerSecond
 };
 
 /// Accumulates JointHealth over the physics samples of a run.

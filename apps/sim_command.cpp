@@ -1,7 +1,7 @@
 #include "sim_command.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -65,7 +65,8 @@ std::string jointsJson(const ClosedLoopResult& r) {
                   "%s{\"name\": \"%s\", \"kp\": %s, \"kd\": %s, \"torque_limit\": %s, "
                   "\"at_limit_share\": %.5f, \"max_commanded\": %.3f, \"velocity_limit\": %s, "
                   "\"max_velocity_overrun\": %.4f, \"reversals_per_second\": %.2f}",
-                  j ? ", " : "", h.name.c_str(), jsonNumber(r.kp[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
+                  j ? ", " : "", h.name.c_str(),
+                  jsonNumber(r.kp[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
                   jsonNumber(r.kd[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
                   jsonNumber(h.torque_limit, "%.3f").c_str(), h.at_limit_share, h.max_commanded,
                   jsonNumber(h.velocity_limit, "%.3f").c_str(), std::max(0.0, h.max_velocity_overrun),
@@ -79,11 +80,13 @@ std::string jointsJson(const ClosedLoopResult& r) {
 void writeJointsCsv(const std::string& path, const ClosedLoopResult& r) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error(path + ": cannot write");
-  f << "joint,reflected_inertia,kp,kd,torque_limit,at_limit_share,max_commanded,velocity_limit,max_velocity_overrun,"
+  f << "joint,reflected_inertia,kp,kd,torque_limit,at_limit_share,max_commanded,velocity_limit,max_velocity_"
+       "overrun,"
        "reversals_per_second\n";
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
     const JointHealth& h = r.joints[j];
-    f << h.name << ',' << r.reflected_inertia[static_cast<Eigen::Index>(j)] << ',' << r.kp[static_cast<Eigen::Index>(j)] << ',' << r.kd[static_cast<Eigen::Index>(j)] << ','
+    f << h.name << ',' << r.reflected_inertia[static_cast<Eigen::Index>(j)] << ','
+      << r.kp[static_cast<Eigen::Index>(j)] << ',' << r.kd[static_cast<Eigen::Index>(j)] << ','
       << h.torque_limit << ',' << h.at_limit_share << ',' << h.max_commanded << ',' << h.velocity_limit << ','
       << std::max(0.0, h.max_velocity_overrun) << ',' << h.reversals_per_second << '\n';
   }
@@ -148,40 +151,53 @@ int runSim(const SimArgs& a) {
         a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
         jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
         jsonNumber(r.velocity_rms_error).c_str(), jsonNumber(quantile(r.slowest_ms, 0), "%.3f").c_str(),
-        jsonNumber(quantile(r.slowest_ms, 0.5), "%.3f").c_str(), jsonNumber(quantile(r.slowest_ms, 0.95), "%.3f").c_str(),
-        jsonNumber(quantile(r.slowest_ms, 1), "%.3f").c_str(), jsonNumber(quantile(r.wall_ms, 0.5), "%.3f").c_str(),
-        jsonNumber(quantile(r.wall_ms, 1), "%.3f").c_str(), r.deadline_ms, r.deadline_misses, jsonNumber(res_med, "%.3e").c_str(),
-        r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(), r.snapshots.size(),
-        jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
+        jsonNumber(quantile(r.slowest_ms, 0.5), "%.3f").c_str(),
+        jsonNumber(quantile(r.slowest_ms, 0.95), "%.3f").c_str(),
+        jsonNumber(quantile(r.slowest_ms, 1), "%.3f").c_str(),
+        jsonNumber(quantile(r.wall_ms, 0.5), "%.3f").c_str(),
+        jsonNumber(quantile(r.wall_ms, 1), "%.3f").c_str(), r.deadline_ms, r.deadline_misses,
+        jsonNumber(res_med, "%.3e").c_str(), r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
+        r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
         jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str(),
         o.fault ? jsonString(o.fault->describe()).c_str() : "null", jsonString(r.failures).c_str(),
         r.verdict.healthy ? "true" : "false", jsonString(r.verdict.text()).c_str(),
         r.verdict.on_time ? "true" : "false", jsonString(r.verdict.lateness).c_str(),
-        jsonString(r.fall_reason).c_str(), r.push_max_force, r.push_duration, r.robot_mass, jointsJson(r).c_str());
+        jsonString(r.fall_reason).c_str(), r.push_max_force, r.push_duration, r.robot_mass,
+        jointsJson(r).c_str());
   }
   // The summary: printed unless --json, and kept in summary.md for `dwmpc report`.
   SummaryLines lines;
   lines.add("split          %s (%zu subsystems)", r.split.c_str(), r.subsystems.size());
-  lines.add("result         %s after %.2f s simulated, %d pushes (up to %.1f N x %.2f s: %.3f m/s on %.1f kg)",
-            r.fell ? ((r.stopped ? "STOPPED (" : "FELL (") + r.fall_reason + ")").c_str() : "did not fall", r.simulated_seconds, r.pushes,
-            r.push_max_force, r.push_duration, r.push_max_force * r.push_duration / r.robot_mass, r.robot_mass);
+  lines.add(
+      "result         %s after %.2f s simulated, %d pushes (up to %.1f N x %.2f s: %.3f m/s on %.1f kg)",
+      r.fell ? ((r.stopped ? "STOPPED (" : "FELL (") + r.fall_reason + ")").c_str() : "did not fall",
+      r.simulated_seconds, r.pushes, r.push_max_force, r.push_duration,
+      r.push_max_force * r.push_duration / r.robot_mass, r.robot_mass);
   lines.add("health         %s", r.verdict.text().c_str());
   lines.add("real time      %s", r.verdict.on_time ? "on time (at most 1 % of ticks past the deadline)"
-                                                    : ("LATE: " + r.verdict.lateness).c_str());
+                                                   : ("LATE: " + r.verdict.lateness).c_str());
   const std::string joints_csv = (std::filesystem::path(a.out) / "joints.csv").string();
   writeJointsCsv(joints_csv, r);
-  lines.add("joints         most at the torque limit %s; largest velocity overrun %s; most torque reversals %s (%s)",
-            worstJoint(r, [](const JointHealth& h) { return 100.0 * h.at_limit_share; }, "%.1f %%").c_str(),
-            worstJoint(r, [](const JointHealth& h) { return std::max(0.0, h.max_velocity_overrun); }, "%.2f rad/s")
-                .c_str(),
-            worstJoint(r, [](const JointHealth& h) { return h.reversals_per_second; }, "%.0f /s").c_str(),
-            joints_csv.c_str());
+  lines.add(
+      "joints         most at the torque limit %s; largest velocity overrun %s; most torque reversals %s "
+      "(%s)",
+      worstJoint(
+          r, [](const JointHealth& h) { return 100.0 * h.at_limit_share; }, "%.1f %%")
+          .c_str(),
+      worstJoint(
+          r, [](const JointHealth& h) { return std::max(0.0, h.max_velocity_overrun); }, "%.2f rad/s")
+          .c_str(),
+      worstJoint(
+          r, [](const JointHealth& h) { return h.reversals_per_second; }, "%.0f /s")
+          .c_str(),
+      joints_csv.c_str());
   if (o.fault) lines.add("fault          injected: %s", o.fault->describe().c_str());
   if (!r.failures.empty())
     lines.add("failures       %d ticks with a failed subsystem (plan kept): %s", r.failed_ticks,
               r.failures.c_str());
   lines.add("velocity       mean forward %s m/s (command %.3f), rms error %s m/s (after 1 s)",
-            figure(r.mean_forward_velocity).c_str(), r.commanded_velocity, figure(r.velocity_rms_error).c_str());
+            figure(r.mean_forward_velocity).c_str(), r.commanded_velocity,
+            figure(r.velocity_rms_error).c_str());
   if (!std::isnan(r.end_effector_rms_error))
     lines.add("end effector   rms error %.4f m along its path (after 1 s)", r.end_effector_rms_error);
   if (!std::isnan(r.max_pitch))
@@ -192,9 +208,8 @@ int runSim(const SimArgs& a) {
       figure(quantile(r.slowest_ms, 0), "%.2f").c_str(), figure(quantile(r.slowest_ms, 0.5), "%.2f").c_str(),
       figure(quantile(r.slowest_ms, 0.95), "%.2f").c_str(), figure(quantile(r.slowest_ms, 1), "%.2f").c_str(),
       figure(quantile(r.wall_ms, 0.5), "%.2f").c_str());
-  lines.add(
-      "deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %s ms)",
-      r.deadline_ms, r.deadline_misses, r.ticks, figure(quantile(r.wall_ms, 1), "%.2f").c_str());
+  lines.add("deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %s ms)",
+            r.deadline_ms, r.deadline_misses, r.ticks, figure(quantile(r.wall_ms, 1), "%.2f").c_str());
   lines.add("residual       median %s over %d MPC ticks (%d with a failed subsystem)",
             figure(res_med, "%.2e").c_str(), r.ticks, r.failed_ticks);
   if (std::isfinite(tail_share))

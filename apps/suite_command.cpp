@@ -1,8 +1,8 @@
 #include "suite_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -39,7 +39,7 @@ struct SplitSummary {
   int deadline_misses = 0;            // ticks whose wall time passed the MPC period, over the runs
   NodeResidualProfile node_residual;  // over the runs' ticks
   std::size_t subsystems = 0;
-  int healthy = 0, on_time = 0;                 // runs
+  int healthy = 0, on_time = 0;                                             // runs
   double worst_at_limit = 0.0, worst_overrun = 0.0, worst_reversals = 0.0;  // over runs and joints
   std::string worst_at_limit_joint, worst_overrun_joint, worst_reversals_joint;
   int failed_ticks = 0, runs_failing_at_end = 0;
@@ -63,7 +63,8 @@ void addJointHealth(SplitSummary& s, const ClosedLoopResult& r) {
   };
   for (const JointHealth& j : r.joints) {
     keep(j.at_limit_share, j.name, s.worst_at_limit, s.worst_at_limit_joint);
-    if (j.max_velocity_overrun > 0.0) keep(j.max_velocity_overrun, j.name, s.worst_overrun, s.worst_overrun_joint);
+    if (j.max_velocity_overrun > 0.0)
+      keep(j.max_velocity_overrun, j.name, s.worst_overrun, s.worst_overrun_joint);
     keep(j.reversals_per_second, j.name, s.worst_reversals, s.worst_reversals_joint);
   }
 }
@@ -90,7 +91,8 @@ int runSuite(const SuiteArgs& a) {
   runs_csv
       << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
          "median_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_distance,lifted_touchdowns,"
-         "deadline_misses,healthy,on_time,worst_at_limit_share,worst_velocity_overrun,worst_reversals_per_second,"
+         "deadline_misses,healthy,on_time,worst_at_limit_share,worst_velocity_overrun,worst_reversals_per_"
+         "second,"
          "verdict\n";
   ticks_csv << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
   const int total = 2 * a.runs;
@@ -133,13 +135,16 @@ int runSuite(const SuiteArgs& a) {
                << res.deadline_misses << ',' << res.verdict.healthy << ',' << res.verdict.on_time << ','
                << worstOf(res, &JointHealth::at_limit_share) << ','
                << std::max(0.0, worstOf(res, &JointHealth::max_velocity_overrun)) << ','
-               << worstOf(res, &JointHealth::reversals_per_second) << ',' << quoted(res.verdict.text()) << '\n';
+               << worstOf(res, &JointHealth::reversals_per_second) << ',' << quoted(res.verdict.text())
+               << '\n';
       s.healthy += res.verdict.healthy;
       s.on_time += res.verdict.on_time;
       s.failed_ticks += res.failed_ticks;
-      s.runs_failing_at_end += res.failed_ticks > 0 && res.last_failed_tick_time >= res.simulated_seconds - 1.0;
+      s.runs_failing_at_end +=
+          res.failed_ticks > 0 && res.last_failed_tick_time >= res.simulated_seconds - 1.0;
       addJointHealth(s, res);
-      if (!res.verdict.healthy) s.unhealthy.push_back("seed " + std::to_string(seed) + ": " + res.verdict.problems);
+      if (!res.verdict.healthy)
+        s.unhealthy.push_back("seed " + std::to_string(seed) + ": " + res.verdict.problems);
       s.ticks += res.ticks;
       s.deadline_misses += res.deadline_misses;
       for (std::size_t t = 0; t < res.slowest_ms.size(); ++t)
@@ -147,7 +152,9 @@ int runSuite(const SuiteArgs& a) {
                   << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
       ++done;
       progress.update(done, "seed " + std::to_string(seed) + " " + s.label + ": " +
-                                (res.fell ? "fell" : res.verdict.healthy ? "healthy" : "unhealthy"));
+                                (res.fell              ? "fell"
+                                 : res.verdict.healthy ? "healthy"
+                                                       : "unhealthy"));
     }
   }
   progress.finish();
@@ -182,16 +189,21 @@ int runSuite(const SuiteArgs& a) {
     std::printf("%s", line);
   }
   md << "\nHealth (a run is healthy when it did not fall, no joint was at its torque limit in more than "
-     << 100 * HealthLimits::kMaxAtLimitShare << " % of samples, none passed its velocity limit, none chattered "
-     << "(more than " << HealthLimits::kMaxReversalsPerSecond << " torque reversals per second), no solver tick "
-     << "failed and, for a split, the consensus residual median is at most " << HealthLimits::kMaxResidualMedian
-     << "; on time: at most " << 100 * HealthLimits::kMaxLateShare << " % of ticks past the deadline):\n\n"
-     << "| MPC | healthy runs | on-time runs | worst torque-limit share (joint) | worst velocity overrun [rad/s] "
+     << 100 * HealthLimits::kMaxAtLimitShare
+     << " % of samples, none passed its velocity limit, none chattered "
+     << "(more than " << HealthLimits::kMaxReversalsPerSecond
+     << " torque reversals per second), no solver tick "
+     << "failed and, for a split, the consensus residual median is at most "
+     << HealthLimits::kMaxResidualMedian << "; on time: at most " << 100 * HealthLimits::kMaxLateShare
+     << " % of ticks past the deadline):\n\n"
+     << "| MPC | healthy runs | on-time runs | worst torque-limit share (joint) | worst velocity overrun "
+        "[rad/s] "
         "(joint) | most torque reversals [1/s] (joint) | failed ticks (runs failing in their last second) |\n"
      << "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& s : splits) {
     char line[600];
-    std::snprintf(line, sizeof(line), "| %s | %d / %d | %d / %d | %.1f %% (%s) | %.3f (%s) | %.0f (%s) | %d (%d) |\n",
+    std::snprintf(line, sizeof(line),
+                  "| %s | %d / %d | %d / %d | %.1f %% (%s) | %.3f (%s) | %.0f (%s) | %d (%d) |\n",
                   s.label.c_str(), s.healthy, s.runs, s.on_time, s.runs, 100.0 * s.worst_at_limit,
                   s.worst_at_limit_joint.c_str(), s.worst_overrun,
                   s.worst_overrun_joint.empty() ? "none" : s.worst_overrun_joint.c_str(), s.worst_reversals,
@@ -201,7 +213,8 @@ int runSuite(const SuiteArgs& a) {
   }
   for (const auto& s : splits)
     for (std::size_t k = 0; k < s.unhealthy.size() && k < 10; ++k) {
-      md << (k == 0 ? "\nUnhealthy runs, " + s.label + ":\n\n" : std::string()) << "- " << s.unhealthy[k] << "\n";
+      md << (k == 0 ? "\nUnhealthy runs, " + s.label + ":\n\n" : std::string()) << "- " << s.unhealthy[k]
+         << "\n";
       std::printf("unhealthy %s %s\n", s.label.c_str(), s.unhealthy[k].c_str());
     }
   for (const auto& s : splits) {

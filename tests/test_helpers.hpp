@@ -24,6 +24,18 @@ inline std::string writeTemp(const std::string& name, const std::string& text) {
   return path.string();
 }
 
+/// The shipped quadruped's (and manipulator's) crouch: base 0.32 m up, every leg's thigh
+/// 0.8 and calf -1.8 rad, the other joints zero.
+inline VecX crouchedPose(const RobotModel& model) {
+  VecX q = model.neutral();
+  q[2] = 0.32;
+  for (int leg = 0; leg < 4; ++leg) {
+    q[7 + 3 * leg + 1] = 0.8;
+    q[7 + 3 * leg + 2] = -1.8;
+  }
+  return q;
+}
+
 /// The shipped quadruped standing still: N = 8, all feet in stance.
 struct Stand {
   Stand() : model(loadUrdf(test::robotPath("quadruped"))) {

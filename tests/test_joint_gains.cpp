@@ -29,12 +29,7 @@ bool iteratedStable(double I, double kp, double kd, double h) {
 
 struct ArmRobot {
   ArmRobot() : model(loadUrdf(test::robotPath("quadruped_arm"))), sim(model, mjcf(), {}) {
-    q = model.neutral();
-    q[2] = 0.32;
-    for (int leg = 0; leg < 4; ++leg) {
-      q[7 + 3 * leg + 1] = 0.8;
-      q[7 + 3 * leg + 2] = -1.8;
-    }
+    q = test::crouchedPose(model);
     sim.setState(q, VecX::Zero(model.nv));
     mass_matrix = sim.massMatrix();
   }
@@ -110,8 +105,9 @@ TEST(JointGains, DerivedGainsAreStableAndTheWristOfTheOldUniformGainsIsNot) {
   const LowLevelSettings defaults;
   const JointGains derived = jointGains(arm.model, arm.mass_matrix, defaults);
   EXPECT_EQ(unstableGains(arm.model, arm.mass_matrix, derived, arm.sim.timestep()), "");
-  EXPECT_LT(jointLoopSpectralRadius(arm.mass_matrix, arm.model.nbase_v, derived.kp, derived.kd, arm.sim.timestep()),
-            1.0 + 1e-6);
+  EXPECT_LT(
+      jointLoopSpectralRadius(arm.mass_matrix, arm.model.nbase_v, derived.kp, derived.kd, arm.sim.timestep()),
+      1.0 + 1e-6);
   LowLevelSettings uniform;
   uniform.kp = {{"", 60.0, "test: kp"}};
   uniform.kd = {{"", 3.0, "test: kd"}};

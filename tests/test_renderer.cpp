@@ -16,12 +16,7 @@ namespace {
 
 struct Standing {
   Standing() : model(loadUrdf(test::robotPath("quadruped"))), sim(model, mjcf(), feet()) {
-    q = model.neutral();
-    q[2] = 0.32;
-    for (int leg = 0; leg < 4; ++leg) {
-      q[7 + 3 * leg + 1] = 0.8;
-      q[7 + 3 * leg + 2] = -1.8;
-    }
+    q = test::crouchedPose(model);
     sim.setState(q, VecX::Zero(model.nv));
   }
   static std::string mjcf() { return std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped.xml"; }

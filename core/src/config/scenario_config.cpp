@@ -17,7 +17,8 @@ std::vector<GainOverride> gainOverrides(const TomlTable& low_level, const std::s
   if (!low_level.isTable(key)) return {{"", low_level.number(key, 0.0, 0.0, kMaxGain), low_level.where(key)}};
   const TomlTable t = low_level.table(key);
   std::vector<GainOverride> out;
-  for (const std::string& prefix : t.keys()) out.push_back({prefix, t.number(prefix, 0.0, 0.0, kMaxGain), t.where(prefix)});
+  for (const std::string& prefix : t.keys())
+    out.push_back({prefix, t.number(prefix, 0.0, 0.0, kMaxGain), t.where(prefix)});
   return out;
 }
 
@@ -56,8 +57,9 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   const TomlTable p = top.table("pushes");
   p.allowOnly({"max_velocity_change", "max_force", "duration", "interval", "start"});
   if (p.has("max_velocity_change") && p.has("max_force"))
-    throw ConfigError(p.where("max_force") +
-                      ": give pushes either as a velocity change (max_velocity_change) or as a force, not both");
+    throw ConfigError(
+        p.where("max_force") +
+        ": give pushes either as a velocity change (max_velocity_change) or as a force, not both");
   c.pushes.max_force = p.number("max_force", c.pushes.max_force, 0.0, 1e6);
   if (p.has("max_force")) c.pushes.max_velocity_change = 0.0;
   c.pushes.max_velocity_change = p.number("max_velocity_change", c.pushes.max_velocity_change, 0.0, 100.0);

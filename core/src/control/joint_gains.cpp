@@ -33,8 +33,8 @@ void applyOverrides(const RobotModel& model, const std::vector<GainOverride>& ov
     bool matched = false;
     for (const auto& n : names) matched |= n.compare(0, o.prefix.size(), o.prefix) == 0;
     if (!matched)
-      throw ConfigError(o.where + ": no joint of " + model.source + " is named so or starts so (closest: " +
-                        closestNames(o.prefix, names) + ")");
+      throw ConfigError(o.where + ": no joint of " + model.source +
+                        " is named so or starts so (closest: " + closestNames(o.prefix, names) + ")");
   }
   for (int j = 0; j < model.nj; ++j)
     if (const GainOverride* o = bestOverride(overrides, names[static_cast<std::size_t>(j)])) {
@@ -93,12 +93,13 @@ std::string unstableGains(const RobotModel& model, const MatX& mass_matrix, cons
     if (b < 2.0 && a + 2.0 * b < 4.0) continue;
     // The largest gains of a stable loop with this inertia, for the message.
     const double kd_max = 2.0 * I / h, kp_max = (4.0 - 2.0 * b) * I / (h * h);
-    std::string fix = b >= 2.0 ? "kd below " + number(kd_max)
-                               : "kp below " + number(kp_max) + " with this kd";
+    std::string fix =
+        b >= 2.0 ? "kd below " + number(kd_max) : "kp below " + number(kp_max) + " with this kd";
     return names[static_cast<std::size_t>(j)] + ": kp " + number(g.kp[j]) + ", kd " + number(g.kd[j]) +
            " are unstable at the physics step " + number(1e3 * h) + " ms (reflected inertia " + number(I) +
-           " kg m^2: h kd / I = " + number(b) + ", must be < 2; h^2 kp / I + 2 h kd / I = " +
-           number(a + 2.0 * b) + ", must be < 4); take " + fix + ", or leave the joint's gains to the " +
+           " kg m^2: h kd / I = " + number(b) +
+           ", must be < 2; h^2 kp / I + 2 h kd / I = " + number(a + 2.0 * b) + ", must be < 4); take " + fix +
+           ", or leave the joint's gains to the " +
            "derived defaults (low_level.bandwidth, low_level.damping_ratio)";
   }
   VecX mode;

@@ -1,8 +1,8 @@
 #include <mujoco/mujoco.h>
 
-#include <dwmpc/model/model_error.hpp>
 #include <algorithm>
 #include <cmath>
+#include <dwmpc/model/model_error.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
 
 #include "simulator_impl.hpp"

@@ -36,10 +36,10 @@ struct LowLevelSettings {
 /// impulse per kg), so that one scenario pushes a 2.5 kg and a 50 kg robot alike.
 struct PushSettings {
   double max_velocity_change = 0.12;  // [m/s]: 30 N x 0.1 s on the shipped 24.9 kg quadruped
-  double max_force = 0.0;              // [N] > 0: a force whatever the robot, instead
-  double duration = 0.1;               // [s]
-  double interval = 1.0;    // [s] one push per interval
-  double start = 0.5;       // [s]
+  double max_force = 0.0;             // [N] > 0: a force whatever the robot, instead
+  double duration = 0.1;              // [s]
+  double interval = 1.0;              // [s] one push per interval
+  double start = 0.5;                 // [s]
 };
 
 struct ScenarioConfig {

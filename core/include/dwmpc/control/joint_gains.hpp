@@ -12,8 +12,8 @@
 namespace dwmpc {
 
 struct JointGains {
-  VecX kp, kd;                      // per joint, dwmpc order
-  VecX inertia;                     // [kg m^2] each joint's reflected inertia
+  VecX kp, kd;                       // per joint, dwmpc order
+  VecX inertia;                      // [kg m^2] each joint's reflected inertia
   std::vector<bool> kp_set, kd_set;  // given by an override (not derived)
 };
 
@@ -31,7 +31,8 @@ JointGains jointGains(const RobotModel& model, const MatX& mass_matrix, const Lo
 /// joint with its reflected inertia I: stable iff h kd / I < 2 and
 /// h^2 kp / I + 2 h kd / I < 4; then the coupled loop of the whole robot (the spectral
 /// radius of its step map). Empty when stable, else a message naming the joint.
-std::string unstableGains(const RobotModel& model, const MatX& mass_matrix, const JointGains& gains, double h);
+std::string unstableGains(const RobotModel& model, const MatX& mass_matrix, const JointGains& gains,
+                          double h);
 
 /// The spectral radius of the coupled joint-level loop's step map (floating base free,
 /// no contact); the base's own coordinates contribute 1.
