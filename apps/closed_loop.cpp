@@ -338,8 +338,9 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   facts.ticks = res.ticks;
   facts.failed_ticks = res.failed_ticks;
   facts.deadline_misses = res.deadline_misses;
-  facts.failed_in_quiet_tail =
+  res.failed_at_end =
       res.failed_ticks > 0 && res.last_failed_tick_time >= res.simulated_seconds - HealthLimits::kQuietTail;
+  facts.failed_in_quiet_tail = res.failed_at_end;
   facts.consensus = res.subsystems.size() > 1;
   facts.residual_median = quantile(res.residual, 0.5);
   res.verdict = judgeHealth(res.joints, facts);

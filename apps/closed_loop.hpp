@@ -78,6 +78,7 @@ struct ClosedLoopResult {
   VecX kp, kd;                        // the joint-level gains the run used
   VecX reflected_inertia;             // [kg m^2] per joint, that the derived gains stand on
   double last_failed_tick_time = -1;  // [s]
+  bool failed_at_end = false;         // a failed tick in the run's last HealthLimits::kQuietTail seconds
   HealthVerdict verdict;
   double push_max_force = 0.0;  // [N] the pushes' bound on this robot
   double push_duration = 0.0;   // [s]

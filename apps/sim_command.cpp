@@ -146,7 +146,8 @@ int runSim(const SimArgs& a) {
         "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s, "
         "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d, "
         "\"residual_last_fifth_share\": %s, \"fault\": %s, \"failures\": %s, "
-        "\"healthy\": %s, \"verdict\": %s, \"on_time\": %s, \"lateness\": %s, \"fall_reason\": %s, "
+        "\"failed_at_end\": %s, \"healthy\": %s, \"verdict\": %s, \"on_time\": %s, \"lateness\": %s, "
+        "\"fall_reason\": %s, "
         "\"push_max_force\": %.3f, \"push_duration\": %.3f, \"robot_mass\": %.3f, \"joints\": %s}\n",
         a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
         jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
@@ -160,10 +161,10 @@ int runSim(const SimArgs& a) {
         r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
         jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str(),
         o.fault ? jsonString(o.fault->describe()).c_str() : "null", jsonString(r.failures).c_str(),
-        r.verdict.healthy ? "true" : "false", jsonString(r.verdict.text()).c_str(),
-        r.verdict.on_time ? "true" : "false", jsonString(r.verdict.lateness).c_str(),
-        jsonString(r.fall_reason).c_str(), r.push_max_force, r.push_duration, r.robot_mass,
-        jointsJson(r).c_str());
+        r.failed_at_end ? "true" : "false", r.verdict.healthy ? "true" : "false",
+        jsonString(r.verdict.text()).c_str(), r.verdict.on_time ? "true" : "false",
+        jsonString(r.verdict.lateness).c_str(), jsonString(r.fall_reason).c_str(), r.push_max_force,
+        r.push_duration, r.robot_mass, jointsJson(r).c_str());
   }
   // The summary: printed unless --json, and kept in summary.md for `dwmpc report`.
   SummaryLines lines;

@@ -140,8 +140,7 @@ int runSuite(const SuiteArgs& a) {
       s.healthy += res.verdict.healthy;
       s.on_time += res.verdict.on_time;
       s.failed_ticks += res.failed_ticks;
-      s.runs_failing_at_end +=
-          res.failed_ticks > 0 && res.last_failed_tick_time >= res.simulated_seconds - 1.0;
+      s.runs_failing_at_end += res.failed_at_end;
       addJointHealth(s, res);
       if (!res.verdict.healthy)
         s.unhealthy.push_back("seed " + std::to_string(seed) + ": " + res.verdict.problems);

@@ -251,9 +251,10 @@ set_tests_properties(install.relocated PROPERTIES TIMEOUT 600)
 
 # Fault injection: a subsystem's backend throws, returns a non-finite iterate, or is late
 # at chosen ticks of a 1 s trot; the robot stays up and the summary names the fault and
-# what the engine reported (each failed tick keeps the last good plan).
+# what the engine reported (each failed tick keeps the last good plan); a run with failed
+# ticks is unhealthy, and says whether they fell in its last second.
 dwmpc_sim_test(sim_fault_throw quadruped_trot_push 1.0
-  "\"fell\": false.*\"failed_ticks\": 5,.*\"fault\": \"front throws at ticks 30-34\", \"failures\": \"front: exception: injected fault"
+  "\"fell\": false.*\"failed_ticks\": 5,.*\"fault\": \"front throws at ticks 30-34\", \"failures\": \"front: exception: injected fault.*\"failed_at_end\": true, \"healthy\": false, \"verdict\": \"UNHEALTHY: 5 failed solver ticks \\(failing in the run's last second\\)"
   --fault front:throw@30-34)
 dwmpc_sim_test(sim_fault_nan quadruped_trot_push 1.0
   "\"fell\": false.*\"failed_ticks\": 3,.*\"fault\": \"hind returns nan at ticks 40-42\", \"failures\": \"hind: the solver returned a non-finite iterate\""
