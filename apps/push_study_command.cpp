@@ -35,7 +35,7 @@ struct PushStudyArgs {
 /// One MPC's result in one direction: the largest velocity change every seed survived.
 struct DirectionResult {
   std::string mpc;
-  double direction = 0.0;       // [rad] from the robot's forward axis (x), counter-clockwise
+  double direction = 0.0;       // [rad] in the world from x (the trot's heading), counter-clockwise
   double survived = 0.0;        // [m/s] every seed survived it
   double fell = NAN;            // [m/s] the smallest seen to fell some seed (NaN: none fell)
   bool survived_upper = false;  // even the bisection's upper end

@@ -26,7 +26,7 @@ def main(out):
         angles = [math.radians(float(r["direction_deg"])) for r in mine]
         impulse = [float(r["survived_impulse"]) for r in mine]
         ax.plot(angles + angles[:1], impulse + impulse[:1], marker="o", label=mpc)
-    ax.set_title("Largest push survived by every seed [N s]\n(direction from the robot's forward axis)")
+    ax.set_title("Largest push survived by every seed [N s]\n(direction in the world, 0 deg: the trot's heading)")
     ax.legend(loc="lower left", bbox_to_anchor=(-0.1, -0.12))
     fig.tight_layout()
     fig.savefig(os.path.join(out, "pushes_polar.png"), dpi=120)

@@ -208,6 +208,22 @@ dwmpc_sim_test(sim_biped_walks biped_stand_up 7.0 "${biped_walks_regex}")
 dwmpc_sim_test(sim_biped_walks_centralised biped_stand_up 7.0 "${biped_walks_regex}"
   --split ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml)
 
+# Push recovery, shortened to one seed: a 2 m/s kick (50 N s on the 24.9 kg quadruped)
+# fells both MPCs, so the bisection goes below it; a 0.05 m/s one is survived, and said to
+# be the bisection's upper end.
+add_test(NAME cli.study_pushes_short
+  COMMAND dwmpc study pushes --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
+          --baseline ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml --seeds 1 --directions 2 --steps 1
+          --max-velocity-change 2 --after 1 --out ${CMAKE_CURRENT_BINARY_DIR}/study_pushes_short)
+set_tests_properties(cli.study_pushes_short PROPERTIES PASS_REGULAR_EXPRESSION
+  "distributed +0 deg: [01]\\.[0-9]+ m/s = [0-9.]+ N s \\([0-9]+ N x 0\\.10 s\\)\n.*distributed +180 deg: [01]\\.[0-9]+ m/s[^\n]*s\\)\n.*centralised +every direction: [01]\\.[0-9]+ m/s.*wrote .*pushes_polar.png")
+add_test(NAME cli.study_pushes_upper_end
+  COMMAND dwmpc study pushes --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml
+          --baseline ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml --seeds 1 --directions 1 --steps 0
+          --max-velocity-change 0.05 --after 0.5 --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/study_pushes_upper_end)
+set_tests_properties(cli.study_pushes_upper_end PROPERTIES PASS_REGULAR_EXPRESSION
+  "distributed +0 deg: 0\\.050 m/s = 1\\.25 N s \\(12 N x 0\\.10 s\\), the upper end: more may be survived")
+
 # The joint-level loop: gains unstable at the physics step are refused before the run, with
 # the joint named; a gain for no joint names the key and the closest joints; a motor too
 # weak for the trot (the front-left calf's range cut to 2 Nm in a copy of the MJCF) makes
