@@ -7,89 +7,20 @@
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/control/joint_gains.hpp>
 #include <dwmpc/control/mpc_controller.hpp>
-#include <dwmpc/mujoco/renderer.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <random>
 
+#include "push_schedule.hpp"
+#include "scene_pictures.hpp"
 #include "solver_setup.hpp"
 
 namespace dwmpc::app {
 
 namespace {
-
-/// Seeded pushes: one per interval at a random time within it, uniform magnitude in
-/// [0, max], random horizontal direction.
-struct PushSchedule {
-  PushSchedule(const PushSettings& s, double max_force, double duration, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (double t0 = s.start; max_force > 0 && t0 + s.duration <= duration; t0 += s.interval) {
-      const double t = t0 + u(rng) * (s.interval - s.duration);
-      const double a = 2 * M_PI * u(rng), f = max_force * u(rng);
-      pushes.push_back({t, t + s.duration, Vec3(f * std::cos(a), f * std::sin(a), 0.0)});
-    }
-  }
-  explicit PushSchedule(const ScheduledPush& only) : pushes{only} {}
-  Vec3 at(double t) const {  // pushes are in time order and do not overlap
-    auto it = std::upper_bound(pushes.begin(), pushes.end(), t,
-                               [](double x, const Push& p) { return x < p.begin; });
-    if (it == pushes.begin()) return Vec3::Zero();
-    --it;
-    return t < it->end ? it->force : Vec3::Zero();
-  }
-  using Push = ScheduledPush;
-  std::vector<Push> pushes;
-};
-
-/// Pictures of a run, rendered headless: PNG snapshots at the asked times (in order),
-/// video frames at the video's rate. Nothing is rendered when none are asked for.
-class ScenePictures {
- public:
-  ScenePictures(const Simulator& sim, const ClosedLoopOptions& o)
-      : times_(o.snapshot_times), dir_(o.picture_dir), h_(sim.timestep()) {
-    std::sort(times_.begin(), times_.end());
-    if (!times_.empty() || !o.video_path.empty())
-      renderer_ = std::make_unique<OffscreenRenderer>(sim, o.image_width, o.image_height);
-    if (!o.video_path.empty())
-      video_ = std::make_unique<VideoWriter>(o.video_path, o.image_width, o.image_height, o.video_fps);
-    steps_per_frame_ = std::max(1, static_cast<int>(std::round(1.0 / (o.video_fps * h_))));
-  }
-  /// At physics step `step` (time t): the frame and the snapshots due; written files go to `written`.
-  void at(const Simulator& sim, int step, double t, std::vector<std::string>& written) {
-    bool rendered = false;  // one render serves a video frame and a snapshot of the same step
-    if (video_ && step % steps_per_frame_ == 0) {
-      renderer_->render(sim);
-      rendered = true;
-      video_->add(renderer_->rgb());
-    }
-    for (; next_ < times_.size() && t + 0.5 * h_ >= times_[next_]; ++next_) {
-      char name[64];
-      std::snprintf(name, sizeof(name), "snapshot_%.2fs.png", times_[next_]);
-      const std::string path = (std::filesystem::path(dir_) / name).string();
-      if (!rendered) renderer_->render(sim);
-      rendered = true;
-      renderer_->savePng(path);
-      written.push_back(path);
-    }
-  }
-  void close() {
-    if (video_) video_->close();
-  }
-
- private:
-  std::vector<double> times_;
-  std::string dir_;
-  double h_;
-  std::size_t next_ = 0;
-  int steps_per_frame_ = 1;
-  std::unique_ptr<OffscreenRenderer> renderer_;
-  std::unique_ptr<VideoWriter> video_;
-};
 
 /// Why the robot counts as fallen after this step, or empty: the trunk below half its
 /// nominal height, or tipped over (a stand-up may pitch the nose up to vertical, and 0.5
@@ -106,11 +37,6 @@ std::string fallReason(const VecX& q, double nominal_height, bool stand_up) {
 }
 
 }  // namespace
-
-double pushForceBound(const PushSettings& pushes, double robot_mass) {
-  if (pushes.max_force > 0.0) return pushes.max_force;
-  return pushes.duration > 0.0 ? pushes.max_velocity_change * robot_mass / pushes.duration : 0.0;
-}
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions& o) {
   const ProblemConfig config = loadProblemConfig(sc.problem);
@@ -189,7 +115,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   res.push_duration = sc.pushes.duration;
   const PushSchedule pushes = o.only_push ? PushSchedule(*o.only_push)
                                           : PushSchedule(sc.pushes, res.push_max_force, duration, o.seed);
-  res.pushes = static_cast<int>(pushes.pushes.size());
+  res.pushes = static_cast<int>(pushes.pushes().size());
   res.commanded_velocity = command.base_velocity.x();
   const double h = sim.timestep(), period = 1.0 / sc.mpc_rate;
   res.deadline_ms = 1e3 * period;
@@ -210,7 +136,8 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     for (const auto& sub : dist.engine->subsystems()) log << ",solve_ms_" << sub.name;
     log << ",status\n";
   }
-  ScenePictures pictures(sim, o);
+  ScenePictures pictures(sim, o.snapshot_times, o.picture_dir, o.video_path, o.image_width, o.image_height,
+                         o.video_fps);
   const StandUpSettings& stand_up = config.gait.stand_up;
   double max_pitch = -M_PI, upright_distance = 0.0, last_x = q_nom[0];
   VecX q, v, tau(model.nj), tau_applied;
@@ -321,7 +248,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   pictures.close();
   res.simulated_seconds = res.fell ? res.fell_at : duration;
   if (res.fell)  // the pushes the robot received, not those scheduled after its fall
-    res.pushes = static_cast<int>(std::count_if(pushes.pushes.begin(), pushes.pushes.end(),
+    res.pushes = static_cast<int>(std::count_if(pushes.pushes().begin(), pushes.pushes().end(),
                                                 [&](const auto& p) { return p.begin < res.fell_at; }));
   res.mean_forward_velocity = vel_samples ? vx_sum / vel_samples : NAN;
   res.velocity_rms_error = vel_samples ? std::sqrt(err_sq / vel_samples) : NAN;

@@ -9,15 +9,10 @@
 #include <vector>
 
 #include "fault_injection.hpp"
+#include "push_schedule.hpp"
 #include "run_health.hpp"
 
 namespace dwmpc::app {
-
-/// A force on the trunk's centre of mass over [begin, end).
-struct ScheduledPush {
-  double begin = 0.0, end = 0.0;  // [s]
-  Vec3 force = Vec3::Zero();      // [N] world frame
-};
 
 struct ClosedLoopOptions {
   std::string split;     // empty: the scenario's
@@ -84,9 +79,6 @@ struct ClosedLoopResult {
   double push_duration = 0.0;   // [s]
   double robot_mass = 0.0;      // [kg]
 };
-
-/// The force bound of a scenario's pushes on a robot of this mass.
-double pushForceBound(const PushSettings& pushes, double robot_mass);
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& scenario, const ClosedLoopOptions& options);
 

@@ -48,8 +48,9 @@ int runPushStudy(const PushStudyArgs& a) {
   fs::create_directories(a.out);
   std::ofstream runs_csv(fs::path(a.out) / "runs.csv");
   runs_csv << "mpc,direction_deg,seed,push_time,velocity_change,impulse,force,fell,fell_at,healthy\n";
-  const std::vector<std::pair<std::string, std::string>> mpcs = {
-      {"distributed", a.split.empty() ? sc.split : a.split}, {"centralised", a.baseline}};
+  std::vector<std::pair<std::string, std::string>> mpcs = {
+      {"distributed", a.split.empty() ? sc.split : a.split}};
+  if (!a.baseline.empty()) mpcs.emplace_back("centralised", a.baseline);
   // Each seed pushes at its own moment of the gait, the same for every magnitude and MPC.
   std::vector<double> push_time(static_cast<std::size_t>(a.seeds));
   for (int s = 0; s < a.seeds; ++s) {
@@ -171,8 +172,8 @@ void addPushStudy(CLI::App* study) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--split", args->split, "Split of the distributed MPC (default: the scenario's)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--baseline", args->baseline, "Split of the centralised MPC")
-      ->required()
+  cmd->add_option("--baseline", args->baseline,
+                  "Split of the centralised MPC (default: none, the scenario's alone)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--seeds", args->seeds, "Seeds (push moments) per magnitude")
       ->check(integerIn(1, 1000))
