@@ -37,6 +37,11 @@ set_tests_properties(cli.model_check_quadruped PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.model_check_json
   COMMAND dwmpc model check ${PROJECT_SOURCE_DIR}/configs/robots/quadruped_arm.urdf --samples 20 --json)
 set_tests_properties(cli.model_check_json PROPERTIES PASS_REGULAR_EXPRESSION "\"passed\": true")
+# A public robot the project did not write (../shared/reference): the small biped Bolt,
+# whose welded feet state an inertia without mass, matches MuJoCo.
+set(bolt_urdf ${PROJECT_SOURCE_DIR}/../shared/reference/robots/bolt.urdf)
+add_test(NAME cli.model_check_bolt COMMAND dwmpc model check ${bolt_urdf} --samples 100)
+set_tests_properties(cli.model_check_bolt PROPERTIES PASS_REGULAR_EXPRESSION "mass matrix M .* ok\n.*bias b .* ok\n.*PASSED")
 add_test(NAME cli.model_info
   COMMAND dwmpc model info ${PROJECT_SOURCE_DIR}/configs/robots/quadruped_arm.urdf)
 set_tests_properties(cli.model_info PROPERTIES PASS_REGULAR_EXPRESSION "nq = 25   nv = 24   joints = 18")

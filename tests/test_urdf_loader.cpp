@@ -196,6 +196,23 @@ TEST(UrdfLoader, UnphysicalButDefiniteInertiaIsAWarning) {
   EXPECT_NE(lastUrdfWarnings()[0].find("triangle.urdf: link 'pole'"), std::string::npos);
 }
 
+TEST(UrdfLoader, AnInertiaWithoutMassIsLeftOutWithAWarning) {
+  // A welded foot of mass 0 that still states an inertia (as Bolt's URDF does): a body
+  // without mass has no inertia, and MuJoCo leaves it out too; the merged body is the pole.
+  const std::string foot =
+      "<joint name=\"ankle\" type=\"fixed\"><parent link=\"pole\"/><child link=\"foot\"/></joint>"
+      "<link name=\"foot\"><inertial><mass value=\"0\"/>"
+      "<inertia ixx=\"5.7e-7\" ixy=\"0\" ixz=\"0\" iyy=\"8.4e-7\" iyz=\"0\" izz=\"5.3e-7\"/></inertial></link>";
+  const RobotModel with = loadUrdfString(armWith(foot, goodPole()), "foot.urdf");
+  ASSERT_EQ(lastUrdfWarnings().size(), 1u);
+  EXPECT_NE(lastUrdfWarnings()[0].find("foot.urdf: link 'foot' <inertial>: mass 0 with a non-zero inertia"),
+            std::string::npos)
+      << lastUrdfWarnings()[0];
+  const RobotModel without = loadUrdfString(armWith("", goodPole()), "pole.urdf");
+  EXPECT_EQ(with.bodies[1].mass, without.bodies[1].mass);
+  EXPECT_EQ((with.bodies[1].inertia - without.bodies[1].inertia).cwiseAbs().maxCoeff(), 0.0);
+}
+
 TEST(UrdfLoader, MasslessMovingLinkIsRejected) {
   const std::string msg = errorOf([&] { loadUrdfString(armWith("", ""), "massless.urdf"); });
   EXPECT_NE(msg.find("massless.urdf: joint 'shoulder'"), std::string::npos) << msg;

@@ -101,7 +101,15 @@ class TreeBuilder {
       }
       const urdf::Link& link = *at.link;
       model_.frames.push_back({link.name, body, T_body_link, link.child_links.empty()});
-      if (link.inertial) {
+      if (link.inertial && link.inertial->mass == 0.0) {
+        // No mass, no inertia (I = integral of r^2 dm): a URDF that gives one anyway has
+        // it left out, as the MJCF writer and MuJoCo do.
+        const auto& in = *link.inertial;
+        if (in.ixx != 0.0 || in.iyy != 0.0 || in.izz != 0.0 || in.ixy != 0.0 || in.ixz != 0.0 || in.iyz != 0.0)
+          warnings_->push_back(tree_.source + ": link '" + link.name +
+                               "' <inertial>: mass 0 with a non-zero inertia; the inertia is left out (a body "
+                               "without mass has none)");
+      } else if (link.inertial) {
         validateInertial(*link.inertial, link.name, tree_.source, options_.balance_inertia, *warnings_);
         const Transform T = T_body_link * detail::toTransform(link.inertial->origin);
         const auto& in = *link.inertial;
