@@ -1,6 +1,7 @@
 // URDF loading: fixed-joint merging, root handling, locked joints, and bad input.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <dwmpc/model/model_error.hpp>
 
 #include "test_helpers.hpp"
@@ -185,8 +186,8 @@ TEST(UrdfLoader, InertiaThatIsNotPositiveDefiniteNamesTheLink) {
 }
 
 TEST(UrdfLoader, UnphysicalButDefiniteInertiaIsAWarning) {
-  // Principal moments violating A + B >= C: positive definite, so it loads, but the user
-  // is told (MuJoCo would reject it).
+  // Principal moments violating A + B >= C: positive definite, so it loads, balanced as
+  // MuJoCo's balanceinertia would (the largest raised to the sum), and the user is told.
   const std::string pole =
       std::string("<inertial><mass value=\"1\"/>") +
       "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.5\"/></inertial>";
@@ -194,6 +195,32 @@ TEST(UrdfLoader, UnphysicalButDefiniteInertiaIsAWarning) {
   EXPECT_EQ(model.nj, 1);
   ASSERT_FALSE(lastUrdfWarnings().empty());
   EXPECT_NE(lastUrdfWarnings()[0].find("triangle.urdf: link 'pole'"), std::string::npos);
+  EXPECT_NE(lastUrdfWarnings()[0].find("raised to the sum"), std::string::npos);
+  const Eigen::SelfAdjointEigenSolver<Mat3> es(model.bodies[1].inertia);
+  EXPECT_NEAR(es.eigenvalues()[2], es.eigenvalues()[0] + es.eigenvalues()[1], 1e-15);
+}
+
+TEST(UrdfLoader, RoundOffNegativeMomentIsZeroWithAWarningALargerOneAnError) {
+  // -1e-11 against a trace of 2e-4 (a CAD export's -0.000000) loads, taken as 0;
+  // -1e-5 is a real error in the file.
+  auto pole = [](const char* izz) {
+    return std::string(
+               "<inertial><mass value=\"1\"/><inertia ixx=\"1.4e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1.4e-4\" "
+               "iyz=\"0\" izz=\"") +
+           izz + "\"/></inertial>";
+  };
+  const RobotModel model = loadUrdfString(armWith("", pole("-1e-11")), "roundoff.urdf");
+  ASSERT_FALSE(lastUrdfWarnings().empty());
+  EXPECT_NE(
+      lastUrdfWarnings()[0].find("roundoff.urdf: link 'pole' <inertial> <inertia>: principal moments -1e-11"),
+      std::string::npos)
+      << lastUrdfWarnings()[0];
+  EXPECT_NE(lastUrdfWarnings()[0].find("taken as 0"), std::string::npos);
+  EXPECT_GE(Eigen::SelfAdjointEigenSolver<Mat3>(model.bodies[1].inertia).eigenvalues().minCoeff(), 0.0);
+  const std::string msg = errorOf([&] { loadUrdfString(armWith("", pole("-1e-5")), "negative.urdf"); });
+  EXPECT_NE(msg.find("negative.urdf: link 'pole' <inertial> <inertia>: not positive definite"),
+            std::string::npos)
+      << msg;
 }
 
 TEST(UrdfLoader, AnInertiaWithoutMassIsLeftOutWithAWarning) {
@@ -202,7 +229,8 @@ TEST(UrdfLoader, AnInertiaWithoutMassIsLeftOutWithAWarning) {
   const std::string foot =
       "<joint name=\"ankle\" type=\"fixed\"><parent link=\"pole\"/><child link=\"foot\"/></joint>"
       "<link name=\"foot\"><inertial><mass value=\"0\"/>"
-      "<inertia ixx=\"5.7e-7\" ixy=\"0\" ixz=\"0\" iyy=\"8.4e-7\" iyz=\"0\" izz=\"5.3e-7\"/></inertial></link>";
+      "<inertia ixx=\"5.7e-7\" ixy=\"0\" ixz=\"0\" iyy=\"8.4e-7\" iyz=\"0\" "
+      "izz=\"5.3e-7\"/></inertial></link>";
   const RobotModel with = loadUrdfString(armWith(foot, goodPole()), "foot.urdf");
   ASSERT_EQ(lastUrdfWarnings().size(), 1u);
   EXPECT_NE(lastUrdfWarnings()[0].find("foot.urdf: link 'foot' <inertial>: mass 0 with a non-zero inertia"),

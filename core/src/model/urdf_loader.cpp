@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <dwmpc/algorithms/crba.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/model/robot_data.hpp>
@@ -31,6 +32,9 @@ struct InertiaSum {
   }
 };
 
+/// A negative principal moment within this fraction of the inertia's trace is round-off.
+constexpr double kRoundoffMoment = 1e-6;
+
 void validateInertial(const urdf::Inertial& in, const std::string& link, const std::string& source,
                       bool balance, std::vector<std::string>& warnings) {
   const std::string where = source + ": link '" + link + "' <inertial>";
@@ -42,9 +46,15 @@ void validateInertial(const urdf::Inertial& in, const std::string& link, const s
   const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
   const Vec3 ev = es.eigenvalues();
   const double tol = 1e-9 * std::max(1e-12, ev.cwiseAbs().maxCoeff());
-  const std::string moments = "principal moments " + std::to_string(ev[0]) + ", " + std::to_string(ev[1]) +
-                              ", " + std::to_string(ev[2]);
-  if (ev.minCoeff() < -tol)
+  char text[160];
+  std::snprintf(text, sizeof(text), "principal moments %.6g, %.6g, %.6g", ev[0], ev[1], ev[2]);
+  const std::string moments = text;
+  // CAD exports round near-zero moments to a few digits; a negative of that size is round-off.
+  const double roundoff = kRoundoffMoment * ev.sum();
+  if (ev.minCoeff() < -tol && ev.minCoeff() >= -roundoff)
+    warnings.push_back(where + " <inertia>: " + moments + ": the negative one is round-off (within " +
+                       std::to_string(kRoundoffMoment) + " of the trace) and is taken as 0");
+  else if (ev.minCoeff() < -tol)
     throw ModelError(where + " <inertia>: not positive definite (" + moments + "; expected all >= 0)");
   // A real body has each principal moment at most the sum of the other two; CAD exports
   // sometimes do not. Dynamics stay well defined, so this only warns.
@@ -105,10 +115,12 @@ class TreeBuilder {
         // No mass, no inertia (I = integral of r^2 dm): a URDF that gives one anyway has
         // it left out, as the MJCF writer and MuJoCo do.
         const auto& in = *link.inertial;
-        if (in.ixx != 0.0 || in.iyy != 0.0 || in.izz != 0.0 || in.ixy != 0.0 || in.ixz != 0.0 || in.iyz != 0.0)
-          warnings_->push_back(tree_.source + ": link '" + link.name +
-                               "' <inertial>: mass 0 with a non-zero inertia; the inertia is left out (a body "
-                               "without mass has none)");
+        if (in.ixx != 0.0 || in.iyy != 0.0 || in.izz != 0.0 || in.ixy != 0.0 || in.ixz != 0.0 ||
+            in.iyz != 0.0)
+          warnings_->push_back(
+              tree_.source + ": link '" + link.name +
+              "' <inertial>: mass 0 with a non-zero inertia; the inertia is left out (a body "
+              "without mass has none)");
       } else if (link.inertial) {
         validateInertial(*link.inertial, link.name, tree_.source, options_.balance_inertia, *warnings_);
         const Transform T = T_body_link * detail::toTransform(link.inertial->origin);

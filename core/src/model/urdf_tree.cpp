@@ -174,11 +174,14 @@ Transform toTransform(const urdf::Pose& pose) {
 Mat3 linkInertia(const urdf::Inertial& in, bool balance) {
   Mat3 I;
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  if (!balance) return I;
   const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
   Vec3 ev = es.eigenvalues();  // ascending
-  if (ev[2] <= ev[0] + ev[1]) return I;
-  ev[2] = ev[0] + ev[1];
+  // Round-off negatives (the loader refuses larger ones) are taken as 0.
+  const bool negative = ev[0] < 0.0;
+  ev = ev.cwiseMax(0.0);
+  const bool unbalanced = balance && ev[2] > ev[0] + ev[1];
+  if (!negative && !unbalanced) return I;
+  if (unbalanced) ev[2] = ev[0] + ev[1];
   return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
 }
 

@@ -23,8 +23,10 @@ struct UrdfOptions {
   std::vector<std::string> keep_joints;
   std::map<std::string, double> locked_positions;
   /// Raise principal moments that violate A + B >= C to A + B (as MuJoCo's
-  /// balanceinertia does) instead of only warning about them.
-  bool balance_inertia = false;
+  /// balanceinertia does), with a warning, instead of only warning about them: on by
+  /// default so that every command (info, check, mjcf, the closed loop) has the model
+  /// MuJoCo accepts.
+  bool balance_inertia = true;
 };
 
 /// Loads and validates a URDF file. Throws ModelError naming the file and the element.
