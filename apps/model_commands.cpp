@@ -6,6 +6,7 @@
 #include <dwmpc/model/mjcf_writer.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
+#include <dwmpc/mujoco/mjcf_validation.hpp>
 #include <dwmpc/mujoco/model_check.hpp>
 #include <fstream>
 #include <iostream>
@@ -153,6 +154,9 @@ void addModelCommands(CLI::App& app) {
   mjcf->callback([mjcf_args, mjcf_opts, out] {
     mjcf_opts->urdf = toOptions(*mjcf_args);
     const std::string text = mjcfFromUrdf(mjcf_args->path, *mjcf_opts);
+    if (const std::string refusal = mujocoRefusal(text); !refusal.empty())
+      throw ModelError(mjcf_args->path +
+                       ": MuJoCo refuses the MJCF written from it (nothing written): " + refusal);
     if (out->empty()) {
       std::cout << text;
     } else {

@@ -2,6 +2,8 @@
 // `dwmpc model check`), including a URDF with real-world quirks and rotated frames.
 #include <gtest/gtest.h>
 
+#include <dwmpc/model/mjcf_writer.hpp>
+#include <dwmpc/mujoco/mjcf_validation.hpp>
 #include <dwmpc/mujoco/model_check.hpp>
 
 #include "test_helpers.hpp"
@@ -71,4 +73,28 @@ TEST(AgainstMujoco, MasslessIntermediateLinkAndUnrealisableInertia) {
       checkModel(std::string(DWMPC_CONFIG_DIR) + "/../tests/data/massless_link.urdf", {}, o);
   EXPECT_EQ(r.nv, 8);
   expectPasses(r);
+}
+
+TEST(AgainstMujoco, WrittenMjcfIsAcceptedWhereTheUrdfsInertiaIsNotRealisable) {
+  // A placeholder inertia with equal off-diagonals (as Unitree B1's base: principal
+  // moments 0, 0, 3e-6) violates A + B >= C; balanced once, the MJCF MuJoCo gets must load.
+  const std::string urdf =
+      "<robot name=\"r\"><link name=\"base\"><inertial><mass value=\"1e-6\"/>"
+      "<inertia ixx=\"1e-6\" ixy=\"1e-6\" ixz=\"1e-6\" iyy=\"1e-6\" iyz=\"1e-6\" "
+      "izz=\"1e-6\"/></inertial></link>"
+      "<joint name=\"weld\" type=\"fixed\"><parent link=\"base\"/><child link=\"trunk\"/></joint>"
+      "<link name=\"trunk\"><inertial><mass value=\"5\"/>"
+      "<inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.2\" iyz=\"0\" izz=\"0.3\"/></inertial></link>"
+      "<joint name=\"hinge\" type=\"revolute\"><parent link=\"trunk\"/><child link=\"leg\"/><axis xyz=\"0 1 "
+      "0\"/>"
+      "<limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"3\"/></joint>"
+      "<link name=\"leg\"><inertial><mass value=\"1\"/>"
+      "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" "
+      "izz=\"0.02\"/></inertial></link></robot>";
+  EXPECT_EQ(mujocoRefusal(mjcfFromUrdfString(urdf, "placeholder.urdf", {})), "");
+  MjcfOptions unbalanced;
+  unbalanced.urdf.balance_inertia = false;
+  const std::string refusal = mujocoRefusal(mjcfFromUrdfString(urdf, "placeholder.urdf", unbalanced));
+  EXPECT_NE(refusal.find("A + B >= C"), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find("(line "), std::string::npos) << refusal;  // the refused element quoted
 }

@@ -91,13 +91,16 @@ class MjcfBuilder {
     if (with_inertial && link.inertial && link.inertial->mass > 0.0) {
       const auto& in = *link.inertial;
       const Transform T = detail::toTransform(in.origin);
-      const Mat3 I = detail::linkInertia(in, options_.urdf.balance_inertia);
+      Mat3 I;
+      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       // Principal axes computed here (to full double precision) rather than by MuJoCo's
-      // iterative eigensolver from fullinertia, which is accurate to about 1e-8 only.
+      // iterative eigensolver from fullinertia, which is accurate to about 1e-8 only; the
+      // moments as the loader takes them (one decomposition: a second one of a balanced
+      // matrix could round C above A + B, which MuJoCo refuses).
       const Eigen::SelfAdjointEigenSolver<Mat3> es(T.R * I * T.R.transpose());
       Mat3 axes = es.eigenvectors();
       if (axes.determinant() < 0) axes.col(2) *= -1.0;
-      const Vec3 moments = es.eigenvalues().cwiseMax(0.0);
+      const Vec3 moments = detail::realisableMoments(es.eigenvalues(), options_.urdf.balance_inertia);
       out_ << pad << "<inertial pos=\"" << vec(T.p) << "\" quat=\"" << quat(axes) << "\" mass=\""
            << num(in.mass) << "\" diaginertia=\"" << vec(moments) << "\"/>\n";
     }

@@ -171,18 +171,20 @@ Transform toTransform(const urdf::Pose& pose) {
   return t;
 }
 
+Vec3 realisableMoments(Vec3 moments, bool balance) {
+  // Round-off negatives (the loader refuses larger ones) are taken as 0.
+  moments = moments.cwiseMax(0.0);
+  if (balance && moments[2] > moments[0] + moments[1]) moments[2] = moments[0] + moments[1];
+  return moments;
+}
+
 Mat3 linkInertia(const urdf::Inertial& in, bool balance) {
   Mat3 I;
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
-  Vec3 ev = es.eigenvalues();  // ascending
-  // Round-off negatives (the loader refuses larger ones) are taken as 0.
-  const bool negative = ev[0] < 0.0;
-  ev = ev.cwiseMax(0.0);
-  const bool unbalanced = balance && ev[2] > ev[0] + ev[1];
-  if (!negative && !unbalanced) return I;
-  if (unbalanced) ev[2] = ev[0] + ev[1];
-  return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+  const Vec3 moments = realisableMoments(es.eigenvalues(), balance);
+  if (moments == es.eigenvalues()) return I;
+  return es.eigenvectors() * moments.asDiagonal() * es.eigenvectors().transpose();
 }
 
 bool isMovingJoint(const urdf::Joint& joint) { return joint.type != urdf::Joint::FIXED; }

@@ -26,6 +26,10 @@ bool isKeptJoint(const urdf::Joint& joint, const UrdfOptions& options);
 /// balance, principal moments violating A + B >= C are raised to A + B (MuJoCo's
 /// balanceinertia rule), so that MuJoCo and dwmpc can share one realisable model.
 Mat3 linkInertia(const urdf::Inertial& inertial, bool balance);
+/// Principal moments (ascending) as the model takes them: negatives (round-off) as 0, and
+/// with balance the largest at most the sum of the other two. The MJCF writer applies it
+/// to its own principal axes, so that MuJoCo gets the moments the loader uses.
+Vec3 realisableMoments(Vec3 moments, bool balance);
 
 /// The joint's motion at position q (rotation or translation along its axis).
 Transform jointMotion(const urdf::Joint& joint, double q);
