@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <dwmpc/util/strings.hpp>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -45,13 +46,6 @@ struct SplitSummary {
   int failed_ticks = 0, runs_failing_at_end = 0;
   std::vector<std::string> unhealthy;  // "seed N: what was wrong"
 };
-
-/// A CSV field: quoted, inner quotes doubled.
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 /// The run's worst joint by each health measure, into the MPC's summary.
 void addJointHealth(SplitSummary& s, const ClosedLoopResult& r) {
@@ -135,7 +129,7 @@ int runSuite(const SuiteArgs& a) {
                << res.deadline_misses << ',' << res.verdict.healthy << ',' << res.verdict.on_time << ','
                << worstOf(res, &JointHealth::at_limit_share) << ','
                << std::max(0.0, worstOf(res, &JointHealth::max_velocity_overrun)) << ','
-               << worstOf(res, &JointHealth::reversals_per_second) << ',' << quoted(res.verdict.text())
+               << worstOf(res, &JointHealth::reversals_per_second) << ',' << csvField(res.verdict.text())
                << '\n';
       s.healthy += res.verdict.healthy;
       s.on_time += res.verdict.on_time;

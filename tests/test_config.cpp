@@ -35,6 +35,13 @@ std::string errorFor(const std::string& name, const std::string& text) {
   return "";
 }
 
+/// The problem text with its nominal_joints line replaced by `value`.
+std::string withNominal(const std::string& text, const std::string& value) {
+  const std::size_t begin = text.find("nominal_joints = ");
+  const std::size_t end = text.find('\n', begin);
+  return text.substr(0, begin) + "nominal_joints = " + value + text.substr(end);
+}
+
 }  // namespace
 
 TEST(Config, ShippedProblemsLoad) {
@@ -48,6 +55,19 @@ TEST(Config, ShippedProblemsLoad) {
   EXPECT_EQ(trot.dt.size(), 50u);
   EXPECT_DOUBLE_EQ(trot.command.base_velocity.x(), 0.3);
   EXPECT_EQ(std::get<long>(trot.solver_options.at("max_iterations")), 100);
+}
+
+TEST(Config, NominalJointsByNameOrPrefixEqualTheList) {
+  const std::string base = shippedStand();
+  const std::string named =
+      withNominal(base,
+                  "{ FL_hip_joint = 0.2, FR_hip_joint = -0.2, RL_hip_joint = 0.2, RR_hip_joint = -0.2, FL_ = "
+                  "0.8, FR_ = 0.8, "
+                  "RL_ = 0.8, RR_ = 0.8, FL_calf_joint = -1.8, FR_calf_joint = -1.8, RL_calf_joint = -1.8, "
+                  "RR_calf_joint = -1.8 }");
+  const BuiltProblem by_list = buildProblem(loadProblemConfig(test::writeTemp("list.toml", base)));
+  const BuiltProblem by_name = buildProblem(loadProblemConfig(test::writeTemp("named.toml", named)));
+  EXPECT_EQ(by_list.ocp->initialConfiguration(), by_name.ocp->initialConfiguration());
 }
 
 TEST(Config, MistakesNameTheFileAndTheKey) {
@@ -113,6 +133,16 @@ TEST(Config, MistakesNameTheFileAndTheKey) {
        "command.base_velocity[0]: "},
       {"hip_contact.toml", std::string(base).replace(base.find("\"FL_foot\""), 9, "\"FL_hip\""),
        "robot.contacts: 'FL_hip' is "},
+      // The posture by joint name or prefix: every key a joint, every joint a value, within limits.
+      {"named_unknown.toml", withNominal(base, "{ FL_hip_jiont = 0.2 }"),
+       "robot.nominal_joints.FL_hip_jiont: no joint of "},
+      {"named_missing.toml", withNominal(base, "{ FL_ = 0.0, FL_calf_joint = -1.8 }"),
+       "robot.nominal_joints: no value for joint(s) FR_hip_joint, FR_thigh_joint"},
+      {"named_limits.toml",
+       withNominal(base,
+                   "{ FL_hip_joint = 0.2, FL_thigh_joint = 0.8, FL_calf_joint = -3.0, FR_ = 0.5, RL_ = 0.5, "
+                   "RR_ = 0.5 }"),
+       "robot.nominal_joints.FL_calf_joint: -3.000000 for joint 'FL_calf_joint' is outside its limits"},
   };
   for (const auto& c : cases) {
     const std::string msg = errorFor(c.name, c.text);

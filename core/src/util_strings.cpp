@@ -42,4 +42,13 @@ std::string csvField(const std::string& text) {
   return out + '"';
 }
 
+int longestPrefixMatch(const std::vector<std::string>& prefixes, const std::string& name) {
+  int best = -1;
+  for (std::size_t i = 0; i < prefixes.size(); ++i)
+    if (name.compare(0, prefixes[i].size(), prefixes[i]) == 0 &&
+        (best < 0 || prefixes[i].size() > prefixes[static_cast<std::size_t>(best)].size()))
+      best = static_cast<int>(i);
+  return best;
+}
+
 }  // namespace dwmpc

@@ -77,7 +77,16 @@ ProblemConfig loadProblemConfig(const std::string& path) {
     for (std::size_t k = 0; k < i; ++k)
       if (c.contacts[i] == c.contacts[k])
         throw ConfigError(robot.where("contacts") + ": '" + c.contacts[i] + "' is listed twice");
-  c.nominal_joints = robot.numbers("nominal_joints", 0, -1e3, 1e3);
+  c.nominal_joints.where = robot.where("nominal_joints");
+  if (robot.isTable("nominal_joints")) {
+    const TomlTable named = robot.table("nominal_joints");
+    for (const std::string& key : named.keys())
+      c.nominal_joints.named.emplace_back(key, named.number(key, 0.0, -1e3, 1e3));
+    if (c.nominal_joints.named.empty())
+      throw ConfigError(c.nominal_joints.where + ": expected a value for every joint, got an empty table");
+  } else {
+    c.nominal_joints.ordered = robot.numbers("nominal_joints", 0, -1e3, 1e3);
+  }
   c.ground_height = robot.number("ground_height", 0.0, -100.0, 100.0);
 
   const TomlTable horizon = top.table("horizon");
@@ -197,6 +206,48 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   return c;
 }
 
+namespace {
+
+/// The posture's value for every joint of the model: a list in the model's joint order, or
+/// a table by name or longest prefix that leaves no joint out and names only joints.
+VecX resolvePosture(const JointPosture& posture, const RobotModel& model, const std::string& urdf) {
+  const std::vector<std::string> names = model.jointNames();
+  if (posture.named.empty()) {
+    if (static_cast<int>(posture.ordered.size()) != model.nj) {
+      std::string order;
+      for (std::size_t j = 0; j < names.size() && j < 40; ++j) order += (j ? ", " : "") + names[j];
+      throw ConfigError(posture.where + ": expected " + std::to_string(model.nj) + " values (the joints of " +
+                        urdf + ", in this order: " + order + "), got " +
+                        std::to_string(posture.ordered.size()) + "; or a table by joint name, e.g. { " +
+                        (names.empty() ? "" : names[0]) + " = 0.0, ... }");
+    }
+    return Eigen::Map<const VecX>(posture.ordered.data(), model.nj);
+  }
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : posture.named) {
+    bool matched = false;
+    for (const auto& n : names) matched |= n.compare(0, key.size(), key) == 0;
+    if (!matched)
+      throw ConfigError(posture.where + "." + key + ": no joint of " + urdf +
+                        " is named so or starts so (closest: " + closestNames(key, names) + ")");
+    keys.push_back(key);
+  }
+  VecX values(model.nj);
+  std::string missing;
+  for (int j = 0; j < model.nj; ++j) {
+    const int k = longestPrefixMatch(keys, names[static_cast<std::size_t>(j)]);
+    if (k < 0)
+      missing += (missing.empty() ? "" : ", ") + names[static_cast<std::size_t>(j)];
+    else
+      values[j] = posture.named[static_cast<std::size_t>(k)].second;
+  }
+  if (!missing.empty())
+    throw ConfigError(posture.where + ": no value for joint(s) " + missing + " of " + urdf);
+  return values;
+}
+
+}  // namespace
+
 BuiltProblem buildProblem(const ProblemConfig& c) {
   BuiltProblem b;
   b.model = std::make_unique<RobotModel>(loadUrdf(c.urdf));
@@ -216,18 +267,19 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
       throw ConfigError(c.file + ": " + key + ": expected " + std::to_string(model.nj) +
                         " values (the joints of " + c.urdf + "), got " + std::to_string(count));
   };
-  checkJointCount("robot.nominal_joints", c.nominal_joints.size());
-  const VecX joints = Eigen::Map<const VecX>(c.nominal_joints.data(), model.nj);
+  const VecX joints = resolvePosture(c.nominal_joints, model, c.urdf);
   const VecX& upright_joints = c.gait.stand_up.upright_joints;
   if (upright_joints.size()) checkJointCount("stand_up.upright_joints", upright_joints.size());
   auto checkWithinLimits = [&](const char* key, const VecX& posture) {
     const std::vector<std::string> names = model.jointNames();
     const VecX lower = model.lowerLimits(), upper = model.upperLimits();
+    const bool named = key == std::string("robot.nominal_joints") && !c.nominal_joints.named.empty();
     for (int j = 0; j < model.nj; ++j)
       if (posture[j] < lower[j] || posture[j] > upper[j])
-        throw ConfigError(c.file + ": " + key + "[" + std::to_string(j) + "]: " + std::to_string(posture[j]) +
-                          " for joint '" + names[j] + "' is outside its limits [" + std::to_string(lower[j]) +
-                          ", " + std::to_string(upper[j]) + "] in " + c.urdf);
+        throw ConfigError(c.file + ": " + key + (named ? "." + names[j] : "[" + std::to_string(j) + "]") +
+                          ": " + std::to_string(posture[j]) + " for joint '" + names[j] +
+                          "' is outside its limits [" + std::to_string(lower[j]) + ", " +
+                          std::to_string(upper[j]) + "] in " + c.urdf);
   };
   checkWithinLimits("robot.nominal_joints", joints);
   if (upright_joints.size()) checkWithinLimits("stand_up.upright_joints", upright_joints);

@@ -17,15 +17,6 @@ VecX reflectedInertia(const MatX& mass_matrix, int nbase_v) {
 
 namespace {
 
-/// The override whose prefix is the longest that starts `name`; nullptr when none does.
-const GainOverride* bestOverride(const std::vector<GainOverride>& overrides, const std::string& name) {
-  const GainOverride* best = nullptr;
-  for (const auto& o : overrides)
-    if (name.compare(0, o.prefix.size(), o.prefix) == 0 && (!best || o.prefix.size() > best->prefix.size()))
-      best = &o;
-  return best;
-}
-
 void applyOverrides(const RobotModel& model, const std::vector<GainOverride>& overrides, VecX& gain,
                     std::vector<bool>& set) {
   const std::vector<std::string> names = model.jointNames();
@@ -36,9 +27,11 @@ void applyOverrides(const RobotModel& model, const std::vector<GainOverride>& ov
       throw ConfigError(o.where + ": no joint of " + model.source +
                         " is named so or starts so (closest: " + closestNames(o.prefix, names) + ")");
   }
+  std::vector<std::string> prefixes;
+  for (const auto& o : overrides) prefixes.push_back(o.prefix);
   for (int j = 0; j < model.nj; ++j)
-    if (const GainOverride* o = bestOverride(overrides, names[static_cast<std::size_t>(j)])) {
-      gain[j] = o->value;
+    if (const int o = longestPrefixMatch(prefixes, names[static_cast<std::size_t>(j)]); o >= 0) {
+      gain[j] = overrides[static_cast<std::size_t>(o)].value;
       set[static_cast<std::size_t>(j)] = true;
     }
 }

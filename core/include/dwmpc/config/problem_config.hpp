@@ -24,11 +24,20 @@
 
 namespace dwmpc {
 
+/// A joint posture in a problem file: a list in the model's joint order (depth first, as
+/// `dwmpc model info` lists the joints), or a table by joint name or prefix (the longest
+/// matching prefix wins), e.g. { FL_ = 0.8, FL_hip_joint = 0.2, FL_calf_joint = -1.8, ... }.
+struct JointPosture {
+  std::vector<double> ordered;
+  std::vector<std::pair<std::string, double>> named;
+  std::string where;  // "file: robot.nominal_joints", for messages
+};
+
 struct ProblemConfig {
   std::string file;
   std::string urdf;  // resolved against the file's folder
   std::vector<std::string> contacts;
-  std::vector<double> nominal_joints;
+  JointPosture nominal_joints;  // resolved by buildProblem
   double ground_height = 0.0;
   std::vector<double> dt;
   GaitSettings gait;
