@@ -51,7 +51,13 @@ TEST(SplitConfig, ShippedSplitsResolve) {
     resolveSplit(c, *m, kFeet);
     ASSERT_EQ(c.subsystems.size(), 1u);
     EXPECT_EQ(static_cast<int>(c.subsystems[0].joint_indices.size()), m->nj);
+    EXPECT_EQ(c.subsystems[0].contact_indices, (std::vector<int>{0, 1, 2, 3}));
   }
+  // contacts = "all" takes the problem's contacts, whichever robot's they are.
+  SplitConfig biped = loadSplitConfig(splitPath("centralized"));
+  resolveSplit(biped, quad, {"RL_foot", "RR_foot"});
+  EXPECT_EQ(biped.subsystems[0].contacts, (std::vector<std::string>{"RL_foot", "RR_foot"}));
+  EXPECT_EQ(biped.subsystems[0].contact_indices, (std::vector<int>{0, 1}));
 }
 
 TEST(SplitConfig, MistakesAreNamed) {
@@ -74,6 +80,11 @@ TEST(SplitConfig, MistakesAreNamed) {
   msg = errorOf("[subsystems.front]\njoints = [\"FL_hip_jont\"]\njoint_prefixes = [\"FR_\"]\n" + hind, quad);
   EXPECT_NE(msg.find("subsystems.front.joints: no moving joint 'FL_hip_jont'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("'FL_hip_joint'"), std::string::npos) << msg;
+  // contacts neither a list nor "all".
+  msg = errorOf("[subsystems.all]\njoint_prefixes = [\"\"]\ncontacts = \"every\"\n", quad);
+  EXPECT_NE(msg.find("subsystems.all.contacts: expected a list of contact frames or \"all\""),
+            std::string::npos)
+      << msg;
   // An unknown contact, a prefix that matches nothing, an unknown key.
   msg = errorOf("[subsystems.front]\njoint_prefixes = [\"FL_\", \"FR_\"]\ncontacts = [\"FL_fot\"]\n" + hind,
                 quad);

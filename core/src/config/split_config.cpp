@@ -64,7 +64,16 @@ SplitConfig loadSplitConfig(const std::string& path) {
     if (t.has("joints")) s.joints = t.strings("joints");
     if (t.has("joint_prefixes"))
       for (const auto& p : t.strings("joint_prefixes")) s.joints.push_back(kPrefixMarker + p);
-    if (t.has("contacts")) s.contacts = t.strings("contacts");
+    if (t.has("contacts") && static_cast<const toml::table*>(t.raw())->get("contacts")->is_string()) {
+      if (t.string("contacts", "") != "all")
+        throw ConfigError(t.where("contacts") +
+                          ": expected a list of contact frames or \"all\" (every contact of "
+                          "the problem), got \"" +
+                          t.string("contacts", "") + "\"");
+      s.all_contacts = true;
+    } else if (t.has("contacts")) {
+      s.contacts = t.strings("contacts");
+    }
     s.backend = t.string("backend", "sqp");
     s.owns_base = t.boolean("owns_base", true);
     s.options = solverOptionsFrom(t.table("options"));
@@ -86,6 +95,7 @@ void resolveSplit(SplitConfig& split, const RobotModel& model,
     const std::string where = split.file + ": subsystems." + s.name;
     s.joint_indices.clear();
     s.contact_indices.clear();
+    if (s.all_contacts) s.contacts = contact_frames;
     std::vector<std::string> expanded;
     for (const auto& j : s.joints) {
       if (j.rfind(kPrefixMarker, 0) == 0) {

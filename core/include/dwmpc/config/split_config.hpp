@@ -24,6 +24,7 @@ namespace dwmpc {
 struct SubsystemSpec {
   std::string name;
   std::vector<std::string> joints, contacts;  // URDF names, as written
+  bool all_contacts = false;                  // contacts = "all": every contact of the problem
   std::string backend = "sqp";
   SolverOptions options;
   bool owns_base = true;  // false: the base motion is a parameter (OcpProblem, own_base)
