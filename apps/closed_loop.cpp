@@ -36,6 +36,25 @@ std::string fallReason(const VecX& q, double nominal_height, bool stand_up) {
   return "";
 }
 
+/// The problem's ground height must put the MJCF's lowest foot on its floor at the standing
+/// pose: a wrong one (e.g. left at 0 with feet of 2.65 cm radius) has the MPC plan every
+/// contact a radius off, and the robot trots on.
+void checkGroundHeight(const Simulator& sim, const ProblemConfig& config, const std::string& mjcf) {
+  constexpr double kTolerance = 2e-3;  // [m] a millimetre or two of penetration is contact
+  double lowest = INFINITY;
+  for (double c : sim.footClearance())
+    if (std::isfinite(c)) lowest = std::min(lowest, c);
+  if (!std::isfinite(lowest) || std::abs(lowest) <= kTolerance) return;
+  char text[400];
+  std::snprintf(
+      text, sizeof(text),
+      ": robot.ground_height: %.4f m puts the lowest foot sphere of %s %.1f mm %s its floor at the "
+      "standing pose; the ground height is where the contact frames are when the feet touch: try %.4f",
+      config.ground_height, mjcf.c_str(), 1e3 * std::abs(lowest), lowest > 0 ? "above" : "into",
+      config.ground_height - lowest);
+  throw ConfigError(config.file + text);
+}
+
 }  // namespace
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions& o) {
@@ -76,6 +95,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   if (built.end_effector >= 0) mpc.setEndEffectorPath(built.end_effector_path, built.end_effector_origin);
   Simulator sim(model, sc.mjcf, config.contacts);
   sim.setState(q_nom, VecX::Zero(model.nv));
+  checkGroundHeight(sim, config, sc.mjcf);
   // Joint-level gains from the simulated robot's inertia at the standing pose, checked
   // against the physics step before anything runs.
   const MatX mass_matrix = sim.massMatrix();

@@ -261,6 +261,23 @@ add_test(NAME cli.sim_weak_motor
 set_tests_properties(cli.sim_weak_motor PROPERTIES
   PASS_REGULAR_EXPRESSION "\"healthy\": false, \"verdict\": \"UNHEALTHY: [^\"]*FL_calf_joint at its torque limit \\(2 Nm\\)")
 
+# A problem whose ground height does not put the MJCF's feet on its floor (left at 0 with
+# feet of 2.65 cm radius) is refused before the run, with the value to use.
+file(READ ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_trot_mpc.toml ground_problem)
+string(REPLACE "ground_height = 0.0265" "ground_height = 0.0" ground_problem "${ground_problem}")
+string(REPLACE "\"../robots/" "\"${PROJECT_SOURCE_DIR}/configs/robots/" ground_problem "${ground_problem}")
+set(ground_dir ${CMAKE_CURRENT_BINARY_DIR}/ground_height)
+file(WRITE ${ground_dir}/problem.toml "${ground_problem}")
+file(WRITE ${ground_dir}/scenario.toml "[scenario]
+problem = \"problem.toml\"
+split = \"${PROJECT_SOURCE_DIR}/configs/splits/quadruped_front_back.toml\"
+mjcf = \"${PROJECT_SOURCE_DIR}/configs/robots/quadruped.xml\"
+")
+add_test(NAME cli.sim_ground_height_off
+  COMMAND dwmpc sim --scenario ${ground_dir}/scenario.toml --duration 0.1 --out ${ground_dir}/out)
+set_tests_properties(cli.sim_ground_height_off PROPERTIES PASS_REGULAR_EXPRESSION
+  "problem.toml: robot.ground_height: 0.0000 m puts the lowest foot sphere of .*quadruped.xml 26\\.5 mm into its floor .*try 0\\.0265")
+
 # A relocated install: installed, moved to another prefix, it finds its own plugins and
 # plot scripts (none from the build tree), and solves and compares.
 # Outside the build tree, so that any file loaded from the build tree shows.

@@ -137,4 +137,15 @@ std::vector<bool> Simulator::footContacts() const {
   return touching;
 }
 
+std::vector<double> Simulator::footClearance() const {
+  const mjModel* m = impl_->m;
+  const mjData* d = impl_->d;
+  const double floor = d->geom_xpos[3 * impl_->floor + 2];
+  std::vector<double> clearance;
+  for (int g : impl_->foot_geom)
+    clearance.push_back(
+        m->geom_type[g] == mjGEOM_SPHERE ? d->geom_xpos[3 * g + 2] - m->geom_size[3 * g] - floor : NAN);
+  return clearance;
+}
+
 }  // namespace dwmpc

@@ -40,6 +40,9 @@ class Simulator {
   std::string divergence() const;
   /// Per foot: touching the floor.
   std::vector<bool> footContacts() const;
+  /// Per foot: the height of its sphere's lowest point above the floor at the current state
+  /// [m] (NaN for a foot geom that is not a sphere).
+  std::vector<double> footClearance() const;
 
  private:
   friend class OffscreenRenderer;
