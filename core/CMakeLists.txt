@@ -27,6 +27,7 @@ add_library(dwmpc_core SHARED
   src/config/problem_config.cpp
   src/config/split_config.cpp
   src/config/scenario_config.cpp
+  src/config/joint_overrides.cpp
   src/consensus/worker_pool.cpp
   src/consensus/consensus_engine.cpp
   src/control/mpc_controller.cpp

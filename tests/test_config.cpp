@@ -70,6 +70,17 @@ TEST(Config, NominalJointsByNameOrPrefixEqualTheList) {
   EXPECT_EQ(by_list.ocp->initialConfiguration(), by_name.ocp->initialConfiguration());
 }
 
+TEST(Config, TorqueAndVelocityLimitsOverTheUrdfsByJointOrPrefix) {
+  const std::string text =
+      shippedStand() + "\n[limits]\ntorque = { FL_ = 20.0, FL_calf_joint = 30.0 }\nvelocity = 12.0\n";
+  const BuiltProblem b = buildProblem(loadProblemConfig(test::writeTemp("limits.toml", text)));
+  const RobotModel& m = *b.model;
+  EXPECT_EQ(m.bodies[m.jointIndex("FL_hip_joint") + 1].effort, 20.0);
+  EXPECT_EQ(m.bodies[m.jointIndex("FL_calf_joint") + 1].effort, 30.0);
+  EXPECT_EQ(m.bodies[m.jointIndex("FR_hip_joint") + 1].effort, 44.0);  // the URDF's
+  for (int j = 0; j < m.nj; ++j) EXPECT_EQ(m.bodies[j + 1].velocity, 12.0);
+}
+
 TEST(Config, MistakesNameTheFileAndTheKey) {
   const std::string base = shippedStand();
   struct Case {
@@ -133,6 +144,10 @@ TEST(Config, MistakesNameTheFileAndTheKey) {
        "command.base_velocity[0]: "},
       {"hip_contact.toml", std::string(base).replace(base.find("\"FL_foot\""), 9, "\"FL_hip\""),
        "robot.contacts: 'FL_hip' is "},
+      {"limit_unknown.toml", base + "\n[limits]\ntorque = { FL_knee = 20.0 }\n",
+       "limits.torque.FL_knee: no joint of "},
+      {"limit_negative.toml", base + "\n[limits]\nvelocity = -1.0\n",
+       "limits.velocity: -1.000000 is out of range"},
       // The posture by joint name or prefix: every key a joint, every joint a value, within limits.
       {"named_unknown.toml", withNominal(base, "{ FL_hip_jiont = 0.2 }"),
        "robot.nominal_joints.FL_hip_jiont: no joint of "},

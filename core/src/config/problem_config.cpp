@@ -192,7 +192,9 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   }
 
   const TomlTable lim = top.table("limits");
-  lim.allowOnly({"friction", "max_normal_force", "slip_tolerance"});
+  lim.allowOnly({"friction", "max_normal_force", "slip_tolerance", "torque", "velocity"});
+  c.torque_limits = readJointOverrides(lim, "torque", 1e-6, 1e6);      // [Nm]
+  c.velocity_limits = readJointOverrides(lim, "velocity", 1e-6, 1e4);  // [rad/s]
   c.limits.friction = lim.number("friction", c.limits.friction, 1e-6, 10.0);
   c.limits.max_normal_force = lim.number("max_normal_force", c.limits.max_normal_force, 1e-6);
   c.limits.slip_tolerance = lim.number("slip_tolerance", c.limits.slip_tolerance, 1e-9);
@@ -251,6 +253,20 @@ VecX resolvePosture(const JointPosture& posture, const RobotModel& model, const 
 BuiltProblem buildProblem(const ProblemConfig& c) {
   BuiltProblem b;
   b.model = std::make_unique<RobotModel>(loadUrdf(c.urdf));
+  {  // [limits] torque / velocity over the URDF's
+    RobotModel& m = *b.model;
+    VecX effort(m.nj), velocity(m.nj);
+    for (int j = 0; j < m.nj; ++j) {
+      effort[j] = m.bodies[j + 1].effort;
+      velocity[j] = m.bodies[j + 1].velocity;
+    }
+    applyJointOverrides(m, c.torque_limits, effort);
+    applyJointOverrides(m, c.velocity_limits, velocity);
+    for (int j = 0; j < m.nj; ++j) {
+      m.bodies[j + 1].effort = effort[j];
+      m.bodies[j + 1].velocity = velocity[j];
+    }
+  }
   const RobotModel& model = *b.model;
   if (model.base != BaseType::Floating)
     throw ConfigError(c.file + ": robot.urdf: " + c.urdf +

@@ -8,22 +8,6 @@
 
 namespace dwmpc {
 
-namespace {
-
-/// low_level.kp / kd: one number for every joint, or a table of joint names or prefixes.
-std::vector<GainOverride> gainOverrides(const TomlTable& low_level, const std::string& key) {
-  constexpr double kMaxGain = 1e6;
-  if (!low_level.has(key)) return {};
-  if (!low_level.isTable(key)) return {{"", low_level.number(key, 0.0, 0.0, kMaxGain), low_level.where(key)}};
-  const TomlTable t = low_level.table(key);
-  std::vector<GainOverride> out;
-  for (const std::string& prefix : t.keys())
-    out.push_back({prefix, t.number(prefix, 0.0, 0.0, kMaxGain), t.where(prefix)});
-  return out;
-}
-
-}  // namespace
-
 ScenarioConfig loadScenarioConfig(const std::string& path) {
   const toml::table root = parseTomlFile(path);
   const TomlTable top(&root, path, "");
@@ -52,8 +36,9 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   ll.allowOnly({"bandwidth", "damping_ratio", "kp", "kd"});
   c.low_level.bandwidth_hz = ll.number("bandwidth", c.low_level.bandwidth_hz, 0.01, 1e4);
   c.low_level.damping_ratio = ll.number("damping_ratio", c.low_level.damping_ratio, 0.0, 100.0);
-  c.low_level.kp = gainOverrides(ll, "kp");
-  c.low_level.kd = gainOverrides(ll, "kd");
+  constexpr double kMaxGain = 1e6;
+  c.low_level.kp = readJointOverrides(ll, "kp", 0.0, kMaxGain);
+  c.low_level.kd = readJointOverrides(ll, "kd", 0.0, kMaxGain);
   const TomlTable p = top.table("pushes");
   p.allowOnly({"max_velocity_change", "max_force", "duration", "interval", "start"});
   if (p.has("max_velocity_change") && p.has("max_force"))

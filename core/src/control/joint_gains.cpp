@@ -17,25 +17,6 @@ VecX reflectedInertia(const MatX& mass_matrix, int nbase_v) {
 
 namespace {
 
-void applyOverrides(const RobotModel& model, const std::vector<GainOverride>& overrides, VecX& gain,
-                    std::vector<bool>& set) {
-  const std::vector<std::string> names = model.jointNames();
-  for (const auto& o : overrides) {
-    bool matched = false;
-    for (const auto& n : names) matched |= n.compare(0, o.prefix.size(), o.prefix) == 0;
-    if (!matched)
-      throw ConfigError(o.where + ": no joint of " + model.source +
-                        " is named so or starts so (closest: " + closestNames(o.prefix, names) + ")");
-  }
-  std::vector<std::string> prefixes;
-  for (const auto& o : overrides) prefixes.push_back(o.prefix);
-  for (int j = 0; j < model.nj; ++j)
-    if (const int o = longestPrefixMatch(prefixes, names[static_cast<std::size_t>(j)]); o >= 0) {
-      gain[j] = overrides[static_cast<std::size_t>(o)].value;
-      set[static_cast<std::size_t>(j)] = true;
-    }
-}
-
 std::string number(double x) {
   char s[32];
   std::snprintf(s, sizeof(s), "%.4g", x);
@@ -52,8 +33,8 @@ JointGains jointGains(const RobotModel& model, const MatX& mass_matrix, const Lo
   g.kd = g.inertia * (2.0 * settings.damping_ratio * w);
   g.kp_set.assign(static_cast<std::size_t>(model.nj), false);
   g.kd_set = g.kp_set;
-  applyOverrides(model, settings.kp, g.kp, g.kp_set);
-  applyOverrides(model, settings.kd, g.kd, g.kd_set);
+  applyJointOverrides(model, settings.kp, g.kp, &g.kp_set);
+  applyJointOverrides(model, settings.kd, g.kd, &g.kd_set);
   return g;
 }
 

@@ -7,13 +7,15 @@
 //   [gait]     duty_factor, step_frequency, step_height, phase_offsets
 //   [command]  base_velocity, yaw_rate, base_height
 //   [weights]  any field of OcpWeights; [weights.joint_position_by_prefix] "arm_" = 1e3
-//   [limits] friction, max_normal_force, slip_tolerance
+//   [limits]   friction, max_normal_force, slip_tolerance, torque and velocity (a number
+//              for every joint or a table by joint name or prefix, over the URDF's)
 //   [solver]   backend, plugin_path, [solver.options] passed to the backend by name
 //   [end_effector] frame, weight, path, size, period, pitch, axis
 //   [stand_up] start, pitch, rise_time, lifted (contact names), lift_off, walk_start, walk_duty_factor,
 //              walk_step_frequency, walk_step_height, walk_phase_offsets, upright_joints,
 //              upright_base_height (the biped stand-up, dwmpc/ocp/stand_up.hpp)
 
+#include <dwmpc/config/joint_overrides.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
 #include <dwmpc/ocp/end_effector_path.hpp>
 #include <dwmpc/ocp/gait.hpp>
@@ -46,6 +48,9 @@ struct ProblemConfig {
   OcpWeights weights;
   std::map<std::string, double> joint_position_by_prefix;  // resolved by buildProblem
   OcpLimits limits;
+  // [limits] torque / velocity: over the URDF's effort and velocity limits, by joint or
+  // prefix (a URDF's placeholder efforts), applied to the model by buildProblem.
+  std::vector<JointOverride> torque_limits, velocity_limits;
   std::string end_effector_frame;  // [end_effector]: empty, none
   TriangularSpiral end_effector_path;
   std::string backend = "sqp";

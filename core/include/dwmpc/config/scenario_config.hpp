@@ -3,6 +3,7 @@
 // command, weights) and split the MPC uses, the MuJoCo model, rates, the low-level joint
 // control and the random pushes. Paths are relative to the file.
 
+#include <dwmpc/config/joint_overrides.hpp>
 #include <dwmpc/consensus/consensus_settings.hpp>
 #include <string>
 #include <vector>
@@ -15,13 +16,6 @@ constexpr double kMinScenarioDuration = 1e-3, kMaxScenarioDuration = 1e4;
 /// The shortest interval between pushes [s]: bounds the schedule to a million pushes.
 constexpr double kMinPushInterval = 1e-2;
 
-/// A gain for the joints whose name starts with `prefix` (a full name is its own prefix).
-struct GainOverride {
-  std::string prefix;
-  double value = 0.0;
-  std::string where;  // "file: low_level.kp.prefix", for messages
-};
-
 /// The joint-level loop (dwmpc/control/joint_gains.hpp): gains derived per joint for a
 /// bandwidth and damping ratio, overridden per joint or prefix.
 struct LowLevelSettings {
@@ -29,7 +23,7 @@ struct LowLevelSettings {
   // kp 60 / kd 3, and the arm's wrist stable (docs/benchmarks.md).
   double bandwidth_hz = 15.0;
   double damping_ratio = 1.5;
-  std::vector<GainOverride> kp, kd;  // the longest matching prefix wins
+  std::vector<JointOverride> kp, kd;  // the longest matching prefix wins
 };
 
 /// Pushes are sized by the velocity change they give the robot's centre of mass (an
