@@ -23,8 +23,11 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_REL
   -DDWMPC_SANITIZE=address,undefined -DDWMPC_BUILD_BENCHMARKS=OFF > build-asan/setup.log 2>&1 \
   || { cat build-asan/setup.log; exit 1; }
 cmake --build build-asan -j"$jobs" >> build-asan/setup.log 2>&1 || { tail -50 build-asan/setup.log; exit 1; }
-# The stage proves nothing unless the code is instrumented: check that it is.
-ldd build-asan/apps/dwmpc | grep -q libasan && ldd build-asan/apps/dwmpc | grep -q libubsan \
+# The stage proves nothing unless the code is instrumented: check that it is. (ldd's list
+# is read whole first: grep -q stops reading at its match, and under pipefail the SIGPIPE
+# that ldd may then get would fail the check.)
+asan_libs=$(ldd build-asan/apps/dwmpc)
+grep -q libasan <<<"$asan_libs" && grep -q libubsan <<<"$asan_libs" \
   || { echo "build-asan/apps/dwmpc is not linked with libasan and libubsan"; exit 1; }
 (
   cd build-asan
@@ -40,8 +43,8 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_REL
   || { cat build-tsan/setup.log; exit 1; }
 cmake --build build-tsan -j"$jobs" --target test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt \
   >> build-tsan/setup.log 2>&1 || { tail -50 build-tsan/setup.log; exit 1; }
-ldd build-tsan/tests/test_consensus | grep -q libtsan \
-  || { echo "build-tsan/tests/test_consensus is not linked with libtsan"; exit 1; }
+tsan_libs=$(ldd build-tsan/tests/test_consensus)
+grep -q libtsan <<<"$tsan_libs" || { echo "build-tsan/tests/test_consensus is not linked with libtsan"; exit 1; }
 (
   cd build-tsan
   export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
