@@ -179,7 +179,8 @@ void addPushStudy(CLI::App* study) {
       ->check(integerIn(1, 1000))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "First seed")->capture_default_str();
-  cmd->add_option("--directions", args->directions, "Directions, evenly spaced from the world x axis (the trot's heading)")
+  cmd->add_option("--directions", args->directions,
+                  "Directions, evenly spaced from the world x axis (the trot's heading)")
       ->check(integerIn(1, 360))
       ->capture_default_str();
   cmd->add_option("--steps", args->steps, "Bisection steps per direction")

@@ -47,14 +47,6 @@ std::string jsonNumber(double x, const char* format = "%.5f") {
   return s;
 }
 
-/// A figure for the text summary, "-" when there is none (NaN).
-std::string figure(double x, const char* format = "%.3f") {
-  if (!std::isfinite(x)) return "-";
-  char s[32];
-  std::snprintf(s, sizeof(s), format, x);
-  return s;
-}
-
 /// The joints' health as a JSON array.
 std::string jointsJson(const ClosedLoopResult& r) {
   std::string out = "[";

@@ -13,6 +13,7 @@
 #include "plot_script.hpp"
 #include "progress_bar.hpp"
 #include "solver_setup.hpp"
+#include "summary_lines.hpp"
 
 namespace dwmpc::app {
 
@@ -172,12 +173,13 @@ int runSuite(const SuiteArgs& a) {
     if (!s.end_effector_error.empty())
       std::snprintf(ee, sizeof(ee), "%.4f / %.4f", mean(s.end_effector_error),
                     quantile(s.end_effector_error, 1.0));
-    std::snprintf(line, sizeof(line),
-                  "| %s | %s | %d / %d | %.3f | %.3f | %.2f | %.2f | %.2f | %d / %d | %.2e | %s |\n",
+    std::snprintf(line, sizeof(line), "| %s | %s | %d / %d | %s | %s | %s | %s | %s | %d / %d | %s | %s |\n",
                   s.label.c_str(), fs::path(s.split).filename().c_str(), s.runs - s.falls, s.runs,
-                  mean(s.mean_velocity), mean(s.velocity_error), quantile(s.slowest_ms, 0.5),
-                  quantile(s.slowest_ms, 0.95), quantile(s.wall_ms, 0.5), s.deadline_misses, s.ticks,
-                  quantile(s.residual, 0.5), ee);
+                  figure(mean(s.mean_velocity)).c_str(), figure(mean(s.velocity_error)).c_str(),
+                  figure(quantile(s.slowest_ms, 0.5), "%.2f").c_str(),
+                  figure(quantile(s.slowest_ms, 0.95), "%.2f").c_str(),
+                  figure(quantile(s.wall_ms, 0.5), "%.2f").c_str(), s.deadline_misses, s.ticks,
+                  figure(quantile(s.residual, 0.5), "%.2e").c_str(), ee);
     md << line;
     std::printf("%s", line);
   }

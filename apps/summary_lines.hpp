@@ -1,12 +1,22 @@
 #pragma once
 // The headline lines of a command's result (study convergence, sim): printed, and kept as
 // the Markdown list of its summary.md, which `dwmpc report` quotes.
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace dwmpc::app {
+
+/// A figure for a summary, "-" when there is none (NaN: no sample, e.g. a run that ended
+/// before the first measured second).
+inline std::string figure(double x, const char* format = "%.3f") {
+  if (!std::isfinite(x)) return "-";
+  char s[32];
+  std::snprintf(s, sizeof(s), format, x);
+  return s;
+}
 
 class SummaryLines {
  public:
