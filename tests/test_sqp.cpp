@@ -420,11 +420,13 @@ TEST(Sqp, SchurFactorizationsGiveTheSameIterates) {
   for (std::size_t i = 0; i < std::min(a.stats.cost_history.size(), b.stats.cost_history.size()); ++i) {
     if (a.stats.stationarity_history[i] < 1e-2) break;
     // Relative to the costs the step went between: a step's round-off scales with the step,
-    // and the first steps fall by orders of magnitude (code generation, e.g. FMA
-    // contraction, moves their round-off).
+    // and the first steps fall by orders of magnitude. Code generation (FMA contraction, a
+    // sanitizer build's -O1) and the BLAS kernels OpenBLAS picks for the CPU at run time move
+    // it: 3.5e-9 of the costs in the first step under ASan on an AVX-512 machine. A wrong
+    // factorisation is off by far more than 1e-8.
     const double scale =
         std::max(std::abs(a.stats.cost_history[i]), std::abs(a.stats.cost_history[i ? i - 1 : 0]));
-    EXPECT_NEAR(a.stats.cost_history[i], b.stats.cost_history[i], 1e-9 * scale)
+    EXPECT_NEAR(a.stats.cost_history[i], b.stats.cost_history[i], 1e-8 * scale)
         << "iteration " << i << " (cost before it " << a.stats.cost_history[i ? i - 1 : 0] << ")";
     EXPECT_NEAR(a.stats.stationarity_history[i], b.stats.stationarity_history[i],
                 1e-6 * a.stats.stationarity_history[i])
