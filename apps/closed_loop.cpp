@@ -22,11 +22,10 @@ namespace dwmpc::app {
 
 namespace {
 
-/// Why the robot counts as fallen after this step, or empty: the trunk below half its
+/// Why the robot counts as fallen at this (finite) state, or empty: the trunk below half its
 /// nominal height, or tipped over (a stand-up may pitch the nose up to vertical, and 0.5
 /// rad past it, but not roll or dive).
 std::string fallReason(const VecX& q, double nominal_height, bool stand_up) {
-  if (!q.allFinite()) return "the simulated state is not finite";
   const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
   const double pitch = noseUpPitch(R);
   const bool tipped = stand_up ? std::abs(R(2, 1)) > std::sin(1.0) || pitch < -1.0 || R(2, 2) < -std::sin(0.5)
@@ -166,14 +165,17 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   int vel_samples = 0;
   RobotData kinematics(model);
   MpcTick tick;
+  // A run ended by a state or torque that is not finite, not by a fall (counted as one).
+  auto stopRun = [&res](double t, std::string reason) {
+    res.fell = res.stopped = true;
+    res.fell_at = t;
+    res.fall_reason = std::move(reason);
+  };
   for (int i = 0; i < steps; ++i) {
     const double t = i * h;
     sim.state(q, v);
     if (!q.allFinite() || !v.allFinite()) {
-      res.fell = true;
-      res.fell_at = t;
-      res.fall_reason = "the simulated state is not finite";
-      res.stopped = true;
+      stopRun(t, "the simulated state is not finite");
       break;
     }
     const bool is_tick = i % steps_per_tick == 0;
@@ -198,10 +200,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     tau = cmd.tau_ff + gains.kp.cwiseProduct(cmd.q_des - q.tail(model.nj)) +
           gains.kd.cwiseProduct(cmd.v_des - v.tail(model.nj));
     if (!tau.allFinite()) {
-      res.fell = true;
-      res.fell_at = t;
-      res.fall_reason = "the commanded joint torques are not finite";
-      res.stopped = true;
+      stopRun(t, "the commanded joint torques are not finite");
       break;
     }
     const Vec3 push = pushes.at(t);
@@ -211,10 +210,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     if (log.is_open()) contacts_now = sim.footContacts();
     sim.step();
     if (std::string diverged = sim.divergence(); !diverged.empty()) {
-      res.fell = true;
-      res.fell_at = t;
-      res.fall_reason = std::move(diverged);
-      res.stopped = true;
+      stopRun(t, std::move(diverged));
       break;
     }
     tau_applied = sim.appliedJointTorques();

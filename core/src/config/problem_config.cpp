@@ -225,24 +225,15 @@ VecX resolvePosture(const JointPosture& posture, const RobotModel& model, const 
     }
     return Eigen::Map<const VecX>(posture.ordered.data(), model.nj);
   }
-  std::vector<std::string> keys;
-  for (const auto& [key, value] : posture.named) {
-    bool matched = false;
-    for (const auto& n : names) matched |= n.compare(0, key.size(), key) == 0;
-    if (!matched)
-      throw ConfigError(posture.where + "." + key + ": no joint of " + urdf +
-                        " is named so or starts so (closest: " + closestNames(key, names) + ")");
-    keys.push_back(key);
-  }
+  std::vector<JointOverride> overrides;
+  for (const auto& [key, value] : posture.named) overrides.push_back({key, value, posture.where + "." + key});
   VecX values(model.nj);
+  std::vector<bool> given(static_cast<std::size_t>(model.nj), false);
+  applyJointOverrides(model, overrides, values, &given);
   std::string missing;
-  for (int j = 0; j < model.nj; ++j) {
-    const int k = longestPrefixMatch(keys, names[static_cast<std::size_t>(j)]);
-    if (k < 0)
+  for (int j = 0; j < model.nj; ++j)
+    if (!given[static_cast<std::size_t>(j)])
       missing += (missing.empty() ? "" : ", ") + names[static_cast<std::size_t>(j)];
-    else
-      values[j] = posture.named[static_cast<std::size_t>(k)].second;
-  }
   if (!missing.empty())
     throw ConfigError(posture.where + ": no value for joint(s) " + missing + " of " + urdf);
   return values;

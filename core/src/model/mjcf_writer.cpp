@@ -91,8 +91,7 @@ class MjcfBuilder {
     if (with_inertial && link.inertial && link.inertial->mass > 0.0) {
       const auto& in = *link.inertial;
       const Transform T = detail::toTransform(in.origin);
-      Mat3 I;
-      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      const Mat3 I = detail::statedInertia(in);
       // Principal axes computed here (to full double precision) rather than by MuJoCo's
       // iterative eigensolver from fullinertia, which is accurate to about 1e-8 only; the
       // moments as the loader takes them (one decomposition: a second one of a balanced

@@ -40,8 +40,7 @@ void validateInertial(const urdf::Inertial& in, const std::string& link, const s
   const std::string where = source + ": link '" + link + "' <inertial>";
   if (!std::isfinite(in.mass) || in.mass < 0.0)
     throw ModelError(where + " <mass value>: " + std::to_string(in.mass) + ", expected a finite value >= 0");
-  Mat3 I;
-  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const Mat3 I = detail::statedInertia(in);
   if (!I.allFinite()) throw ModelError(where + " <inertia>: entries must be finite");
   const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
   const Vec3 ev = es.eigenvalues();
@@ -114,9 +113,7 @@ class TreeBuilder {
       if (link.inertial && link.inertial->mass == 0.0) {
         // No mass, no inertia (I = integral of r^2 dm): a URDF that gives one anyway has
         // it left out, as the MJCF writer and MuJoCo do.
-        const auto& in = *link.inertial;
-        if (in.ixx != 0.0 || in.iyy != 0.0 || in.izz != 0.0 || in.ixy != 0.0 || in.ixz != 0.0 ||
-            in.iyz != 0.0)
+        if (!detail::statedInertia(*link.inertial).isZero(0.0))
           warnings_->push_back(
               tree_.source + ": link '" + link.name +
               "' <inertial>: mass 0 with a non-zero inertia; the inertia is left out (a body "

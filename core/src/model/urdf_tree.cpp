@@ -178,9 +178,14 @@ Vec3 realisableMoments(Vec3 moments, bool balance) {
   return moments;
 }
 
-Mat3 linkInertia(const urdf::Inertial& in, bool balance) {
+Mat3 statedInertia(const urdf::Inertial& in) {
   Mat3 I;
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  return I;
+}
+
+Mat3 linkInertia(const urdf::Inertial& in, bool balance) {
+  const Mat3 I = statedInertia(in);
   const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
   const Vec3 moments = realisableMoments(es.eigenvalues(), balance);
   if (moments == es.eigenvalues()) return I;

@@ -25,6 +25,8 @@ bool isKeptJoint(const urdf::Joint& joint, const UrdfOptions& options);
 /// The link's rotational inertia about its centre of mass, in the inertial frame. With
 /// balance, principal moments violating A + B >= C are raised to A + B (MuJoCo's
 /// balanceinertia rule), so that MuJoCo and dwmpc can share one realisable model.
+/// The <inertia> entries as a symmetric matrix, as the file gives them.
+Mat3 statedInertia(const urdf::Inertial& inertial);
 Mat3 linkInertia(const urdf::Inertial& inertial, bool balance);
 /// Principal moments (ascending) as the model takes them: negatives (round-off) as 0, and
 /// with balance the largest at most the sum of the other two. The MJCF writer applies it
