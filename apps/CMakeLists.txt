@@ -1,6 +1,7 @@
 add_executable(dwmpc main.cpp model_commands.cpp solve_command.cpp compare_command.cpp
   study_command.cpp sim_command.cpp suite_command.cpp report_command.cpp closed_loop.cpp push_schedule.cpp run_health.cpp push_study_command.cpp solver_setup.cpp
-  plot_script.cpp fault_injection.cpp)
+  plot_script.cpp fault_injection.cpp robot_init/robot_anatomy.cpp robot_init/standing_pose.cpp
+  robot_init/init_files.cpp robot_init/robot_init_command.cpp)
 target_compile_definitions(dwmpc PRIVATE DWMPC_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts"
   DWMPC_BUILD_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   DWMPC_VERSION="${PROJECT_VERSION}")

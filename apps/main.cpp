@@ -9,6 +9,7 @@
 #include "compare_command.hpp"
 #include "model_commands.hpp"
 #include "report_command.hpp"
+#include "robot_init/robot_init_command.hpp"
 #include "sim_command.hpp"
 #include "solve_command.hpp"
 #include "study_command.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Log debug messages");
   dwmpc::app::addModelCommands(app);
+  dwmpc::app::addRobotCommands(app);
   dwmpc::app::addSolveCommand(app);
   dwmpc::app::addCompareCommand(app);
   dwmpc::app::addStudyCommand(app);

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <dwmpc/model/collision_shapes.hpp>
 #include <dwmpc/model/mjcf_writer.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
@@ -142,17 +143,28 @@ void addModelCommands(CLI::App& app) {
   addUrdfArgs(mjcf, *mjcf_args);
   mjcf->add_option("-o,--output", *out, "Output file (default: standard output)");
   mjcf->add_option("--feet", mjcf_opts->foot_frames, "Links that get a contact sphere")->delimiter(',');
-  mjcf->add_option("--foot-radius", mjcf_opts->foot_radius, "Contact sphere radius [m]")
-      ->check(finiteIn(1e-4, 1.0, "metres"))
-      ->capture_default_str();
+  CLI::Option* radius =
+      mjcf->add_option("--foot-radius", mjcf_opts->foot_radius,
+                       "Contact sphere radius [m] at the link origin (default: each foot's lowest collision "
+                       "shape with its offset; 0.02 where a foot has none)")
+          ->check(finiteIn(1e-4, 1.0, "metres"));
   mjcf->add_option("--friction", mjcf_opts->foot_friction, "Foot and floor friction")
       ->check(finiteIn(1e-3, 10.0))
       ->capture_default_str();
   mjcf->add_option("--timestep", mjcf_opts->timestep, "Physics time step [s]")
       ->check(finiteIn(1e-6, 0.1, "seconds"))
       ->capture_default_str();
-  mjcf->callback([mjcf_args, mjcf_opts, out] {
+  mjcf->callback([mjcf_args, mjcf_opts, out, radius] {
     mjcf_opts->urdf = toOptions(*mjcf_args);
+    if (radius->count() == 0 && !mjcf_opts->foot_frames.empty()) {
+      const RobotModel model = loadUrdf(mjcf_args->path, mjcf_opts->urdf);
+      mjcf_opts->foot_spheres =
+          footContactSpheres(model, model.neutral(), collisionShapes(mjcf_args->path, mjcf_opts->urdf),
+                             mjcf_opts->foot_frames, mjcf_opts->foot_radius);
+      for (const auto& [foot, sphere] : mjcf_opts->foot_spheres)
+        spdlog::info("{}: contact sphere radius {:.4g} m at ({:.4g}, {:.4g}, {:.4g}) from its {}", foot,
+                     sphere.radius, sphere.centre.x(), sphere.centre.y(), sphere.centre.z(), sphere.from);
+    }
     const std::string text = mjcfFromUrdf(mjcf_args->path, *mjcf_opts);
     if (const std::string refusal = mujocoRefusal(text); !refusal.empty())
       throw ModelError(mjcf_args->path +

@@ -9,6 +9,8 @@ add_library(dwmpc_core SHARED
   src/model/urdf_tree.cpp
   src/model/urdf_loader.cpp
   src/model/mjcf_writer.cpp
+  src/model/collision_shapes.cpp
+  src/model/srdf.cpp
   src/algorithms/kinematics.cpp
   src/algorithms/rnea.cpp
   src/algorithms/crba.cpp

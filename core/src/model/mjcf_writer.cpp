@@ -36,6 +36,7 @@ class MjcfBuilder {
   MjcfBuilder(const detail::UrdfTree& tree, const MjcfOptions& options, BaseType base)
       : tree_(tree), options_(options), base_(base) {
     feet_.insert(options.foot_frames.begin(), options.foot_frames.end());
+    for (const auto& [foot, sphere] : options.foot_spheres) feet_.insert(foot);
     for (const auto& f : feet_)
       if (!tree.model->getLink(f))
         throw ModelError(tree.source + ": foot frame '" + f + "' is not a link of the model");
@@ -104,9 +105,14 @@ class MjcfBuilder {
            << num(in.mass) << "\" diaginertia=\"" << vec(moments) << "\"/>\n";
     }
     out_ << pad << "<site name=\"" << link.name << "\" pos=\"0 0 0\" size=\"0.005\"/>\n";
-    if (feet_.count(link.name))
-      out_ << pad << "<geom name=\"" << link.name << "\" type=\"sphere\" size=\"" << num(options_.foot_radius)
-           << "\" friction=\"" << num(options_.foot_friction) << " 0.005 0.0001\"/>\n";
+    if (feet_.count(link.name)) {
+      ContactSphere sphere;
+      sphere.radius = options_.foot_radius;
+      if (auto it = options_.foot_spheres.find(link.name); it != options_.foot_spheres.end()) sphere = it->second;
+      out_ << pad << "<geom name=\"" << link.name << "\" type=\"sphere\" pos=\"" << vec(sphere.centre)
+           << "\" size=\"" << num(sphere.radius) << "\" friction=\"" << num(options_.foot_friction)
+           << " 0.005 0.0001\"/>\n";
+    }
     if (options_.visuals) visualGeoms(link, pad);
     for (const auto& joint : link.child_joints) {
       const auto child = tree_.model->getLink(joint->child_link_name);

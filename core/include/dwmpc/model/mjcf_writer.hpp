@@ -8,7 +8,9 @@
 // visual-only geometry for pictures (capsules along the links, a box for the root, a
 // checkered floor and a light: no mass, no contacts, so the dynamics do not change).
 
+#include <dwmpc/model/collision_shapes.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,10 @@ struct MjcfOptions {
   UrdfOptions urdf;
   bool floor = true;
   std::vector<std::string> foot_frames;  // links that get a contact sphere
-  double foot_radius = 0.02;
+  double foot_radius = 0.02;             // for the feet that foot_spheres does not list
+  /// A foot's sphere with its centre in the link frame (e.g. from its collision geometry,
+  /// lowestContactSphere), over foot_radius at the link origin.
+  std::map<std::string, ContactSphere> foot_spheres;
   double foot_friction = 1.0;
   bool motors = true;   // torque motors, ctrlrange = +-effort where the URDF gives one
   bool visuals = true;  // visual-only geometry for rendering (group 1, contype 0)
