@@ -92,6 +92,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   res.node_residual.time.assign(1, 0.0);
   for (double dt : config.dt) res.node_residual.time.push_back(res.node_residual.time.back() + dt);
   if (built.end_effector >= 0) mpc.setEndEffectorPath(built.end_effector_path, built.end_effector_origin);
+  mpc.setJointReference(sc.low_level.reference);
   Simulator sim(model, sc.mjcf, config.contacts);
   sim.setState(q_nom, VecX::Zero(model.nv));
   checkGroundHeight(sim, config, sc.mjcf);

@@ -27,6 +27,8 @@ dwmpc_test(test_strings)
 dwmpc_test(test_renderer)
 dwmpc_test(test_joint_gains)
 dwmpc_test(test_progress)
+dwmpc_test(test_robot_init)
+target_link_libraries(test_robot_init PRIVATE dwmpc_robot_init)
 target_include_directories(test_progress PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 
@@ -341,3 +343,24 @@ add_test(NAME cli.problem_unknown_backend
   COMMAND dwmpc solve --problem ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_backend_problem.toml)
 set_tests_properties(cli.problem_unknown_backend PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown_backend_problem.toml: solver.backend: unknown backend 'sqpp'; found: .*sqp")
+
+# `dwmpc robot init` as a user runs it: the shipped quadruped from its URDF and SRDF, then
+# one second of the closed loop on the files it wrote, with no edit; a second init into
+# the same folder refuses to overwrite them.
+set(init_dir ${CMAKE_CURRENT_BINARY_DIR}/robot_init_quadruped)
+add_test(NAME cli.robot_init_prepare COMMAND ${CMAKE_COMMAND} -E rm -rf ${init_dir})
+set_tests_properties(cli.robot_init_prepare PROPERTIES FIXTURES_SETUP robot_init_clean)
+add_test(NAME cli.robot_init
+  COMMAND dwmpc robot init ${PROJECT_SOURCE_DIR}/configs/robots/quadruped.urdf
+    --srdf ${PROJECT_SOURCE_DIR}/configs/robots/quadruped.srdf --out ${init_dir})
+set_tests_properties(cli.robot_init PROPERTIES FIXTURES_REQUIRED robot_init_clean FIXTURES_SETUP robot_init_files
+  PASS_REGULAR_EXPRESSION
+  "4 legs.*leg FL .* foot FL_foot: sphere 26\\.5 mm .* from its sphere.*guessed: nothing.*wrote .*trot_push\\.toml")
+add_test(NAME cli.robot_init_sim
+  COMMAND dwmpc sim --scenario ${init_dir}/trot_push.toml --duration 1.5 --out ${init_dir}/sim)
+set_tests_properties(cli.robot_init_sim PROPERTIES FIXTURES_REQUIRED robot_init_files PASS_REGULAR_EXPRESSION
+  "split_front_back\\.toml \\(2 subsystems\\).*did not fall.*health         healthy")
+add_test(NAME cli.robot_init_no_overwrite
+  COMMAND dwmpc robot init ${PROJECT_SOURCE_DIR}/configs/robots/quadruped.urdf --out ${init_dir})
+set_tests_properties(cli.robot_init_no_overwrite PROPERTIES FIXTURES_REQUIRED robot_init_files PASS_REGULAR_EXPRESSION
+  "exists \\(nothing written\\); --force overwrites")

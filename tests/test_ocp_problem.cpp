@@ -465,16 +465,44 @@ TEST(OcpProblem, ConstraintsHaveTheExpectedRows) {
   // 1 swing foot x 3 + 18 torque limits.
   EXPECT_EQ(e.nodes[0].c.size(), 3 * 5 + 3 + 18);
   // Node 1, stance {false, true, true, true}: 3 stance feet x (height 1 + slip 3 +
-  // friction 4 + normal 1) + 1 swing foot x 3 + 18 torque limits + 18 joint limits.
-  EXPECT_EQ(e.nodes[1].c.size(), 3 * 9 + 3 + 18 + 18);
+  // friction 4 + normal 1) + 1 swing foot x 3 + 18 torque limits + 18 joint limits + 18
+  // velocity limits.
+  EXPECT_EQ(e.nodes[1].c.size(), 3 * 9 + 3 + 18 + 18 + 18);
   // The last node, stance {true, true, false, true}: state rows only, 3 stance feet x
-  // (height 1 + slip 3) + 18 joint limits (no forces, no torques).
-  EXPECT_EQ(e.nodes[2].c.size(), 3 * 4 + 18);
+  // (height 1 + slip 3) + 18 joint limits + 18 velocity limits (no forces, no torques).
+  EXPECT_EQ(e.nodes[2].c.size(), 3 * 4 + 18 + 18);
   // A random trajectory violates the dynamics, and the violation says so.
   double defect = 0.0;
   for (int k = 0; k < 2; ++k) defect = std::max(defect, e.nodes[k].defect.cwiseAbs().maxCoeff());
   EXPECT_GE(e.violation(), defect);
   EXPECT_GT(defect, 0.0);
+}
+
+TEST(OcpProblem, JointVelocityLimitsAreConstraints) {
+  Scenario s;
+  OcpProblem ocp = OcpProblem::wholeBody(s.model, s.feet, {0.01, 0.01});
+  std::mt19937 rng(45);
+  OcpTrajectory w;
+  s.prepare(ocp, w, rng);
+  OcpEvaluation e;
+  ocp.evaluate(w, e);
+  // Node 1 has one row per joint that is the joint's rate, bounded by its limit, with a
+  // unit entry on that rate's column (z = [dq, dv, tau, lambda], nx = 2 nv here).
+  const int nv = s.model.nv;
+  for (int j = 0; j < s.model.nj; ++j) {
+    const Body& b = s.model.bodies[j + 1];
+    ASSERT_LT(b.velocity, 1e19) << "the test model's joints need velocity limits";
+    const NodeEvaluation& n = e.nodes[1];
+    int found = 0;
+    for (int r = 0; r < n.c.size(); ++r) {
+      if (n.c_z(r, nv + b.idx_v) != 1.0 || n.c_z.row(r).cwiseAbs().sum() != 1.0) continue;
+      ++found;
+      EXPECT_EQ(n.c[r], w.v[1][b.idx_v]) << b.joint_name;
+      EXPECT_EQ(n.lower[r], -b.velocity) << b.joint_name;
+      EXPECT_EQ(n.upper[r], b.velocity) << b.joint_name;
+    }
+    EXPECT_EQ(found, 1) << b.joint_name;
+  }
 }
 
 TEST(OcpProblem, BadSetupIsRejected) {

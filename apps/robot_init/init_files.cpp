@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <dwmpc/model/mjcf_writer.hpp>
+#include <dwmpc/model/model_error.hpp>
+#include <dwmpc/mujoco/mjcf_validation.hpp>
 #include <sstream>
 
 namespace dwmpc::app {
@@ -43,7 +46,8 @@ const char* kSolverOptions =
     "# complement by dense node blocks instead of CHOLMOD (same step, faster at these sizes)\n"
     "options = { mu_rti = 1e-2, schur_factorization = \"block_tridiagonal\" }\n";
 
-std::string subsystem(const RobotModel& model, const std::string& name, const std::vector<const Limb*>& limbs) {
+std::string subsystem(const RobotModel& model, const std::string& name,
+                      const std::vector<const Limb*>& limbs) {
   std::ostringstream s;
   s << "[subsystems." << name << "]\n";
   s << "joints = " << quoted(jointNamesOf(model, limbs)) << "\n";
@@ -95,8 +99,9 @@ std::string defaultSplitFile(const RobotAnatomy& anatomy) {
   return "split_per_limb.toml";
 }
 
-std::map<std::string, std::string> initFiles(const RobotInitPlan& plan, const std::string& mjcf_name) {
+std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
   const RobotModel& model = *plan.model;
+  const std::string mjcf_name = model.name + ".xml";
   const RobotAnatomy& a = plan.anatomy;
   const auto legs = a.legs();
   const double mass = model.totalMass();
@@ -109,11 +114,14 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan, const st
     << "[robot]\n"
     << "urdf = \"" << plan.urdf << "\"\n"
     << "contacts = " << quoted(feetOf(legs)) << "  # each leg's foot: its lowest leaf link\n"
-    << "ground_height = " << num(plan.ground_height) << "  # [m] the contact frames above the floor when the foot\n"
+    << "ground_height = " << num(plan.ground_height)
+    << "  # [m] the contact frames above the floor when the foot\n"
     << "                       # spheres of " << mjcf_name << " touch it (their radius and offset)\n\n"
     << "# The standing pose by joint name (" << plan.pose.from << ").\n[robot.nominal_joints]\n";
   const auto names = model.jointNames();
-  for (int j = 0; j < model.nj; ++j) p << names[j] << " = " << num(plan.pose.joints[j], 6) << "\n";
+  for (int j = 0; j < model.nj; ++j)
+    p << names[j] << " = " << num(std::round(plan.pose.joints[j] * 1e6) / 1e6 + 0.0, 6)
+      << "\n";  // no -0, no 1e-10
   std::vector<double> phases;
   for (const Limb* l : legs)
     phases.push_back((l->role == "FR" || l->role == "HL" || l->role == "R") ? 0.5 : 0.0);
@@ -130,9 +138,10 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan, const st
   for (const Limb* l : legs) p << " " << (l->role.empty() ? l->name : l->role);
   p << (legs.size() == 4 ? ": trot (diagonal pairs)" : ": alternating") << "\n\n"
     << "[command]\nbase_velocity = [0.3, 0.0, 0.0]\n\n"
-    << "# The shipped quadruped's weights; those on forces and torques scaled by (24.9 kg / "
-    << num(mass, 3) << " kg)^2\n# so that a force as a share of the robot's weight costs the same.\n"
-    << "[weights]\nstance_foot_velocity = 1e4  # no-slip as a penalty: a landing or a push cannot make the plan infeasible\n"
+    << "# The shipped quadruped's weights; those on forces and torques scaled by (24.9 kg / " << num(mass, 3)
+    << " kg)^2\n# so that a force as a share of the robot's weight costs the same.\n"
+    << "[weights]\nstance_foot_velocity = 1e4  # no-slip as a penalty: a landing or a push cannot make the "
+       "plan infeasible\n"
     << "contact_force = " << num(massScaledWeight(2e-2, mass), 3) << "\n"
     << "torque = " << num(massScaledWeight(1e-2, mass), 3) << "\n\n"
     << "[limits]\nmax_normal_force = " << num(std::ceil(2.0 * mass * 9.81 / 10.0) * 10.0)
@@ -148,7 +157,8 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan, const st
   // The splits.
   files["split_centralized.toml"] =
       "# The centralised MPC: one subsystem that owns every joint and contact.\n"
-      "[subsystems.whole_body]\njoint_prefixes = [\"\"]  # every joint\ncontacts = \"all\"      # every contact of the problem\n"
+      "[subsystems.whole_body]\njoint_prefixes = [\"\"]  # every joint\ncontacts = \"all\"      # every "
+      "contact of the problem\n"
       "backend = \"sqp\"\n" +
       std::string(kSolverOptions);
   {
@@ -188,11 +198,21 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan, const st
     << "[low_level]          # tau = tau_ff + kp (q_des - q) + kd (dq_des - dq), at the physics rate\n"
     << "# Gains per joint from its reflected inertia I at the standing pose: kp = I w^2, kd = 2 zeta I w;\n"
     << "# kp / kd = a number, or per joint / prefix, e.g. kd = { " << names.front() << " = 1.0 }.\n"
-    << "bandwidth = 15.0     # [Hz]\ndamping_ratio = 1.5\n\n"
+    << "bandwidth = 15.0     # [Hz]\ndamping_ratio = 1.5\n"
+    << "reference = \"interpolated\"  # the plan's state at the time: no step in the PD error at a tick\n\n"
     << "[pushes]             # seeded: one push per interval, at a random time within it\n"
     << "max_velocity_change = 0.12  # [m/s] impulse per kg: " << num(0.12 * mass / 0.1, 3) << " N x 0.1 s on "
-    << num(mass, 3) << " kg\nduration = 0.1       # [s]\ninterval = 1.0       # [s]\nstart = 0.5          # [s] no push before\n";
+    << num(mass, 3)
+    << " kg\nduration = 0.1       # [s]\ninterval = 1.0       # [s]\nstart = 0.5          # [s] no push "
+       "before\n";
   files["trot_push.toml"] = c.str();
+
+  MjcfOptions mjcf;
+  for (const Limb* l : legs) mjcf.foot_spheres[l->foot] = l->sphere;
+  files[mjcf_name] = mjcfFromUrdf(plan.urdf_source, mjcf);
+  if (const std::string refusal = mujocoRefusal(files[mjcf_name]); !refusal.empty())
+    throw ModelError(plan.urdf_source +
+                     ": MuJoCo refuses the MJCF written from it (nothing written): " + refusal);
   return files;
 }
 

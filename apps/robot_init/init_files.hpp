@@ -13,17 +13,18 @@ namespace dwmpc::app {
 
 struct RobotInitPlan {
   const RobotModel* model = nullptr;
-  std::string urdf;  // as the problem file names it (relative to the output folder)
+  std::string urdf;         // as the problem file names it (relative to the output folder)
   std::string urdf_source;  // as the user named it, for comments
   RobotAnatomy anatomy;
   StandingPose pose;
-  double ground_height = 0.0;   // [m] the contact frames above the floor when standing
-  double standing_height = 0.0;  // [m] the base above the floor
+  double ground_height = 0.0;            // [m] the contact frames above the floor when standing
+  double standing_height = 0.0;          // [m] the base above the floor
   std::map<int, double> guessed_torque;  // joints whose URDF effort is missing or a placeholder
 };
 
-/// File name -> text. The MJCF is not among them (mjcfFromUrdf writes it).
-std::map<std::string, std::string> initFiles(const RobotInitPlan& plan, const std::string& mjcf_name);
+/// File name -> text: the MJCF (<robot name>.xml, with the feet's contact spheres, loaded by
+/// MuJoCo first: ModelError if it refuses it), trot.toml, the splits, trot_push.toml.
+std::map<std::string, std::string> initFiles(const RobotInitPlan& plan);
 
 /// The name of the scenario's default split file for this robot.
 std::string defaultSplitFile(const RobotAnatomy& anatomy);

@@ -14,7 +14,8 @@ namespace {
 std::string commonPrefix(const std::vector<std::string>& names) {
   if (names.empty()) return "";
   std::string p = names.front();
-  for (const auto& n : names) p.resize(std::mismatch(p.begin(), p.end(), n.begin(), n.end()).first - p.begin());
+  for (const auto& n : names)
+    p.resize(std::mismatch(p.begin(), p.end(), n.begin(), n.end()).first - p.begin());
   return p;
 }
 
@@ -23,7 +24,12 @@ std::string limbName(const RobotModel& model, const Limb& limb) {
   for (int c = limb.first_body; c < model.bodies[limb.first_body].subtree_end; ++c)
     names.push_back(model.bodies[c].joint_name);
   std::string p = commonPrefix(names);
-  while (!p.empty() && (p.back() == '_' || p.back() == '-' || p.back() == '.')) p.pop_back();
+  auto trim = [&p] {
+    while (!p.empty() && (p.back() == '_' || p.back() == '-' || p.back() == '.')) p.pop_back();
+  };
+  trim();
+  if (p.size() > 5 && p.compare(p.size() - 5, 5, "joint") == 0) p.resize(p.size() - 5);  // "arm_joint1..6"
+  trim();
   return p.empty() || names.size() == 1 ? model.bodies[limb.first_body].name : p;
 }
 
@@ -56,7 +62,8 @@ std::vector<const Limb*> RobotAnatomy::legs() const {
   return out;
 }
 
-double footDepth(const RobotModel& model, const VecX& q, const std::string& foot, const ContactSphere& sphere) {
+double footDepth(const RobotModel& model, const VecX& q, const std::string& foot,
+                 const ContactSphere& sphere) {
   RobotData data(model);
   forwardKinematics(model, data, q);
   const Transform T = framePlacement(model, data, model.frameId(foot));
@@ -67,17 +74,19 @@ RobotAnatomy findAnatomy(const RobotModel& model, const VecX& q,
                          const std::map<std::string, std::vector<CollisionShape>>& shapes,
                          const std::vector<std::string>& given_feet, double guess_radius) {
   if (model.base != BaseType::Floating)
-    throw ModelError(model.source + ": a legged robot needs a floating base (the root link is fixed to the world)");
+    throw ModelError(model.source +
+                     ": a legged robot needs a floating base (the root link is fixed to the world)");
   for (const auto& f : given_feet)
     if (!model.hasFrame(f))
-      throw ModelError(model.source + ": --feet: '" + f + "' is not a link; closest: " +
-                       closestNames(f, model.frameNames(), 3));
+      throw ModelError(model.source + ": --feet: '" + f +
+                       "' is not a link; closest: " + closestNames(f, model.frameNames(), 3));
   std::vector<Limb> limbs;
   for (int b = 1; b < static_cast<int>(model.bodies.size()); ++b) {
     if (model.bodies[b].parent != 0) continue;
     Limb limb;
     limb.first_body = b;
-    for (int c = b; c < model.bodies[b].subtree_end; ++c) limb.joints.push_back(model.bodies[c].idx_v - model.nbase_v);
+    for (int c = b; c < model.bodies[b].subtree_end; ++c)
+      limb.joints.push_back(model.bodies[c].idx_v - model.nbase_v);
     limb.name = limbName(model, limb);
     // The foot: a given link on the limb, or the leaf link reaching lowest.
     double deepest = -1e9;
@@ -100,14 +109,17 @@ RobotAnatomy findAnatomy(const RobotModel& model, const VecX& q,
     if (!l.foot.empty()) lowest = std::max(lowest, footDepth(model, q, l.foot, l.sphere));
   const double tolerance = std::max(0.02, 0.15 * lowest);
   for (Limb& l : limbs) {
-    l.leg = !l.foot.empty() && (!given_feet.empty() || footDepth(model, q, l.foot, l.sphere) >= lowest - tolerance);
+    l.leg = !l.foot.empty() &&
+            (!given_feet.empty() || footDepth(model, q, l.foot, l.sphere) >= lowest - tolerance);
     if (!l.leg) l.foot.clear();
   }
   std::vector<Limb*> legs;
   for (Limb& l : limbs)
     if (l.leg) legs.push_back(&l);
   if (legs.empty())
-    throw ModelError(model.source + ": found no leg (no limb of the base has a leaf link below it); name the feet with --feet");
+    throw ModelError(
+        model.source +
+        ": found no leg (no limb of the base has a leaf link below it); name the feet with --feet");
   assignRoles(legs, model, q);
   RobotAnatomy anatomy;
   for (Limb* l : legs) anatomy.limbs.push_back(*l);

@@ -11,13 +11,13 @@
 namespace dwmpc::app {
 
 struct Limb {
-  std::string name;                 // the joints' common prefix without separators, or the first link
-  int first_body = 0;               // the limb is the subtree of this body (a child of the base)
-  std::vector<int> joints;          // 0..nj-1
-  std::string foot;                 // legs: the foot link
+  std::string name;         // the joints' common prefix without separators, or the first link
+  int first_body = 0;       // the limb is the subtree of this body (a child of the base)
+  std::vector<int> joints;  // 0..nj-1
+  std::string foot;         // legs: the foot link
   bool leg = false;
-  std::string role;                 // legs: "FL", "FR", "HL", "HR" (quadrupeds), "L", "R" (bipeds), else ""
-  ContactSphere sphere;             // legs: the foot's contact sphere
+  std::string role;      // legs: "FL", "FR", "HL", "HR" (quadrupeds), "L", "R" (bipeds), else ""
+  ContactSphere sphere;  // legs: the foot's contact sphere
 };
 
 struct RobotAnatomy {
@@ -35,6 +35,7 @@ RobotAnatomy findAnatomy(const RobotModel& model, const VecX& q,
                          const std::vector<std::string>& given_feet, double guess_radius);
 
 /// The height of a foot's lowest point below the base origin at q (base at the origin).
-double footDepth(const RobotModel& model, const VecX& q, const std::string& foot, const ContactSphere& sphere);
+double footDepth(const RobotModel& model, const VecX& q, const std::string& foot,
+                 const ContactSphere& sphere);
 
 }  // namespace dwmpc::app

@@ -35,12 +35,15 @@ LegSolution solveLeg(const RobotModel& model, const Limb& leg, VecX q, const Vec
     if (e.norm() < 1e-7) break;
     frameJacobian(model, data, frame, J);
     MatX Jl(3, leg.joints.size());
-    for (std::size_t k = 0; k < leg.joints.size(); ++k) Jl.col(k) = J.block<3, 1>(0, model.nbase_v + leg.joints[k]);
+    for (std::size_t k = 0; k < leg.joints.size(); ++k)
+      Jl.col(k) = J.block<3, 1>(0, model.nbase_v + leg.joints[k]);
     const double lambda = 1e-2;
-    const VecX dq = Jl.transpose() * (Jl * Jl.transpose() + lambda * lambda * Mat3::Identity()).ldlt().solve(e);
+    const VecX dq =
+        Jl.transpose() * (Jl * Jl.transpose() + lambda * lambda * Mat3::Identity()).ldlt().solve(e);
     for (std::size_t k = 0; k < leg.joints.size(); ++k) {
       const int j = leg.joints[k];
-      q[model.nbase_q + j] = clampToLimits(jointBody(model, j), q[model.nbase_q + j] + std::clamp(dq[k], -0.2, 0.2));
+      q[model.nbase_q + j] =
+          clampToLimits(jointBody(model, j), q[model.nbase_q + j] + std::clamp(dq[k], -0.2, 0.2));
     }
   }
   forwardKinematics(model, data, q);
@@ -91,8 +94,9 @@ StandingPose srdfPose(const RobotModel& model, const std::string& srdf_path, con
     if (p.name == (name.empty() ? "standing" : name)) chosen = &p;
   if (!chosen && name.empty() && !postures.empty()) chosen = &postures.front();
   if (!chosen)
-    throw ModelError(srdf_path + ": no <group_state name=\"" + (name.empty() ? "standing" : name) + "\">" +
-                     (names.empty() ? std::string(" (the file has none)") : "; the file has: " + joinNames(names)));
+    throw ModelError(
+        srdf_path + ": no <group_state name=\"" + (name.empty() ? "standing" : name) + "\">" +
+        (names.empty() ? std::string(" (the file has none)") : "; the file has: " + joinNames(names)));
   StandingPose pose;
   pose.joints = clampedNeutral(model).tail(model.nj);
   pose.from = "SRDF " + srdf_path + ", group_state '" + chosen->name + "'";
@@ -101,17 +105,20 @@ StandingPose srdfPose(const RobotModel& model, const std::string& srdf_path, con
     const auto all = model.jointNames();
     if (std::find(all.begin(), all.end(), joint) == all.end())
       throw ModelError(srdf_path + ": group_state '" + chosen->name + "': joint '" + joint +
-                       "' is not a moving joint of " + model.source + "; closest: " + closestNames(joint, all, 3));
+                       "' is not a moving joint of " + model.source +
+                       "; closest: " + closestNames(joint, all, 3));
     const int j = model.jointIndex(joint);
     const Body& b = jointBody(model, j);
     if (value < b.lower - 1e-9 || value > b.upper + 1e-9)
-      throw ModelError(srdf_path + ": group_state '" + chosen->name + "': joint '" + joint + "' = " + fmt(value) +
-                       " is outside its limits [" + fmt(b.lower) + ", " + fmt(b.upper) + "]");
+      throw ModelError(srdf_path + ": group_state '" + chosen->name + "': joint '" + joint + "' = " +
+                       fmt(value) + " is outside its limits [" + fmt(b.lower) + ", " + fmt(b.upper) + "]");
     pose.joints[j] = value;
     set[j] = true;
   }
   for (int j = 0; j < model.nj; ++j)
-    if (!set[j]) pose.notes.push_back("joint '" + model.jointNames()[j] + "' not in the group_state: " + fmt(pose.joints[j]));
+    if (!set[j])
+      pose.notes.push_back("joint '" + model.jointNames()[j] +
+                           "' not in the group_state: " + fmt(pose.joints[j]));
   return pose;
 }
 
@@ -138,8 +145,10 @@ StandingPose computedPose(const RobotModel& model, const RobotAnatomy& anatomy) 
         start[model.nbase_q + j] = clampToLimits(jointBody(model, j), sign * bend);
       }
       const LegSolution s = solveLeg(model, *leg, start, target, share);
-      if (s.error < 1e-3 * reach && (best.error >= 1e-3 * reach || s.torque < best.torque)) best = s;
-      else if (best.error >= 1e-3 * reach && s.error < best.error) best = s;
+      if (s.error < 1e-3 * reach && (best.error >= 1e-3 * reach || s.torque < best.torque))
+        best = s;
+      else if (best.error >= 1e-3 * reach && s.error < best.error)
+        best = s;
     }
     for (int j : leg->joints) q[model.nbase_q + j] = best.q[model.nbase_q + j];
     if (best.error >= 1e-3 * reach)

@@ -11,8 +11,8 @@
 namespace dwmpc::app {
 
 struct StandingPose {
-  VecX joints;               // nj, within the joint limits
-  std::string from;          // "SRDF group_state 'standing'" or how it was computed
+  VecX joints;                     // nj, within the joint limits
+  std::string from;                // "SRDF group_state 'standing'" or how it was computed
   std::vector<std::string> notes;  // what was guessed or left at zero
 };
 

@@ -22,8 +22,10 @@ def inertial(mass, com, inertia):
             f'    </inertial>\n')
 
 
-def link(name, mass=None, com=(0, 0, 0), inertia=None):
+def link(name, mass=None, com=(0, 0, 0), inertia=None, sphere=None):
     body = inertial(mass, com, inertia) if mass is not None else ''
+    if sphere is not None:  # a collision sphere at the link origin: the foot's contact
+        body += f'    <collision>\n      <geometry>\n        <sphere radius="{sphere}"/>\n      </geometry>\n    </collision>\n'
     return f'  <link name="{name}">\n{body}  </link>\n'
 
 
@@ -42,6 +44,9 @@ TORQUE = 44.0
 HIP = (-1.22, 1.22, TORQUE, 20.0)
 THIGH = (-1.57, 1.57, TORQUE, 20.0)
 CALF = (-2.775, -0.646, TORQUE, 15.89)
+FOOT_RADIUS = 0.0265
+# The standing pose (an SRDF group_state for `dwmpc robot init`): hips splayed, knees bent.
+STANDING = {'hip': 0.2, 'thigh': 0.8, 'calf': -1.8}
 ROTOR_HIP = (0.146, (0, 0, 0), (0.000138702, 0, 0, 8.3352e-05, 0, 8.3352e-05))
 ROTOR_THIGH = (0.146, (0, 0, 0), (8.3352e-05, 0, 0, 0.000138702, 0, 8.3352e-05))
 ROTOR_CALF = (0.132, (0, 0, 0), (0.000145463, 0, 0, 0.000133031, 0, 0.000145463))
@@ -68,7 +73,7 @@ def leg(prefix, fx, fy):
     s += joint(f'{prefix}_calf_rotor_joint', 'fixed', f'{prefix}_thigh', f'{prefix}_calf_rotor', (0, -fy * 0.0997, 0))
     s += link(f'{prefix}_calf_rotor', *ROTOR_CALF)
     s += joint(f'{prefix}_foot_joint', 'fixed', f'{prefix}_calf', f'{prefix}_foot', (0, 0, -0.25))
-    s += link(f'{prefix}_foot', 0.06, (0, 0, 0), (1.6854e-05, 0, 0, 1.6854e-05, 0, 1.6854e-05))
+    s += link(f'{prefix}_foot', 0.06, (0, 0, 0), (1.6854e-05, 0, 0, 1.6854e-05, 0, 1.6854e-05), FOOT_RADIUS)
     return s
 
 
@@ -127,7 +132,23 @@ def write(name, body, comment):
         f.write(text)
 
 
+def write_srdf(name, extra_joints=()):
+    lines = [f'<?xml version="1.0"?>\n<!-- The standing pose of {name}. Written by generate_models.py; edit that, not this. -->',
+             f'<robot name="{name}">', '  <group_state name="standing" group="all">']
+    for prefix, fy in (('FL', 1), ('FR', -1), ('RL', 1), ('RR', -1)):
+        for part in ('hip', 'thigh', 'calf'):
+            value = STANDING[part] * (fy if part == 'hip' else 1)
+            lines.append(f'    <joint name="{prefix}_{part}_joint" value="{value}"/>')
+    for joint_name, value in extra_joints:
+        lines.append(f'    <joint name="{joint_name}" value="{value}"/>')
+    lines += ['  </group_state>', '</robot>']
+    with open(os.path.join(HERE, f'{name}.srdf'), 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+
+
 if __name__ == '__main__':
     write('quadruped', quadruped_body(), 'Aliengo-class quadruped, 12 joints, about 25 kg.')
     write('quadruped_arm', quadruped_body() + arm('trunk', (0.05, 0, 0.057)),
           'The quadruped with a Z1-class 6-DoF arm on the trunk, 18 joints.')
+    write_srdf('quadruped')
+    write_srdf('quadruped_arm', [(f'arm_joint{i + 1}', v) for i, v in enumerate((0.0, 1.0, -1.0, 0.0, 0.0, 0.0))])

@@ -97,6 +97,11 @@
       <mass value="0.06"/>
       <inertia ixx="1.6854e-05" ixy="0" ixz="0" iyy="1.6854e-05" iyz="0" izz="1.6854e-05"/>
     </inertial>
+    <collision>
+      <geometry>
+        <sphere radius="0.0265"/>
+      </geometry>
+    </collision>
   </link>
   <joint name="FR_hip_joint" type="revolute">
     <parent link="trunk"/>
@@ -187,6 +192,11 @@
       <mass value="0.06"/>
       <inertia ixx="1.6854e-05" ixy="0" ixz="0" iyy="1.6854e-05" iyz="0" izz="1.6854e-05"/>
     </inertial>
+    <collision>
+      <geometry>
+        <sphere radius="0.0265"/>
+      </geometry>
+    </collision>
   </link>
   <joint name="RL_hip_joint" type="revolute">
     <parent link="trunk"/>
@@ -277,6 +287,11 @@
       <mass value="0.06"/>
       <inertia ixx="1.6854e-05" ixy="0" ixz="0" iyy="1.6854e-05" iyz="0" izz="1.6854e-05"/>
     </inertial>
+    <collision>
+      <geometry>
+        <sphere radius="0.0265"/>
+      </geometry>
+    </collision>
   </link>
   <joint name="RR_hip_joint" type="revolute">
     <parent link="trunk"/>
@@ -367,6 +382,11 @@
       <mass value="0.06"/>
       <inertia ixx="1.6854e-05" ixy="0" ixz="0" iyy="1.6854e-05" iyz="0" izz="1.6854e-05"/>
     </inertial>
+    <collision>
+      <geometry>
+        <sphere radius="0.0265"/>
+      </geometry>
+    </collision>
   </link>
   <joint name="arm_mount_joint" type="fixed">
     <parent link="trunk"/>

@@ -33,7 +33,14 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   c.mpc_rate = s.number("mpc_rate", c.mpc_rate, 1.0, 1e4);
   c.startup_iterations = static_cast<int>(s.integer("startup_iterations", c.startup_iterations, 1, 10000));
   const TomlTable ll = top.table("low_level");
-  ll.allowOnly({"bandwidth", "damping_ratio", "kp", "kd"});
+  ll.allowOnly({"bandwidth", "damping_ratio", "kp", "kd", "reference"});
+  if (ll.has("reference")) {
+    const std::string r = ll.string("reference", "interpolated");
+    if (r != "interpolated" && r != "next_node")
+      throw ConfigError(ll.where("reference") + ": \"" + r +
+                        "\": expected \"interpolated\" or \"next_node\"");
+    c.low_level.reference = r == "next_node" ? JointReference::NextNode : JointReference::Interpolated;
+  }
   c.low_level.bandwidth_hz = ll.number("bandwidth", c.low_level.bandwidth_hz, 0.01, 1e4);
   c.low_level.damping_ratio = ll.number("damping_ratio", c.low_level.damping_ratio, 0.0, 100.0);
   constexpr double kMaxGain = 1e6;

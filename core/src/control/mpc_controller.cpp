@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/control/mpc_controller.hpp>
@@ -55,7 +56,14 @@ const MpcCommand& MpcController::commandAt(double t) {
   double elapsed = t - last_time_;
   int k = 0;
   while (k + 1 < static_cast<int>(dt_.size()) && elapsed >= dt_[k] - 1e-9) elapsed -= dt_[k++];
-  if (k != command_node_) extractCommand(k);
+  if (k != command_node_ || reference_ == JointReference::Interpolated) extractCommand(k);
+  if (reference_ == JointReference::Interpolated) {
+    const OcpTrajectory& w = engine_.trajectory();
+    const int nj = model_.nj;
+    const double s = std::clamp(elapsed / dt_[k], 0.0, 1.0);
+    command_.q_des = (1.0 - s) * w.q[k].tail(nj) + s * w.q[k + 1].tail(nj);
+    command_.v_des = (1.0 - s) * w.v[k].tail(nj) + s * w.v[k + 1].tail(nj);
+  }
   return command_;
 }
 

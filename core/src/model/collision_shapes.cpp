@@ -28,7 +28,7 @@ Vec3 lowestPoint(const CollisionShape& s, const Mat3& R) {
       const Vec3 w = axes.col(2);
       const Vec3 cap = centre - s.size.y() * (w.z() >= 0.0 ? 1.0 : -1.0) * w;
       Vec3 down = -(Vec3::UnitZ() - w.z() * w);  // steepest descent across the axis
-      if (down.norm() < 1e-9) return cap;         // axis vertical: the flat end is lowest
+      if (down.norm() < 1e-9) return cap;        // axis vertical: the flat end is lowest
       return cap + s.size.x() * down.normalized();
     }
     case CollisionShape::Kind::Mesh:

@@ -108,7 +108,8 @@ class MjcfBuilder {
     if (feet_.count(link.name)) {
       ContactSphere sphere;
       sphere.radius = options_.foot_radius;
-      if (auto it = options_.foot_spheres.find(link.name); it != options_.foot_spheres.end()) sphere = it->second;
+      if (auto it = options_.foot_spheres.find(link.name); it != options_.foot_spheres.end())
+        sphere = it->second;
       out_ << pad << "<geom name=\"" << link.name << "\" type=\"sphere\" pos=\"" << vec(sphere.centre)
            << "\" size=\"" << num(sphere.radius) << "\" friction=\"" << num(options_.foot_friction)
            << " 0.005 0.0001\"/>\n";

@@ -23,7 +23,8 @@ std::vector<SrdfPosture> loadSrdfPostures(const std::string& path) {
     SrdfPosture p;
     p.name = s->Attribute("name") ? s->Attribute("name") : "";
     p.group = s->Attribute("group") ? s->Attribute("group") : "";
-    const std::string where = path + ": <group_state name=\"" + p.name + "\"> (line " + std::to_string(s->Row()) + ")";
+    const std::string where =
+        path + ": <group_state name=\"" + p.name + "\"> (line " + std::to_string(s->Row()) + ")";
     if (p.name.empty()) throw ModelError(where + ": no name attribute");
     for (const TiXmlElement* j = s->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
       const char* name = j->Attribute("name");

@@ -185,8 +185,9 @@ void gaitReferences(const GaitSettings& gait, const MotionCommand& command, cons
       const double t_lift = t - s * t_swing, t_touch = t_lift + t_swing;
       const Vec3 half_stance = velocity_at(t) * (0.5 * t_stance);
       const Vec3 lift = foot_at(c, t_lift) - half_stance, touch = foot_at(c, t_touch) + half_stance;
-      Vec3 p = (1.0 - s) * lift + s * touch;
-      p.z() = start.ground_height + g.step_height * std::sin(M_PI * s);
+      const double blend = s * s * (3.0 - 2.0 * s);
+      Vec3 p = (1.0 - blend) * lift + blend * touch;
+      p.z() = start.ground_height + g.step_height * std::pow(std::sin(M_PI * s), 2);
       r.foot_positions[c] = p;
     }
     if (k < N) t += dt[k];

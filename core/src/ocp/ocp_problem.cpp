@@ -334,6 +334,7 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   for (int t = 0; t < nt && k > 0; ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
     row_count += !(b.lower <= -1e19 && b.upper >= 1e19);
+    row_count += b.velocity < 1e19;
   }
   ConstraintRows rows(e, row_count, nzk);
   // A stance foot stays at its height and does not slip (state rows: kinematics of the
@@ -485,6 +486,12 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     const Body& b = model_.bodies[own_joints_[t] + 1];
     if (b.lower <= -1e19 && b.upper >= 1e19) continue;
     rows.add(w.q[k][b.idx_q], b.lower, b.upper)[nbase_ + t] = 1.0;
+  }
+  // The joints' velocity limits (the URDF's, or the problem's [limits] velocity).
+  for (int t = 0; t < nt && k > 0; ++t) {
+    const Body& b = model_.bodies[own_joints_[t] + 1];
+    if (b.velocity >= 1e19) continue;
+    rows.add(w.v[k][b.idx_v], -b.velocity, b.velocity)[n + nbase_ + t] = 1.0;
   }
   if (rows.count() != row_count) throw std::logic_error("OcpProblem: constraint row count mismatch");
 }

@@ -4,6 +4,7 @@
 // control and the random pushes. Paths are relative to the file.
 
 #include <dwmpc/config/joint_overrides.hpp>
+#include <dwmpc/control/joint_reference.hpp>
 #include <dwmpc/consensus/consensus_settings.hpp>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@ struct LowLevelSettings {
   double bandwidth_hz = 15.0;
   double damping_ratio = 1.5;
   std::vector<JointOverride> kp, kd;  // the longest matching prefix wins
+  JointReference reference = JointReference::Interpolated;
 };
 
 /// Pushes are sized by the velocity change they give the robot's centre of mass (an

@@ -6,14 +6,15 @@
 // The centralised MPC is the same controller over the one-subsystem split.
 
 #include <dwmpc/consensus/consensus_engine.hpp>
+#include <dwmpc/control/joint_reference.hpp>
 #include <dwmpc/ocp/end_effector_path.hpp>
 #include <dwmpc/ocp/gait.hpp>
 
 namespace dwmpc {
 
 struct MpcCommand {
-  VecX tau_ff;        // nj: torques of node 0
-  VecX q_des, v_des;  // nj: joint positions and rates of node 1
+  VecX tau_ff;        // nj: torques of the current node
+  VecX q_des, v_des;  // nj: joint positions and rates the joint loop tracks
 };
 
 struct MpcTick {
@@ -38,10 +39,11 @@ class MpcController {
   /// One control tick at time t with the measured state.
   MpcTick update(double t, const VecX& q, const VecX& v);
   const MpcCommand& command() const { return command_; }
-  /// The plan at time t since the last tick: node k = (t - t_tick) / dt's torques and node
-  /// k + 1's joint state (zero-order hold per node, so a tick slower than the nodes still
-  /// plays the plan as computed).
+  /// The plan at time t since the last tick: node k = (t - t_tick) / dt's torques (held per
+  /// node, so a tick slower than the nodes still plays the plan as computed) and the joint
+  /// state of setJointReference.
   const MpcCommand& commandAt(double t);
+  void setJointReference(JointReference reference) { reference_ = reference; }
   const ConsensusEngine& engine() const { return engine_; }
   void setCommand(const MotionCommand& command) { motion_ = command; }
   /// The end effector follows origin + path.at(t) (the problems name its frame).
@@ -67,6 +69,7 @@ class MpcController {
   std::vector<NodeReference> references_;  // the last tick's, rebuilt in place
   double last_time_ = 0.0, carried_ = 0.0;
   int command_node_ = 0;
+  JointReference reference_ = JointReference::Interpolated;
   MpcCommand command_;
   TriangularSpiral ee_path_;
   Vec3 ee_origin_ = Vec3::Zero();

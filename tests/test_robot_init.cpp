@@ -1,0 +1,245 @@
+// `dwmpc robot init`: what it finds in a URDF (limbs, feet, contact spheres, a standing
+// pose) and the files it writes, checked against the shipped configs and public robots.
+#include <gtest/gtest.h>
+
+#include <dwmpc/algorithms/kinematics.hpp>
+#include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/config/scenario_config.hpp>
+#include <dwmpc/config/split_config.hpp>
+#include <dwmpc/model/model_error.hpp>
+#include <dwmpc/model/robot_data.hpp>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "robot_init/init_plan.hpp"
+#include "test_helpers.hpp"
+
+namespace dwmpc {
+namespace {
+
+namespace fs = std::filesystem;
+using app::InitPlanResult;
+using app::planRobotInit;
+
+std::string referenceRobot(const std::string& file) {
+  return std::string(DWMPC_CONFIG_DIR) + "/../../shared/reference/robots/" + file;
+}
+
+/// Writes the init files into a fresh folder and returns it.
+fs::path writeInit(InitPlanResult& r, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("dwmpc_test_init_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  r.plan.urdf = fs::weakly_canonical(r.plan.urdf_source).string();
+  for (const auto& [file, text] : app::initFiles(r.plan)) std::ofstream(dir / file) << text;
+  return dir;
+}
+
+std::set<std::set<std::string>> subsystemJointSets(const std::string& split_file, const RobotModel& model,
+                                                   const std::vector<std::string>& contacts) {
+  SplitConfig split = loadSplitConfig(split_file);
+  resolveSplit(split, model, contacts);
+  std::set<std::set<std::string>> sets;
+  const auto names = model.jointNames();
+  for (const auto& s : split.subsystems) {
+    std::set<std::string> joints;
+    for (int j : s.joint_indices) joints.insert(names[j]);
+    sets.insert(joints);
+  }
+  return sets;
+}
+
+TEST(RobotInit, ShippedQuadrupedGivesTheShippedConfigs) {
+  const std::string urdf = test::robotPath("quadruped");
+  InitPlanResult r = planRobotInit({urdf, std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped.srdf", "", {}});
+  const auto legs = r.plan.anatomy.legs();
+  ASSERT_EQ(legs.size(), 4u);
+  const std::vector<std::string> roles = {"FL", "FR", "HL", "HR"},
+                                 feet = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(legs[i]->role, roles[i]);
+    EXPECT_EQ(legs[i]->foot, feet[i]);
+    EXPECT_FALSE(legs[i]->sphere.guessed);
+    EXPECT_DOUBLE_EQ(legs[i]->sphere.radius, 0.0265);
+  }
+  EXPECT_TRUE(r.guessed.empty()) << r.guessed.front();
+  const fs::path dir = writeInit(r, "quadruped");
+  const ProblemConfig mine = loadProblemConfig((dir / "trot.toml").string());
+  const ProblemConfig shipped =
+      loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/quadruped_trot_mpc.toml");
+  EXPECT_EQ(mine.contacts, shipped.contacts);
+  EXPECT_NEAR(mine.ground_height, shipped.ground_height, 1e-12);
+  const BuiltProblem a = buildProblem(mine), b = buildProblem(shipped);
+  EXPECT_LT((a.ocp->initialConfiguration() - b.ocp->initialConfiguration()).norm(), 1e-9)
+      << "the same standing state";
+  EXPECT_EQ(subsystemJointSets((dir / "split_front_back.toml").string(), *a.model, mine.contacts),
+            subsystemJointSets(std::string(DWMPC_CONFIG_DIR) + "/splits/quadruped_front_back.toml", *a.model,
+                               mine.contacts));
+  EXPECT_EQ(subsystemJointSets((dir / "split_per_limb.toml").string(), *a.model, mine.contacts).size(), 4u);
+  EXPECT_NO_THROW(loadScenarioConfig((dir / "trot_push.toml").string()));
+}
+
+TEST(RobotInit, ShippedManipulatorGivesTheThreeWaySplit) {
+  const std::string urdf = test::robotPath("quadruped_arm");
+  InitPlanResult r =
+      planRobotInit({urdf, std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped_arm.srdf", "", {}});
+  ASSERT_EQ(r.plan.anatomy.legs().size(), 4u);
+  ASSERT_EQ(r.plan.anatomy.limbs.size(), 5u);
+  EXPECT_EQ(r.plan.anatomy.limbs.back().name, "arm");
+  EXPECT_FALSE(r.plan.anatomy.limbs.back().leg);
+  const fs::path dir = writeInit(r, "quadruped_arm");
+  const ProblemConfig mine = loadProblemConfig((dir / "trot.toml").string());
+  const BuiltProblem a = buildProblem(mine);
+  EXPECT_EQ(subsystemJointSets((dir / "split_three_way.toml").string(), *a.model, mine.contacts),
+            subsystemJointSets(std::string(DWMPC_CONFIG_DIR) + "/splits/quadruped_arm_three.toml", *a.model,
+                               mine.contacts));
+  const SplitConfig three = loadSplitConfig((dir / "split_three_way.toml").string());
+  for (const auto& s : three.subsystems) EXPECT_EQ(s.owns_base, s.name != "arm") << s.name;
+}
+
+TEST(RobotInit, WithoutSrdfOrCollisionItSaysWhatItGuessed) {
+  // The shipped quadruped with its collision spheres taken out.
+  std::ifstream in(test::robotPath("quadruped"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at; (at = text.find("<collision>")) != std::string::npos;)
+    text.erase(at, text.find("</collision>", at) + std::string("</collision>").size() - at);
+  const std::string urdf = test::writeTemp("no_collision.urdf", text);
+  InitPlanResult r = planRobotInit({urdf, "", "", {}});
+  const auto legs = r.plan.anatomy.legs();
+  ASSERT_EQ(legs.size(), 4u);
+  for (const auto* l : legs) EXPECT_TRUE(l->sphere.guessed);
+  std::string all;
+  for (const auto& g : r.guessed) all += g + "\n";
+  EXPECT_NE(all.find("foot FL_foot: no collision shape: radius guessed"), std::string::npos) << all;
+  EXPECT_NE(all.find("standing pose: computed"), std::string::npos) << all;
+  // The computed stance: every foot under its hip (as it hangs at zero), within the limits.
+  const RobotModel& model = *r.model;
+  VecX q = app::clampedNeutral(model), hanging = q;
+  q.tail(model.nj) = r.plan.pose.joints;
+  RobotData d0(model), d1(model);
+  forwardKinematics(model, d0, hanging);
+  forwardKinematics(model, d1, q);
+  for (const auto* l : legs) {
+    const Vec3 p0 = framePlacement(model, d0, model.frameId(l->foot)).p;
+    const Vec3 p1 = framePlacement(model, d1, model.frameId(l->foot)).p;
+    EXPECT_NEAR(p1.x(), p0.x(), 1e-4) << l->foot;
+    EXPECT_NEAR(p1.y(), p0.y(), 1e-4) << l->foot;
+    EXPECT_LT(p1.z(), 0.0);
+  }
+  for (int j = 0; j < model.nj; ++j) {
+    const Body& b = model.bodies[model.dof_body[model.nbase_v + j]];
+    EXPECT_GE(r.plan.pose.joints[j], b.lower);
+    EXPECT_LE(r.plan.pose.joints[j], b.upper);
+  }
+  // And the problem it writes stands the robot on those guessed spheres.
+  const fs::path dir = writeInit(r, "no_collision");
+  EXPECT_NO_THROW(buildProblem(loadProblemConfig((dir / "trot.toml").string())));
+}
+
+TEST(RobotInit, PublicQuadrupedsFeetAndOffsets) {
+  struct Case {
+    const char* urdf;
+    std::vector<std::string> feet;
+    double radius, centre_z;
+  };
+  for (const Case& c : {Case{"a1", {"FL_foot", "FR_foot", "RL_foot", "RR_foot"}, 0.02, 0.0},
+                        Case{"b1", {"FL_foot", "FR_foot", "RL_foot", "RR_foot"}, 0.04, 0.0},
+                        Case{"anymal_c", {"LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"}, 0.03, 0.0225}}) {
+    const std::string urdf = referenceRobot(std::string(c.urdf) + ".urdf");
+    if (!fs::exists(urdf)) GTEST_SKIP() << "no ../shared/reference/robots beside the checkout";
+    InitPlanResult r = planRobotInit({urdf, referenceRobot(std::string(c.urdf) + ".srdf"), "", {}});
+    const auto legs = r.plan.anatomy.legs();
+    ASSERT_EQ(legs.size(), 4u) << c.urdf;
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(legs[i]->foot, c.feet[i]) << c.urdf;
+      EXPECT_DOUBLE_EQ(legs[i]->sphere.radius, c.radius) << c.urdf;
+      EXPECT_NEAR(legs[i]->sphere.centre.z(), c.centre_z, 1e-12) << c.urdf;
+    }
+    // The sphere keeps its offset in the MJCF.
+    const auto files = app::initFiles(r.plan);
+    const std::string& mjcf = files.at(r.model->name + ".xml");
+    const std::string geom = "<geom name=\"" + c.feet[0] + "\" type=\"sphere\" pos=\"0 0 ";
+    ASSERT_NE(mjcf.find(geom), std::string::npos) << c.urdf;
+    EXPECT_NEAR(std::stod(mjcf.substr(mjcf.find(geom) + geom.size())), c.centre_z, 1e-12) << c.urdf;
+  }
+}
+
+TEST(RobotInit, SrdfErrorsNameTheFileThePostureAndTheJoint) {
+  const std::string urdf = test::robotPath("quadruped");
+  const std::string bad_joint = test::writeTemp("bad_joint.srdf",
+                                                "<robot name=\"q\"><group_state name=\"standing\" "
+                                                "group=\"all\"><joint name=\"FL_hip_jiont\" value=\"0.1\"/>"
+                                                "</group_state></robot>");
+  try {
+    planRobotInit({urdf, bad_joint, "", {}});
+    FAIL() << "an unknown joint was accepted";
+  } catch (const ModelError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad_joint.srdf"), std::string::npos) << m;
+    EXPECT_NE(m.find("'FL_hip_jiont'"), std::string::npos) << m;
+    EXPECT_NE(m.find("'FL_hip_joint'"), std::string::npos) << "the closest name: " << m;
+  }
+  const std::string outside = test::writeTemp("outside.srdf",
+                                              "<robot name=\"q\"><group_state name=\"standing\" "
+                                              "group=\"all\"><joint name=\"FL_calf_joint\" value=\"0.5\"/>"
+                                              "</group_state></robot>");
+  EXPECT_THROW(
+      {
+        try {
+          planRobotInit({urdf, outside, "", {}});
+        } catch (const ModelError& e) {
+          EXPECT_NE(std::string(e.what()).find("outside its limits"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      ModelError);
+  try {
+    planRobotInit({urdf, std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped.srdf", "crouch", {}});
+    FAIL() << "a missing posture was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("the file has: 'standing'"), std::string::npos) << e.what();
+  }
+  try {
+    planRobotInit({urdf, "", "", {"FL_fot"}});
+    FAIL() << "an unknown foot was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("'FL_foot'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ContactSphere, LowestPointsOfBoxesAndCylinders) {
+  // A box 0.2 x 0.1 x 0.04 centred 0.1 below the link: its bottom face at 0.12; the
+  // sphere of its thinnest half width (0.02) touches there.
+  CollisionShape box;
+  box.kind = CollisionShape::Kind::Box;
+  box.size = Vec3(0.1, 0.05, 0.02);
+  box.origin.p = Vec3(0, 0, -0.1);
+  const ContactSphere b = lowestContactSphere({box}, Mat3::Identity(), 0.01);
+  EXPECT_FALSE(b.guessed);
+  EXPECT_DOUBLE_EQ(b.radius, 0.02);
+  EXPECT_NEAR(b.centre.z() - b.radius, -0.12, 1e-12);
+  // A wheel: a cylinder of radius 0.05 with its axis along y, 0.3 below: lowest at 0.35.
+  CollisionShape wheel;
+  wheel.kind = CollisionShape::Kind::Cylinder;
+  wheel.size = Vec3(0.05, 0.01, 0);
+  wheel.origin.p = Vec3(0, 0, -0.3);
+  wheel.origin.R = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()).toRotationMatrix();
+  const ContactSphere w = lowestContactSphere({wheel, box}, Mat3::Identity(), 0.01);
+  EXPECT_EQ(w.from, "cylinder");
+  EXPECT_NEAR(w.centre.z(), -0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(w.radius, 0.05);
+  // A link tilted by 90 degrees about x: the box's long side (0.2, along x) stays
+  // horizontal, its 0.1 (y) side points down: the bottom at 0.05 below the centre.
+  const Mat3 tilt = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()).toRotationMatrix();
+  EXPECT_NEAR(depthBelowOrigin(box, tilt), 0.05, 1e-12);
+  // Only a mesh: a stated guess.
+  CollisionShape mesh;
+  mesh.kind = CollisionShape::Kind::Mesh;
+  const ContactSphere m = lowestContactSphere({mesh}, Mat3::Identity(), 0.01);
+  EXPECT_TRUE(m.guessed);
+  EXPECT_NE(m.from.find("mesh"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dwmpc
