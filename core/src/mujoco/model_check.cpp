@@ -10,6 +10,8 @@
 #include <dwmpc/mujoco/model_check.hpp>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <memory>
 
 namespace dwmpc {
@@ -42,48 +44,81 @@ std::unique_ptr<mjModel, MjModelDeleter> loadMujoco(const std::string& mjcf, con
   return std::unique_ptr<mjModel, MjModelDeleter>(m);
 }
 
-/// Finite-difference oracle of the semi-implicit Euler step in the tangent space.
-void finiteDifferenceStep(const RobotModel& model, RobotData& data, EulerStep& step, const VecX& q,
-                          const VecX& v, const VecX& tau, const VecX& lambda, double dt, MatX& Fx, MatX& Fu) {
+}  // namespace
+
+void stepDerivativesByDifferences(const RobotModel& model, RobotData& data, EulerStep& step, const VecX& q,
+                                  const VecX& v, const VecX& tau, const VecX& lambda, double dt, MatX& Fx,
+                                  MatX& Fu) {
   const int nv = model.nv;
-  const double h = 1e-5;
   const VecX none;
-  auto eval = [&](const VecX& qq, const VecX& vv, const VecX& tt, const VecX& ll, VecX& qn, VecX& vn) {
-    step.compute(data, qq, vv, tt, ll, none, dt, false);
-    qn = step.qNext();
-    vn = step.vNext();
-  };
   VecX qp, vp, qm, vm;
+  // d(next state) along one direction, entry by entry as in Ridders' method: central
+  // differences at step sizes from 0.1 down by halves, each pair combined (Richardson) so
+  // that the h^2 error cancels, and of those estimates the one that agrees best with its
+  // neighbours. One fixed step cannot serve every entry: where the next state is large
+  // (light links on a long chain) round-off needs steps of 1e-2, where it is small
+  // truncation needs 1e-4.
+  auto column = [&](const std::function<void(double)>& at, Eigen::Ref<VecX> out) {
+    auto central = [&](double h) {
+      at(h);
+      qp = step.qNext();
+      vp = step.vNext();
+      at(-h);
+      qm = step.qNext();
+      vm = step.vNext();
+      VecX d(2 * nv);
+      d << model.difference(qm, qp) / (2 * h), (vp - vm) / (2 * h);
+      return d;
+    };
+    constexpr int kSteps = 11;  // h = 0.1 ... 1e-4
+    std::vector<VecX> estimates;
+    double h = 0.1;
+    VecX coarse = central(h);
+    for (int i = 1; i < kSteps; ++i) {
+      h *= 0.5;
+      const VecX fine = central(h);
+      estimates.push_back((4.0 * fine - coarse) / 3.0);
+      coarse = fine;
+    }
+    // An estimate's error: how far its neighbours on both sides are (one close neighbour
+    // can be chance, in the noise of the small steps).
+    for (int r = 0; r < 2 * nv; ++r) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 1; i + 1 < estimates.size(); ++i) {
+        const double error = std::max(std::abs(estimates[i][r] - estimates[i - 1][r]),
+                                      std::abs(estimates[i + 1][r] - estimates[i][r]));
+        if (error < best) {
+          best = error;
+          out[r] = estimates[i][r];
+        }
+      }
+    }
+  };
   Fx.resize(2 * nv, 2 * nv);
   Fu.resize(2 * nv, step.nu());
-  for (int i = 0; i < 2 * nv; ++i) {
-    VecX e = VecX::Zero(nv);
-    e[i % nv] = h;
-    if (i < nv) {
-      eval(model.integrate(q, e), v, tau, lambda, qp, vp);
-      eval(model.integrate(q, -e), v, tau, lambda, qm, vm);
-    } else {
-      eval(q, v + e, tau, lambda, qp, vp);
-      eval(q, v - e, tau, lambda, qm, vm);
-    }
-    Fx.col(i) << model.difference(qm, qp) / (2 * h), (vp - vm) / (2 * h);
-  }
-  for (int i = 0; i < step.nu(); ++i) {
-    VecX tp = tau, tm = tau, lp = lambda, lm = lambda;
-    if (i < tau.size()) {
-      tp[i] += h;
-      tm[i] -= h;
-    } else {
-      lp[i - tau.size()] += h;
-      lm[i - tau.size()] -= h;
-    }
-    eval(q, v, tp, lp, qp, vp);
-    eval(q, v, tm, lm, qm, vm);
-    Fu.col(i) << model.difference(qm, qp) / (2 * h), (vp - vm) / (2 * h);
-  }
+  for (int i = 0; i < 2 * nv; ++i)
+    column(
+        [&](double h) {
+          VecX e = VecX::Zero(nv);
+          e[i % nv] = h;
+          if (i < nv)
+            step.compute(data, model.integrate(q, e), v, tau, lambda, none, dt, false);
+          else
+            step.compute(data, q, v + e, tau, lambda, none, dt, false);
+        },
+        Fx.col(i));
+  for (int i = 0; i < step.nu(); ++i)
+    column(
+        [&](double h) {
+          VecX t = tau, l = lambda;
+          if (i < tau.size())
+            t[i] += h;
+          else
+            l[i - tau.size()] += h;
+          step.compute(data, q, v, t, l, none, dt, false);
+        },
+        Fu.col(i));
 }
-
-}  // namespace
 
 bool ModelCheckResult::passed() const {
   return mass_matrix <= dynamics_bound && bias <= dynamics_bound && jacobian <= dynamics_bound &&
@@ -194,7 +229,7 @@ ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urd
       step.compute(data, q, v, tau, lambda, VecX(), options.dt, true);
       const MatX Fx = step.Fx(), Fu = step.Fu();
       MatX Fx_fd, Fu_fd;
-      finiteDifferenceStep(model, data, step, q, v, tau, lambda, options.dt, Fx_fd, Fu_fd);
+      stepDerivativesByDifferences(model, data, step, q, v, tau, lambda, options.dt, Fx_fd, Fu_fd);
       r.step_dx = std::max(r.step_dx, relativeError(Fx, Fx_fd));
       if (Fu.size() > 0) r.step_du = std::max(r.step_du, relativeError(Fu, Fu_fd));
     }

@@ -32,4 +32,13 @@ struct ModelCheckResult {
 ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urdf,
                             const ModelCheckOptions& options);
 
+class EulerStep;
+struct RobotData;
+/// The oracle of the step derivatives: d(q+, v+)/d(dq, v) and d(q+, v+)/d(tau, lambda) of
+/// the semi-implicit Euler step in the tangent space, by central differences at two step
+/// sizes with Richardson extrapolation.
+void stepDerivativesByDifferences(const RobotModel& model, RobotData& data, EulerStep& step, const VecX& q,
+                                  const VecX& v, const VecX& tau, const VecX& lambda, double dt, MatX& Fx,
+                                  MatX& Fu);
+
 }  // namespace dwmpc
