@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/model/collision_shapes.hpp>
 #include <dwmpc/model/mjcf_writer.hpp>
 #include <dwmpc/model/model_error.hpp>
@@ -15,6 +16,8 @@
 #include <sstream>
 
 #include "cli_checks.hpp"
+#include "robot_init/robot_anatomy.hpp"
+#include "robot_init/standing_pose.hpp"
 
 namespace dwmpc::app {
 
@@ -71,6 +74,23 @@ void printInfo(const UrdfArgs& args) {
     std::printf("%-28s %-28s %s\n", f.name.c_str(), model.bodies[f.body].name.c_str(), f.leaf ? "yes" : "");
 }
 
+/// The feet `robot init` would find on a floating base; none (the check's own default)
+/// when the robot has no legs.
+std::vector<std::string> legFeet(const UrdfArgs& args) {
+  const RobotModel model = loadUrdf(args.path, toOptions(args));
+  if (model.base != BaseType::Floating) return {};
+  try {
+    std::vector<std::string> feet;
+    for (const Limb* leg :
+         findAnatomy(model, clampedNeutral(model), collisionShapes(args.path, toOptions(args)), {}, 0.02)
+             .legs())
+      feet.push_back(leg->foot);
+    return feet;
+  } catch (const ModelError&) {
+    return {};
+  }
+}
+
 int runCheck(const UrdfArgs& args, ModelCheckOptions opts, bool json) {
   const ModelCheckResult r = checkModel(args.path, toOptions(args), opts);
   const bool ok = r.passed();
@@ -83,8 +103,11 @@ int runCheck(const UrdfArgs& args, ModelCheckOptions opts, bool json) {
         args.path.c_str(), r.samples, r.nq, r.nv, r.mass_matrix, r.bias, r.jacobian, r.kinematics, r.step_dx,
         r.step_du, r.dynamics_bound, r.derivative_bound, ok ? "true" : "false");
   } else {
-    std::printf("model check of %s: %d samples, nq = %d, nv = %d, %zu contact frames\n", args.path.c_str(),
-                r.samples, r.nq, r.nv, r.contact_frames.size());
+    std::string contacts;
+    for (const auto& c : r.contact_frames) contacts += (contacts.empty() ? "" : ", ") + c;
+    std::printf("model check of %s: %d samples, nq = %d, nv = %d, %zu contact frames (%s)\n",
+                args.path.c_str(), r.samples, r.nq, r.nv, r.contact_frames.size(),
+                contacts.empty() ? "none" : contacts.c_str());
     auto row = [](const char* what, double e, double bound, const char* against) {
       std::printf("  %-26s %10.3e  (bound %.0e, against %s)  %s\n", what, e, bound, against,
                   e <= bound ? "ok" : "FAIL");
@@ -123,14 +146,24 @@ void addModelCommands(CLI::App& app) {
       ->check(integerIn(1, 1000000))
       ->capture_default_str();
   check->add_option("--seed", check_opts->seed, "Random seed")->capture_default_str();
-  check
-      ->add_option("--contacts", check_opts->contact_frames,
-                   "Contact frames for the step (default: leaf links)")
-      ->delimiter(',');
+  auto problem = std::make_shared<std::string>();
+  CLI::Option* contacts_option =
+      check
+          ->add_option("--contacts", check_opts->contact_frames,
+                       "Contact frames for the step (default: the feet `robot init` finds on a legged "
+                       "robot, else the leaf links at the chains' tips)")
+          ->delimiter(',');
+  check->add_option("--problem", *problem, "Take the contact frames from this problem file")
+      ->check(CLI::ExistingFile)
+      ->excludes(contacts_option);
   check->add_option("--derivative-samples", check_opts->derivative_samples,
                     "States at which derivatives are checked (default: all)");
   check->add_flag("--json", *json, "Print one JSON object");
-  check->callback([check_args, check_opts, json] {
+  check->callback([check_args, check_opts, json, problem] {
+    if (!problem->empty())
+      check_opts->contact_frames = loadProblemConfig(*problem).contacts;
+    else if (check_opts->contact_frames.empty())
+      check_opts->contact_frames = legFeet(*check_args);
     const int code = runCheck(*check_args, *check_opts, *json);
     if (code != 0) throw CLI::RuntimeError(code);
   });

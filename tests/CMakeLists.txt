@@ -45,6 +45,17 @@ set_tests_properties(cli.model_check_json PROPERTIES PASS_REGULAR_EXPRESSION "\"
 set(bolt_urdf ${PROJECT_SOURCE_DIR}/../shared/reference/robots/bolt.urdf)
 add_test(NAME cli.model_check_bolt COMMAND dwmpc model check ${bolt_urdf} --samples 100)
 set_tests_properties(cli.model_check_bolt PROPERTIES PASS_REGULAR_EXPRESSION "mass matrix M .* ok\n.*bias b .* ok\n.*PASSED")
+# model check's contacts: the feet of a legged robot, not every leaf link (B1 has eight
+# more: rotors, a camera); from a problem file with --problem.
+add_test(NAME cli.model_check_b1_feet
+  COMMAND dwmpc model check ${PROJECT_SOURCE_DIR}/../shared/reference/robots/b1.urdf --samples 3)
+set_tests_properties(cli.model_check_b1_feet PROPERTIES PASS_REGULAR_EXPRESSION
+  "4 contact frames \\(FL_foot, FR_foot, RL_foot, RR_foot\\).*PASSED")
+add_test(NAME cli.model_check_problem_contacts
+  COMMAND dwmpc model check ${PROJECT_SOURCE_DIR}/configs/robots/quadruped_arm.urdf --samples 3
+    --problem ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_arm_trot.toml)
+set_tests_properties(cli.model_check_problem_contacts PROPERTIES PASS_REGULAR_EXPRESSION
+  "4 contact frames \\(FL_foot, FR_foot, RL_foot, RR_foot\\).*PASSED")
 add_test(NAME cli.model_info
   COMMAND dwmpc model info ${PROJECT_SOURCE_DIR}/configs/robots/quadruped_arm.urdf)
 set_tests_properties(cli.model_info PROPERTIES PASS_REGULAR_EXPRESSION "nq = 25   nv = 24   joints = 18")

@@ -168,8 +168,14 @@ ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urd
   std::vector<int> contacts;
   ModelCheckResult r;
   if (options.contact_frames.empty()) {
-    for (std::size_t f = 0; f < model.frames.size(); ++f)
-      if (model.frames[f].leaf && model.frames[f].body != 0) contacts.push_back(static_cast<int>(f));
+    // The tips of the chains: leaf links on bodies with no moving child (a camera or a
+    // rotor on the trunk or a thigh is no contact).
+    for (std::size_t f = 0; f < model.frames.size(); ++f) {
+      const Frame& frame = model.frames[f];
+      const Body& body = model.bodies[frame.body];
+      if (frame.leaf && frame.body != 0 && body.subtree_end == frame.body + 1)
+        contacts.push_back(static_cast<int>(f));
+    }
   } else {
     for (const auto& name : options.contact_frames) contacts.push_back(model.frameId(name));
   }

@@ -11,7 +11,7 @@ namespace dwmpc {
 struct ModelCheckOptions {
   int samples = 100;
   unsigned seed = 1;
-  std::vector<std::string> contact_frames;  // empty: every leaf link
+  std::vector<std::string> contact_frames;  // empty: the leaf links on the chains' tip bodies
   double dt = 0.01;
   double dynamics_bound = 1e-9;    // M, b, J, FK against MuJoCo (relative)
   double derivative_bound = 1e-5;  // step derivatives against finite differences (relative)
