@@ -104,6 +104,34 @@ TEST(UrdfLoader, RootChoiceAndBaseType) {
   EXPECT_EQ(loadUrdfString(armWith("", goodPole()), "arm.urdf", o).nv, 1);
 }
 
+TEST(UrdfLoader, JointsMovingOnlyMasslessLinksAreLockedWithAWarning) {
+  // A finger without an inertial on a massive arm: its joint would make M singular.
+  const std::string urdf =
+      "<robot name=\"m\"><link name=\"base\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" "
+      "izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link><link name=\"arm\"><inertial><mass "
+      "value=\"0.5\"/><inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" "
+      "iyz=\"0\"/></inertial>"
+      "</link><link name=\"finger\"/><link name=\"tip\"/>"
+      "<joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/><axis xyz=\"0 1 0\"/>"
+      "<limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"5\"/></joint>"
+      "<joint name=\"jf\" type=\"revolute\"><parent link=\"arm\"/><child link=\"finger\"/><axis xyz=\"0 1 "
+      "0\"/>"
+      "<limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"5\"/></joint>"
+      "<joint name=\"jt\" type=\"prismatic\"><parent link=\"finger\"/><child link=\"tip\"/><axis xyz=\"1 0 "
+      "0\"/>"
+      "<limit lower=\"0\" upper=\"0.1\" effort=\"10\" velocity=\"5\"/></joint></robot>";
+  const RobotModel model = loadUrdfString(urdf, "gripper.urdf");
+  EXPECT_EQ(model.jointNames(), std::vector<std::string>{"j1"});
+  EXPECT_TRUE(model.hasFrame("tip")) << "a locked link stays a frame";
+  std::string warnings;
+  for (const auto& w : lastUrdfWarnings()) warnings += w + "\n";
+  EXPECT_NE(
+      warnings.find("joint 'jf' moves only links without mass or inertia (link 'finger' and below): locked"),
+      std::string::npos)
+      << warnings;
+  EXPECT_NE(warnings.find("joint 'jt'"), std::string::npos) << warnings;
+}
+
 TEST(UrdfLoader, LockedJointsBecomeFixed) {
   const RobotModel full = loadUrdf(test::robotPath("quadruped"));
   UrdfOptions o;
@@ -241,9 +269,13 @@ TEST(UrdfLoader, AnInertiaWithoutMassIsLeftOutWithAWarning) {
   EXPECT_EQ((with.bodies[1].inertia - without.bodies[1].inertia).cwiseAbs().maxCoeff(), 0.0);
 }
 
-TEST(UrdfLoader, MasslessMovingLinkIsRejected) {
-  const std::string msg = errorOf([&] { loadUrdfString(armWith("", ""), "massless.urdf"); });
-  EXPECT_NE(msg.find("massless.urdf: joint 'shoulder'"), std::string::npos) << msg;
+TEST(UrdfLoader, MasslessMovingLinkIsLocked) {
+  const RobotModel model = loadUrdfString(armWith("", ""), "massless.urdf");
+  EXPECT_EQ(model.nj, 0);
+  ASSERT_FALSE(lastUrdfWarnings().empty());
+  EXPECT_NE(lastUrdfWarnings().back().find("massless.urdf: joint 'shoulder' moves only links without mass"),
+            std::string::npos)
+      << lastUrdfWarnings().back();
 }
 
 TEST(UrdfLoader, BadJointsNameTheJoint) {

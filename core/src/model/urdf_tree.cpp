@@ -75,6 +75,30 @@ std::vector<std::string> keysOf(const std::map<std::string, TiXmlElement*>& m) {
   return out;
 }
 
+/// Whether a link and everything below it has no mass and no inertia.
+bool massless(const urdf::Link& link) {
+  if (link.inertial && (link.inertial->mass > 0.0 || statedInertia(*link.inertial).trace() > 0.0))
+    return false;
+  for (const auto& child : link.child_links)
+    if (child && !massless(*child)) return false;
+  return true;
+}
+
+/// A joint that moves only links without mass or inertia (a gripper's fingers described
+/// without inertials) would make the mass matrix singular: it is locked at 0, with a
+/// warning naming it, as if the user had left it out of --joints.
+void lockMasslessJoints(UrdfTree& tree) {
+  for (const auto& [name, joint] : tree.model->joints_) {
+    if (!isMovingJoint(*joint)) continue;
+    const auto child = tree.model->getLink(joint->child_link_name);
+    if (!child || !massless(*child)) continue;
+    joint->type = urdf::Joint::FIXED;
+    tree.warnings.push_back(tree.source + ": joint '" + name +
+                            "' moves only links without mass or inertia (link '" + child->name +
+                            "' and below): locked at 0");
+  }
+}
+
 }  // namespace
 
 std::string readTextFile(const std::string& path, const std::string& what) {
@@ -160,6 +184,7 @@ UrdfTree parseUrdfTree(const std::string& xml, const std::string& source, const 
     throw ModelError(source + ": invalid URDF: " + (why.empty() ? "urdfdom rejected it" : why));
   }
   for (const auto& m : capture.messages) tree.warnings.push_back(source + ": " + m);
+  lockMasslessJoints(tree);
   return tree;
 }
 
