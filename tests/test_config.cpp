@@ -182,6 +182,30 @@ TEST(Config, SuiteMistakes) {
   EXPECT_EQ(smoke.cases[0].nodes, 4);
 }
 
+TEST(Config, VelocityRampRisesLinearlyAndThePositionFollowsItsIntegral) {
+  ProblemConfig c = loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/quadruped_trot_mpc.toml");
+  c.command.ramp_time = 0.4;
+  const BuiltProblem b = buildProblem(c);
+  const VecX q0 = b.ocp->initialConfiguration();
+  const std::vector<double> dt(60, 0.01);
+  // From t = 0.1 s: 0.3 m/s x t / 0.4 until 0.4 s, then 0.3 m/s.
+  const ReferenceStart start = referenceStartAt(*b.model, b.contacts, q0, 0.1);
+  const auto refs = gaitReferences(c.gait, b.command, start, q0.tail(b.model->nj), dt);
+  for (int k : {0, 10, 29, 30, 45, 60}) {
+    const double t = 0.1 + 0.01 * k;
+    EXPECT_NEAR(refs[k].base_linear_velocity.x(), 0.3 * std::min(1.0, t / 0.4), 1e-12) << k;
+    // The distance from the start: the ramp's integral from 0.1 s.
+    auto F = [](double s) { return s < 0.4 ? 0.5 * s * s / 0.4 : s - 0.2; };
+    EXPECT_NEAR(refs[k].base_position.x() - q0[0], 0.3 * (F(t) - F(0.1)), 1e-12) << k;
+  }
+  // Without a ramp: the full velocity from the first node.
+  c.command.ramp_time = 0.0;
+  const BuiltProblem flat = buildProblem(c);
+  const auto refs0 = gaitReferences(c.gait, flat.command, start, q0.tail(b.model->nj), dt);
+  EXPECT_NEAR(refs0[0].base_linear_velocity.x(), 0.3, 1e-12);
+  EXPECT_NEAR(refs0[60].base_position.x() - q0[0], 0.3 * 0.6, 1e-12);
+}
+
 TEST(Config, EndEffectorPathFollowsTheCommandAndStartsAtTheStandingPose) {
   const ProblemConfig c =
       loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/quadruped_arm_spiral.toml");

@@ -137,7 +137,9 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
   p << "]  #";
   for (const Limb* l : legs) p << " " << (l->role.empty() ? l->name : l->role);
   p << (legs.size() == 4 ? ": trot (diagonal pairs)" : ": alternating") << "\n\n"
-    << "[command]\nbase_velocity = [0.3, 0.0, 0.0]\n\n"
+    << "[command]\nbase_velocity = [0.3, 0.0, 0.0]\n"
+    << "ramp_time = 1.0  # [s] from standing to 0.3 m/s: a first step at full speed can fling a light\n"
+    << "                 # shank past its velocity limit (ANYmal C's knees, docs/benchmarks.md)\n\n"
     << "# The shipped quadruped's weights; those on forces and torques scaled by (24.9 kg / " << num(mass, 3)
     << " kg)^2\n# so that a force as a share of the robot's weight costs the same.\n"
     << "[weights]\nstance_foot_velocity = 1e4  # no-slip as a penalty: a landing or a push cannot make the "

@@ -144,7 +144,8 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   }
 
   const TomlTable cmd = top.table("command");
-  cmd.allowOnly({"base_velocity", "yaw_rate", "base_height"});
+  cmd.allowOnly({"base_velocity", "yaw_rate", "base_height", "ramp_time"});
+  c.command.ramp_time = cmd.number("ramp_time", 0.0, 0.0, 1e3);
   c.command.base_velocity = cmd.vec3("base_velocity", Vec3::Zero(), -20.0, 20.0);
   c.command.yaw_rate = cmd.number("yaw_rate", 0.0, -10.0, 10.0);
   c.base_height_given = cmd.has("base_height");

@@ -124,9 +124,17 @@ void gaitReferences(const GaitSettings& gait, const MotionCommand& command, cons
     }
   if (standing) lever /= standing;
   auto pitch_at = [&](double t) { return standUpPitch(su, t); };
-  auto velocity_at = [&](double t) -> Vec3 {
-    return su.enabled && t < su.walk_start ? Vec3::Zero() : command.base_velocity;
+  const double moving_from = su.enabled ? su.walk_start : 0.0;
+  const double T = command.ramp_time;
+  // The share of the commanded velocity at t, and its integral from the start of the motion.
+  auto ramp = [&](double t) {
+    return t < moving_from ? 0.0 : T > 0.0 ? std::min(1.0, (t - moving_from) / T) : 1.0;
   };
+  auto travelled = [&](double t) {
+    const double s = std::max(0.0, t - moving_from);
+    return T > 0.0 && s < T ? 0.5 * s * s / T : s - 0.5 * T * (T > 0.0);
+  };
+  auto velocity_at = [&](double t) -> Vec3 { return ramp(t) * command.base_velocity; };
   // Height and posture follow the pitch reference (a step, or its ramp).
   auto rise_at = [&](double t) { return su.pitch != 0.0 ? pitch_at(t) / su.pitch : 0.0; };
   auto height_at = [&](double t) {
@@ -137,9 +145,8 @@ void gaitReferences(const GaitSettings& gait, const MotionCommand& command, cons
     return command.base_height + rise_at(t) * (upright_height - command.base_height);
   };
   auto base_at = [&](double t) {
-    // Integrated velocity (piecewise constant: zero until the walk starts).
-    const double moving_from = su.enabled ? std::max(start.time, su.walk_start) : start.time;
-    Vec3 p = start.base_position + command.base_velocity * std::max(0.0, t - moving_from);
+    // Integrated velocity (zero until the motion starts, then ramped).
+    Vec3 p = start.base_position + command.base_velocity * (travelled(t) - travelled(start.time));
     p.z() = height_at(t);
     return p;
   };

@@ -5,7 +5,7 @@
 //   [robot]    urdf, contacts, nominal_joints, ground_height
 //   [horizon]  nodes, dt (a number, or one per interval)
 //   [gait]     duty_factor, step_frequency, step_height, phase_offsets
-//   [command]  base_velocity, yaw_rate, base_height
+//   [command]  base_velocity, yaw_rate, base_height, ramp_time (from standing to the velocity)
 //   [weights]  any field of OcpWeights; [weights.joint_position_by_prefix] "arm_" = 1e3
 //   [limits]   friction, max_normal_force, slip_tolerance, torque and velocity (a number
 //              for every joint or a table by joint name or prefix, over the URDF's)

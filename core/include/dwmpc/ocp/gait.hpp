@@ -21,6 +21,10 @@ struct MotionCommand {
   Vec3 base_velocity = Vec3::Zero();  // world frame
   double yaw_rate = 0.0;
   double base_height = 0.35;
+  /// [s] > 0: the velocity reference rises linearly from zero to base_velocity over this
+  /// time from the start of the motion (a first step from standing at full speed flings a
+  /// light shank past its velocity limit).
+  double ramp_time = 0.0;
 };
 
 struct ReferenceStart {
