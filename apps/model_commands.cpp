@@ -181,19 +181,21 @@ void addModelCommands(CLI::App& app) {
                        "Contact sphere radius [m] at the link origin (default: each foot's lowest collision "
                        "shape with its offset; 0.02 where a foot has none)")
           ->check(finiteIn(1e-4, 1.0, "metres"));
+  auto package_paths = std::make_shared<std::vector<std::string>>();
+  mjcf->add_option("--package-path", *package_paths, "Folder to look up package:// collision meshes in");
   mjcf->add_option("--friction", mjcf_opts->foot_friction, "Foot and floor friction")
       ->check(finiteIn(1e-3, 10.0))
       ->capture_default_str();
   mjcf->add_option("--timestep", mjcf_opts->timestep, "Physics time step [s]")
       ->check(finiteIn(1e-6, 0.1, "seconds"))
       ->capture_default_str();
-  mjcf->callback([mjcf_args, mjcf_opts, out, radius] {
+  mjcf->callback([mjcf_args, mjcf_opts, out, radius, package_paths] {
     mjcf_opts->urdf = toOptions(*mjcf_args);
     if (radius->count() == 0 && !mjcf_opts->foot_frames.empty()) {
       const RobotModel model = loadUrdf(mjcf_args->path, mjcf_opts->urdf);
-      mjcf_opts->foot_spheres =
-          footContactSpheres(model, model.neutral(), collisionShapes(mjcf_args->path, mjcf_opts->urdf),
-                             mjcf_opts->foot_frames, mjcf_opts->foot_radius);
+      mjcf_opts->foot_spheres = footContactSpheres(
+          model, model.neutral(), collisionShapes(mjcf_args->path, mjcf_opts->urdf, *package_paths),
+          mjcf_opts->foot_frames, mjcf_opts->foot_radius);
       for (const auto& [foot, sphere] : mjcf_opts->foot_spheres)
         spdlog::info("{}: contact sphere radius {:.4g} m at ({:.4g}, {:.4g}, {:.4g}) from its {}", foot,
                      sphere.radius, sphere.centre.x(), sphere.centre.y(), sphere.centre.z(), sphere.from);

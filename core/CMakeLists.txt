@@ -11,6 +11,7 @@ add_library(dwmpc_core SHARED
   src/model/mjcf_writer.cpp
   src/model/collision_shapes.cpp
   src/model/srdf.cpp
+  src/model/mesh_vertices.cpp
   src/algorithms/kinematics.cpp
   src/algorithms/rnea.cpp
   src/algorithms/crba.cpp

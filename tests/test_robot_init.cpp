@@ -6,6 +6,7 @@
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/config/split_config.hpp>
+#include <dwmpc/model/mesh_vertices.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/model/robot_data.hpp>
 #include <filesystem>
@@ -24,6 +25,16 @@ using app::planRobotInit;
 
 std::string referenceRobot(const std::string& file) {
   return std::string(DWMPC_CONFIG_DIR) + "/../../shared/reference/robots/" + file;
+}
+
+app::InitRequest request(const std::string& urdf, const std::string& srdf = "", const std::string& pose = "",
+                         const std::vector<std::string>& feet = {}) {
+  app::InitRequest r;
+  r.urdf = urdf;
+  r.srdf = srdf;
+  r.pose = pose;
+  r.feet = feet;
+  return r;
 }
 
 /// Writes the init files into a fresh folder and returns it.
@@ -52,7 +63,8 @@ std::set<std::set<std::string>> subsystemJointSets(const std::string& split_file
 
 TEST(RobotInit, ShippedQuadrupedGivesTheShippedConfigs) {
   const std::string urdf = test::robotPath("quadruped");
-  InitPlanResult r = planRobotInit({urdf, std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped.srdf", "", {}});
+  InitPlanResult r =
+      planRobotInit(request(urdf, std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped.srdf", "", {}));
   const auto legs = r.plan.anatomy.legs();
   ASSERT_EQ(legs.size(), 4u);
   const std::vector<std::string> roles = {"FL", "FR", "HL", "HR"},
@@ -83,7 +95,7 @@ TEST(RobotInit, ShippedQuadrupedGivesTheShippedConfigs) {
 TEST(RobotInit, ShippedManipulatorGivesTheThreeWaySplit) {
   const std::string urdf = test::robotPath("quadruped_arm");
   InitPlanResult r =
-      planRobotInit({urdf, std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped_arm.srdf", "", {}});
+      planRobotInit(request(urdf, std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped_arm.srdf", "", {}));
   ASSERT_EQ(r.plan.anatomy.legs().size(), 4u);
   ASSERT_EQ(r.plan.anatomy.limbs.size(), 5u);
   EXPECT_EQ(r.plan.anatomy.limbs.back().name, "arm");
@@ -105,7 +117,7 @@ TEST(RobotInit, WithoutSrdfOrCollisionItSaysWhatItGuessed) {
   for (std::size_t at; (at = text.find("<collision>")) != std::string::npos;)
     text.erase(at, text.find("</collision>", at) + std::string("</collision>").size() - at);
   const std::string urdf = test::writeTemp("no_collision.urdf", text);
-  InitPlanResult r = planRobotInit({urdf, "", "", {}});
+  InitPlanResult r = planRobotInit(request(urdf, "", "", {}));
   const auto legs = r.plan.anatomy.legs();
   ASSERT_EQ(legs.size(), 4u);
   for (const auto* l : legs) EXPECT_TRUE(l->sphere.guessed);
@@ -148,7 +160,7 @@ TEST(RobotInit, PublicQuadrupedsFeetAndOffsets) {
                         Case{"anymal_c", {"LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"}, 0.03, 0.0225}}) {
     const std::string urdf = referenceRobot(std::string(c.urdf) + ".urdf");
     if (!fs::exists(urdf)) GTEST_SKIP() << "no ../shared/reference/robots beside the checkout";
-    InitPlanResult r = planRobotInit({urdf, referenceRobot(std::string(c.urdf) + ".srdf"), "", {}});
+    InitPlanResult r = planRobotInit(request(urdf, referenceRobot(std::string(c.urdf) + ".srdf"), "", {}));
     const auto legs = r.plan.anatomy.legs();
     ASSERT_EQ(legs.size(), 4u) << c.urdf;
     for (int i = 0; i < 4; ++i) {
@@ -172,7 +184,7 @@ TEST(RobotInit, SrdfErrorsNameTheFileThePostureAndTheJoint) {
                                                 "group=\"all\"><joint name=\"FL_hip_jiont\" value=\"0.1\"/>"
                                                 "</group_state></robot>");
   try {
-    planRobotInit({urdf, bad_joint, "", {}});
+    planRobotInit(request(urdf, bad_joint, "", {}));
     FAIL() << "an unknown joint was accepted";
   } catch (const ModelError& e) {
     const std::string m = e.what();
@@ -187,7 +199,7 @@ TEST(RobotInit, SrdfErrorsNameTheFileThePostureAndTheJoint) {
   EXPECT_THROW(
       {
         try {
-          planRobotInit({urdf, outside, "", {}});
+          planRobotInit(request(urdf, outside, "", {}));
         } catch (const ModelError& e) {
           EXPECT_NE(std::string(e.what()).find("outside its limits"), std::string::npos) << e.what();
           throw;
@@ -195,13 +207,13 @@ TEST(RobotInit, SrdfErrorsNameTheFileThePostureAndTheJoint) {
       },
       ModelError);
   try {
-    planRobotInit({urdf, std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped.srdf", "crouch", {}});
+    planRobotInit(request(urdf, std::string(DWMPC_CONFIG_DIR) + "/robots/quadruped.srdf", "crouch", {}));
     FAIL() << "a missing posture was accepted";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("the file has: 'standing'"), std::string::npos) << e.what();
   }
   try {
-    planRobotInit({urdf, "", "", {"FL_fot"}});
+    planRobotInit(request(urdf, "", "", {"FL_fot"}));
     FAIL() << "an unknown foot was accepted";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("'FL_foot'"), std::string::npos) << e.what();
@@ -239,6 +251,71 @@ TEST(ContactSphere, LowestPointsOfBoxesAndCylinders) {
   const ContactSphere m = lowestContactSphere({mesh}, Mat3::Identity(), 0.01);
   EXPECT_TRUE(m.guessed);
   EXPECT_NE(m.from.find("mesh"), std::string::npos);
+}
+
+TEST(ContactSphere, MeshesFoundByPackageAndReadInEachFormat) {
+  // A foot mesh: a 4 cm cube whose bottom face is 5 cm below the link, as STL (ASCII and
+  // binary), OBJ and COLLADA, in a package laid out as <pkg>/urdf and <pkg>/meshes.
+  const fs::path pkg = fs::temp_directory_path() / "dwmpc_test_meshes" / "foot_pkg";
+  fs::remove_all(pkg.parent_path());
+  fs::create_directories(pkg / "urdf");
+  fs::create_directories(pkg / "meshes");
+  std::vector<Vec3> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.emplace_back(i & 1 ? 0.02 : -0.02, i & 2 ? 0.02 : -0.02, i & 4 ? -0.01 : -0.05);
+  {
+    std::ofstream stl(pkg / "meshes" / "foot.stl");
+    stl << "solid foot\n";
+    for (int t = 0; t + 2 < 8; ++t)
+      stl << " facet normal 0 0 1\n  outer loop\n   vertex " << corners[t].transpose() << "\n   vertex "
+          << corners[t + 1].transpose() << "\n   vertex " << corners[t + 2].transpose()
+          << "\n  endloop\n endfacet\n";
+    stl << "endsolid foot\n";
+    std::ofstream bin(pkg / "meshes" / "foot_binary.stl", std::ios::binary);
+    const std::string header(80, ' ');
+    bin.write(header.data(), 80);
+    const std::uint32_t n = 6;
+    bin.write(reinterpret_cast<const char*>(&n), 4);
+    for (int t = 0; t + 2 < 8; ++t) {
+      float f[12] = {0, 0, 1};
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a) f[3 + 3 * k + a] = static_cast<float>(corners[t + k][a]);
+      bin.write(reinterpret_cast<const char*>(f), 48);
+      bin.write("\0\0", 2);
+    }
+    std::ofstream obj(pkg / "meshes" / "foot.obj");
+    for (const Vec3& c : corners) obj << "v " << c.transpose() << "\n";
+    obj << "f 1 2 3\n";
+    std::ofstream dae(pkg / "meshes" / "foot.dae");
+    dae << "<COLLADA><library_geometries><geometry><mesh><source id=\"foot-positions\"><float_array "
+           "count=\"24\">";
+    for (const Vec3& c : corners) dae << c.transpose() << " ";
+    dae << "</float_array></source></mesh></geometry></library_geometries></COLLADA>";
+  }
+  const std::string urdf = (pkg / "urdf" / "robot.urdf").string();
+  std::ofstream(urdf) << "<robot name=\"r\"/>";
+  for (const char* file : {"foot.stl", "foot_binary.stl", "foot.obj", "foot.dae"}) {
+    const std::string path = resolveMeshPath(std::string("package://foot_pkg/meshes/") + file, urdf, {});
+    ASSERT_EQ(path, (pkg / "meshes" / file).lexically_normal().string()) << file;
+    CollisionShape mesh;
+    mesh.kind = CollisionShape::Kind::Mesh;
+    mesh.mesh_file = path;
+    mesh.vertices = loadMeshVertices(path);
+    ASSERT_EQ(mesh.vertices.size() >= 8, true) << file;
+    const ContactSphere s = lowestContactSphere({mesh}, Mat3::Identity(), 0.01);
+    EXPECT_FALSE(s.guessed) << file;
+    EXPECT_NEAR(s.radius, 0.02, 1e-7) << file;  // half the cube's width
+    EXPECT_NEAR(s.centre.z() - s.radius, -0.05, 1e-7) << file;
+    EXPECT_NE(s.from.find(file), std::string::npos) << s.from;
+  }
+  // Found under a --package-path too; a missing one, and one of a format not read, are said.
+  EXPECT_EQ(resolveMeshPath("package://foot_pkg/meshes/foot.obj", "/nowhere/robot.urdf",
+                            {pkg.parent_path().string()}),
+            (pkg / "meshes" / "foot.obj").lexically_normal().string());
+  EXPECT_EQ(resolveMeshPath("package://foot_pkg/meshes/none.stl", urdf, {}), "");
+  EXPECT_TRUE(loadMeshVertices((pkg / "urdf" / "robot.urdf").string()).empty());
+  std::ofstream(pkg / "meshes" / "broken.obj") << "v 1 2\n";
+  EXPECT_THROW(loadMeshVertices((pkg / "meshes" / "broken.obj").string()), ModelError);
 }
 
 }  // namespace

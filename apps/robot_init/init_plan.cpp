@@ -45,7 +45,7 @@ InitPlanResult planRobotInit(const InitRequest& request) {
   InitPlanResult result;
   result.model = std::make_unique<RobotModel>(loadUrdf(request.urdf));
   const RobotModel& model = *result.model;
-  const auto shapes = collisionShapes(request.urdf);
+  const auto shapes = collisionShapes(request.urdf, {}, request.package_paths);
   // The feet are found at zero joints (legs hanging) with a first guess of a foot sphere,
   // then measured again in the standing pose.
   constexpr double kFirstGuessRadius = 0.02;

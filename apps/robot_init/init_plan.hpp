@@ -13,7 +13,8 @@ namespace dwmpc::app {
 
 struct InitRequest {
   std::string urdf, srdf, pose;
-  std::vector<std::string> feet;  // empty: found
+  std::vector<std::string> feet;           // empty: found
+  std::vector<std::string> package_paths;  // where package:// meshes are looked up
 };
 
 struct InitPlanResult {

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 struct InitArgs {
   std::string urdf, srdf, pose, out;
-  std::vector<std::string> feet;
+  std::vector<std::string> feet, package_paths;
   bool force = false;
 };
 
@@ -33,7 +33,7 @@ std::string mm(double x) {
 }
 
 void runInit(const InitArgs& args) {
-  InitPlanResult planned = planRobotInit({args.urdf, args.srdf, args.pose, args.feet});
+  InitPlanResult planned = planRobotInit({args.urdf, args.srdf, args.pose, args.feet, args.package_paths});
   const RobotModel& model = *planned.model;
   RobotInitPlan& plan = planned.plan;
   const RobotAnatomy& anatomy = plan.anatomy;
@@ -90,6 +90,9 @@ void addRobotCommands(CLI::App& app) {
                    "The SRDF group_state to stand in (default: 'standing', else the first)");
   init->add_option("--feet", args->feet, "Foot links (default: each limb's lowest leaf link)")
       ->delimiter(',');
+  init->add_option("--package-path", args->package_paths,
+                   "Folder to look up package:// meshes in (repeatable; the URDF's folder and its "
+                   "ancestors are searched first)");
   init->add_option("--out", args->out, "Output folder (default: the robot's name)");
   init->add_flag("--force", args->force, "Overwrite files already in the folder");
   init->callback([args] {

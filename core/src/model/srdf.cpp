@@ -4,12 +4,14 @@
 #include <dwmpc/model/srdf.hpp>
 #include <sstream>
 
+#include "urdf_checks.hpp"
 #include "urdf_tree.hpp"
 
 namespace dwmpc {
 
 std::vector<SrdfPosture> loadSrdfPostures(const std::string& path) {
   const std::string text = detail::readTextFile(path, "SRDF");
+  detail::checkXmlDepth(text, path);
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error())
