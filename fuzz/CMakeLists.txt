@@ -4,7 +4,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "DWMPC_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
-foreach(target fuzz_urdf fuzz_problem fuzz_split fuzz_scenario)
+foreach(target fuzz_urdf fuzz_problem fuzz_split fuzz_scenario fuzz_srdf_mesh)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE dwmpc_core spdlog::spdlog)
   target_compile_definitions(${target} PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Fuzzing stage: libFuzzer (Debian's clang) on the URDF loader and the problem, split and
-# scenario readers, each for FUZZ_SECONDS (default 60) from seed corpora made of the files
+# Fuzzing stage: libFuzzer (Debian's clang) on the URDF loader, the problem, split and
+# scenario readers, and the SRDF and mesh readers of robot init, each for FUZZ_SECONDS (default 60) from seed corpora made of the files
 # in configs/ and tests/data. A crash, a leak or a hang fails the stage; the input that
 # did it is left in build-fuzz/findings/ (each found so far is a file in tests/data and
 # a test). Run by test.sh after the sanitizer stage.
@@ -15,7 +15,7 @@ mkdir -p build-fuzz
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DDWMPC_BUILD_FUZZERS=ON -DDWMPC_BUILD_TESTS=OFF \
   -DDWMPC_BUILD_BENCHMARKS=OFF > build-fuzz/setup.log 2>&1 || { cat build-fuzz/setup.log; exit 1; }
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_urdf fuzz_problem fuzz_split fuzz_scenario \
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_urdf fuzz_problem fuzz_split fuzz_scenario fuzz_srdf_mesh \
   >> build-fuzz/setup.log 2>&1 || { tail -50 build-fuzz/setup.log; exit 1; }
 
 seed_corpus() {  # seed_corpus NAME FILES...: a fresh corpus directory of copies
@@ -39,8 +39,9 @@ run fuzz_urdf "$(seed_corpus urdf configs/robots/*.urdf tests/data/*.urdf)"
 run fuzz_problem "$(seed_corpus problem configs/problems/*.toml tests/data/*stand*.toml)"
 run fuzz_split "$(seed_corpus split configs/splits/*.toml tests/data/*split*.toml)"
 run fuzz_scenario "$(seed_corpus scenario configs/scenarios/*.toml tests/data/*scenario*.toml)"
+run fuzz_srdf_mesh "$(seed_corpus srdf_mesh configs/robots/*.srdf tests/data/foot.*)"
 if ((failed)); then
   echo "fuzz: FAILED"
   exit 1
 fi
-echo "fuzz: 4 harnesses, ${seconds} s each, no crash, leak or hang"
+echo "fuzz: 5 harnesses, ${seconds} s each, no crash, leak or hang"
