@@ -1,4 +1,5 @@
 // The dwmpc command line.
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -18,10 +19,13 @@
 int main(int argc, char** argv) {
   // Line-buffered even into a pipe or a log: what was printed before a failure is not lost.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  // Log messages (warnings about a model, progress details) to standard error: standard
+  // output carries the results, e.g. the one JSON object of --json.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("dwmpc"));
   CLI::App app{"dwmpc: distributed whole-body model predictive control for legged robots"};
   app.require_subcommand(1);
-  bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "Log debug messages");
+  app.add_flag_function(
+      "-v,--verbose", [](std::int64_t) { spdlog::set_level(spdlog::level::debug); }, "Log debug messages");
   dwmpc::app::addModelCommands(app);
   dwmpc::app::addRobotCommands(app);
   dwmpc::app::addSolveCommand(app);

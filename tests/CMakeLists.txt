@@ -51,6 +51,11 @@ add_test(NAME cli.model_check_b1_feet
   COMMAND dwmpc model check ${PROJECT_SOURCE_DIR}/../shared/reference/robots/b1.urdf --samples 3)
 set_tests_properties(cli.model_check_b1_feet PROPERTIES PASS_REGULAR_EXPRESSION
   "4 contact frames \\(FL_foot, FR_foot, RL_foot, RR_foot\\).*PASSED")
+# Warnings (B1's base inertia) go to standard error: --json's standard output stays one
+# JSON object.
+add_test(NAME cli.model_check_json_with_warnings
+  COMMAND sh -c "$<TARGET_FILE:dwmpc> model check ${PROJECT_SOURCE_DIR}/../shared/reference/robots/b1.urdf --samples 2 --json 2>/dev/null | python3 -c 'import json, sys; print(json.load(sys.stdin)[\"passed\"])'")
+set_tests_properties(cli.model_check_json_with_warnings PROPERTIES PASS_REGULAR_EXPRESSION "^True")
 add_test(NAME cli.model_check_problem_contacts
   COMMAND dwmpc model check ${PROJECT_SOURCE_DIR}/configs/robots/quadruped_arm.urdf --samples 3
     --problem ${PROJECT_SOURCE_DIR}/configs/problems/quadruped_arm_trot.toml)
