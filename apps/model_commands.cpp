@@ -80,11 +80,11 @@ std::vector<std::string> legFeet(const UrdfArgs& args) {
   const RobotModel model = loadUrdf(args.path, toOptions(args));
   if (model.base != BaseType::Floating) return {};
   try {
+    // The anatomy is held by name: the legs point into it.
+    const RobotAnatomy anatomy =
+        findAnatomy(model, clampedNeutral(model), collisionShapes(args.path, toOptions(args)), {}, 0.02);
     std::vector<std::string> feet;
-    for (const Limb* leg :
-         findAnatomy(model, clampedNeutral(model), collisionShapes(args.path, toOptions(args)), {}, 0.02)
-             .legs())
-      feet.push_back(leg->foot);
+    for (const Limb* leg : anatomy.legs()) feet.push_back(leg->foot);
     return feet;
   } catch (const ModelError&) {
     return {};
