@@ -140,7 +140,7 @@ TEST(RobotInit, WithoutSrdfOrCollisionItSaysWhatItGuessed) {
     EXPECT_LT(p1.z(), 0.0);
   }
   for (int j = 0; j < model.nj; ++j) {
-    const Body& b = model.bodies[model.dof_body[model.nbase_v + j]];
+    const Body& b = app::jointBody(model, j);
     EXPECT_GE(r.plan.pose.joints[j], b.lower);
     EXPECT_LE(r.plan.pose.joints[j], b.upper);
   }

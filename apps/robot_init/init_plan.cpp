@@ -25,19 +25,19 @@ std::map<int, double> guessTorques(const RobotModel& model, const RobotAnatomy& 
     tau -= share * J.row(2).tail(model.nj).transpose();
   }
   for (int j = 0; j < model.nj; ++j) {
-    const Body& b = model.bodies[model.dof_body[model.nbase_v + j]];
-    if (placeholderEffort(b.effort)) guesses[j] = std::max(1.0, std::ceil(3.0 * std::abs(tau[j])));
+    if (placeholderEffort(jointBody(model, j).effort))
+      guesses[j] = std::max(1.0, std::ceil(3.0 * std::abs(tau[j])));
   }
   return guesses;
 }
 
-std::string mm(double x) {
+}  // namespace
+
+std::string millimetres(double metres) {
   char s[32];
-  std::snprintf(s, sizeof s, "%.1f mm", 1e3 * x);
+  std::snprintf(s, sizeof s, "%.1f mm", 1e3 * metres);
   return s;
 }
-
-}  // namespace
 
 bool placeholderEffort(double effort) { return !(effort > 0.0) || effort >= 1e4; }
 
@@ -62,7 +62,7 @@ InitPlanResult planRobotInit(const InitRequest& request) {
   for (Limb& l : anatomy.limbs)
     if (l.leg && l.sphere.guessed) {
       l.sphere.radius = std::clamp(0.05 * legReach(model, l), 0.005, 0.05);
-      guessed.push_back("foot " + l.foot + ": " + l.sphere.from + " (" + mm(l.sphere.radius) +
+      guessed.push_back("foot " + l.foot + ": " + l.sphere.from + " (" + millimetres(l.sphere.radius) +
                         ", 5 % of the leg)");
     }
 
@@ -82,8 +82,8 @@ InitPlanResult planRobotInit(const InitRequest& request) {
   }
   plan.ground_height = 0.5 * (lo + hi);
   if (hi - lo > 2e-3)
-    guessed.push_back("the feet stand at different heights over their spheres (" + mm(lo) + " to " + mm(hi) +
-                      "): ground_height is their mean");
+    guessed.push_back("the feet stand at different heights over their spheres (" + millimetres(lo) + " to " +
+                      millimetres(hi) + "): ground_height is their mean");
   plan.anatomy = anatomy;
   plan.guessed_torque = guessTorques(model, anatomy, q);
   for (const auto& [j, t] : plan.guessed_torque)

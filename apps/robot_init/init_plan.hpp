@@ -26,6 +26,9 @@ struct InitPlanResult {
 /// Throws ModelError naming the file for a model, SRDF or foot it cannot use.
 InitPlanResult planRobotInit(const InitRequest& request);
 
+/// "26.5 mm" for 0.0265.
+std::string millimetres(double metres);
+
 /// A URDF effort that limits nothing: missing (the loader's 1e20), zero, or a placeholder.
 bool placeholderEffort(double effort);
 

@@ -80,7 +80,12 @@ RobotAnatomy findAnatomy(const RobotModel& model, const VecX& q,
     if (!model.hasFrame(f))
       throw ModelError(model.source + ": --feet: '" + f +
                        "' is not a link; closest: " + closestNames(f, model.frameNames(), 3));
+  // One forward kinematics at q for every candidate foot: its sphere and how low it reaches.
+  RobotData data(model);
+  forwardKinematics(model, data, q);
+  static const std::vector<CollisionShape> no_shapes;
   std::vector<Limb> limbs;
+  std::vector<double> depths;  // per limb: its foot's lowest point below the base origin
   for (int b = 1; b < static_cast<int>(model.bodies.size()); ++b) {
     if (model.bodies[b].parent != 0) continue;
     Limb limb;
@@ -94,8 +99,11 @@ RobotAnatomy findAnatomy(const RobotModel& model, const VecX& q,
       if (!model.isAncestorOrSelf(b, f.body)) continue;
       const bool given = std::find(given_feet.begin(), given_feet.end(), f.name) != given_feet.end();
       if (!given_feet.empty() ? !given : !f.leaf) continue;
-      const ContactSphere s = footContactSpheres(model, q, shapes, {f.name}, guess_radius).at(f.name);
-      const double depth = footDepth(model, q, f.name, s);
+      const Transform T = framePlacement(model, data, model.frameId(f.name));
+      const auto it = shapes.find(f.name);
+      const ContactSphere s =
+          lowestContactSphere(it == shapes.end() ? no_shapes : it->second, T.R, guess_radius);
+      const double depth = -(T.act(s.centre).z() - s.radius);
       if (depth > deepest) {
         deepest = depth;
         limb.foot = f.name;
@@ -103,14 +111,15 @@ RobotAnatomy findAnatomy(const RobotModel& model, const VecX& q,
       }
     }
     limbs.push_back(limb);
+    depths.push_back(deepest);
   }
   double lowest = -1e9;
-  for (const Limb& l : limbs)
-    if (!l.foot.empty()) lowest = std::max(lowest, footDepth(model, q, l.foot, l.sphere));
+  for (std::size_t i = 0; i < limbs.size(); ++i)
+    if (!limbs[i].foot.empty()) lowest = std::max(lowest, depths[i]);
   const double tolerance = std::max(0.02, 0.15 * lowest);
-  for (Limb& l : limbs) {
-    l.leg = !l.foot.empty() &&
-            (!given_feet.empty() || footDepth(model, q, l.foot, l.sphere) >= lowest - tolerance);
+  for (std::size_t i = 0; i < limbs.size(); ++i) {
+    Limb& l = limbs[i];
+    l.leg = !l.foot.empty() && (!given_feet.empty() || depths[i] >= lowest - tolerance);
     if (!l.leg) l.foot.clear();
   }
   std::vector<Limb*> legs;

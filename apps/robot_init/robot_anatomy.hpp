@@ -34,6 +34,11 @@ RobotAnatomy findAnatomy(const RobotModel& model, const VecX& q,
                          const std::map<std::string, std::vector<CollisionShape>>& shapes,
                          const std::vector<std::string>& given_feet, double guess_radius);
 
+/// The body that carries joint j (0..nj-1).
+inline const Body& jointBody(const RobotModel& model, int j) {
+  return model.bodies[model.dof_body[model.nbase_v + j]];
+}
+
 /// The height of a foot's lowest point below the base origin at q (base at the origin).
 double footDepth(const RobotModel& model, const VecX& q, const std::string& foot,
                  const ContactSphere& sphere);

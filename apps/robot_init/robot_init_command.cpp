@@ -26,12 +26,6 @@ void writeFile(const fs::path& path, const std::string& text) {
   f << text;
 }
 
-std::string mm(double x) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.1f mm", 1e3 * x);
-  return s;
-}
-
 void runInit(const InitArgs& args) {
   InitPlanResult planned = planRobotInit({args.urdf, args.srdf, args.pose, args.feet, args.package_paths});
   const RobotModel& model = *planned.model;
@@ -57,14 +51,14 @@ void runInit(const InitArgs& args) {
     if (l.leg)
       std::printf("  leg %-10s %-3s %zu joints, foot %s: sphere %s at (%.3f, %.3f, %.3f) from its %s\n",
                   l.name.c_str(), l.role.c_str(), l.joints.size(), l.foot.c_str(),
-                  mm(l.sphere.radius).c_str(), l.sphere.centre.x(), l.sphere.centre.y(), l.sphere.centre.z(),
-                  l.sphere.guessed ? "guess" : l.sphere.from.c_str());
+                  millimetres(l.sphere.radius).c_str(), l.sphere.centre.x(), l.sphere.centre.y(),
+                  l.sphere.centre.z(), l.sphere.guessed ? "guess" : l.sphere.from.c_str());
     else
       std::printf("  limb %-9s     %zu joints (no foot on the ground: own subsystem, no contacts)\n",
                   l.name.c_str(), l.joints.size());
   }
   std::printf("  standing pose: %s\n  ground height of the contact frames: %s\n", pose.from.c_str(),
-              mm(plan.ground_height).c_str());
+              millimetres(plan.ground_height).c_str());
   std::printf("guessed%s\n", guessed.empty() ? ": nothing" : "");
   for (const auto& g : guessed) std::printf("  %s\n", g.c_str());
   std::printf("wrote %s:", out.string().c_str());

@@ -14,9 +14,6 @@ namespace dwmpc::app {
 namespace {
 
 double clampToLimits(const Body& b, double x) { return std::clamp(x, b.lower, b.upper); }
-const Body& jointBody(const RobotModel& model, int j) {
-  return model.bodies[model.dof_body[model.nbase_v + j]];
-}
 
 struct LegSolution {
   VecX q;
