@@ -178,7 +178,7 @@ class OcpProblem {
   // Workspaces: nodes are evaluated one after another, and nothing reads a node's
   // kinematics or step after its evaluation, so one set serves every node. One per node
   // (about 55 KB each, 2.7 MB over 50 nodes) made every evaluation stream them through the
-  // cache, where the solver's own data compete (docs/benchmarks.md, session 7).
+  // cache, where the solver's own data compete (docs/benchmarks.md).
   std::unique_ptr<EulerStep> step_;
   std::unique_ptr<RobotData> data_;
   MatX J_, Jq_, dvdq_, Jslip_;
