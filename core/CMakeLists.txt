@@ -6,6 +6,7 @@ add_library(dwmpc_core SHARED
   src/model/robot_model.cpp
   src/model/robot_data.cpp
   src/model/urdf_checks.cpp
+  src/model/xml_guard.cpp
   src/model/urdf_tree.cpp
   src/model/urdf_loader.cpp
   src/model/mjcf_writer.cpp

@@ -35,11 +35,11 @@ run() {  # run HARNESS CORPUS
     failed=1
   fi
 }
-run fuzz_urdf "$(seed_corpus urdf configs/robots/*.urdf tests/data/*.urdf)"
+run fuzz_urdf "$(seed_corpus urdf configs/robots/*.urdf tests/data/*.urdf tests/data/truncated_utf8.xml)"
 run fuzz_problem "$(seed_corpus problem configs/problems/*.toml tests/data/*stand*.toml)"
 run fuzz_split "$(seed_corpus split configs/splits/*.toml tests/data/*split*.toml)"
 run fuzz_scenario "$(seed_corpus scenario configs/scenarios/*.toml tests/data/*scenario*.toml)"
-run fuzz_srdf_mesh "$(seed_corpus srdf_mesh configs/robots/*.srdf tests/data/foot.*)"
+run fuzz_srdf_mesh "$(seed_corpus srdf_mesh configs/robots/*.srdf tests/data/foot.* tests/data/truncated_utf8.xml)"
 if ((failed)); then
   echo "fuzz: FAILED"
   exit 1

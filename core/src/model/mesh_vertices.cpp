@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "urdf_checks.hpp"
+#include "xml_guard.hpp"
 
 namespace dwmpc {
 
@@ -80,7 +80,7 @@ std::vector<Vec3> objVertices(const std::string& path, const std::string& bytes)
 /// COLLADA: every <float_array> a <source> whose id names positions holds (no node
 /// transforms: the export frame is taken as the mesh frame).
 std::vector<Vec3> daeVertices(const std::string& path, const std::string& bytes) {
-  detail::checkXmlDepth(bytes, path);
+  detail::checkXmlInput(bytes, path);
   TiXmlDocument doc;
   doc.Parse(bytes.c_str());
   if (doc.Error()) throw ModelError(path + ": not XML (line " + std::to_string(doc.ErrorRow()) + ")");

@@ -4,14 +4,14 @@
 #include <dwmpc/model/srdf.hpp>
 #include <sstream>
 
-#include "urdf_checks.hpp"
 #include "urdf_tree.hpp"
+#include "xml_guard.hpp"
 
 namespace dwmpc {
 
 std::vector<SrdfPosture> loadSrdfPostures(const std::string& path) {
   const std::string text = detail::readTextFile(path, "SRDF");
-  detail::checkXmlDepth(text, path);
+  detail::checkXmlInput(text, path);
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error())

@@ -213,52 +213,6 @@ void checkTopology(const Names& n, const std::string& source) {
 
 }  // namespace
 
-void checkXmlDepth(const std::string& xml, const std::string& source) {
-  int depth = 0, line = 1;
-  const std::size_t n = xml.size();
-  auto skipPast = [&](std::size_t& i, const char* end) {
-    const std::size_t at = xml.find(end, i);
-    for (std::size_t k = i; k < std::min(at, n); ++k) line += xml[k] == '\n';
-    i = at == std::string::npos ? n : at + std::strlen(end);
-  };
-  for (std::size_t i = 0; i < n;) {
-    const char c = xml[i];
-    if (c == '\n') ++line;
-    if (c != '<') {
-      ++i;
-      continue;
-    }
-    if (xml.compare(i, 4, "<!--") == 0) {
-      skipPast(i, "-->");
-    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
-      skipPast(i, "]]>");
-    } else if (i + 1 < n && (xml[i + 1] == '?' || xml[i + 1] == '!')) {
-      skipPast(i, ">");
-    } else if (i + 1 < n && xml[i + 1] == '/') {
-      --depth;
-      skipPast(i, ">");
-    } else {
-      // An opening tag: find its end outside quoted attribute values.
-      std::size_t k = i + 1;
-      char quote = 0;
-      for (; k < n; ++k) {
-        if (xml[k] == '\n') ++line;
-        if (quote) {
-          if (xml[k] == quote) quote = 0;
-        } else if (xml[k] == '"' || xml[k] == '\'') {
-          quote = xml[k];
-        } else if (xml[k] == '>') {
-          break;
-        }
-      }
-      if (k < n && xml[k - 1] != '/' && ++depth > kMaxXmlDepth)
-        throw ModelError(source + ":" + std::to_string(line) + ": XML elements nested more than " +
-                         std::to_string(kMaxXmlDepth) + " deep (a URDF needs about 6)");
-      i = k + 1;
-    }
-  }
-}
-
 void checkUrdfDocument(const TiXmlElement& robot, const std::string& source) {
   const Names n = collectNames(robot, source);
   for (const auto& [name, e] : n.links) checkLink(*e, source + ": link '" + name + "'");

@@ -14,13 +14,8 @@ namespace dwmpc::detail {
 /// Bounds on the input, far above any robot's, so that a hostile file is refused before
 /// it costs memory, time or stack.
 constexpr std::size_t kMaxUrdfBytes = 64u << 20;
-constexpr int kMaxXmlDepth = 64;        // element nesting (a URDF needs about 6)
 constexpr int kMaxTreeDepth = 1000;     // links from the root to a leaf
 constexpr int kMaxMovingJoints = 1000;  // the dense mass matrix is checked at load
-
-/// Refuses XML nested deeper than kMaxXmlDepth, scanning the text once (TinyXML's parser
-/// recurses per level and would overflow the stack first).
-void checkXmlDepth(const std::string& xml, const std::string& source);
 
 /// Every numeric attribute the model uses is finite, in range and complete; joints name
 /// links that exist; no link has two parents; the joints form no cycle; limits are ordered.

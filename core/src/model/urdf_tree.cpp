@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "urdf_checks.hpp"
+#include "xml_guard.hpp"
 
 namespace dwmpc::detail {
 
@@ -117,7 +118,7 @@ UrdfTree parseUrdfTree(const std::string& xml, const std::string& source, const 
   if (xml.size() > kMaxUrdfBytes)
     throw ModelError(source + ": " + std::to_string(xml.size()) + " bytes (a URDF is at most " +
                      std::to_string(kMaxUrdfBytes >> 20) + " MiB)");
-  checkXmlDepth(xml, source);
+  checkXmlInput(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
