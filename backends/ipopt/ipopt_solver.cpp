@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <dwmpc/ocp/tangent_nlp.hpp>
+#include <dwmpc/solver/option_reader.hpp>
 
 namespace dwmpc::ipopt {
 
@@ -197,22 +198,17 @@ void IpoptSolver::setOptions(const SolverOptions& options) {
   auto& o = *impl_->app->Options();
   for (const auto& [key, value] : options) {
     const std::string name = key == "tolerance" ? "tol" : key == "max_iterations" ? "max_iter" : key;
+    const OptionReader v("ipopt", key, value);
     if (key == "warm_start") {
-      const bool* b = std::get_if<bool>(&value);
-      if (!b) throw SolverError("ipopt option 'warm_start': expected true or false");
-      impl_->warm_start = *b;
+      impl_->warm_start = v.flag();
       continue;
     }
     if (key == "warm_mu") {
-      const double* d = std::get_if<double>(&value);
-      if (!d || !(*d > 0)) throw SolverError("ipopt option 'warm_mu': expected a number > 0");
-      impl_->warm_mu = *d;
+      impl_->warm_mu = v.positiveNumber();
       continue;
     }
     if (name == "max_iter") {
-      const long* l = std::get_if<long>(&value);
-      if (!l || *l < 1) throw SolverError("ipopt option 'max_iterations': expected an integer >= 1");
-      impl_->max_iterations = *l;
+      impl_->max_iterations = v.integerAtLeast(1);
       continue;
     }
     bool ok = false;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <dwmpc/ocp/tangent_nlp.hpp>
+#include <dwmpc/solver/option_reader.hpp>
 
 namespace dwmpc::nlopt_backend {
 
@@ -96,28 +97,20 @@ void inequalities(unsigned m, double* result, unsigned n, const double* x, doubl
 
 void NloptSlsqpSolver::setOptions(const SolverOptions& options) {
   for (const auto& [key, value] : options) {
-    const double* d = std::get_if<double>(&value);
-    const long* l = std::get_if<long>(&value);
-    auto positive = [&] {
-      if (!d || !(*d > 0)) throw SolverError("nlopt option '" + key + "': expected a positive number");
-      return *d;
-    };
-    if (key == "max_iterations") {
-      if (!l || *l < 1) throw SolverError("nlopt option 'max_iterations': expected an integer >= 1");
-      max_iterations_ = *l;
-    } else if (key == "max_nodes") {
-      if (!l || *l < 1) throw SolverError("nlopt option 'max_nodes': expected an integer >= 1");
-      max_nodes_ = *l;
-    } else if (key == "tolerance") {
-      tolerance_ = positive();
-    } else if (key == "xtol") {
-      xtol_ = positive();
-    } else if (key == "constraint_tolerance") {
-      constraint_tolerance_ = positive();
-    } else {
+    const OptionReader v("nlopt", key, value);
+    if (key == "max_iterations")
+      max_iterations_ = v.integerAtLeast(1);
+    else if (key == "max_nodes")
+      max_nodes_ = v.integerAtLeast(1);
+    else if (key == "tolerance")
+      tolerance_ = v.positiveNumber();
+    else if (key == "xtol")
+      xtol_ = v.positiveNumber();
+    else if (key == "constraint_tolerance")
+      constraint_tolerance_ = v.positiveNumber();
+    else
       throw SolverError("nlopt: unknown option '" + key +
                         "' (known: max_iterations, max_nodes, tolerance, xtol, constraint_tolerance)");
-    }
   }
 }
 

@@ -7,38 +7,21 @@
 // CHOLMOD factorises it (supernodal LL^T, natural ordering: symbolic analysis once per
 // structure, numeric factorisation per iteration), or, with schur_factorization =
 // "block_tridiagonal", a dense block Cholesky that exploits the same structure.
+//
+// This file holds the iteration; each concern has a file of its own beside it:
+// sqp_settings (options), sqp_workspace (state kept between calls), interior_point,
+// condensed_kkt and schur_factor (the linear solve), filter_line_search, optimality,
+// rti_linearisation (the re-solve of a kept step), library_threads, sqp_diagnostics.
 
-#include <Eigen/Cholesky>
 #include <dwmpc/solver/subsystem_solver.hpp>
 #include <memory>
+#include <optional>
+
+#include "sqp_settings.hpp"
 
 namespace dwmpc::sqp {
 
-/// How the Schur complement of the equality rows is factorised.
-enum class SchurFactorization {
-  Cholmod,           // SuiteSparse CHOLMOD, supernodal (the default)
-  BlockTridiagonal,  // dense LL^T per node block (no sparse overhead; small blocks)
-};
-
-struct SqpSettings {
-  double tolerance_violation = 1e-6;
-  double tolerance_stationarity = 1e-4;
-  double tolerance_complementarity = 1e-6;
-  long max_iterations = 100;
-  double mu_initial = 1e-1;
-  double mu_min = 1e-9;
-  double mu_rti = 1e-3;          // barrier parameter of a cold RTI step
-  double regularization = 1e-8;  // added to each node's Hessian
-  bool line_search = true;
-  bool rti_line_search = false;
-  long rti_qp_iterations = 1;  // interior-point iterations on the QP of one RTI step
-  // Without rti_line_search, an RTI step's linear solve is refined until its residual is
-  // below this times the KKT residual of the linearisation point, its stationarity and its
-  // constraint rows each against their own (or to round-off).
-  double rti_solve_tolerance = 1e-6;
-  SchurFactorization schur_factorization = SchurFactorization::Cholmod;
-  long print_level = 0;  // 0 silent, 1 a line per iteration, 2 + line search, 3 + KKT accuracy
-};
+struct SqpWorkspace;
 
 class SqpSolver : public SubsystemSolver {
  public:
@@ -61,14 +44,19 @@ class SqpSolver : public SubsystemSolver {
   const SqpSettings& settings() const { return settings_; }
 
  private:
-  struct Impl;
   SolverStatus iterate(OcpTrajectory& w, int max_iterations, bool line_search, bool rti);
+  /// Evaluates w, partitions its rows and measures it into stats_; false when the
+  /// evaluation is not finite.
+  bool measureIterate(const OcpTrajectory& w, bool rti, int iteration);
+  /// The step at the evaluated iterate, applied to w; a status when it failed.
+  std::optional<SolverStatus> step(OcpTrajectory& w, bool line_search, bool rti);
+  void clearStatistics();
   /// Moves w along dz (line search or not); false when the line search found no point.
   bool takeStep(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha, double alpha_p, double alpha_d,
                 bool line_search);
   SqpSettings settings_;
   SolverStatistics stats_;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<SqpWorkspace> impl_;
 };
 
 }  // namespace dwmpc::sqp
