@@ -20,6 +20,11 @@ add_library(dwmpc_core SHARED
   src/algorithms/rnea_derivatives.cpp
   src/algorithms/euler_step.cpp
   src/ocp/ocp_problem.cpp
+  src/ocp/ocp_dynamics.cpp
+  src/ocp/ocp_costs.cpp
+  src/ocp/ocp_consensus_costs.cpp
+  src/ocp/legged_terms.cpp
+  src/ocp/joint_limit_terms.cpp
   src/ocp/gait.cpp
   src/ocp/end_effector_path.cpp
   src/ocp/flat_nlp.cpp

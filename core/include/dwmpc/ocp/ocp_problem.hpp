@@ -23,6 +23,10 @@
 
 namespace dwmpc {
 
+namespace detail {
+class ConstraintRows;
+}
+
 struct NodeEvaluation {
   double cost = 0.0;
   VecX gradient;         // nz
@@ -137,8 +141,31 @@ class OcpProblem {
   OcpTrajectory constantTrajectory(const VecX& q, const VecX& v) const;
 
  private:
+  // A node's evaluation (ocp_problem.cpp) is made of terms, each in a file of its own:
+  // the dynamics (ocp_dynamics.cpp), the costs (ocp_costs.cpp), the consensus costs
+  // (ocp_consensus_costs.cpp), and constraint rows that each declare their count at node
+  // k beside the code that adds them: the legged terms (legged_terms.cpp) and the joint
+  // limits (joint_limit_terms.cpp).
   void evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  void addDynamics(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
+  void addControlCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  int contactRowCount(int k) const;
+  void addContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e, detail::ConstraintRows& rows);
+  int sharedContactRowCount(int k) const;
+  void addSharedContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e, detail::ConstraintRows& rows);
+  int torqueLimitRowCount(int k) const;
+  void addTorqueLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e, detail::ConstraintRows& rows);
+  int jointPositionLimitRowCount(int k) const;
+  void addJointPositionLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e,
+                                 detail::ConstraintRows& rows);
+  int jointVelocityLimitRowCount(int k) const;
+  void addJointVelocityLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e,
+                                 detail::ConstraintRows& rows);
+  /// A stance foot's rows at node k: its height, and its velocity unless a cost holds it.
+  int stanceRowCount() const;
+  void addStanceRows(int k, int c, NodeEvaluation& e, detail::ConstraintRows& rows);
+  void addFrictionRows(const Vec3& lam, int zf, detail::ConstraintRows& rows) const;
   void addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addSensitivityCost(int k, const OcpTrajectory& w, NodeEvaluation& e);
