@@ -5,10 +5,10 @@
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
-#include <dwmpc/control/joint_gains.hpp>
-#include <dwmpc/control/mpc_controller.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
+#include <dwmpc/subsystems/joint_gains.hpp>
+#include <dwmpc/subsystems/mpc_controller.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <filesystem>
 #include <fstream>

@@ -3,7 +3,7 @@
 // on the consensus engine, joint PD around the prediction, seeded pushes. Simulated time
 // does not depend on compute time; every solve time is recorded.
 #include <cmath>
-#include <dwmpc/config/scenario_config.hpp>
+#include <dwmpc/subsystems/scenario_config.hpp>
 #include <optional>
 #include <string>
 #include <vector>

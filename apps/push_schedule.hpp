@@ -1,7 +1,7 @@
 #pragma once
 // The pushes of a closed-loop run: seeded from the scenario's [pushes], or one given push.
-#include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/model/spatial.hpp>
+#include <dwmpc/subsystems/scenario_config.hpp>
 #include <vector>
 
 namespace dwmpc::app {

@@ -34,13 +34,7 @@ add_library(dwmpc_core SHARED
   src/solver/solver_registry.cpp
   src/config/toml_reader.cpp
   src/config/problem_config.cpp
-  src/config/split_config.cpp
-  src/config/scenario_config.cpp
   src/config/joint_overrides.cpp
-  src/consensus/worker_pool.cpp
-  src/consensus/consensus_engine.cpp
-  src/control/mpc_controller.cpp
-  src/control/joint_gains.cpp
 )
 add_library(dwmpc::core ALIAS dwmpc_core)
 target_compile_options(dwmpc_core PUBLIC ${DWMPC_SIMD_FLAGS})

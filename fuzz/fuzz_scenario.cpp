@@ -2,8 +2,8 @@
 // Any input must be accepted or refused with a ConfigError.
 #include <spdlog/spdlog.h>
 
-#include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/subsystems/scenario_config.hpp>
 
 #include "fuzz_input_file.hpp"
 

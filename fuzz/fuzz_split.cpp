@@ -2,9 +2,9 @@
 // quadruped with arm. Any input must be accepted or refused with a ConfigError.
 #include <spdlog/spdlog.h>
 
-#include <dwmpc/config/split_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
+#include <dwmpc/subsystems/split_config.hpp>
 
 #include "fuzz_input_file.hpp"
 

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <dwmpc/config/problem_config.hpp>
-#include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/subsystems/scenario_config.hpp>
 #include <fstream>
 #include <sstream>
 

@@ -6,12 +6,12 @@
 #include <atomic>
 #include <cmath>
 #include <dwmpc/config/problem_config.hpp>
-#include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
-#include <dwmpc/consensus/worker_pool.hpp>
-#include <dwmpc/control/mpc_controller.hpp>
 #include <dwmpc/ocp/trajectory_deviation.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
+#include <dwmpc/subsystems/mpc_controller.hpp>
+#include <dwmpc/subsystems/scenario_config.hpp>
+#include <dwmpc/subsystems/worker_pool.hpp>
 #include <limits>
 #include <set>
 #include <sqp_solver.hpp>

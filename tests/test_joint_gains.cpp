@@ -5,9 +5,9 @@
 
 #include <cmath>
 #include <dwmpc/config/toml_reader.hpp>
-#include <dwmpc/control/joint_gains.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
+#include <dwmpc/subsystems/joint_gains.hpp>
 #include <random>
 
 #include "test_helpers.hpp"

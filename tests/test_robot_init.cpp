@@ -4,11 +4,11 @@
 
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
-#include <dwmpc/config/scenario_config.hpp>
-#include <dwmpc/config/split_config.hpp>
 #include <dwmpc/model/mesh_vertices.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/model/robot_data.hpp>
+#include <dwmpc/subsystems/scenario_config.hpp>
+#include <dwmpc/subsystems/split_config.hpp>
 #include <filesystem>
 #include <fstream>
 #include <set>

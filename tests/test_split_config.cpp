@@ -2,8 +2,8 @@
 // subsystem and the name.
 #include <gtest/gtest.h>
 
-#include <dwmpc/config/split_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/subsystems/split_config.hpp>
 
 #include "test_helpers.hpp"
 

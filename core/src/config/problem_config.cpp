@@ -2,13 +2,12 @@
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/config/toml_file.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <filesystem>
 #include <limits>
-
-#include "toml_file.hpp"
 
 namespace dwmpc {
 

@@ -1,9 +1,8 @@
+#include <dwmpc/config/toml_file.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/util/input_file.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <filesystem>
-
-#include "toml_file.hpp"
 
 namespace dwmpc {
 

@@ -4,9 +4,9 @@
 // are parameters, their contact forces too unless shared), the backend each subsystem asked for, and the
 // consensus engine over them.
 
-#include <dwmpc/config/split_config.hpp>
-#include <dwmpc/consensus/consensus_engine.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
+#include <dwmpc/subsystems/consensus_engine.hpp>
+#include <dwmpc/subsystems/split_config.hpp>
 #include <functional>
 #include <memory>
 

@@ -4,8 +4,8 @@
 // control and the random pushes. Paths are relative to the file.
 
 #include <dwmpc/config/joint_overrides.hpp>
-#include <dwmpc/consensus/consensus_settings.hpp>
-#include <dwmpc/control/joint_reference.hpp>
+#include <dwmpc/subsystems/consensus_settings.hpp>
+#include <dwmpc/subsystems/joint_reference.hpp>
 #include <string>
 #include <vector>
 

@@ -13,9 +13,9 @@
 //   [consensus]                         # ConsensusSettings, all optional
 //   rho = 2.0, sigma = 1.0, tolerance = 1e-3, max_iterations = 50, local = "newton_step"
 
-#include <dwmpc/consensus/consensus_settings.hpp>
 #include <dwmpc/model/robot_model.hpp>
 #include <dwmpc/solver/subsystem_solver.hpp>
+#include <dwmpc/subsystems/consensus_settings.hpp>
 #include <string>
 #include <vector>
 

@@ -4,8 +4,8 @@
 // inertia, a bandwidth and a damping ratio), overrides per joint or prefix, and the check
 // that the loop is stable at the physics step.
 
-#include <dwmpc/config/scenario_config.hpp>
 #include <dwmpc/model/robot_model.hpp>
+#include <dwmpc/subsystems/scenario_config.hpp>
 #include <string>
 #include <vector>
 

@@ -2,7 +2,7 @@
 // The [consensus] table of split files, also read by scenario files (whose values override
 // the split's for the receding-horizon MPC). Private to core/src/config.
 #include <dwmpc/config/toml_reader.hpp>
-#include <dwmpc/consensus/consensus_settings.hpp>
+#include <dwmpc/subsystems/consensus_settings.hpp>
 
 namespace dwmpc {
 

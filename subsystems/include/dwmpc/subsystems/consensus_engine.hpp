@@ -22,9 +22,9 @@
 // that of the last complete update: local iterates, consensus and duals agree).
 
 #include <algorithm>
-#include <dwmpc/consensus/consensus_settings.hpp>
-#include <dwmpc/consensus/worker_pool.hpp>
 #include <dwmpc/solver/subsystem_solver.hpp>
+#include <dwmpc/subsystems/consensus_settings.hpp>
+#include <dwmpc/subsystems/worker_pool.hpp>
 #include <memory>
 #include <string>
 

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <dwmpc/config/toml_reader.hpp>
-#include <dwmpc/control/joint_gains.hpp>
+#include <dwmpc/subsystems/joint_gains.hpp>
 #include <dwmpc/util/strings.hpp>
 
 namespace dwmpc {

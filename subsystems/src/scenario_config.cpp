@@ -1,10 +1,10 @@
-#include <dwmpc/config/scenario_config.hpp>
+#include <dwmpc/config/toml_file.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/subsystems/scenario_config.hpp>
 #include <dwmpc/util/input_file.hpp>
 #include <filesystem>
 
 #include "consensus_table.hpp"
-#include "toml_file.hpp"
 
 namespace dwmpc {
 

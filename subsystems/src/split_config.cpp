@@ -1,11 +1,11 @@
 #include <dwmpc/config/problem_config.hpp>
-#include <dwmpc/config/split_config.hpp>
+#include <dwmpc/config/toml_file.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/subsystems/split_config.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <map>
 
 #include "consensus_table.hpp"
-#include "toml_file.hpp"
 
 namespace dwmpc {
 

@@ -5,10 +5,10 @@
 // subsystem, in parallel), and hand the low level the first torques and the node-1 state.
 // The centralised MPC is the same controller over the one-subsystem split.
 
-#include <dwmpc/consensus/consensus_engine.hpp>
-#include <dwmpc/control/joint_reference.hpp>
 #include <dwmpc/ocp/end_effector_path.hpp>
 #include <dwmpc/ocp/gait.hpp>
+#include <dwmpc/subsystems/consensus_engine.hpp>
+#include <dwmpc/subsystems/joint_reference.hpp>
 
 namespace dwmpc {
 

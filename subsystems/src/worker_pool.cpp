@@ -1,7 +1,7 @@
 #include <pthread.h>
 #include <sched.h>
 
-#include <dwmpc/consensus/worker_pool.hpp>
+#include <dwmpc/subsystems/worker_pool.hpp>
 
 namespace dwmpc {
 

@@ -1,7 +1,8 @@
 #pragma once
 // What every configuration loader does first: parse its file (errors name the file, line
-// and column) and resolve the paths it names relative to it. Private to core/src/config:
-// the public headers do not need toml++.
+// and column) and resolve the paths it names relative to it. For the readers in core and
+// in the layers above it (subsystems/); it needs toml++, which the other public headers
+// do not.
 #include <toml++/toml.h>
 
 #include <string>

@@ -1,7 +1,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <dwmpc/consensus/consensus_engine.hpp>
+#include <dwmpc/subsystems/consensus_engine.hpp>
 #include <numeric>
 #include <stdexcept>
 #include <thread>

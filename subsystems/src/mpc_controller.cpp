@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
-#include <dwmpc/control/mpc_controller.hpp>
+#include <dwmpc/subsystems/mpc_controller.hpp>
 
 namespace dwmpc {
 
