@@ -57,24 +57,13 @@ void checkGroundHeight(const Simulator& sim, const ProblemConfig& config, const 
 }  // namespace
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions& o) {
-  const ProblemConfig config = loadProblemConfig(sc.problem);
-  BuiltProblem built = buildProblem(config);
-  const RobotModel& model = *built.model;
   ClosedLoopResult res;
   res.split = o.split.empty() ? sc.split : o.split;
-  SplitConfig split = loadSplitConfig(res.split);
-  resolveSplit(split, model, config.contacts);
-  applyScenarioConsensus(sc, split.consensus);
-  for (const auto& s : split.subsystems) res.subsystems.push_back(s.name);
-  const SolverRegistry registry = makeRegistry(o.plugin_path, config);
+  const ProblemConfig problem_config = loadProblemConfig(sc.problem);
+  const SolverRegistry registry = makeRegistry(o.plugin_path, problem_config);
   int tick_index = 0;  // MPC ticks since the start, for fault injection
   SolverDecorator decorate;
   if (o.fault) {
-    bool found = false;
-    for (const auto& s : split.subsystems) found |= s.name == o.fault->subsystem;
-    if (!found)
-      throw std::invalid_argument("--fault: no subsystem '" + o.fault->subsystem + "' in " + res.split +
-                                  " (closest: " + closestNames(o.fault->subsystem, res.subsystems) + ")");
     // Late by one and a half MPC periods: past the tick's deadline whatever the solve costs.
     const double late = 1.5 / sc.mpc_rate;
     decorate = [&, late](const SubsystemSpec& spec, SolverHandle solver) {
@@ -82,7 +71,17 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
                                              : std::move(solver);
     };
   }
-  DistributedProblem dist = makeDistributed(*built.ocp, split, registry, decorate);
+  DistributedSetup setup = makeDistributedSetup(
+      problem_config, res.split, registry, [&](ConsensusSettings& c) { sc.consensus.applyTo(c); }, decorate);
+  const ProblemConfig& config = setup.config;
+  BuiltProblem& built = setup.built;
+  DistributedProblem& dist = setup.dist;
+  const RobotModel& model = *built.model;
+  for (const auto& s : setup.split.subsystems) res.subsystems.push_back(s.name);
+  if (o.fault &&
+      std::find(res.subsystems.begin(), res.subsystems.end(), o.fault->subsystem) == res.subsystems.end())
+    throw std::invalid_argument("--fault: no subsystem '" + o.fault->subsystem + "' in " + res.split +
+                                " (closest: " + closestNames(o.fault->subsystem, res.subsystems) + ")");
 
   const VecX q_nom = built.ocp->initialConfiguration();
   const VecX joints_nom = q_nom.tail(model.nj);

@@ -72,14 +72,15 @@ int runCentralized(const SolveArgs& a) {
 }
 
 int runDistributed(const SolveArgs& a) {
-  const ProblemConfig config = loadProblemConfig(a.problem);
-  BuiltProblem built = buildProblem(config);
-  SplitConfig split = loadSplitConfig(a.split);
-  resolveSplit(split, *built.model, config.contacts);
-  if (a.exchange_sensitivities) split.consensus.exchange_sensitivities = true;
-  const SolverRegistry registry = makeRegistry(a.plugin_path, config);
-  DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
-  ConsensusEngine& engine = *dist.engine;
+  const ProblemConfig problem_config = loadProblemConfig(a.problem);
+  const SolverRegistry registry = makeRegistry(a.plugin_path, problem_config);
+  DistributedSetup setup = makeDistributedSetup(problem_config, a.split, registry,
+                                                exchangeSensitivitiesIf(a.exchange_sensitivities));
+  const ProblemConfig& config = setup.config;
+  BuiltProblem& built = setup.built;
+  const SplitConfig& split = setup.split;
+  const DistributedProblem& dist = setup.dist;
+  ConsensusEngine& engine = *setup.dist.engine;
 
   // The centralised solution of the same problem: the reference for the deviation, and the
   // start of the ADMM with --from-centralized.

@@ -52,4 +52,10 @@ double quantile(std::vector<double> v, double q) {
 
 double median(const std::vector<double>& values) { return values.empty() ? 0.0 : quantile(values, 0.5); }
 
+ConsensusAdjustment exchangeSensitivitiesIf(bool on) {
+  return [on](ConsensusSettings& c) {
+    if (on) c.exchange_sensitivities = true;
+  };
+}
+
 }  // namespace dwmpc::app

@@ -3,6 +3,7 @@
 // statistics of recorded times (median, quantiles).
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
+#include <dwmpc/subsystems/distributed_problem.hpp>
 
 namespace dwmpc::app {
 
@@ -15,6 +16,10 @@ SolverHandle makeSolver(const SolverRegistry& registry, const std::string& backe
 
 /// The registry searching the command line's plugin directories, then the problem's.
 SolverRegistry makeRegistry(const std::vector<std::string>& plugin_path, const ProblemConfig& config);
+
+/// The consensus settings with exchanged sensitivities when `on` (--exchange-sensitivities),
+/// else as the split has them.
+ConsensusAdjustment exchangeSensitivitiesIf(bool on);
 
 /// q-th quantile (0..1) of values, linear interpolation, NaN entries left out; NaN when
 /// none is left.

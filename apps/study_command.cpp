@@ -115,13 +115,14 @@ int runConvergence(const StudyArgs& a) {
     throw CLI::ValidationError("--within", "expected at most --iterations (" + std::to_string(a.iterations) +
                                                "): a run cannot converge within " + std::to_string(a.within) +
                                                " iterations when it runs " + std::to_string(a.iterations));
-  const ProblemConfig config = loadProblemConfig(a.problem);
-  BuiltProblem built = buildProblem(config);
+  const ProblemConfig problem_config = loadProblemConfig(a.problem);
+  const SolverRegistry registry = makeRegistry(a.plugin_path, problem_config);
+  DistributedSetup setup = makeDistributedSetup(problem_config, a.split, registry,
+                                                exchangeSensitivitiesIf(a.exchange_sensitivities));
+  const ProblemConfig& config = setup.config;
+  BuiltProblem& built = setup.built;
   const RobotModel& m = *built.model;
-  SplitConfig split = loadSplitConfig(a.split);
-  resolveSplit(split, m, config.contacts);
-  if (a.exchange_sensitivities) split.consensus.exchange_sensitivities = true;
-  const SolverRegistry registry = makeRegistry(a.plugin_path, config);
+  const SplitConfig& split = setup.split;
 
   // The nominal centralised solution: the warm starts are perturbations of it.
   SolverHandle central = makeSolver(registry, config.backend, config);
@@ -134,7 +135,7 @@ int runConvergence(const StudyArgs& a) {
     return 1;
   }
   const VecX q_nom = built.ocp->initialConfiguration(), v_nom = built.ocp->initialVelocity();
-  DistributedProblem dist = makeDistributed(*built.ocp, split, registry);
+  DistributedProblem& dist = setup.dist;
   ConsensusEngine& engine = *dist.engine;
   const double tol = split.consensus.tolerance, viol_tol = split.consensus.local_violation_tolerance;
   std::printf("study convergence: %s on %s, %d runs x %d iterations (tolerance %.1e)\n", a.split.c_str(),

@@ -43,25 +43,24 @@ struct Fixture {
   Fixture(const std::string& problem, const std::string& split_name, bool parallel, int inner_iterations,
           bool exchange, int nodes) {
     const std::string dir = DWMPC_CONFIG_DIR;
-    config = loadProblemConfig(dir + "/problems/" + problem + ".toml");
+    ProblemConfig config = loadProblemConfig(dir + "/problems/" + problem + ".toml");
     if (nodes > 0) config.dt.assign(nodes, config.dt.front());  // a shorter horizon, same dt
-    built = buildProblem(config);
-    split = loadSplitConfig(dir + "/splits/" + split_name + ".toml");
-    resolveSplit(split, *built.model, config.contacts);
-    split.consensus.parallel = parallel;
-    split.consensus.inner_iterations = inner_iterations;
-    split.consensus.exchange_sensitivities = split.consensus.exchange_sensitivities && exchange;
+    setup = makeDistributedSetup(config, dir + "/splits/" + split_name + ".toml", registry,
+                                 [&](ConsensusSettings& c) {
+                                   c.parallel = parallel;
+                                   c.inner_iterations = inner_iterations;
+                                   c.exchange_sensitivities = c.exchange_sensitivities && exchange;
+                                 });
     // Start from the centralised optimum (a full solve), then settle the engine's real-time
     // iterations there.
     SplitConfig centralized = loadSplitConfig(dir + "/splits/centralized.toml");
     sqp::SqpSolver solver;
     solver.setOptions(centralized.subsystems.front().options);
-    solver.setup(*built.ocp);
-    OcpTrajectory solution = built.initial_guess;
+    solver.setup(*setup.built.ocp);
+    OcpTrajectory solution = setup.built.initial_guess;
     solver.solve(solution);
-    dist = makeDistributed(*built.ocp, split, registry);
-    dist.engine->setTrajectory(solution);
-    for (int i = 0; i < 60; ++i) dist.engine->iterate();
+    setup.dist.engine->setTrajectory(solution);
+    for (int i = 0; i < 60; ++i) setup.dist.engine->iterate();
     q0 = solution.q[0];
     v0 = solution.v[0];
   }
@@ -72,11 +71,9 @@ struct Fixture {
     measured_v[0] += (ticks++ % 2 == 0 ? 1.0 : -1.0) * kMeasurementOffset;
     return measured_v;
   }
-  ProblemConfig config;
-  BuiltProblem built;
-  SplitConfig split;
   SolverRegistry registry;
-  DistributedProblem dist;
+  DistributedSetup setup;
+  DistributedProblem& dist = setup.dist;
   VecX q0, v0, measured_v;
   long ticks = 0;
 };
@@ -121,7 +118,7 @@ void BM_LocalRti(benchmark::State& state, const char* problem, const char* split
   Fixture& f = fixture("local " + std::to_string(subsystem) + problem + split + std::to_string(nodes),
                        problem, split, true, 1, true, nodes);
   localTicks(state, f, subsystem);
-  state.SetLabel(f.split.subsystems[subsystem].name + horizonNote(nodes));
+  state.SetLabel(f.setup.split.subsystems[subsystem].name + horizonNote(nodes));
 }
 
 /// BM_LocalRti's step of one subsystem with the other subsystems' steps run between two of
@@ -148,7 +145,7 @@ void BM_LocalRtiInterleaved(benchmark::State& state, const char* problem, const 
     }
   }
   state.counters["failed"] = static_cast<double>(failed);
-  state.SetLabel(f.split.subsystems[subsystem].name + ", the other subsystems' steps between" +
+  state.SetLabel(f.setup.split.subsystems[subsystem].name + ", the other subsystems' steps between" +
                  horizonNote(nodes));
 }
 
@@ -157,7 +154,7 @@ void BM_LocalRtiNoExchange(benchmark::State& state, const char* problem, const c
   Fixture& f = fixture("local no exchange " + std::to_string(subsystem) + problem + split, problem, split,
                        true, 1, false);
   localTicks(state, f, subsystem);
-  state.SetLabel(f.split.subsystems[subsystem].name + ", sensitivities not exchanged");
+  state.SetLabel(f.setup.split.subsystems[subsystem].name + ", sensitivities not exchanged");
 }
 
 void BM_AdmmIteration(benchmark::State& state, const char* problem, const char* split, bool parallel) {

@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const dwmpc::ScenarioConfig scenario = dwmpc::loadScenarioConfig(file.path());
     dwmpc::ConsensusSettings settings;
-    dwmpc::applyScenarioConsensus(scenario, settings);
+    scenario.consensus.applyTo(settings);
   } catch (const dwmpc::ConfigError&) {
   }
   return 0;

@@ -465,7 +465,7 @@ PerfectPlantRun perfectPlant(int ticks, int inner_iterations = 0) {
   const RobotModel& model = *built.model;
   SplitConfig split = loadSplitConfig(sc.split);
   resolveSplit(split, model, config.contacts);
-  applyScenarioConsensus(sc, split.consensus);
+  sc.consensus.applyTo(split.consensus);
   if (inner_iterations > 0) split.consensus.inner_iterations = inner_iterations;
   SolverRegistry registry;
   DistributedProblem d = makeDistributed(*built.ocp, split, registry);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/subsystems/scenario_config.hpp>
 #include <dwmpc/subsystems/split_config.hpp>
+#include <filesystem>
 
 #include "test_helpers.hpp"
 
@@ -134,4 +136,37 @@ TEST(SplitConfig, MistakesAreNamed) {
       quad);
   EXPECT_NE(msg.find("subsystems.front.options.tolerance: expected a finite number"), std::string::npos)
       << msg;
+}
+
+// A scenario's [consensus] table is read with the scenario (not again when applied: the
+// file may be gone) and sets only the keys it gives over the split's settings.
+TEST(SplitConfig, ScenarioConsensusOverridesOnlyWhatItGives) {
+  const std::string split_path = test::writeTemp("override_split.toml",
+                                                 "[subsystems.all]\ncontacts = \"all\"\njoint_prefixes = [\"\"]\n"
+                                                 "[consensus]\nrho_linear = 100.0\nrho_angular = 50.0\n"
+                                                 "max_iterations = 7\n");
+  const std::string scenario_path = test::writeTemp(
+      "override_scenario.toml", "[scenario]\nproblem = \"" + std::string(DWMPC_CONFIG_DIR) +
+                                    "/problems/quadruped_trot_mpc.toml\"\nsplit = \"" + split_path +
+                                    "\"\nmjcf = \"" + std::string(DWMPC_CONFIG_DIR) +
+                                    "/robots/quadruped.xml\"\n[consensus]\nrho_linear = 1000.0\n"
+                                    "inner_iterations = 3\nlocal = \"solve\"\n");
+  const ScenarioConfig scenario = loadScenarioConfig(scenario_path);
+  std::filesystem::remove(scenario_path);
+  SplitConfig split = loadSplitConfig(split_path);
+  ASSERT_EQ(split.consensus.rho_angular, 50.0);
+  scenario.consensus.applyTo(split.consensus);
+  EXPECT_EQ(split.consensus.rho_linear, 1000.0);
+  EXPECT_EQ(split.consensus.rho_angular, 50.0) << "not given by the scenario: the split's";
+  EXPECT_EQ(split.consensus.max_iterations, 7);
+  EXPECT_EQ(split.consensus.inner_iterations, 3);
+  EXPECT_TRUE(split.consensus.local_solve);
+  EXPECT_EQ(split.consensus.sigma, ConsensusSettings().sigma);
+  // "rho" sets both entries unless one is given apart.
+  const std::string both = test::writeTemp("override_both.toml",
+                                           "[subsystems.all]\ncontacts = \"all\"\njoint_prefixes = [\"\"]\n"
+                                           "[consensus]\nrho = 20.0\nrho_angular = 5.0\n");
+  const SplitConfig s2 = loadSplitConfig(both);
+  EXPECT_EQ(s2.consensus.rho_linear, 20.0);
+  EXPECT_EQ(s2.consensus.rho_angular, 5.0);
 }

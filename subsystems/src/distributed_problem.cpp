@@ -60,4 +60,17 @@ DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& s
   return d;
 }
 
+DistributedSetup makeDistributedSetup(ProblemConfig config, const std::string& split_file,
+                                      const SolverRegistry& registry, const ConsensusAdjustment& adjust,
+                                      const SolverDecorator& decorate) {
+  DistributedSetup s;
+  s.config = std::move(config);
+  s.built = buildProblem(s.config);
+  s.split = loadSplitConfig(split_file);
+  resolveSplit(s.split, *s.built.model, s.config.contacts);
+  if (adjust) adjust(s.split.consensus);
+  s.dist = makeDistributed(*s.built.ocp, s.split, registry, decorate);
+  return s;
+}
+
 }  // namespace dwmpc

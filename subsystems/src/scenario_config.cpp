@@ -60,14 +60,8 @@ ScenarioConfig loadScenarioConfig(const std::string& path) {
   c.pushes.start = p.number("start", c.pushes.start, 0.0, kMaxScenarioDuration);
   if (c.pushes.duration > c.pushes.interval)
     throw ConfigError(p.where("duration") + ": a push lasts longer than the interval between pushes");
-  ConsensusSettings check;  // the MPC's consensus overrides, validated now, applied later
-  readConsensusTable(top.table("consensus"), check);
+  c.consensus = readConsensusTable(top.table("consensus"));
   return c;
-}
-
-void applyScenarioConsensus(const ScenarioConfig& scenario, ConsensusSettings& settings) {
-  const toml::table root = parseTomlFile(scenario.file);
-  readConsensusTable(TomlTable(&root, scenario.file, "").table("consensus"), settings);
 }
 
 }  // namespace dwmpc

@@ -13,36 +13,74 @@ namespace {
 const std::string kPrefixMarker = "\x01prefix:";  // joint_prefixes entries until resolved
 }
 
-void readConsensusTable(const TomlTable& c, ConsensusSettings& cs) {
+ConsensusOverrides readConsensusTable(const TomlTable& c) {
   c.allowOnly({"rho", "rho_linear", "rho_angular", "sigma", "tolerance", "local_violation_tolerance",
                "max_iterations", "inner_iterations", "local", "parallel", "threads", "pin_threads",
                "share_contact_forces", "rho_force", "share_costs", "force_tolerance",
                "exchange_sensitivities", "sensitivity_relaxation", "shifted_dual_scale"});
-  const double rho = c.number("rho", cs.rho_linear, 0.0);
-  cs.rho_linear = c.number("rho_linear", rho, 0.0);
-  cs.rho_angular = c.number("rho_angular", rho, 0.0);
-  cs.sigma = c.number("sigma", cs.sigma, 0.0);
-  cs.share_contact_forces = c.boolean("share_contact_forces", cs.share_contact_forces);
-  cs.rho_force = c.number("rho_force", cs.rho_force, 0.0);
-  cs.share_costs = c.boolean("share_costs", cs.share_costs);
-  cs.force_tolerance = c.number("force_tolerance", cs.force_tolerance, 0.0);
-  cs.tolerance = c.number("tolerance", cs.tolerance, 0.0);
-  cs.local_violation_tolerance = c.number("local_violation_tolerance", cs.local_violation_tolerance, 0.0);
-  cs.max_iterations = static_cast<int>(c.integer("max_iterations", cs.max_iterations, 1, 100000));
-  cs.inner_iterations = static_cast<int>(c.integer("inner_iterations", cs.inner_iterations, 1, 1000));
-  const std::string local = c.string("local", cs.local_solve ? "solve" : "newton_step");
-  if (local != "newton_step" && local != "solve")
-    throw ConfigError(c.where("local") +
-                      ": expected \"newton_step\" (one Newton step per iteration, the "
-                      "paper's scheme) or \"solve\" (solve each local problem), got \"" +
-                      local + "\"");
-  cs.local_solve = local == "solve";
-  cs.parallel = c.boolean("parallel", cs.parallel);
-  cs.threads = static_cast<int>(c.integer("threads", cs.threads, 0, 1024));
-  cs.pin_threads = c.boolean("pin_threads", cs.pin_threads);
-  cs.exchange_sensitivities = c.boolean("exchange_sensitivities", cs.exchange_sensitivities);
-  cs.sensitivity_relaxation = c.number("sensitivity_relaxation", cs.sensitivity_relaxation, 1e-6, 1.0);
-  cs.shifted_dual_scale = c.number("shifted_dual_scale", cs.shifted_dual_scale, 0.0, 1.0);
+  ConsensusOverrides o;
+  auto number = [&](const char* key, std::optional<double>& to, double min, double max = 1e300) {
+    if (c.has(key)) to = c.number(key, 0.0, min, max);
+  };
+  auto flag = [&](const char* key, std::optional<bool>& to) {
+    if (c.has(key)) to = c.boolean(key, false);
+  };
+  auto count = [&](const char* key, std::optional<int>& to, long min, long max) {
+    if (c.has(key)) to = static_cast<int>(c.integer(key, min, min, max));
+  };
+  number("rho", o.rho_linear, 0.0);  // both entries, unless given apart
+  o.rho_angular = o.rho_linear;
+  number("rho_linear", o.rho_linear, 0.0);
+  number("rho_angular", o.rho_angular, 0.0);
+  number("sigma", o.sigma, 0.0);
+  flag("share_contact_forces", o.share_contact_forces);
+  number("rho_force", o.rho_force, 0.0);
+  flag("share_costs", o.share_costs);
+  number("force_tolerance", o.force_tolerance, 0.0);
+  number("tolerance", o.tolerance, 0.0);
+  number("local_violation_tolerance", o.local_violation_tolerance, 0.0);
+  count("max_iterations", o.max_iterations, 1, 100000);
+  count("inner_iterations", o.inner_iterations, 1, 1000);
+  if (c.has("local")) {
+    const std::string local = c.string("local", "");
+    if (local != "newton_step" && local != "solve")
+      throw ConfigError(c.where("local") +
+                        ": expected \"newton_step\" (one Newton step per iteration, the "
+                        "paper's scheme) or \"solve\" (solve each local problem), got \"" +
+                        local + "\"");
+    o.local_solve = local == "solve";
+  }
+  flag("parallel", o.parallel);
+  count("threads", o.threads, 0, 1024);
+  flag("pin_threads", o.pin_threads);
+  flag("exchange_sensitivities", o.exchange_sensitivities);
+  number("sensitivity_relaxation", o.sensitivity_relaxation, 1e-6, 1.0);
+  number("shifted_dual_scale", o.shifted_dual_scale, 0.0, 1.0);
+  return o;
+}
+
+void ConsensusOverrides::applyTo(ConsensusSettings& s) const {
+  auto set = [](auto& to, const auto& from) {
+    if (from) to = *from;
+  };
+  set(s.rho_linear, rho_linear);
+  set(s.rho_angular, rho_angular);
+  set(s.sigma, sigma);
+  set(s.rho_force, rho_force);
+  set(s.tolerance, tolerance);
+  set(s.force_tolerance, force_tolerance);
+  set(s.local_violation_tolerance, local_violation_tolerance);
+  set(s.sensitivity_relaxation, sensitivity_relaxation);
+  set(s.shifted_dual_scale, shifted_dual_scale);
+  set(s.share_contact_forces, share_contact_forces);
+  set(s.share_costs, share_costs);
+  set(s.local_solve, local_solve);
+  set(s.parallel, parallel);
+  set(s.pin_threads, pin_threads);
+  set(s.exchange_sensitivities, exchange_sensitivities);
+  set(s.max_iterations, max_iterations);
+  set(s.inner_iterations, inner_iterations);
+  set(s.threads, threads);
 }
 
 SplitConfig loadSplitConfig(const std::string& path) {
@@ -83,7 +121,7 @@ SplitConfig loadSplitConfig(const std::string& path) {
   for (const auto& s : split.subsystems) any_base = any_base || s.owns_base;
   if (!any_base)
     throw ConfigError(path + ": no subsystem has owns_base = true; one must carry the floating base");
-  readConsensusTable(top.table("consensus"), split.consensus);
+  readConsensusTable(top.table("consensus")).applyTo(split.consensus);
   return split;
 }
 

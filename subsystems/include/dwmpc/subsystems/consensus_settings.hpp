@@ -1,5 +1,8 @@
 #pragma once
-// How the consensus engine iterates; read from a split file's [consensus] table.
+// How the consensus engine iterates; read from a split file's [consensus] table, and
+// overridden by a scenario's.
+
+#include <optional>
 
 namespace dwmpc {
 
@@ -51,6 +54,17 @@ struct ConsensusSettings {
   // of the last iteration spread first) instead of threads preempting each other mid-solve.
   int threads = 0;
   bool pin_threads = false;  // worker i on CPU i
+};
+
+/// The keys one [consensus] table gives, each over a ConsensusSettings (absent: as it was):
+/// a scenario's table read once, applied to its split's settings.
+struct ConsensusOverrides {
+  std::optional<double> rho_linear, rho_angular, sigma, rho_force, tolerance, force_tolerance,
+      local_violation_tolerance, sensitivity_relaxation, shifted_dual_scale;
+  std::optional<bool> share_contact_forces, share_costs, local_solve, parallel, pin_threads,
+      exchange_sensitivities;
+  std::optional<int> max_iterations, inner_iterations, threads;
+  void applyTo(ConsensusSettings& settings) const;
 };
 
 }  // namespace dwmpc

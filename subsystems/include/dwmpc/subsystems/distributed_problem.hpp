@@ -4,6 +4,7 @@
 // are parameters, their contact forces too unless shared), the backend each subsystem asked for, and the
 // consensus engine over them.
 
+#include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
 #include <dwmpc/subsystems/consensus_engine.hpp>
 #include <dwmpc/subsystems/split_config.hpp>
@@ -32,5 +33,22 @@ struct DistributedProblem {
 using SolverDecorator = std::function<SolverHandle(const SubsystemSpec&, SolverHandle)>;
 DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& split,
                                    const SolverRegistry& registry, const SolverDecorator& decorate = {});
+
+/// What every command and benchmark that runs a split builds, in one place: the problem
+/// from its configuration, the split resolved on its robot, the caller's changes to the
+/// consensus settings, then the local problems, their backends and the engine.
+struct DistributedSetup {
+  ProblemConfig config;
+  BuiltProblem built;
+  SplitConfig split;
+  DistributedProblem dist;
+};
+
+/// adjust, when given, changes the split's consensus settings before the engine is made (a
+/// scenario's [consensus] table, a command-line flag); decorate as for makeDistributed.
+using ConsensusAdjustment = std::function<void(ConsensusSettings&)>;
+DistributedSetup makeDistributedSetup(ProblemConfig config, const std::string& split_file,
+                                      const SolverRegistry& registry, const ConsensusAdjustment& adjust = {},
+                                      const SolverDecorator& decorate = {});
 
 }  // namespace dwmpc

@@ -47,13 +47,12 @@ struct ScenarioConfig {
   int iterations_per_tick = 1;  // ADMM iterations per MPC tick (the paper: one)
   LowLevelSettings low_level;
   PushSettings pushes;
+  // Over the split's [consensus]: receding-horizon MPC wants other weights than solving to
+  // convergence (docs/benchmarks.md).
+  ConsensusOverrides consensus;
 };
 
 /// Throws ConfigError naming the file and key for anything missing, mistyped or out of range.
 ScenarioConfig loadScenarioConfig(const std::string& path);
-
-/// The scenario's [consensus] table over the split's settings: receding-horizon MPC wants
-/// other weights than solving to convergence (docs/benchmarks.md).
-void applyScenarioConsensus(const ScenarioConfig& scenario, ConsensusSettings& settings);
 
 }  // namespace dwmpc
