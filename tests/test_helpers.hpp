@@ -1,5 +1,7 @@
 #pragma once
 // Shared test helpers: shipped model paths, random states, finite differences.
+#include <gtest/gtest.h>
+
 #include <dwmpc/model/robot_model.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
 #include <dwmpc/ocp/gait.hpp>
@@ -15,6 +17,19 @@ namespace dwmpc::test {
 
 inline std::string robotPath(const std::string& name) {
   return std::string(DWMPC_CONFIG_DIR) + "/robots/" + name + ".urdf";
+}
+
+/// Runs f, expects it to throw an E, and returns the message (a test failure when it
+/// throws nothing).
+template <typename E, typename F>
+std::string messageOf(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "nothing was thrown";
+  return "";
 }
 
 /// Writes text to a fresh file in the temp directory and returns its path.

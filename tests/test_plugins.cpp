@@ -14,17 +14,6 @@ namespace {
 
 const std::string kTestPlugins = DWMPC_TEST_PLUGIN_DIR;
 
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no exception";
-  return "";
-}
-
 }  // namespace
 
 TEST(Plugins, ShippedSqpLoadsByNameAndSolves) {
@@ -94,20 +83,21 @@ TEST(Plugins, EveryCallReachesThePlugin) {
 TEST(Plugins, UnknownBackendListsWhatWasFoundAndWhere) {
   SolverRegistry registry;
   registry.addSearchPath("/nowhere/plugins");
-  const std::string msg = errorOf([&] { registry.create("ipopt_typo"); });
+  const std::string msg = test::messageOf<std::exception>([&] { registry.create("ipopt_typo"); });
   EXPECT_NE(msg.find("unknown backend 'ipopt_typo'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("sqp"), std::string::npos) << msg;
   EXPECT_NE(msg.find("/nowhere/plugins"), std::string::npos) << msg;
 }
 
 TEST(Plugins, MissingFile) {
-  const std::string msg = errorOf([] { SolverRegistry().load("/no/such/libdwmpc_backend_x.so"); });
+  const std::string msg =
+      test::messageOf<std::exception>([] { SolverRegistry().load("/no/such/libdwmpc_backend_x.so"); });
   EXPECT_NE(msg.find("/no/such/libdwmpc_backend_x.so: plugin file not found"), std::string::npos) << msg;
 }
 
 TEST(Plugins, NotAPluginHasAMissingSymbol) {
   const std::string path = kTestPlugins + "/libnot_a_plugin.so";
-  const std::string msg = errorOf([&] { SolverRegistry().load(path); });
+  const std::string msg = test::messageOf<std::exception>([&] { SolverRegistry().load(path); });
   EXPECT_NE(msg.find(path + ": not a dwmpc backend plugin: missing symbol dwmpc_plugin_abi_version"),
             std::string::npos)
       << msg;
@@ -115,7 +105,7 @@ TEST(Plugins, NotAPluginHasAMissingSymbol) {
 
 TEST(Plugins, AbiMismatchIsRefused) {
   const std::string path = kTestPlugins + "/libdwmpc_backend_bad_abi.so";
-  const std::string msg = errorOf([&] { SolverRegistry().load(path); });
+  const std::string msg = test::messageOf<std::exception>([&] { SolverRegistry().load(path); });
   // bad_abi.cpp reports the SDK's version + 41.
   const std::string expected = path + ": plugin ABI version " +
                                std::to_string(DWMPC_PLUGIN_ABI_VERSION + 41) + ", this dwmpc expects " +
@@ -129,7 +119,7 @@ TEST(Plugins, ThrowingSetupNamesTheFileAndSolveBecomesAStatus) {
   registry.addSearchPath(kTestPlugins);
   SolverHandle solver = registry.create("throwing");
   test::Stand s;
-  const std::string msg = errorOf([&] { solver->setup(*s.ocp); });
+  const std::string msg = test::messageOf<std::exception>([&] { solver->setup(*s.ocp); });
   EXPECT_NE(msg.find(path + ": setup failed: this backend always fails in setup"), std::string::npos) << msg;
   OcpTrajectory w = s.ocp->constantTrajectory(s.q, VecX::Zero(s.model.nv));
   EXPECT_EQ(solver->solve(w), SolverStatus::NumericalError);
@@ -149,10 +139,12 @@ TEST(Plugins, SearchPathOrder) {
 
 TEST(Plugins, BadSqpOptionsNameTheKey) {
   SolverHandle solver = SolverRegistry().create("sqp");
-  std::string msg = errorOf([&] { solver->setOptions({{"max_iteration", 10L}}); });
+  std::string msg = test::messageOf<std::exception>([&] { solver->setOptions({{"max_iteration", 10L}}); });
   EXPECT_NE(msg.find("unknown option 'max_iteration'"), std::string::npos) << msg;
-  msg = errorOf([&] { solver->setOptions({{"max_iterations", std::string("ten")}}); });
+  msg = test::messageOf<std::exception>([&] {
+    solver->setOptions({{"max_iterations", std::string("ten")}});
+  });
   EXPECT_NE(msg.find("'max_iterations': expected an integer"), std::string::npos) << msg;
-  msg = errorOf([&] { solver->setOptions({{"tolerance_violation", -1.0}}); });
+  msg = test::messageOf<std::exception>([&] { solver->setOptions({{"tolerance_violation", -1.0}}); });
   EXPECT_NE(msg.find("'tolerance_violation': expected a positive number"), std::string::npos) << msg;
 }

@@ -24,18 +24,6 @@ std::string goodPole() {
   return std::string("<inertial><origin xyz=\"0 0 -0.5\"/><mass value=\"1\"/>") + kInertia + "</inertial>";
 }
 
-/// Runs f, expects a ModelError, and returns its message.
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ModelError was raised";
-  return "";
-}
-
 }  // namespace
 
 TEST(UrdfLoader, FixedJointsAreMergedWithCombinedInertia) {
@@ -82,7 +70,7 @@ TEST(UrdfLoader, TwoConnectedRootsNeedAChoice) {
       "upper=\"1\" effort=\"1\" velocity=\"1\"/></joint><link name=\"other\">" +
       goodPole() + "</link>";
   const std::string xml = armWith(second, goodPole());
-  const std::string msg = errorOf([&] { loadUrdfString(xml, "two_roots.urdf"); });
+  const std::string msg = test::messageOf<ModelError>([&] { loadUrdfString(xml, "two_roots.urdf"); });
   EXPECT_NE(msg.find("two_roots.urdf"), std::string::npos);
   EXPECT_NE(msg.find("'other_root'"), std::string::npos);
   EXPECT_NE(msg.find("'world'"), std::string::npos);
@@ -143,7 +131,7 @@ TEST(UrdfLoader, LockedJointsBecomeFixed) {
   EXPECT_TRUE(model.hasFrame("FR_foot"));
   UrdfOptions bad;
   bad.keep_joints = {"FL_hip_jiont"};
-  const std::string msg = errorOf([&] { loadUrdf(test::robotPath("quadruped"), bad); });
+  const std::string msg = test::messageOf<ModelError>([&] { loadUrdf(test::robotPath("quadruped"), bad); });
   EXPECT_NE(msg.find("quadruped.urdf"), std::string::npos);
   EXPECT_NE(msg.find("'FL_hip_jiont'"), std::string::npos);
   EXPECT_NE(msg.find("'FL_hip_joint'"), std::string::npos) << "suggests the closest name: " << msg;
@@ -165,36 +153,36 @@ TEST(UrdfLoader, MeshesAndPackageUrisDoNotStopALoad) {
 }
 
 TEST(UrdfLoader, MissingFile) {
-  const std::string msg = errorOf([] { loadUrdf("/no/such/robot.urdf"); });
+  const std::string msg = test::messageOf<ModelError>([] { loadUrdf("/no/such/robot.urdf"); });
   EXPECT_NE(msg.find("/no/such/robot.urdf"), std::string::npos);
 }
 
 TEST(UrdfLoader, MalformedXmlNamesFileAndLine) {
   const std::string path =
       test::writeTemp("malformed.urdf", "<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n");
-  const std::string msg = errorOf([&] { loadUrdf(path); });
+  const std::string msg = test::messageOf<ModelError>([&] { loadUrdf(path); });
   EXPECT_NE(msg.find(path), std::string::npos);
   EXPECT_NE(msg.find("malformed XML"), std::string::npos);
 }
 
 TEST(UrdfLoader, NotAUrdf) {
-  const std::string msg = errorOf([] { loadUrdfString("<mujoco/>", "scene.xml"); });
+  const std::string msg = test::messageOf<ModelError>([] { loadUrdfString("<mujoco/>", "scene.xml"); });
   EXPECT_NE(msg.find("scene.xml: no <robot> element"), std::string::npos);
 }
 
 TEST(UrdfLoader, UnknownFrameAndJointNames) {
   const RobotModel model = loadUrdf(test::robotPath("quadruped"));
-  std::string msg = errorOf([&] { model.frameId("FL_fot"); });
+  std::string msg = test::messageOf<ModelError>([&] { model.frameId("FL_fot"); });
   EXPECT_NE(msg.find("quadruped.urdf"), std::string::npos);
   EXPECT_NE(msg.find("'FL_fot'"), std::string::npos);
   EXPECT_NE(msg.find("'FL_foot'"), std::string::npos);
-  msg = errorOf([&] { model.jointIndex("knee"); });
+  msg = test::messageOf<ModelError>([&] { model.jointIndex("knee"); });
   EXPECT_NE(msg.find("'knee'"), std::string::npos);
 }
 
 TEST(UrdfLoader, NegativeMassNamesTheLink) {
   const std::string pole = std::string("<inertial><mass value=\"-2\"/>") + kInertia + "</inertial>";
-  const std::string msg = errorOf([&] { loadUrdfString(armWith("", pole), "neg.urdf"); });
+  const std::string msg = test::messageOf<ModelError>([&] { loadUrdfString(armWith("", pole), "neg.urdf"); });
   EXPECT_NE(msg.find("neg.urdf: link 'pole' <inertial> <mass value=\"-2\">: -2 is out of range"),
             std::string::npos)
       << msg;
@@ -206,7 +194,8 @@ TEST(UrdfLoader, InertiaThatIsNotPositiveDefiniteNamesTheLink) {
         "<inertia ixx=\"0.01\" ixy=\"0.5\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.03\"/>",
         "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"-0.01\" iyz=\"0\" izz=\"-0.5\"/>"}) {
     const std::string pole = std::string("<inertial><mass value=\"1\"/>") + inertia + "</inertial>";
-    const std::string msg = errorOf([&] { loadUrdfString(armWith("", pole), "inertia.urdf"); });
+    const std::string msg =
+        test::messageOf<ModelError>([&] { loadUrdfString(armWith("", pole), "inertia.urdf"); });
     EXPECT_NE(msg.find("inertia.urdf: link 'pole' <inertial> <inertia>: not positive definite"),
               std::string::npos)
         << msg;
@@ -245,7 +234,8 @@ TEST(UrdfLoader, RoundOffNegativeMomentIsZeroWithAWarningALargerOneAnError) {
       << lastUrdfWarnings()[0];
   EXPECT_NE(lastUrdfWarnings()[0].find("taken as 0"), std::string::npos);
   EXPECT_GE(Eigen::SelfAdjointEigenSolver<Mat3>(model.bodies[1].inertia).eigenvalues().minCoeff(), 0.0);
-  const std::string msg = errorOf([&] { loadUrdfString(armWith("", pole("-1e-5")), "negative.urdf"); });
+  const std::string msg =
+      test::messageOf<ModelError>([&] { loadUrdfString(armWith("", pole("-1e-5")), "negative.urdf"); });
   EXPECT_NE(msg.find("negative.urdf: link 'pole' <inertial> <inertia>: not positive definite"),
             std::string::npos)
       << msg;
@@ -282,16 +272,16 @@ TEST(UrdfLoader, BadJointsNameTheJoint) {
   std::string xml = armWith("", goodPole());
   const std::string zero_axis =
       std::string(xml).replace(xml.find("<axis xyz=\"0 1 0\"/>"), 19, "<axis xyz=\"0 0 0\"/>");
-  std::string msg = errorOf([&] { loadUrdfString(zero_axis, "axis.urdf"); });
+  std::string msg = test::messageOf<ModelError>([&] { loadUrdfString(zero_axis, "axis.urdf"); });
   EXPECT_NE(msg.find("axis.urdf: joint 'shoulder' <axis xyz>"), std::string::npos) << msg;
   const std::string floating =
       std::string(xml).replace(xml.find("type=\"revolute\""), 15, "type=\"floating\"");
-  msg = errorOf([&] { loadUrdfString(floating, "floating.urdf"); });
+  msg = test::messageOf<ModelError>([&] { loadUrdfString(floating, "floating.urdf"); });
   EXPECT_NE(msg.find("floating.urdf: joint 'shoulder'"), std::string::npos) << msg;
   const std::string no_child =
       "<robot name=\"r\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\"><parent "
       "link=\"a\"/><child link=\"ghost\"/></joint></robot>";
-  msg = errorOf([&] { loadUrdfString(no_child, "ghost.urdf"); });
+  msg = test::messageOf<ModelError>([&] { loadUrdfString(no_child, "ghost.urdf"); });
   EXPECT_NE(msg.find("ghost.urdf: joint 'j' <child link=\"ghost\">: no such link"), std::string::npos) << msg;
 }
 
@@ -331,15 +321,16 @@ TEST(UrdfLoader, LongChainsAndDeepXmlAreBoundedNotRecursive) {
   const RobotModel model = loadUrdfString(chain(1000, "fixed"), "long.urdf");
   EXPECT_EQ(model.frames.size(), 1000u);
   EXPECT_EQ(model.bodies.size(), 1u);
-  std::string msg = errorOf([&] { loadUrdfString(chain(20000, "fixed"), "deep_chain.urdf"); });
+  std::string msg =
+      test::messageOf<ModelError>([&] { loadUrdfString(chain(20000, "fixed"), "deep_chain.urdf"); });
   EXPECT_NE(msg.find("deep_chain.urdf: link 'l1001' is 1001 links below its root (at most 1000"),
             std::string::npos)
       << msg;
   std::string nested = "<robot name=\"r\"><link name=\"a\">";
   for (int i = 0; i < 100000; ++i) nested += "<visual>";
-  msg = errorOf([&] { loadUrdfString(nested, "nested.urdf"); });
+  msg = test::messageOf<ModelError>([&] { loadUrdfString(nested, "nested.urdf"); });
   EXPECT_NE(msg.find("nested.urdf:1: XML elements nested more than 64 deep"), std::string::npos) << msg;
-  msg = errorOf([&] { loadUrdfString(chain(1200, "revolute"), "many_joints.urdf"); });
+  msg = test::messageOf<ModelError>([&] { loadUrdfString(chain(1200, "revolute"), "many_joints.urdf"); });
   EXPECT_NE(msg.find("many_joints.urdf: link 'l1001' is 1001 links below"), std::string::npos) << msg;
 }
 
@@ -372,7 +363,7 @@ TEST(UrdfLoader, BadNumbersNameTheElementAndTheAttribute) {
     std::string xml = good;
     ASSERT_NE(xml.find(c.from), std::string::npos) << c.from;
     xml.replace(xml.find(c.from), c.from.size(), c.to);
-    const std::string msg = errorOf([&] { loadUrdfString(xml, "bad.urdf"); });
+    const std::string msg = test::messageOf<ModelError>([&] { loadUrdfString(xml, "bad.urdf"); });
     EXPECT_NE(msg.find("bad.urdf: " + c.expect), std::string::npos) << c.to << ": " << msg;
   }
 }
@@ -383,32 +374,32 @@ TEST(UrdfLoader, CyclesTwoParentsAndDuplicatesAreErrors) {
     return std::string("<joint name=\"") + name + "\" type=\"fixed\"><parent link=\"" + parent +
            "\"/><child link=\"" + child + "\"/></joint>";
   };
-  std::string msg = errorOf([&] {
+  std::string msg = test::messageOf<ModelError>([&] {
     loadUrdfString("<robot name=\"r\">" + links + joint("ab", "a", "b") + joint("bc", "b", "c") +
                        joint("ca", "c", "a") + "</robot>",
                    "cycle.urdf");
   });
   EXPECT_NE(msg.find("cycle.urdf: the joints "), std::string::npos) << msg;
   EXPECT_NE(msg.find("form a cycle"), std::string::npos) << msg;
-  msg = errorOf([&] {
+  msg = test::messageOf<ModelError>([&] {
     loadUrdfString("<robot name=\"r\">" + links + joint("ab", "a", "b") + joint("cb", "c", "b") + "</robot>",
                    "two_parents.urdf");
   });
   EXPECT_NE(msg.find("two_parents.urdf: link 'b' is the child of joints 'ab' and 'cb'"), std::string::npos)
       << msg;
-  msg = errorOf(
+  msg = test::messageOf<ModelError>(
       [&] { loadUrdfString("<robot name=\"r\">" + links + "<link name=\"a\"/></robot>", "dup.urdf"); });
   EXPECT_NE(msg.find("dup.urdf:1: link 'a' is defined twice"), std::string::npos) << msg;
 }
 
 TEST(UrdfLoader, DirectoriesDevicesAndHugeFilesAreRefusedBeforeReading) {
-  std::string msg = errorOf([] { loadUrdf(DWMPC_CONFIG_DIR); });
+  std::string msg = test::messageOf<ModelError>([] { loadUrdf(DWMPC_CONFIG_DIR); });
   EXPECT_NE(msg.find(": is a directory (expected a URDF file)"), std::string::npos) << msg;
-  msg = errorOf([] { loadUrdf("/dev/zero"); });
+  msg = test::messageOf<ModelError>([] { loadUrdf("/dev/zero"); });
   EXPECT_NE(msg.find("/dev/zero: not a regular file"), std::string::npos) << msg;
   const std::string path = test::writeTemp("huge.urdf", "");
   std::filesystem::resize_file(path, (64u << 20) + 1);  // sparse: nothing written
-  msg = errorOf([&] { loadUrdf(path); });
+  msg = test::messageOf<ModelError>([&] { loadUrdf(path); });
   EXPECT_NE(msg.find("huge.urdf: 67108865 bytes (a URDF file is at most 64 MiB)"), std::string::npos) << msg;
   std::filesystem::remove(path);
 }

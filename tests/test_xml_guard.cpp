@@ -22,37 +22,19 @@ std::string fileBytes(const std::string& path) {
   return ss.str();
 }
 
-std::string binaryTemp(const std::string& name, const std::string& bytes) {
-  const std::string path = test::writeTemp(name, "");
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
-
-/// The message of the ModelError f raises, or "" (a failure) when it raises none.
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ModelError was raised";
-  return "";
-}
-
 const std::string kFinding = std::string(DWMPC_CONFIG_DIR) + "/../tests/data/truncated_utf8.xml";
 
 TEST(XmlGuard, TheFuzzFindingIsRefusedByEveryReader) {
   const std::string bytes = fileBytes(kFinding);
   ASSERT_EQ(bytes.size(), 13u) << "the finding's file is missing or changed: " << kFinding;
   const std::string expected = ":1: a UTF-8 character cut off by the end of the file at byte 12";
-  std::string m = errorOf([&] { loadUrdfString(bytes, "finding.urdf"); });
+  std::string m = test::messageOf<ModelError>([&] { loadUrdfString(bytes, "finding.urdf"); });
   EXPECT_NE(m.find("finding.urdf" + expected), std::string::npos) << m;
-  const std::string srdf = binaryTemp("finding.srdf", bytes);
-  m = errorOf([&] { loadSrdfPostures(srdf); });
+  const std::string srdf = test::writeTemp("finding.srdf", bytes);
+  m = test::messageOf<ModelError>([&] { loadSrdfPostures(srdf); });
   EXPECT_NE(m.find("finding.srdf" + expected), std::string::npos) << m;
-  const std::string dae = binaryTemp("finding.dae", bytes);
-  m = errorOf([&] { loadMeshVertices(dae); });
+  const std::string dae = test::writeTemp("finding.dae", bytes);
+  m = test::messageOf<ModelError>([&] { loadMeshVertices(dae); });
   EXPECT_NE(m.find("finding.dae" + expected), std::string::npos) << m;
 }
 
@@ -69,7 +51,7 @@ TEST(XmlGuard, EachKindOfBadByteIsNamedWithItsLine) {
       {std::string("a\0b", 3), "a NUL byte at byte 23"},
   };
   for (const auto& [bad, what] : cases) {
-    const std::string m = errorOf([&] { loadUrdfString(head + bad + tail, "bad.urdf"); });
+    const std::string m = test::messageOf<ModelError>([&] { loadUrdfString(head + bad + tail, "bad.urdf"); });
     EXPECT_NE(m.find("bad.urdf:2: " + what), std::string::npos) << m;
     EXPECT_NE(m.find("expected UTF-8 text"), std::string::npos) << m;
   }
@@ -81,7 +63,7 @@ TEST(XmlGuard, Utf8TextIsReadAsBefore) {
       "\xEF\xBB\xBF<robot name=\"q\"><!-- Fu\xC3\x9F \xE2\x86\x90 \xF0\x9F\xA6\xBF -->"
       "<group_state name=\"st\xC3\xA4nd\" group=\"all\"><joint name=\"j\" "
       "value=\"0.5\"/></group_state></robot>";
-  const std::vector<SrdfPosture> postures = loadSrdfPostures(binaryTemp("utf8.srdf", text));
+  const std::vector<SrdfPosture> postures = loadSrdfPostures(test::writeTemp("utf8.srdf", text));
   ASSERT_EQ(postures.size(), 1u);
   EXPECT_EQ(postures[0].name, "st\xC3\xA4nd");
   ASSERT_EQ(postures[0].joints.size(), 1u);

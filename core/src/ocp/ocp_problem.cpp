@@ -2,6 +2,7 @@
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
+#include <iterator>
 #include <numeric>
 #include <stdexcept>
 
@@ -134,8 +135,9 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   e.gradient.setZero(nzk);
   e.hessian.setZero(nzk, nzk);
   e.dynamics_ok = true;
-  int row_count = 0;
-  for (const RowTerm& term : kRowTerms) row_count += (this->*term.count)(k);
+  constexpr int kTerms = static_cast<int>(std::size(kRowTerms));
+  int term_rows[kTerms], row_count = 0;
+  for (int t = 0; t < kTerms; ++t) row_count += term_rows[t] = (this->*kRowTerms[t].count)(k);
   detail::ConstraintRows rows(e, row_count, nzk);
   if (k < N)
     addDynamics(k, w, e);
@@ -150,11 +152,11 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     addControlCosts(k, w, e);
     addForceCosts(k, w, e);
   }
-  for (const RowTerm& term : kRowTerms) {
+  for (int t = 0; t < kTerms; ++t) {
     const int before = rows.count();
-    (this->*term.add)(k, w, e, rows);
-    if (rows.count() - before != (this->*term.count)(k))
-      throw std::logic_error(std::string("OcpProblem: the ") + term.name +
+    (this->*kRowTerms[t].add)(k, w, e, rows);
+    if (rows.count() - before != term_rows[t])
+      throw std::logic_error(std::string("OcpProblem: the ") + kRowTerms[t].name +
                              " rows added differ in number from the rows declared");
   }
 }
