@@ -136,8 +136,10 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   e.hessian.setZero(nzk, nzk);
   e.dynamics_ok = true;
   constexpr int kTerms = static_cast<int>(std::size(kRowTerms));
-  int term_rows[kTerms], row_count = 0;
-  for (int t = 0; t < kTerms; ++t) row_count += term_rows[t] = (this->*kRowTerms[t].count)(k);
+  // Range loops, not kRowTerms[t]: GCC 12's bounds sanitizer misreads an indexed
+  // pointer-to-member call (a false "index out of bounds" under -fsanitize=undefined).
+  int term_rows[kTerms], row_count = 0, t = 0;
+  for (const RowTerm& term : kRowTerms) row_count += term_rows[t++] = (this->*term.count)(k);
   detail::ConstraintRows rows(e, row_count, nzk);
   if (k < N)
     addDynamics(k, w, e);
@@ -152,11 +154,12 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     addControlCosts(k, w, e);
     addForceCosts(k, w, e);
   }
-  for (int t = 0; t < kTerms; ++t) {
+  t = 0;
+  for (const RowTerm& term : kRowTerms) {
     const int before = rows.count();
-    (this->*kRowTerms[t].add)(k, w, e, rows);
-    if (rows.count() - before != term_rows[t])
-      throw std::logic_error(std::string("OcpProblem: the ") + kRowTerms[t].name +
+    (this->*term.add)(k, w, e, rows);
+    if (rows.count() - before != term_rows[t++])
+      throw std::logic_error(std::string("OcpProblem: the ") + term.name +
                              " rows added differ in number from the rows declared");
   }
 }
