@@ -16,15 +16,15 @@ class FaultySolver : public SubsystemSolver {
       : inner_(std::move(inner)), spec_(std::move(spec)), tick_(tick), late_seconds_(late_seconds) {}
   std::string name() const override { return inner_->name(); }
   void setOptions(const SolverOptions& o) override { inner_->setOptions(o); }
-  void setup(OcpProblem& p) override { inner_->setup(p); }
+  void setup(StageNlp& p) override { inner_->setup(p); }
   SolverStatus rtiStep(OcpTrajectory& w) override {
     return step(w, [&] { return inner_->rtiStep(w); });
   }
   SolverStatus solve(OcpTrajectory& w) override {
     return step(w, [&] { return inner_->solve(w); });
   }
-  SolverStatus resolveStep(OcpTrajectory& w) override {
-    return step(w, [&] { return inner_->resolveStep(w); });
+  SolverStatus resolveStep(OcpTrajectory& w, const std::vector<VecX>& change) override {
+    return step(w, [&] { return inner_->resolveStep(w, change); });
   }
   void resetWarmStart() override { inner_->resetWarmStart(); }
   void shiftWarmStart(int nodes) override { inner_->shiftWarmStart(nodes); }

@@ -22,13 +22,13 @@ add_library(dwmpc_core SHARED
   src/ocp/ocp_problem.cpp
   src/ocp/ocp_dynamics.cpp
   src/ocp/ocp_costs.cpp
-  src/ocp/ocp_consensus_costs.cpp
+  src/ocp/node_evaluation.cpp
   src/ocp/legged_terms.cpp
   src/ocp/joint_limit_terms.cpp
   src/ocp/gait.cpp
   src/ocp/end_effector_path.cpp
-  src/ocp/flat_nlp.cpp
-  src/ocp/tangent_nlp.cpp
+  src/solver/flat_nlp.cpp
+  src/solver/tangent_nlp.cpp
   src/ocp/trajectory_deviation.cpp
   src/solver/subsystem_solver.cpp
   src/solver/solver_registry.cpp

@@ -7,6 +7,7 @@ add_library(dwmpc_subsystems SHARED
   src/scenario_config.cpp
   src/distributed_problem.cpp
   src/worker_pool.cpp
+  src/consensus_terms.cpp
   src/consensus_engine.cpp
   src/mpc_controller.cpp
   src/joint_gains.cpp

@@ -22,6 +22,7 @@ if(NOT DWMPC_SANITIZE)
   add_dependencies(test_no_allocation dwmpc_backend_sqp)  # the engine loads the plugin
 endif()
 dwmpc_test(test_ocp_problem)
+target_link_libraries(test_ocp_problem PRIVATE dwmpc_subsystems)  # the consensus terms through the node-term hook
 dwmpc_test(test_config)
 target_link_libraries(test_config PRIVATE dwmpc_subsystems)
 dwmpc_test(test_split_config)
@@ -36,6 +37,9 @@ dwmpc_test(test_derivative_oracle)
 target_link_libraries(test_robot_init PRIVATE dwmpc_robot_init dwmpc_subsystems)
 target_include_directories(test_progress PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
+
+# The layers: core includes nothing above it, backends only the contract.
+add_test(NAME architecture.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${PROJECT_SOURCE_DIR})
 
 # The command line as a user runs it.
 add_test(NAME cli.model_check_quadruped
@@ -84,7 +88,7 @@ add_test(NAME install.consumer_and_out_of_tree_plugin
 set_tests_properties(install.consumer_and_out_of_tree_plugin PROPERTIES TIMEOUT 600)
 
 dwmpc_test(test_sqp)
-target_link_libraries(test_sqp PRIVATE dwmpc_sqp)
+target_link_libraries(test_sqp PRIVATE dwmpc_sqp dwmpc_subsystems)  # consensus terms as a test cost
 dwmpc_test(test_consensus)
 target_link_libraries(test_consensus PRIVATE dwmpc_sqp dwmpc_subsystems)
 add_dependencies(test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)  # loaded by the registry

@@ -49,7 +49,7 @@ class FaultySolver : public SubsystemSolver {
   FaultySolver(Fault fault, int good_steps) : fault_(fault), good_(good_steps) {}
   std::string name() const override { return "faulty"; }
   void setOptions(const SolverOptions&) override {}
-  void setup(OcpProblem& p) override { inner_.setup(p); }
+  void setup(StageNlp& p) override { inner_.setup(p); }
   SolverStatus rtiStep(OcpTrajectory& w) override {
     if (good_-- > 0) return inner_.rtiStep(w);
     switch (fault_) {
@@ -269,7 +269,7 @@ class StepOnlySolver : public SubsystemSolver {
  public:
   std::string name() const override { return "step-only"; }
   void setOptions(const SolverOptions& o) override { inner_.setOptions(o); }
-  void setup(OcpProblem& p) override { inner_.setup(p); }
+  void setup(StageNlp& p) override { inner_.setup(p); }
   SolverStatus rtiStep(OcpTrajectory& w) override { return inner_.rtiStep(w); }
   SolverStatus solve(OcpTrajectory& w) override { return inner_.solve(w); }
   void resetWarmStart() override { inner_.resetWarmStart(); }

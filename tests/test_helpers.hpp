@@ -32,6 +32,17 @@ std::string messageOf(F&& f) {
   return "";
 }
 
+/// A gradient change per node for SubsystemSolver::resolveStep: zero, or `scale` on the
+/// first variable of every node from node 1 on.
+inline std::vector<VecX> gradientChange(const StageNlp& problem, double scale = 0.0) {
+  std::vector<VecX> change;
+  for (int k = 0; k <= problem.horizon(); ++k) {
+    change.push_back(VecX::Zero(problem.nz(k)));
+    if (k > 0) change.back()[0] = scale;
+  }
+  return change;
+}
+
 /// Writes text to a fresh file in the temp directory and returns its path.
 inline std::string writeTemp(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::temp_directory_path() / ("dwmpc_test_" + name);

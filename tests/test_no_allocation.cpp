@@ -91,15 +91,16 @@ TEST(NoAllocation, SqpRealTimeStepAfterWarmUp) {
   solver.setup(*built.ocp);
   OcpTrajectory w = built.initial_guess;
   OcpEvaluation evaluation;
+  const std::vector<VecX> change = test::gradientChange(*built.ocp, 1.0);
   for (int i = 0; i < 5; ++i) {  // warm-up: every workspace reaches its size
     ASSERT_EQ(solver.rtiStep(w), SolverStatus::StepTaken);
-    ASSERT_EQ(solver.resolveStep(w), SolverStatus::StepTaken);
+    ASSERT_EQ(solver.resolveStep(w, change), SolverStatus::StepTaken);
     built.ocp->evaluate(w, evaluation);
   }
   EXPECT_EQ(allocationsDuring([&] { built.ocp->evaluate(w, evaluation); }), 0);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(allocationsDuring([&] { solver.rtiStep(w); }), 0) << "step " << i;
-    EXPECT_EQ(allocationsDuring([&] { solver.resolveStep(w); }), 0) << "re-solve " << i;
+    EXPECT_EQ(allocationsDuring([&] { solver.resolveStep(w, change); }), 0) << "re-solve " << i;
   }
 }
 

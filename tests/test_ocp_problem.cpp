@@ -6,8 +6,9 @@
 #include <dwmpc/algorithms/euler_step.hpp>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/end_effector_path.hpp>
-#include <dwmpc/ocp/flat_nlp.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
+#include <dwmpc/solver/flat_nlp.hpp>
+#include <dwmpc/subsystems/consensus_terms.hpp>
 
 #include "test_helpers.hpp"
 
@@ -53,6 +54,13 @@ struct Scenario {
   RobotModel model;
   std::vector<int> feet;
 };
+
+/// A consensus term added to the problem: the engine's way of adding it.
+std::shared_ptr<ConsensusNodeTerm> addConsensusTerm(OcpProblem& ocp) {
+  auto term = std::make_shared<ConsensusNodeTerm>();
+  ocp.addNodeTerm(term);
+  return term;
+}
 
 OcpEvaluation evaluated(OcpProblem& ocp, const OcpTrajectory& w) {
   OcpEvaluation e;
@@ -143,6 +151,61 @@ TEST(OcpProblem, SubsystemDerivativesMatchFiniteDifferences) {
   checkDerivatives(arm, w);
 }
 
+/// A term from outside the OCP: a pull of the base's vertical velocity towards 0.1 m/s and
+/// a bound on the first own joint's torque, declared at every node with controls; with
+/// `rows_added` != 1 it adds a different number of rows than it declares.
+class VerticalVelocityTerm : public NodeTerm {
+ public:
+  explicit VerticalVelocityTerm(int rows_added = 1) : rows_added_(rows_added) {}
+  std::string name() const override { return "vertical velocity"; }
+  void addCosts(const OcpProblem& p, int k, const OcpTrajectory& w, NodeEvaluation& e) override {
+    addScalarResidual(e, w.v[k][2] - 0.1, kWeight, p.ndof() + 2);
+  }
+  int rowCount(const OcpProblem& p, int k) const override { return k < p.horizon() ? 1 : 0; }
+  void addRows(const OcpProblem& p, int k, const OcpTrajectory& w, NodeEvaluation& e,
+               ConstraintRows& rows) override {
+    (void)e;
+    if (k == p.horizon()) return;
+    for (int r = 0; r < rows_added_; ++r) rows.add(w.tau[k][p.ownJoints()[0]], -5.0, 5.0)[2 * p.ndof()] = 1.0;
+  }
+  static constexpr double kWeight = 40.0;
+
+ private:
+  int rows_added_;
+};
+
+TEST(OcpProblem, NodeTermsAddTheirCostsAndRows) {
+  Scenario s;
+  OcpProblem hind = s.hindPair();
+  std::mt19937 rng(44);
+  OcpTrajectory w;
+  s.prepare(hind, w, rng);
+  const OcpEvaluation plain = evaluated(hind, w);
+  hind.addNodeTerm(std::make_shared<VerticalVelocityTerm>());
+  ASSERT_EQ(hind.nodeTerms().size(), 1u);
+  checkDerivatives(hind, w);
+  const OcpEvaluation with = evaluated(hind, w);
+  for (int k = 0; k <= hind.horizon(); ++k) {
+    const double r = w.v[k][2] - 0.1;
+    EXPECT_NEAR(with.nodes[k].cost - plain.nodes[k].cost, 0.5 * VerticalVelocityTerm::kWeight * r * r,
+                1e-9 * (1.0 + plain.nodes[k].cost))
+        << "node " << k;
+    const int extra = k < hind.horizon() ? 1 : 0;
+    ASSERT_EQ(with.nodes[k].c.size(), plain.nodes[k].c.size() + extra) << "node " << k;
+    if (extra) {  // after the problem's own rows
+      const int last = static_cast<int>(with.nodes[k].c.size()) - 1;
+      EXPECT_EQ(with.nodes[k].c[last], w.tau[k][hind.ownJoints()[0]]);
+      EXPECT_EQ(with.nodes[k].upper[last], 5.0);
+    }
+  }
+  // A term that adds other rows than it declares is a programming error, named.
+  hind.addNodeTerm(std::make_shared<VerticalVelocityTerm>(0));
+  OcpEvaluation e;
+  const std::string message = test::messageOf<std::logic_error>([&] { hind.evaluate(w, e); });
+  EXPECT_NE(message.find("vertical velocity rows added (0)"), std::string::npos) << message;
+  EXPECT_THROW(hind.addNodeTerm(nullptr), std::invalid_argument);
+}
+
 TEST(OcpProblem, ConsensusTermsMatchFiniteDifferences) {
   Scenario s;
   OcpProblem hind = s.hindPair();
@@ -150,7 +213,7 @@ TEST(OcpProblem, ConsensusTermsMatchFiniteDifferences) {
   OcpTrajectory w;
   s.prepare(hind, w, rng);
   const OcpEvaluation plain = evaluated(hind, w);
-  ConsensusTerms& ct = hind.consensusTerms();
+  ConsensusTerms& ct = addConsensusTerm(hind)->terms;
   ct.active = true;
   ct.rho << 300, 200, 100, 30, 20, 10;
   ct.sigma = 7.0;
@@ -178,12 +241,11 @@ TEST(OcpProblem, SharedContactForcesMatchFiniteDifferences) {
   OcpTrajectory w;
   s.prepare(front, w, rng);
   checkDerivatives(front, w);
-  ConsensusTerms& ct = front.consensusTerms();
+  ConsensusTerms& ct = addConsensusTerm(front)->terms;
   ct.active = true;
   ct.rho.setConstant(50.0);
   ct.rho_force = 0.3;
-  ct.base_share = 0.5;
-  ct.force_share = {0.5, 0.5, 0.25, 0.25};
+  front.setCostShares({0.5, {0.5, 0.5, 0.25, 0.25}});
   for (int k = 0; k <= front.horizon(); ++k) {
     ct.base_twist_target.push_back(test::randomVector(rng, 6));
     if (k < front.horizon()) ct.force_target.push_back(test::randomVector(rng, 12, 40.0));
@@ -222,16 +284,17 @@ TEST(OcpProblem, SharedContactForcesMatchFiniteDifferences) {
 }
 
 TEST(OcpProblem, ConsensusTargetGradientIsWhatTheTargetsChangeInTheGradient) {
-  // A solver that re-solves one linearisation with new consensus targets moves its
-  // gradient by the change of consensusTargetGradient: that must be the change of the
-  // evaluated gradient, and the Hessian must not change at all.
+  // The engine hands a backend that re-solves one linearisation with new consensus
+  // targets the change of ConsensusNodeTerm::targetGradient: that must be the change of
+  // the evaluated gradient, and the Hessian must not change at all.
   Scenario s;
   OcpProblem front(s.model, s.feet, s.model.jointsWithPrefix({"FL_", "FR_"}), {0, 1}, {0.01, 0.02, 0.02}, {},
                    {}, true, {2, 3});
   std::mt19937 rng(47);
   OcpTrajectory w;
   s.prepare(front, w, rng);
-  ConsensusTerms& ct = front.consensusTerms();
+  const std::shared_ptr<ConsensusNodeTerm> term = addConsensusTerm(front);
+  ConsensusTerms& ct = term->terms;
   ct.active = true;
   ct.rho << 300, 200, 100, 30, 20, 10;
   ct.rho_force = 0.3;
@@ -245,14 +308,14 @@ TEST(OcpProblem, ConsensusTargetGradientIsWhatTheTargetsChangeInTheGradient) {
   OcpEvaluation before, after;
   front.evaluate(w, before);
   std::vector<VecX> g_before(front.horizon() + 1), g_after(front.horizon() + 1);
-  for (int k = 0; k <= front.horizon(); ++k) front.consensusTargetGradient(k, w, g_before[k]);
+  for (int k = 0; k <= front.horizon(); ++k) term->targetGradient(front, k, w, g_before[k]);
   for (int k = 0; k <= front.horizon(); ++k) {
     ct.base_twist_target[k] = test::randomVector(rng, 6);
     if (k < front.horizon()) ct.force_target[k] = test::randomVector(rng, 12, 40.0);
   }
   front.evaluate(w, after);
   for (int k = 0; k <= front.horizon(); ++k) {
-    front.consensusTargetGradient(k, w, g_after[k]);
+    term->targetGradient(front, k, w, g_after[k]);
     const VecX evaluated = after.nodes[k].gradient - before.nodes[k].gradient;
     const VecX predicted = g_after[k] - g_before[k];
     EXPECT_LT((evaluated - predicted).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + evaluated.cwiseAbs().maxCoeff()))
@@ -426,7 +489,7 @@ TEST(OcpProblem, SensitivityTermsMatchFiniteDifferences) {
   OcpTrajectory w;
   s.prepare(hind, w, rng);
   const OcpEvaluation plain = evaluated(hind, w);
-  ConsensusTerms& ct = hind.consensusTerms();
+  ConsensusTerms& ct = addConsensusTerm(hind)->terms;
   ct.active = true;
   ct.rho.setZero();
   ct.base_twist_target.assign(hind.horizon() + 1, Vec6::Zero());

@@ -55,8 +55,9 @@ TEST(Plugins, EveryCallReachesThePlugin) {
   ASSERT_EQ(plugin->rtiStep(wa), SolverStatus::StepTaken);
   ASSERT_EQ(linked.rtiStep(wb), SolverStatus::StepTaken);
   same("rtiStep");
-  ASSERT_EQ(plugin->resolveStep(wa), SolverStatus::StepTaken);
-  ASSERT_EQ(linked.resolveStep(wb), SolverStatus::StepTaken);
+  const std::vector<VecX> change = test::gradientChange(*a.ocp, 1.0);  // a re-solve that moves the step
+  ASSERT_EQ(plugin->resolveStep(wa, change), SolverStatus::StepTaken);
+  ASSERT_EQ(linked.resolveStep(wb, change), SolverStatus::StepTaken);
   same("resolveStep");
   plugin->shiftWarmStart(1);
   linked.shiftWarmStart(1);

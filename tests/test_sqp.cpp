@@ -5,6 +5,7 @@
 #include <block_tridiagonal_cholesky.hpp>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/gait.hpp>
+#include <dwmpc/subsystems/consensus_terms.hpp>
 #include <sqp_solver.hpp>
 
 #include "test_helpers.hpp"
@@ -12,6 +13,11 @@
 using namespace dwmpc;
 
 namespace {
+
+/// The consensus term trotWithConsensus added.
+ConsensusNodeTerm& consensusOf(OcpProblem& ocp) {
+  return dynamic_cast<ConsensusNodeTerm&>(*ocp.nodeTerms().front());
+}
 
 struct Quadruped {
   Quadruped() : model(loadUrdf(test::robotPath("quadruped"))) {
@@ -36,7 +42,8 @@ struct Quadruped {
   /// The trot with the closed loop's consensus pull (rho on the base twist, zero targets).
   OcpProblem trotWithConsensus(double rho) const {
     OcpProblem ocp = trot();
-    ConsensusTerms& terms = ocp.consensusTerms();
+    ocp.addNodeTerm(std::make_shared<ConsensusNodeTerm>());
+    ConsensusTerms& terms = consensusOf(ocp).terms;
     terms.active = true;
     terms.rho = Vec6::Constant(rho);
     terms.base_twist_target.assign(ocp.horizon() + 1, Vec6::Zero());
@@ -203,7 +210,7 @@ TEST(Sqp, RtiSolveToleranceKeepsTheFixedPoint) {
   // tiny: round-off) do.
   Quadruped r;
   OcpProblem ocp = r.trotWithConsensus(1000.0);
-  ConsensusTerms& terms = ocp.consensusTerms();
+  ConsensusTerms& terms = consensusOf(ocp).terms;
   terms.base_twist_target[10][0] = 0.3;  // a target away from the guess: a real step
   const OcpTrajectory start = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
   auto stepsWith = [&](double tolerance, int steps) {
@@ -239,12 +246,14 @@ TEST(Sqp, RtiSolveToleranceKeepsTheFixedPoint) {
 
 TEST(Sqp, ResolveStepIsTheStepOfTheNewTargetsFromTheSameLinearisation) {
   // An inner ADMM iteration: after a real-time step the consensus targets move, and
-  // resolveStep re-solves the same linearisation with them. That must be the real-time
-  // step the new targets give from the same point and warm start, without evaluating or
-  // factorising anything again.
+  // resolveStep re-solves the same linearisation with the gradient change they make (as
+  // the engine hands it over). That must be the real-time step the new targets give from
+  // the same point and warm start, without evaluating or factorising anything again.
   Quadruped r;
   OcpProblem ocp = r.trotWithConsensus(1000.0);
-  ConsensusTerms& terms = ocp.consensusTerms();
+  const ConsensusNodeTerm& term = consensusOf(ocp);
+  ConsensusTerms& terms = consensusOf(ocp).terms;
+  TargetGradientChange linear;
   terms.rho_force = 0.1;
   terms.force_target.assign(ocp.horizon(), VecX::Zero(12));
   const std::vector<Vec6> old_twist = terms.base_twist_target;
@@ -284,13 +293,15 @@ TEST(Sqp, ResolveStepIsTheStepOfTheNewTargetsFromTheSameLinearisation) {
   terms.base_twist_target = old_twist;
   terms.force_target = old_force;
   OcpTrajectory w = start;
+  linear.keep(term, ocp, w);
   ASSERT_EQ(solver.rtiStep(w), SolverStatus::StepTaken);
   const OcpTrajectory old_step = w;
   OcpTrajectory repeated = w;
-  ASSERT_EQ(solver.resolveStep(repeated), SolverStatus::StepTaken);  // targets unchanged
+  ASSERT_EQ(solver.resolveStep(repeated, linear.change(term, ocp)),
+            SolverStatus::StepTaken);  // targets unchanged
   terms.base_twist_target = new_twist;
   terms.force_target = new_force;
-  ASSERT_EQ(solver.resolveStep(w), SolverStatus::StepTaken);
+  ASSERT_EQ(solver.resolveStep(w, linear.change(term, ocp)), SolverStatus::StepTaken);
   const double moved = largestDifference(w, old_step);
   const double off = largestDifference(w, direct);
   std::printf("re-solve with new targets: moved %.3e from the old step, %.3e from the direct one\n", moved,
@@ -312,7 +323,7 @@ TEST(Sqp, ResolveStepIsTheStepOfTheNewTargetsFromTheSameLinearisation) {
   }
   OcpTrajectory w3 = old_step;
   terms.base_twist_target = third_twist;
-  ASSERT_EQ(solver.resolveStep(w3), SolverStatus::StepTaken);
+  ASSERT_EQ(solver.resolveStep(w3, linear.change(term, ocp)), SolverStatus::StepTaken);
   EXPECT_GT(largestDifference(w3, w), 1e-3);
   EXPECT_LT(largestDifference(w3, direct_third), 1e-9);
   terms.base_twist_target = new_twist;  // the direct step's targets again, for the cold case below
@@ -320,7 +331,7 @@ TEST(Sqp, ResolveStepIsTheStepOfTheNewTargetsFromTheSameLinearisation) {
   sqp::SqpSolver fresh;
   refinedSolver(fresh);
   OcpTrajectory cold = start;
-  ASSERT_EQ(fresh.resolveStep(cold), SolverStatus::StepTaken);
+  ASSERT_EQ(fresh.resolveStep(cold, linear.change(term, ocp)), SolverStatus::StepTaken);
   EXPECT_LT(largestDifference(cold, direct), 1e-12);
 }
 

@@ -4,8 +4,8 @@
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
-#include <dwmpc/ocp/tangent_nlp.hpp>
 #include <dwmpc/solver/option_reader.hpp>
+#include <dwmpc/solver/tangent_nlp.hpp>
 
 namespace dwmpc::ipopt {
 
@@ -28,7 +28,7 @@ struct WarmStart {
 /// sparsity structure (row-major within each block).
 class OcpTnlp : public Ipopt::TNLP {
  public:
-  OcpTnlp(OcpProblem& ocp, const OcpTrajectory& start, SolverStatistics& stats, WarmStart& warm)
+  OcpTnlp(StageNlp& ocp, const OcpTrajectory& start, SolverStatistics& stats, WarmStart& warm)
       : nlp_(ocp, start), stats_(stats), warm_(warm) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
@@ -174,7 +174,7 @@ class OcpTnlp : public Ipopt::TNLP {
 
 struct IpoptSolver::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  OcpProblem* ocp = nullptr;
+  StageNlp* ocp = nullptr;
   long max_iterations = 200;
   bool warm_start = true;  // reuse the last run's multipliers when the structure is the same
   double warm_mu = 1e-4;   // barrier parameter of a warm-started run
@@ -227,7 +227,7 @@ void IpoptSolver::setOptions(const SolverOptions& options) {
   }
 }
 
-void IpoptSolver::setup(OcpProblem& problem) {
+void IpoptSolver::setup(StageNlp& problem) {
   impl_->ocp = &problem;
   resetWarmStart();
   if (impl_->app->Initialize() != Ipopt::Solve_Succeeded) throw SolverError("ipopt: initialisation failed");

@@ -19,7 +19,7 @@ class IpoptSolver : public SubsystemSolver {
   /// (default true: a run reuses the last run's multipliers when the problem's structure
   /// is the same) and warm_mu (1e-4: mu_init of a warm run; mu_init applies to cold runs).
   void setOptions(const SolverOptions& options) override;
-  void setup(OcpProblem& problem) override;
+  void setup(StageNlp& problem) override;
   SolverStatus rtiStep(OcpTrajectory& w) override;
   SolverStatus solve(OcpTrajectory& w) override;
   void resetWarmStart() override;

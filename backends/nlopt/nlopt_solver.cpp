@@ -4,8 +4,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <dwmpc/ocp/tangent_nlp.hpp>
 #include <dwmpc/solver/option_reader.hpp>
+#include <dwmpc/solver/tangent_nlp.hpp>
 
 namespace dwmpc::nlopt_backend {
 
@@ -20,7 +20,7 @@ struct Problem {
   SolverStatistics* stats;
   std::chrono::steady_clock::time_point last;
 
-  Problem(OcpProblem& ocp, const OcpTrajectory& start, SolverStatistics* s) : nlp(ocp, start), stats(s) {
+  Problem(StageNlp& ocp, const OcpTrajectory& start, SolverStatistics* s) : nlp(ocp, start), stats(s) {
     const int m = nlp.constraints();
     lo.resize(m);
     hi.resize(m);
@@ -114,7 +114,7 @@ void NloptSlsqpSolver::setOptions(const SolverOptions& options) {
   }
 }
 
-void NloptSlsqpSolver::setup(OcpProblem& problem) {
+void NloptSlsqpSolver::setup(StageNlp& problem) {
   if (problem.horizon() > max_nodes_)
     throw SolverError("nlopt: SLSQP is dense; a horizon of " + std::to_string(problem.horizon()) +
                       " nodes is beyond max_nodes = " + std::to_string(max_nodes_) +

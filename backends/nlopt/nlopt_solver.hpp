@@ -17,7 +17,7 @@ class NloptSlsqpSolver : public SubsystemSolver {
   /// max_iterations (evaluations), tolerance (relative cost change), xtol (relative step),
   /// constraint_tolerance, max_nodes.
   void setOptions(const SolverOptions& options) override;
-  void setup(OcpProblem& problem) override;
+  void setup(StageNlp& problem) override;
   SolverStatus rtiStep(OcpTrajectory& w) override { return run(w, 2); }
   SolverStatus solve(OcpTrajectory& w) override { return run(w, max_iterations_); }
   void resetWarmStart() override {}
@@ -25,7 +25,7 @@ class NloptSlsqpSolver : public SubsystemSolver {
 
  private:
   SolverStatus run(OcpTrajectory& w, long evaluations);
-  OcpProblem* problem_ = nullptr;
+  StageNlp* problem_ = nullptr;
   SolverStatistics stats_;
   long max_iterations_ = 500, max_nodes_ = 12;
   double tolerance_ = 1e-10, xtol_ = 1e-10, constraint_tolerance_ = 1e-8;

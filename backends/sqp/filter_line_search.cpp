@@ -52,7 +52,7 @@ double barrierSlope(const SqpWorkspace& ws, const OcpEvaluation& e) {
 
 bool filterLineSearch(SqpWorkspace& ws, OcpTrajectory& w, const std::vector<VecX>& dz, double& alpha,
                       bool print) {
-  OcpProblem& ocp = *ws.ocp;
+  StageNlp& ocp = *ws.ocp;
   double theta0, phi0;
   measures(ws, ws.ev, 0.0, theta0, phi0);
   if (ws.theta_max < 0) ws.theta_max = 1e4 * std::max(1.0, theta0);

@@ -3,7 +3,7 @@
 // CHOLMOD (supernodal LL^T, natural ordering, symbolic analysis once per structure) or a
 // dense block Cholesky that exploits the block-tridiagonal shape.
 
-#include <dwmpc/model/spatial.hpp>
+#include <dwmpc/solver/stage_nlp.hpp>  // and the linear algebra types
 #include <memory>
 #include <vector>
 

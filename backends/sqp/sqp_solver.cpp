@@ -28,7 +28,7 @@ SqpSolver::~SqpSolver() = default;
 
 void SqpSolver::setOptions(const SolverOptions& options) { settings_ = withOptions(settings_, options); }
 
-void SqpSolver::setup(OcpProblem& problem) {
+void SqpSolver::setup(StageNlp& problem) {
   if (settings_.limit_library_threads) limitLibraryThreads();
   impl_ = std::make_unique<SqpWorkspace>();
   impl_->ocp = &problem;
@@ -87,14 +87,16 @@ SolverStatus SqpSolver::rtiStep(OcpTrajectory& w) {
   return iterate(w, 1, settings_.rti_line_search, true);
 }
 
-SolverStatus SqpSolver::resolveStep(OcpTrajectory& w) {
+SolverStatus SqpSolver::resolveStep(OcpTrajectory& w, const std::vector<VecX>& gradient_change) {
   if (!impl_->ocp) return SolverStatus::NotSetUp;
   SqpWorkspace& m = *impl_;
   if (!m.last_rti.valid) return rtiStep(w);
+  if (static_cast<int>(gradient_change.size()) != m.N + 1)
+    throw std::invalid_argument("SqpSolver::resolveStep: expected one gradient change per node");
   m.last_rti.valid = false;  // again below once the step is taken
   const auto t_start = std::chrono::steady_clock::now();
   std::vector<VecX>& delta_gp = m.delta_gp;
-  restoreLinearisation(m, delta_gp);
+  restoreLinearisation(m, gradient_change, delta_gp);
   if (!resolveCondensedKkt(m, m.ev, delta_gp)) return SolverStatus::LinearSolveFailed;
   double alpha_p = 1.0, alpha_d = 1.0;
   slackSteps(m, m.ev, alpha_p, alpha_d);

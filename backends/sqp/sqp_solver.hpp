@@ -29,13 +29,13 @@ class SqpSolver : public SubsystemSolver {
   ~SqpSolver() override;
   std::string name() const override { return "sqp"; }
   void setOptions(const SolverOptions& options) override;
-  void setup(OcpProblem& problem) override;
+  void setup(StageNlp& problem) override;
   SolverStatus rtiStep(OcpTrajectory& w) override;
   /// Reuses the last real-time step's linearisation, node factors and Schur factor: only
   /// the consensus targets' gradient changes, so the step costs back-solves. Without such a
   /// step to reuse (none yet, a line search, rti_qp_iterations > 1, a shift, a failure) it
   /// takes a real-time step from w.
-  SolverStatus resolveStep(OcpTrajectory& w) override;
+  SolverStatus resolveStep(OcpTrajectory& w, const std::vector<VecX>& gradient_change) override;
   SolverStatus solve(OcpTrajectory& w) override;
   void resetWarmStart() override;
   void shiftWarmStart(int nodes) override;

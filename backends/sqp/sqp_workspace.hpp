@@ -7,7 +7,7 @@
 // duals), condensed_kkt (the linear solve), filter_line_search, rti_linearisation.
 
 #include <Eigen/Cholesky>
-#include <dwmpc/ocp/ocp_problem.hpp>
+#include <dwmpc/solver/stage_nlp.hpp>
 #include <memory>
 #include <tuple>
 #include <vector>
@@ -93,11 +93,10 @@ struct Linearisation {
   OcpTrajectory point;
   std::vector<VecX> s, zl, zu, nu_fixed;  // per node
   VecX nu;
-  std::vector<VecX> target_gradient;  // OcpProblem::consensusTargetGradient there
 };
 
 struct SqpWorkspace {
-  OcpProblem* ocp = nullptr;
+  StageNlp* ocp = nullptr;
   int N = 0, nx = 0;
   std::vector<NodeWorkspace> nodes;
   OcpEvaluation ev, trial, qp;
@@ -128,7 +127,6 @@ struct SqpWorkspace {
   std::vector<int> eq_scratch, in_scratch;
   std::vector<VecX> kkt_g, kkt_r, delta_step, step_out, delta_gp, block_rhs;
   std::vector<VecX> w_scratch;  // backsolve: L^-1 g per node
-  std::vector<VecX> change_scratch;
   VecX delta_nu, nu_before_shift;
 };
 

@@ -32,7 +32,7 @@ class DenseExampleSolver : public SubsystemSolver {
     }
   }
 
-  void setup(OcpProblem& problem) override {
+  void setup(StageNlp& problem) override {
     if (problem.horizon() > 20)
       throw SolverError("dense_example: horizons above 20 nodes are too large for a dense KKT");
     problem_ = &problem;
@@ -49,7 +49,7 @@ class DenseExampleSolver : public SubsystemSolver {
     stats_ = SolverStatistics();
     if (!problem_) return SolverStatus::NotSetUp;
     const auto t0 = std::chrono::steady_clock::now();
-    OcpProblem& p = *problem_;
+    StageNlp& p = *problem_;
     const int N = p.horizon(), nx = p.nx();
     std::vector<int> offset(N + 2, 0);
     for (int k = 0; k <= N; ++k) offset[k + 1] = offset[k] + p.nz(k);
@@ -136,7 +136,7 @@ class DenseExampleSolver : public SubsystemSolver {
     return SolverStatus::Converged;
   }
 
-  OcpProblem* problem_ = nullptr;
+  StageNlp* problem_ = nullptr;
   SolverStatistics stats_;
   long max_iterations_ = 80;
   double penalty_ = 1e4, tolerance_ = 1e-6, last_step_ = 1e9;

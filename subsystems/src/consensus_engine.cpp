@@ -2,6 +2,7 @@
 #include <cmath>
 #include <ctime>
 #include <dwmpc/subsystems/consensus_engine.hpp>
+#include <dwmpc/subsystems/consensus_terms.hpp>
 #include <numeric>
 #include <stdexcept>
 #include <thread>
@@ -54,6 +55,15 @@ void shiftTrajectory(OcpTrajectory& w) {
   shiftVector(w.tau);
   shiftVector(w.lambda);
   shiftVector(w.a);
+}
+
+/// The consensus terms of a problem: those an earlier engine on it added, or new ones.
+std::shared_ptr<ConsensusNodeTerm> termsOf(OcpProblem& problem) {
+  for (const auto& term : problem.nodeTerms())
+    if (auto consensus = std::dynamic_pointer_cast<ConsensusNodeTerm>(term)) return consensus;
+  auto consensus = std::make_shared<ConsensusNodeTerm>();
+  problem.addNodeTerm(consensus);
+  return consensus;
 }
 
 }  // namespace
@@ -113,22 +123,26 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
   assignment_.assign(pool_->size(), {});
   local_.resize(n);
   last_good_.resize(n);
+  target_gradient_.resize(n);
   duals_.assign(n, std::vector<Vec6>(first.horizon() + 1, Vec6::Zero()));
   force_duals_.assign(n, std::vector<VecX>(first.horizon(), VecX::Zero(3 * contact_owner_.size())));
   // The weights and shares of the consensus terms follow from the settings and the split;
   // the iterations only move the targets.
   for (int i = 0; i < n; ++i) {
-    ConsensusTerms& ct = subsystems_[i].problem->consensusTerms();
+    terms_.push_back(termsOf(*subsystems_[i].problem));
+    ConsensusTerms& ct = terms_.back()->terms;
     ct.active = n > 1 || settings_.sigma > 0.0;
     ct.rho << Vec3::Constant(settings_.rho_linear), Vec3::Constant(settings_.rho_angular);
     if (base_owners_.size() == 1) ct.rho.setZero();  // the base has a single owner
     ct.sigma = settings_.sigma;
     ct.rho_force = settings_.rho_force;
     const bool share = settings_.share_costs && ct.active;
-    ct.base_share = share && subsystems_[i].problem->ownsBase() ? 1.0 / base_owners_.size() : 1.0;
-    ct.force_share.resize(contact_copies_.size());
+    CostShares shares;
+    shares.base = share && subsystems_[i].problem->ownsBase() ? 1.0 / base_owners_.size() : 1.0;
+    shares.force.resize(contact_copies_.size());
     for (std::size_t c = 0; c < contact_copies_.size(); ++c)
-      ct.force_share[c] = share ? 1.0 / contact_copies_[c].size() : 1.0;
+      shares.force[c] = share ? 1.0 / contact_copies_[c].size() : 1.0;
+    subsystems_[i].problem->setCostShares(std::move(shares));
   }
   dof_slot_.assign(n, std::vector<int>(model.nv, -1));
   for (int i = 0; i < n; ++i) {
@@ -165,7 +179,7 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
 ConsensusEngine::~ConsensusEngine() = default;
 
 void ConsensusEngine::setTrajectory(const OcpTrajectory& w, bool keep_duals) {
-  for (auto& s : subsystems_) s.problem->consensusTerms().sensitivity_gradient.clear();
+  for (auto& t : terms_) t->terms.sensitivity_gradient.clear();
   consensus_ = w;
   accelerationsFromVelocities();
   for (auto& l : local_) l = consensus_;
@@ -192,7 +206,7 @@ void ConsensusEngine::setDuals(const std::vector<std::vector<Vec6>>& duals) {
 
 std::vector<std::vector<VecX>> ConsensusEngine::sensitivities() const {
   std::vector<std::vector<VecX>> out;
-  for (const auto& s : subsystems_) out.push_back(s.problem->consensusTerms().sensitivity_gradient);
+  for (const auto& t : terms_) out.push_back(t->terms.sensitivity_gradient);
   return out;
 }
 
@@ -211,7 +225,7 @@ void ConsensusEngine::setSensitivities(const std::vector<std::vector<VecX>>& gra
 }
 
 void ConsensusEngine::setPrices(std::size_t i, const std::vector<VecX>& gradient) {
-  ConsensusTerms& ct = subsystems_[i].problem->consensusTerms();
+  ConsensusTerms& ct = terms_[i]->terms;
   ct.sensitivity_gradient = gradient;  // a copy into the storage it had
   ct.sensitivity_q = local_[i].q;      // the anchor of the linear terms: the current iterate
   ct.sensitivity_v = local_[i].v;
@@ -269,7 +283,7 @@ void ConsensusEngine::runLocal(int i, bool same_linearisation) {
         if (!hasCopy(c, i)) w.lambda[k].segment<3>(3 * c) = consensus_.lambda[k].segment<3>(3 * c);
   }
   // Targets of the consensus and proximal terms (their weights are set once).
-  ConsensusTerms& ct = p.consensusTerms();
+  ConsensusTerms& ct = terms_[i]->terms;
   ct.base_twist_target.resize(N + 1);
   for (int k = 0; k <= N; ++k) ct.base_twist_target[k] = consensus_.v[k].head<6>() - duals_[i][k];
   if (ct.sigma > 0.0 && !same_linearisation) {  // the anchor stays for a re-solve
@@ -282,10 +296,16 @@ void ConsensusEngine::runLocal(int i, bool same_linearisation) {
 
   wk.failure.clear();
   try {
-    if (settings_.local_solve)
+    if (settings_.local_solve) {
       wk.status = s.solver->solve(w);
-    else
-      wk.status = same_linearisation ? s.solver->resolveStep(w) : s.solver->rtiStep(w);
+    } else if (same_linearisation) {
+      TargetGradientChange& linear = target_gradient_[i];
+      if (!linear.kept()) linear.keep(*terms_[i], p, w);  // no step yet: the backend takes a new one
+      wk.status = s.solver->resolveStep(w, linear.change(*terms_[i], p));
+    } else {
+      if (reusesLinearisations()) target_gradient_[i].keep(*terms_[i], p, w);
+      wk.status = s.solver->rtiStep(w);
+    }
     wk.violation = s.solver->statistics().violation;
     if (isFailure(wk.status))
       wk.failure = toString(wk.status);
@@ -475,7 +495,7 @@ void ConsensusEngine::exchangeSensitivities() {
     // strong (the arm's reaction on the base: undamped, the three-way split does not
     // converge). The fixed point is the same.
     const double theta = settings_.sensitivity_relaxation;
-    const std::vector<VecX>& old = subsystems_[i].problem->consensusTerms().sensitivity_gradient;
+    const std::vector<VecX>& old = terms_[i]->terms.sensitivity_gradient;
     if (old.size() == g[i].size())
       for (std::size_t k = 0; k < g[i].size(); ++k) g[i][k] = theta * g[i][k] + (1.0 - theta) * old[k];
     setPrices(i, g[i]);
@@ -498,6 +518,10 @@ void ConsensusEngine::assignWorkers() {
     assignment_[w].push_back(i);
     load[w] += std::max(workers_[i]->seconds, 1e-9);
   }
+}
+
+bool ConsensusEngine::reusesLinearisations() const {
+  return settings_.inner_iterations > 1 && subsystems_.size() > 1 && !settings_.local_solve;
 }
 
 ConsensusReport ConsensusEngine::iterate() {
@@ -591,8 +615,8 @@ void ConsensusEngine::shift() {
     if (y.size() >= 2) y.back() *= settings_.shifted_dual_scale;
   }
   for (auto& y : force_duals_) shiftVector(y);
-  for (auto& s : subsystems_) {  // the sensitivities move with the plans they priced
-    ConsensusTerms& ct = s.problem->consensusTerms();
+  for (auto& t : terms_) {  // the sensitivities move with the plans they priced
+    ConsensusTerms& ct = t->terms;
     shiftVector(ct.sensitivity_gradient);
     shiftVector(ct.sensitivity_q);
     shiftVector(ct.sensitivity_v);

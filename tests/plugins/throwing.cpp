@@ -8,7 +8,7 @@ class Throwing : public dwmpc::SubsystemSolver {
  public:
   std::string name() const override { return "throwing"; }
   void setOptions(const dwmpc::SolverOptions&) override {}
-  void setup(dwmpc::OcpProblem&) override { throw std::runtime_error("this backend always fails in setup"); }
+  void setup(dwmpc::StageNlp&) override { throw std::runtime_error("this backend always fails in setup"); }
   dwmpc::SolverStatus rtiStep(dwmpc::OcpTrajectory&) override { throw std::runtime_error("boom"); }
   dwmpc::SolverStatus solve(dwmpc::OcpTrajectory&) override { throw std::runtime_error("boom"); }
   void resetWarmStart() override {}

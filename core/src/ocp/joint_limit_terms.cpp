@@ -7,8 +7,6 @@
 
 namespace dwmpc {
 
-using detail::ConstraintRows;
-
 namespace {
 
 bool hasPositionLimits(const Body& b) { return !(b.lower <= -1e19 && b.upper >= 1e19); }

@@ -8,7 +8,6 @@
 
 namespace dwmpc {
 
-using detail::ConstraintRows;
 using detail::kInf;
 
 namespace {

@@ -1,5 +1,5 @@
 // The OCP's tracking and regularisation costs: the base and joint references, the
-// end effector and the swing feet along their paths, the joint torques.
+// end effector and the swing feet along their paths, the joint torques, the forces.
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
 
@@ -7,7 +7,6 @@
 
 namespace dwmpc {
 
-using detail::addScalarResidual;
 using detail::kIdentity3;
 
 namespace {
@@ -16,17 +15,6 @@ Vec3 weights3(const Vec3& w, double scale = 1.0) { return scale * w; }
 
 }  // namespace
 
-void OcpProblem::addResidual(NodeEvaluation& e, const Vec3& r, const Eigen::Ref<const MatX>& J, const Vec3& W,
-                             int offset) {
-  const int m = static_cast<int>(r.size()), w = static_cast<int>(J.cols());
-  for (int i = 0; i < m; ++i) {
-    if (W[i] == 0.0) continue;
-    e.cost += 0.5 * W[i] * r[i] * r[i];
-    e.gradient.segment(offset, w) += W[i] * r[i] * J.row(i).transpose();
-    e.hessian.block(offset, offset, w, w).noalias() += W[i] * J.row(i).transpose() * J.row(i);
-  }
-}
-
 void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale) {
   const NodeReference& ref = references_[k];
   const VecX& q = w.q[k];
@@ -34,8 +22,8 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
   const int n = ndof_;
   const OcpWeights& W = weights_;
   if (nbase_ > 0) {
-    // Subsystems that share the base share its cost (ConsensusTerms::base_share).
-    const double bs = scale * consensus_.base_share;
+    // Subsystems that share the base share its cost (CostShares::base).
+    const double bs = scale * shares_.base;
     const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
     addResidual(e, q.head<3>() - ref.base_position, kIdentity3, weights3(W.base_position, bs), 0);
     const Vec3 r_ori = logSO3(ref.base_orientation.normalized().toRotationMatrix().transpose() * R);
@@ -73,6 +61,17 @@ void OcpProblem::addFramePositionCost(int frame, const Vec3& target, const Vec3&
 void OcpProblem::addControlCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {
   const int zt = 2 * ndof_, nt = static_cast<int>(own_joints_.size());
   for (int t = 0; t < nt; ++t) addScalarResidual(e, w.tau[k][own_joints_[t]], weights_.torque, zt + t);
+}
+
+void OcpProblem::addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+  const int zl = 2 * ndof_ + static_cast<int>(own_joints_.size());
+  for (std::size_t cc = 0; cc < force_contacts_.size(); ++cc) {
+    const int c = force_contacts_[cc];
+    const double share = shares_.force.empty() ? 1.0 : shares_.force[c];
+    for (int a = 0; a < 3; ++a)
+      addScalarResidual(e, w.lambda[k][3 * c + a], share * weights_.contact_force,
+                        zl + 3 * static_cast<int>(cc) + a);
+  }
 }
 
 }  // namespace dwmpc

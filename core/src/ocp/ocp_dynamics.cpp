@@ -62,4 +62,18 @@ void OcpProblem::addDynamics(int k, const OcpTrajectory& w, NodeEvaluation& e) {
   }
 }
 
+const std::vector<int>& OcpProblem::parameterDofs() const { return step_->parameterDofs(); }
+
+void OcpProblem::setCouplingRows(std::vector<int> rows) {
+  step_->setCouplingRows(std::move(rows));
+  coupling_.assign(horizon(), MatX());
+  adjoint_.assign(horizon(), MatX());
+}
+
+std::vector<int> OcpProblem::pricedRows() const {
+  std::vector<int> rows;
+  for (int i : step_->pricedRows()) rows.push_back(dofs_[i]);
+  return rows;
+}
+
 }  // namespace dwmpc

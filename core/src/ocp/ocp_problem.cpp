@@ -22,25 +22,16 @@ std::vector<int> range(int n) {
 struct RowTerm {
   const char* name;
   int (OcpProblem::*count)(int k) const;
-  void (OcpProblem::*add)(int k, const OcpTrajectory& w, NodeEvaluation& e, detail::ConstraintRows& rows);
+  void (OcpProblem::*add)(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
 };
 
+void checkRowCount(const char* term, int added, int declared) {
+  if (added != declared)
+    throw std::logic_error(std::string("OcpProblem: the ") + term + " rows added (" + std::to_string(added) +
+                           ") differ in number from the rows declared (" + std::to_string(declared) + ")");
+}
+
 }  // namespace
-
-double OcpEvaluation::violation() const {
-  double v = initial_defect.size() ? initial_defect.cwiseAbs().maxCoeff() : 0.0;
-  for (const auto& n : nodes) {
-    if (n.defect.size()) v = std::max(v, n.defect.cwiseAbs().maxCoeff());
-    for (int i = 0; i < n.c.size(); ++i) v = std::max({v, n.lower[i] - n.c[i], n.c[i] - n.upper[i]});
-  }
-  return v;
-}
-
-bool OcpEvaluation::ok() const {
-  for (const auto& n : nodes)
-    if (!n.dynamics_ok || !std::isfinite(n.cost)) return false;
-  return true;
-}
 
 OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
                        std::vector<int> own_contacts, std::vector<double> dt, OcpWeights weights,
@@ -140,7 +131,8 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   // pointer-to-member call (a false "index out of bounds" under -fsanitize=undefined).
   int term_rows[kTerms], row_count = 0, t = 0;
   for (const RowTerm& term : kRowTerms) row_count += term_rows[t++] = (this->*term.count)(k);
-  detail::ConstraintRows rows(e, row_count, nzk);
+  for (const auto& term : node_terms_) row_count += term->rowCount(*this, k);
+  ConstraintRows rows(e, row_count, nzk);
   if (k < N)
     addDynamics(k, w, e);
   else
@@ -148,20 +140,35 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   // The costs, then the rows (a stance foot's velocity cost, when it has one, with its
   // rows): the order of the sums is the same at every evaluation.
   addStateCosts(k, w, e, k < N ? 1.0 : weights_.terminal_scale);
-  addConsensusCosts(k, w, e);
-  addSensitivityCost(k, w, e);
+  for (const auto& term : node_terms_) term->addCosts(*this, k, w, e);
   if (k < N) {
     addControlCosts(k, w, e);
     addForceCosts(k, w, e);
+    for (const auto& term : node_terms_) term->addControlCosts(*this, k, w, e);
   }
   t = 0;
   for (const RowTerm& term : kRowTerms) {
     const int before = rows.count();
     (this->*term.add)(k, w, e, rows);
-    if (rows.count() - before != term_rows[t++])
-      throw std::logic_error(std::string("OcpProblem: the ") + term.name +
-                             " rows added differ in number from the rows declared");
+    checkRowCount(term.name, rows.count() - before, term_rows[t++]);
   }
+  for (const auto& term : node_terms_) {
+    const int before = rows.count();
+    term->addRows(*this, k, w, e, rows);
+    const int added = rows.count() - before, declared = term->rowCount(*this, k);
+    if (added != declared) checkRowCount(term->name().c_str(), added, declared);  // the name only then
+  }
+}
+
+void OcpProblem::setCostShares(CostShares shares) {
+  if (!shares.force.empty() && shares.force.size() != contact_frames_.size())
+    throw std::invalid_argument("OcpProblem::setCostShares: expected one force share per contact frame");
+  shares_ = std::move(shares);
+}
+
+void OcpProblem::addNodeTerm(std::shared_ptr<NodeTerm> term) {
+  if (!term) throw std::invalid_argument("OcpProblem::addNodeTerm: no term");
+  node_terms_.push_back(std::move(term));
 }
 
 void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out) {

@@ -36,7 +36,7 @@ class PluginSolver : public SubsystemSolver {
   void setOptions(const SolverOptions& o) override {
     guard("setOptions", [&] { inner_->setOptions(o); });
   }
-  void setup(OcpProblem& p) override {
+  void setup(StageNlp& p) override {
     guard("setup", [&] { inner_->setup(p); });
   }
   SolverStatus rtiStep(OcpTrajectory& w) override {
@@ -45,8 +45,8 @@ class PluginSolver : public SubsystemSolver {
   SolverStatus solve(OcpTrajectory& w) override {
     return guarded([&] { return inner_->solve(w); });
   }
-  SolverStatus resolveStep(OcpTrajectory& w) override {
-    return guarded([&] { return inner_->resolveStep(w); });
+  SolverStatus resolveStep(OcpTrajectory& w, const std::vector<VecX>& change) override {
+    return guarded([&] { return inner_->resolveStep(w, change); });
   }
   void resetWarmStart() override {
     guard("resetWarmStart", [&] { inner_->resetWarmStart(); });

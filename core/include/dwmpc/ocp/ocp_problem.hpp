@@ -17,39 +17,23 @@
 // with their Jacobian. Solvers exploit this stage structure.
 
 #include <dwmpc/algorithms/euler_step.hpp>
-#include <dwmpc/ocp/consensus_terms.hpp>
+#include <dwmpc/ocp/node_evaluation.hpp>
+#include <dwmpc/ocp/node_term.hpp>
 #include <dwmpc/ocp/ocp_types.hpp>
+#include <dwmpc/solver/stage_nlp.hpp>
 #include <memory>
 
 namespace dwmpc {
 
-namespace detail {
-class ConstraintRows;
-}
-
-struct NodeEvaluation {
-  double cost = 0.0;
-  VecX gradient;         // nz
-  MatX hessian;          // nz x nz, Gauss-Newton
-  VecX defect;           // nx, k < N: x_{k+1} (-) f(x_k, u_k)
-  MatX defect_z;         // nx x nz: d defect / d z_k
-  MatX defect_next;      // nx x nx: d defect / d dx_{k+1}
-  VecX c, lower, upper;  // path constraints lower <= c <= upper
-  MatX c_z;              // nc x nz
-  bool dynamics_ok = true;
+/// The shares of the costs that several subsystems of a split carry, so that the local
+/// costs add up to the centralised one: the base tracking cost, and per contact frame the
+/// force regularisation (empty: 1 each).
+struct CostShares {
+  double base = 1.0;
+  std::vector<double> force;
 };
 
-struct OcpEvaluation {
-  std::vector<NodeEvaluation> nodes;  // N + 1
-  VecX initial_defect;                // x_0 (-) x0_hat, own coordinates
-  MatX initial_defect_z;              // nx x nx
-  double cost = 0.0;
-  /// Largest violation of the dynamics, the initial state and the path constraints.
-  double violation() const;
-  bool ok() const;
-};
-
-class OcpProblem {
+class OcpProblem final : public StageNlp {
  public:
   /// dt has one entry per interval (N entries). own_joints index 0..nj-1, own_contacts
   /// index contact_frames.
@@ -64,10 +48,11 @@ class OcpProblem {
   static OcpProblem wholeBody(const RobotModel& model, std::vector<int> contact_frames,
                               std::vector<double> dt, OcpWeights weights = {}, OcpLimits limits = {});
 
-  int horizon() const { return static_cast<int>(dt_.size()); }
-  int nx() const { return 2 * ndof_; }
+  int horizon() const override { return static_cast<int>(dt_.size()); }
+  int nx() const override { return 2 * ndof_; }
   int nu() const { return static_cast<int>(own_joints_.size() + 3 * force_contacts_.size()); }
-  int nz(int k) const { return k < horizon() ? nx() + nu() : nx(); }
+  int nz(int k) const override { return k < horizon() ? nx() + nu() : nx(); }
+  int rotationOffset() const override { return nbase_ > 0 ? 3 : -1; }
   int ndof() const { return ndof_; }
   /// Own base coordinates at the front of dq and dv: 6 (floating base, own) or 0.
   int nbase() const { return nbase_; }
@@ -95,19 +80,16 @@ class OcpProblem {
   void setInitialState(const VecX& q0, const VecX& v0);
   const VecX& initialConfiguration() const { return q0_; }
   const VecX& initialVelocity() const { return v0_; }
-  /// The consensus ADMM terms of this subsystem's cost (inactive by default). The engine
-  /// sets their weights once and rewrites the targets in place every iteration, so nothing is
-  /// allocated once sizes settle.
-  ConsensusTerms& consensusTerms() { return consensus_; }
-  const ConsensusTerms& consensusTerms() const { return consensus_; }
+  void setCostShares(CostShares shares);
+  const CostShares& costShares() const { return shares_; }
+  /// Terms added to every node's evaluation after the problem's own, in this order (e.g. a
+  /// split's consensus terms). The problem shares their ownership with the caller, who
+  /// may change their data between evaluations.
+  void addNodeTerm(std::shared_ptr<NodeTerm> term);
+  const std::vector<std::shared_ptr<NodeTerm>>& nodeTerms() const { return node_terms_; }
 
   /// Evaluates everything at w. Not thread-safe (uses the problem's workspaces).
-  void evaluate(const OcpTrajectory& w, OcpEvaluation& out);
-  /// g (nz(k)) <- the gradient at node k of the consensus terms whose targets the engine
-  /// rewrites every iteration (base twist and shared forces; not the proximal term, whose
-  /// anchor it keeps): a solver that re-solves one linearisation with new targets updates
-  /// its gradient by the change of this, as the Hessian stays as it is.
-  void consensusTargetGradient(int k, const OcpTrajectory& w, VecX& g) const;
+  void evaluate(const OcpTrajectory& w, OcpEvaluation& out) override;
   /// When on, evaluate() also keeps each dynamics defect's Jacobian with respect to the
   /// parameters (the other subsystems' coordinates, parameterDofs()): the exact form of
   /// the prices the consensus engine computes from setCouplingRows' factors (the tests
@@ -132,7 +114,7 @@ class OcpProblem {
   const std::vector<MatX>& couplingBlocks() const { return coupling_; }  // |rows| x 3 ndof
   const std::vector<MatX>& defectAdjoints() const { return adjoint_; }   // |priced| x nx
   /// w <- w (+) alpha dz on the own variables (dz: one vector per node, nz(k) each).
-  void retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const;
+  void retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const override;
   /// Recomputes the own state of nodes from + 1 .. N by the dynamics from node `from` on,
   /// with the trajectory's controls (and parameters): a dynamically consistent tail after a
   /// receding-horizon shift. Not thread-safe (the problem's workspaces).
@@ -142,52 +124,31 @@ class OcpProblem {
 
  private:
   // A node's evaluation (ocp_problem.cpp) is made of terms, each in a file of its own:
-  // the dynamics (ocp_dynamics.cpp), the costs (ocp_costs.cpp), the consensus costs
-  // (ocp_consensus_costs.cpp), and constraint rows that each declare their count at node
-  // k beside the code that adds them: the legged terms (legged_terms.cpp) and the joint
-  // limits (joint_limit_terms.cpp).
+  // the dynamics (ocp_dynamics.cpp), the costs (ocp_costs.cpp), and constraint rows that
+  // each declare their count at node k beside the code that adds them: the legged terms
+  // (legged_terms.cpp) and the joint limits (joint_limit_terms.cpp); then the node terms
+  // others added.
   void evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addDynamics(int k, const OcpTrajectory& w, NodeEvaluation& e);
   void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
   void addControlCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
   int contactRowCount(int k) const;
-  void addContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e, detail::ConstraintRows& rows);
+  void addContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
   int sharedContactRowCount(int k) const;
-  void addSharedContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e, detail::ConstraintRows& rows);
+  void addSharedContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
   int torqueLimitRowCount(int k) const;
-  void addTorqueLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e, detail::ConstraintRows& rows);
+  void addTorqueLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
   int jointPositionLimitRowCount(int k) const;
-  void addJointPositionLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e,
-                                 detail::ConstraintRows& rows);
+  void addJointPositionLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
   int jointVelocityLimitRowCount(int k) const;
-  void addJointVelocityLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e,
-                                 detail::ConstraintRows& rows);
+  void addJointVelocityLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
   /// A stance foot's rows at node k: its height, and its velocity unless a cost holds it.
   int stanceRowCount() const;
-  void addStanceRows(int k, int c, NodeEvaluation& e, detail::ConstraintRows& rows);
-  void addFrictionRows(const Vec3& lam, int zf, detail::ConstraintRows& rows) const;
-  void addConsensusCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  void addStanceRows(int k, int c, NodeEvaluation& e, ConstraintRows& rows);
+  void addFrictionRows(const Vec3& lam, int zf, ConstraintRows& rows) const;
   void addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
-  void addSensitivityCost(int k, const OcpTrajectory& w, NodeEvaluation& e);
-  /// The consensus terms whose targets the engine rewrites every iteration, as
-  /// f(z, residual, weight) with z the index in z_k: the base twist from node 1 on
-  /// (twist), the shared forces at k < N (forces). addConsensusCosts and addForceCosts add
-  /// them, consensusTargetGradient gives their gradient.
-  template <class F>
-  void forEachTargetTerm(int k, const OcpTrajectory& w, bool twist, bool forces, F&& f) const;
-  /// The own state's tangent offset at node k from an anchor state (q_anchor, v_anchor):
-  /// scalar(z, offset) for each velocity entry and each position entry but the base
-  /// rotation's (z: its index in z_k), then rotation(r) with the base rotation's offset
-  /// (d r / d dq_rotation = J_r^-1(r)) when the base is own. Uses dq_prox_.
-  template <class Scalar, class Rotation>
-  void forEachStateOffset(int k, const OcpTrajectory& w, const VecX& q_anchor, const VecX& v_anchor,
-                          Scalar&& scalar, Rotation&& rotation);
   /// cost += 1/2 ||p_frame - target||^2_W at the node being evaluated (its kinematics computed).
   void addFramePositionCost(int frame, const Vec3& target, const Vec3& W, NodeEvaluation& e);
-  /// cost += 1/2 r^T diag(W) r with dr/dz = J on the columns [offset, offset + J.cols()).
-  /// Every residual is a 3-vector: fixed sizes keep the evaluation free of allocations.
-  static void addResidual(NodeEvaluation& e, const Vec3& r, const Eigen::Ref<const MatX>& J, const Vec3& W,
-                          int offset);
 
   const RobotModel& model_;
   std::vector<int> contact_frames_, own_joints_, own_contacts_, shared_contacts_, force_contacts_, dofs_;
@@ -201,7 +162,8 @@ class OcpProblem {
   bool carries_end_effector_ = false;
   std::vector<NodeReference> references_;
   VecX q0_, v0_;
-  ConsensusTerms consensus_;
+  CostShares shares_;
+  std::vector<std::shared_ptr<NodeTerm>> node_terms_;
   // Workspaces: nodes are evaluated one after another, and nothing reads a node's
   // kinematics or step after its evaluation, so one set serves every node. One per node
   // (about 55 KB each, 2.7 MB over 50 nodes) made every evaluation stream them through the
@@ -211,7 +173,7 @@ class OcpProblem {
   MatX J_, Jq_, dvdq_, Jslip_;
   MatX rows3_, parameter_rows3_, adjoint_cols3_;  // scratch of the base rotation's rows and columns,
                                                   // one per shape (a shared one would be reallocated)
-  VecX dq_prox_, tau_own_, dq_node_;
+  VecX tau_own_, dq_node_;
   mutable VecX retract_dq_, retract_q_;  // retract() is const: its scratch
   bool parameter_jacobians_ = false;
   std::vector<MatX> defect_p_;

@@ -1,9 +1,10 @@
 #pragma once
 // The interface every NLP backend implements, so that any backend can serve any
-// subsystem (or the whole body). Backends live in shared libraries that the registry
-// loads at run time (solver_registry.hpp); core knows only this header.
+// subsystem (or the whole body). A backend sees the problem as a stage-structured NLP
+// (stage_nlp.hpp): nothing of robots, splits or ADMM. Backends live in shared libraries
+// that the registry loads at run time (solver_registry.hpp).
 
-#include <dwmpc/ocp/ocp_problem.hpp>
+#include <dwmpc/solver/stage_nlp.hpp>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -13,8 +14,8 @@
 // The version of this interface's binary layout (its virtual functions): a backend plugin
 // reports the version it was built against and the registry refuses any other. Bump it
 // with every change to SubsystemSolver. 2: shiftWarmStart, 3: resolveStep,
-// 4: dynamicsMultipliers.
-#define DWMPC_PLUGIN_ABI_VERSION 4
+// 4: dynamicsMultipliers, 5: setup on a StageNlp, resolveStep given the gradient change.
+#define DWMPC_PLUGIN_ABI_VERSION 5
 
 namespace dwmpc {
 
@@ -62,15 +63,20 @@ class SubsystemSolver {
   /// Throws SolverError naming the option that is unknown, mistyped or out of range.
   virtual void setOptions(const SolverOptions& options) = 0;
   /// Analyses the problem's structure (sizes, sparsity). Call again when it changes.
-  virtual void setup(OcpProblem& problem) = 0;
+  virtual void setup(StageNlp& problem) = 0;
   /// One warm-started Newton step on w (real-time iteration).
   virtual SolverStatus rtiStep(OcpTrajectory& w) = 0;
-  /// The last rtiStep again, from the same linearisation point, after the problem's
-  /// consensus targets changed (OcpProblem::consensusTargetGradient): an ADMM iteration
-  /// that reuses the linearisation and its factorisation, so it costs a back-solve. w is
-  /// overwritten by the new step from that point. A backend that keeps no linearisation
-  /// takes a new real-time step from w instead (the default).
-  virtual SolverStatus resolveStep(OcpTrajectory& w) { return rtiStep(w); }
+  /// The last rtiStep again, from the same linearisation point, with the cost's gradient
+  /// there changed by gradient_change (N + 1 vectors, nz(k) each) and its Hessian as it
+  /// was: the linear terms changed (an ADMM iteration's new duals and consensus), so a
+  /// backend that keeps the linearisation and its factorisation re-solves with a
+  /// back-solve. w is overwritten by the new step from that point. A backend that keeps no
+  /// linearisation takes a new real-time step from w instead (the default): the problem's
+  /// evaluation already holds the new terms.
+  virtual SolverStatus resolveStep(OcpTrajectory& w, const std::vector<VecX>& gradient_change) {
+    (void)gradient_change;
+    return rtiStep(w);
+  }
   /// Iterates on w to tolerance or the iteration limit.
   virtual SolverStatus solve(OcpTrajectory& w) = 0;
   /// Forget multipliers and barrier state (the next call starts cold).

@@ -22,8 +22,10 @@
 // that of the last complete update: local iterates, consensus and duals agree).
 
 #include <algorithm>
+#include <dwmpc/ocp/ocp_problem.hpp>
 #include <dwmpc/solver/subsystem_solver.hpp>
 #include <dwmpc/subsystems/consensus_settings.hpp>
+#include <dwmpc/subsystems/consensus_terms.hpp>
 #include <dwmpc/subsystems/worker_pool.hpp>
 #include <memory>
 #include <string>
@@ -121,6 +123,9 @@ class ConsensusEngine {
   /// same_linearisation: re-solve the local problem's last linearisation with the new
   /// targets (SubsystemSolver::resolveStep) instead of taking a new step.
   void runLocal(int i, bool same_linearisation);
+  /// Re-solves: inner passes re-solve each local linearisation with new linear terms, whose
+  /// change the engine hands the backend (SubsystemSolver::resolveStep).
+  bool reusesLinearisations() const;
   /// Which subsystems each worker solves this iteration (assignment_).
   void assignWorkers();
   void combine();
@@ -137,6 +142,8 @@ class ConsensusEngine {
   void accelerationsFromVelocities();
 
   std::vector<ConsensusSubsystem> subsystems_;
+  std::vector<std::shared_ptr<ConsensusNodeTerm>> terms_;  // per subsystem, in its problem
+  std::vector<TargetGradientChange> target_gradient_;      // per subsystem, for its re-solves
   ConsensusSettings settings_;
   std::vector<std::unique_ptr<Worker>> workers_;
   std::vector<OcpTrajectory> local_, last_good_;

@@ -1,9 +1,9 @@
 #include <cstring>
-#include <dwmpc/ocp/tangent_nlp.hpp>
+#include <dwmpc/solver/tangent_nlp.hpp>
 
 namespace dwmpc {
 
-TangentNlp::TangentNlp(OcpProblem& problem, const OcpTrajectory& start)
+TangentNlp::TangentNlp(StageNlp& problem, const OcpTrajectory& start)
     : ocp_(problem), start_(start), current_(start) {
   const int N = problem.horizon(), nx = problem.nx();
   offset_.assign(N + 2, 0);
@@ -47,7 +47,8 @@ bool TangentNlp::at(const double* x) {
 
 MatX TangentNlp::chain(int k) const {
   MatX T = MatX::Identity(ocp_.nz(k), ocp_.nz(k));
-  if (ocp_.ownsBase()) T.block<3, 3>(3, 3) = rightJacobianSO3(dz_[k].segment<3>(3));
+  if (const int r = ocp_.rotationOffset(); r >= 0)
+    T.block<3, 3>(r, r) = rightJacobianSO3(dz_[k].segment<3>(r));
   return T;
 }
 

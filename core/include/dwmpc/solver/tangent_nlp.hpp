@@ -7,14 +7,14 @@
 // Jacobian comes as dense node blocks in a fixed order, so the sparsity structure holds
 // for the whole solve (the contact schedule is fixed within one).
 
-#include <dwmpc/ocp/ocp_problem.hpp>
+#include <dwmpc/solver/stage_nlp.hpp>
 #include <functional>
 
 namespace dwmpc {
 
 class TangentNlp {
  public:
-  TangentNlp(OcpProblem& problem, const OcpTrajectory& start);
+  TangentNlp(StageNlp& problem, const OcpTrajectory& start);
 
   int variables() const { return offset_.back(); }
   int constraints() const { return constraints_; }
@@ -41,7 +41,7 @@ class TangentNlp {
  private:
   MatX chain(int k) const;
 
-  OcpProblem& ocp_;
+  StageNlp& ocp_;
   OcpTrajectory start_, current_;
   OcpEvaluation eval_;
   std::vector<int> offset_, rows_;

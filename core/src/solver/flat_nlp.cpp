@@ -1,8 +1,8 @@
-#include <dwmpc/ocp/flat_nlp.hpp>
+#include <dwmpc/solver/flat_nlp.hpp>
 
 namespace dwmpc {
 
-void flatten(const OcpProblem& problem, const OcpEvaluation& e, FlatNlp& out) {
+void flatten(const StageNlp& problem, const OcpEvaluation& e, FlatNlp& out) {
   const int N = problem.horizon(), nx = problem.nx();
   out.node_offset.assign(N + 2, 0);
   for (int k = 0; k <= N; ++k) out.node_offset[k + 1] = out.node_offset[k] + problem.nz(k);

@@ -7,7 +7,7 @@
 // use the node blocks of OcpEvaluation directly instead.
 
 #include <Eigen/SparseCore>
-#include <dwmpc/ocp/ocp_problem.hpp>
+#include <dwmpc/solver/stage_nlp.hpp>
 
 namespace dwmpc {
 
@@ -22,6 +22,6 @@ struct FlatNlp {
 };
 
 /// Flattens an evaluation of `problem` (all node blocks must be present).
-void flatten(const OcpProblem& problem, const OcpEvaluation& evaluation, FlatNlp& out);
+void flatten(const StageNlp& problem, const OcpEvaluation& evaluation, FlatNlp& out);
 
 }  // namespace dwmpc

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The layers of the tree, checked on its includes: core includes nothing from the
+# distributed layer, the backends or the apps; a backend (and the example plugin) includes
+# only the plugin SDK and the backend contract (dwmpc/solver/). Exits 1 naming each
+# offending line. Usage: check_layers.sh SOURCE_DIR
+set -euo pipefail
+root=${1:?usage: check_layers.sh SOURCE_DIR}
+status=0
+offend() { echo "layering: $1"; status=1; }
+[[ -d $root/core && -d $root/backends ]] || { echo "check_layers.sh: $root is not the source tree"; exit 2; }
+# The sources of each layer must exist, or the checks below would pass on nothing.
+for d in core/src subsystems/src backends/sqp plugins/example; do
+  [[ -n $(find "$root/$d" -name '*.cpp' -print -quit) ]] || { echo "check_layers.sh: no sources in $d"; exit 2; }
+done
+while IFS= read -r line; do offend "core includes a higher layer: $line"; done < <(
+  grep -rnE '#include [<"](dwmpc/(subsystems|app)/|backends/|apps/)' "$root/core" || true)
+while IFS= read -r line; do offend "a backend includes more than the contract: $line"; done < <(
+  grep -rnE '#include <dwmpc/' "$root/backends" "$root/plugins/example" |
+    grep -vE '#include <dwmpc/(solver/[a-z_]+\.hpp|plugin\.hpp)>' || true)
+exit $status
