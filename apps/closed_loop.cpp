@@ -54,6 +54,126 @@ void checkGroundHeight(const Simulator& sim, const ProblemConfig& config, const 
   throw ConfigError(config.file + text);
 }
 
+/// log.csv: per physics step the state, commanded and applied torques, contacts, push
+/// and, at MPC ticks, the tick's times, residual and status.
+class ClosedLoopLog {
+ public:
+  ClosedLoopLog(const std::string& path, const RobotModel& model, const std::vector<std::string>& contacts,
+                const std::vector<ConsensusSubsystem>& subsystems)
+      : model_(model), subsystems_(subsystems.size()) {
+    if (path.empty()) return;
+    log_.open(path);
+    log_ << "time,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz";
+    for (const char* prefix : {",q_", ",dq_", ",tau_cmd_", ",tau_"})  // tau_: applied
+      for (int j = 0; j < model.nj; ++j) log_ << prefix << model.bodies[j + 1].joint_name;
+    for (const auto& c : contacts) log_ << ",contact_" << c;
+    log_ << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,residual";
+    for (const auto& sub : subsystems) log_ << ",solve_ms_" << sub.name;
+    log_ << ",status\n";
+  }
+  bool open() const { return log_.is_open(); }
+  /// One physics step; res's last tick figures when solved.
+  void row(double t, const VecX& q, const VecX& v, const VecX& tau, const VecX& tau_applied,
+           const std::vector<bool>& contacts, const Vec3& push, bool is_tick, bool solved,
+           const MpcTick& tick, const ClosedLoopResult& res) {
+    const int nj = model_.nj;
+    log_ << t;
+    for (int k = 0; k < 7; ++k) log_ << ',' << q[k];
+    for (int k = 0; k < 6; ++k) log_ << ',' << v[k];
+    for (int j = 0; j < nj; ++j) log_ << ',' << q[7 + j];
+    for (int j = 0; j < nj; ++j) log_ << ',' << v[6 + j];
+    for (int j = 0; j < nj; ++j) log_ << ',' << tau[j];
+    for (int j = 0; j < nj; ++j) log_ << ',' << tau_applied[j];
+    for (bool c : contacts) log_ << ',' << c;
+    log_ << ',' << push.x() << ',' << push.y() << ',' << push.z() << ',' << is_tick << ','
+         << (solved ? res.slowest_ms.back() : NAN) << ',' << (solved ? res.wall_ms.back() : NAN) << ','
+         << (solved ? res.residual.back() : NAN);
+    for (std::size_t j = 0; j < subsystems_; ++j)
+      log_ << ',' << (solved && j < tick.subsystem_seconds.size() ? 1e3 * tick.subsystem_seconds[j] : NAN);
+    log_ << ','
+         << (solved ? csvField(tick.failure.empty() ? std::string(toString(tick.status)) : tick.failure)
+                    : std::string())
+         << '\n';
+  }
+
+ private:
+  const RobotModel& model_;
+  std::size_t subsystems_;
+  std::ofstream log_;
+};
+
+/// An MPC tick's figures into the result.
+void recordTick(const MpcTick& tick, double t, ClosedLoopResult& res) {
+  res.slowest_ms.push_back(1e3 * tick.slowest_seconds);
+  res.wall_ms.push_back(1e3 * tick.wall_seconds);
+  if (res.wall_ms.back() > res.deadline_ms) ++res.deadline_misses;
+  res.residual.push_back(tick.residual);
+  if (tick.status != ConsensusStatus::SubsystemFailed) res.node_residual.addTick(tick.node_residual);
+  ++res.ticks;
+  if (tick.status == ConsensusStatus::SubsystemFailed) {
+    ++res.failed_ticks;
+    res.last_failed_tick_time = t;
+    if (res.failures.find(tick.failure) == std::string::npos)
+      res.failures += (res.failures.empty() ? "" : "; ") + tick.failure;
+  }
+}
+
+/// The stand-up's measures: the largest nose-up pitch, the distance walked upright (pitch
+/// >= 1 rad, no lifted foot down) and the touchdowns of the lifted feet.
+struct StandUpTracker {
+  const StandUpSettings& settings;
+  double max_pitch = -M_PI, upright_distance = 0.0, last_x;
+  int touchdowns = 0;
+
+  void sample(double t, const VecX& q, const std::vector<bool>& touching) {
+    const double pitch = noseUpPitch(Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix());
+    max_pitch = std::max(max_pitch, pitch);
+    bool lifted_down = false;
+    for (int c : settings.lifted) lifted_down = lifted_down || (t >= liftOffTime(settings) && touching[c]);
+    touchdowns += lifted_down;
+    if (pitch >= 1.0 && !lifted_down) upright_distance += q[0] - last_x;
+    last_x = q[0];
+  }
+};
+
+/// The tracking errors after the first second: forward velocity, velocity error, end effector.
+struct TrackingErrors {
+  double vx_sum = 0.0, err_sq = 0.0, ee_err_sq = 0.0;
+  int samples = 0;
+};
+
+/// The run's summary figures and its health verdict, once the loop has ended.
+void finishResult(ClosedLoopResult& res, const TrackingErrors& e, const StandUpTracker& stand_up,
+                  double duration, bool tracks_end_effector, const PushSchedule& pushes,
+                  const JointHealthMonitor& health) {
+  res.simulated_seconds = res.fell ? res.fell_at : duration;
+  if (res.fell)  // the pushes the robot received, not those scheduled after its fall
+    res.pushes = static_cast<int>(std::count_if(pushes.pushes().begin(), pushes.pushes().end(),
+                                                [&](const auto& p) { return p.begin < res.fell_at; }));
+  res.mean_forward_velocity = e.samples ? e.vx_sum / e.samples : NAN;
+  res.velocity_rms_error = e.samples ? std::sqrt(e.err_sq / e.samples) : NAN;
+  if (tracks_end_effector && e.samples) res.end_effector_rms_error = std::sqrt(e.ee_err_sq / e.samples);
+  if (stand_up.settings.enabled) {
+    res.max_pitch = stand_up.max_pitch;
+    res.upright_distance = stand_up.upright_distance;
+    res.lifted_touchdowns = stand_up.touchdowns;
+  }
+  res.joints = health.joints();
+  RunFacts facts;
+  facts.fell = res.fell;
+  facts.fall_reason = res.fall_reason;
+  facts.fell_at = res.fell_at;
+  facts.ticks = res.ticks;
+  facts.failed_ticks = res.failed_ticks;
+  facts.deadline_misses = res.deadline_misses;
+  res.failed_at_end =
+      res.failed_ticks > 0 && res.last_failed_tick_time >= res.simulated_seconds - HealthLimits::kQuietTail;
+  facts.failed_in_quiet_tail = res.failed_at_end;
+  facts.consensus = res.subsystems.size() > 1;
+  facts.residual_median = quantile(res.residual, 0.5);
+  res.verdict = judgeHealth(res.joints, facts);
+}
+
 }  // namespace
 
 ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions& o) {
@@ -142,27 +262,13 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   const int steps_per_tick = std::max(1, static_cast<int>(std::round(period / h)));
   const double nominal_height = q_nom[2];
 
-  std::ofstream log;
-  if (!o.log_csv.empty()) {
-    log.open(o.log_csv);
-    log << "time,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz";
-    for (int j = 0; j < model.nj; ++j) log << ",q_" << model.bodies[j + 1].joint_name;
-    for (int j = 0; j < model.nj; ++j) log << ",dq_" << model.bodies[j + 1].joint_name;
-    for (int j = 0; j < model.nj; ++j) log << ",tau_cmd_" << model.bodies[j + 1].joint_name;
-    for (int j = 0; j < model.nj; ++j) log << ",tau_" << model.bodies[j + 1].joint_name;  // applied
-    for (const auto& c : config.contacts) log << ",contact_" << c;
-    log << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,residual";
-    for (const auto& sub : dist.engine->subsystems()) log << ",solve_ms_" << sub.name;
-    log << ",status\n";
-  }
+  ClosedLoopLog log(o.log_csv, model, config.contacts, dist.engine->subsystems());
   ScenePictures pictures(sim, o.snapshot_times, o.picture_dir, o.video_path, o.image_width, o.image_height,
                          o.video_fps);
-  const StandUpSettings& stand_up = config.gait.stand_up;
-  double max_pitch = -M_PI, upright_distance = 0.0, last_x = q_nom[0];
+  StandUpTracker stand_up{config.gait.stand_up, -M_PI, 0.0, q_nom[0]};
   VecX q, v, tau(model.nj), tau_applied;
   std::vector<bool> contacts_now;
-  double vx_sum = 0.0, err_sq = 0.0, ee_err_sq = 0.0;
-  int vel_samples = 0;
+  TrackingErrors errors;
   RobotData kinematics(model);
   MpcTick tick;
   // A run ended by a state or torque that is not finite, not by a fall (counted as one).
@@ -183,18 +289,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     if (solved) {
       ++tick_index;
       tick = mpc.update(t, q, v);
-      res.slowest_ms.push_back(1e3 * tick.slowest_seconds);
-      res.wall_ms.push_back(1e3 * tick.wall_seconds);
-      if (res.wall_ms.back() > res.deadline_ms) ++res.deadline_misses;
-      res.residual.push_back(tick.residual);
-      if (tick.status != ConsensusStatus::SubsystemFailed) res.node_residual.addTick(tick.node_residual);
-      ++res.ticks;
-      if (tick.status == ConsensusStatus::SubsystemFailed) {
-        ++res.failed_ticks;
-        res.last_failed_tick_time = t;
-        if (res.failures.find(tick.failure) == std::string::npos)
-          res.failures += (res.failures.empty() ? "" : "; ") + tick.failure;
-      }
+      recordTick(tick, t, res);
     }
     const MpcCommand& cmd = mpc.commandAt(t);
     tau = cmd.tau_ff + gains.kp.cwiseProduct(cmd.q_des - q.tail(model.nj)) +
@@ -207,7 +302,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     sim.setJointTorques(tau);
     sim.setTrunkForce(push);
     pictures.at(sim, i, t, res.snapshots);
-    if (log.is_open()) contacts_now = sim.footContacts();
+    if (log.open()) contacts_now = sim.footContacts();
     sim.step();
     if (std::string diverged = sim.divergence(); !diverged.empty()) {
       stopRun(t, std::move(diverged));
@@ -215,78 +310,28 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     }
     tau_applied = sim.appliedJointTorques();
     health.sample(tau, tau_applied, v.tail(model.nj));
-    if (log.is_open()) {
-      log << t;
-      for (int k = 0; k < 7; ++k) log << ',' << q[k];
-      for (int k = 0; k < 6; ++k) log << ',' << v[k];
-      for (int j = 0; j < model.nj; ++j) log << ',' << q[7 + j];
-      for (int j = 0; j < model.nj; ++j) log << ',' << v[6 + j];
-      for (int j = 0; j < model.nj; ++j) log << ',' << tau[j];
-      for (int j = 0; j < model.nj; ++j) log << ',' << tau_applied[j];
-      for (bool c : contacts_now) log << ',' << c;
-      log << ',' << push.x() << ',' << push.y() << ',' << push.z() << ',' << is_tick << ','
-          << (solved ? res.slowest_ms.back() : NAN) << ',' << (solved ? res.wall_ms.back() : NAN) << ','
-          << (solved ? res.residual.back() : NAN);
-      for (std::size_t j = 0; j < dist.engine->subsystems().size(); ++j)
-        log << ',' << (solved && j < tick.subsystem_seconds.size() ? 1e3 * tick.subsystem_seconds[j] : NAN);
-      log << ','
-          << (solved ? csvField(tick.failure.empty() ? std::string(toString(tick.status)) : tick.failure)
-                     : std::string())
-          << '\n';
-    }
-    if (stand_up.enabled) {
-      const double pitch = noseUpPitch(Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix());
-      max_pitch = std::max(max_pitch, pitch);
-      bool lifted_down = false;
-      const std::vector<bool> touching = sim.footContacts();
-      for (int c : stand_up.lifted) lifted_down = lifted_down || (t >= liftOffTime(stand_up) && touching[c]);
-      res.lifted_touchdowns += lifted_down;
-      if (pitch >= 1.0 && !lifted_down) upright_distance += q[0] - last_x;
-      last_x = q[0];
-    }
-    if (std::string reason = fallReason(q, nominal_height, stand_up.enabled); !reason.empty()) {
+    if (log.open()) log.row(t, q, v, tau, tau_applied, contacts_now, push, is_tick, solved, tick, res);
+    if (stand_up.settings.enabled) stand_up.sample(t, q, sim.footContacts());
+    if (std::string reason = fallReason(q, nominal_height, stand_up.settings.enabled); !reason.empty()) {
       res.fell = true;
       res.fell_at = t;
       res.fall_reason = std::move(reason);
       break;
     }
     if (t >= 1.0) {
-      vx_sum += v[0];
-      err_sq += std::pow(v[0] - command.base_velocity.x(), 2) + std::pow(v[1] - command.base_velocity.y(), 2);
-      ++vel_samples;
+      errors.vx_sum += v[0];
+      errors.err_sq +=
+          std::pow(v[0] - command.base_velocity.x(), 2) + std::pow(v[1] - command.base_velocity.y(), 2);
+      ++errors.samples;
       if (built.end_effector >= 0) {
         forwardKinematics(model, kinematics, q);
         const Vec3 target = built.end_effector_origin + built.end_effector_path.at(t);
-        ee_err_sq += (framePlacement(model, kinematics, built.end_effector).p - target).squaredNorm();
+        errors.ee_err_sq += (framePlacement(model, kinematics, built.end_effector).p - target).squaredNorm();
       }
     }
   }
   pictures.close();
-  res.simulated_seconds = res.fell ? res.fell_at : duration;
-  if (res.fell)  // the pushes the robot received, not those scheduled after its fall
-    res.pushes = static_cast<int>(std::count_if(pushes.pushes().begin(), pushes.pushes().end(),
-                                                [&](const auto& p) { return p.begin < res.fell_at; }));
-  res.mean_forward_velocity = vel_samples ? vx_sum / vel_samples : NAN;
-  res.velocity_rms_error = vel_samples ? std::sqrt(err_sq / vel_samples) : NAN;
-  if (built.end_effector >= 0 && vel_samples) res.end_effector_rms_error = std::sqrt(ee_err_sq / vel_samples);
-  if (stand_up.enabled) {
-    res.max_pitch = max_pitch;
-    res.upright_distance = upright_distance;
-  }
-  res.joints = health.joints();
-  RunFacts facts;
-  facts.fell = res.fell;
-  facts.fall_reason = res.fall_reason;
-  facts.fell_at = res.fell_at;
-  facts.ticks = res.ticks;
-  facts.failed_ticks = res.failed_ticks;
-  facts.deadline_misses = res.deadline_misses;
-  res.failed_at_end =
-      res.failed_ticks > 0 && res.last_failed_tick_time >= res.simulated_seconds - HealthLimits::kQuietTail;
-  facts.failed_in_quiet_tail = res.failed_at_end;
-  facts.consensus = res.subsystems.size() > 1;
-  facts.residual_median = quantile(res.residual, 0.5);
-  res.verdict = judgeHealth(res.joints, facts);
+  finishResult(res, errors, stand_up, duration, built.end_effector >= 0, pushes, health);
   return res;
 }
 

@@ -9,6 +9,7 @@ add_library(dwmpc_subsystems SHARED
   src/worker_pool.cpp
   src/consensus_terms.cpp
   src/consensus_engine.cpp
+  src/consensus_sensitivities.cpp
   src/mpc_controller.cpp
   src/joint_gains.cpp
 )

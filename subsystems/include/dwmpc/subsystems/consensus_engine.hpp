@@ -137,6 +137,10 @@ class ConsensusEngine {
   /// multipliers and defect adjoints and the owners' coupling blocks, all at their last
   /// linearisation.
   void exchangeSensitivities();
+  /// Sizes what the exchange needs and tells each subsystem the rows to keep the coupling of.
+  void setUpSensitivityExchange();
+  /// New prices g relaxed against the current ones (sensitivity_relaxation), then set.
+  void relaxPrices(std::vector<std::vector<VecX>>& g);
   /// Subsystem i's prices, anchored at its current iterate.
   void setPrices(std::size_t i, const std::vector<VecX>& gradient);
   void accelerationsFromVelocities();
