@@ -74,93 +74,58 @@ double worstOf(const ClosedLoopResult& r, double JointHealth::*measure) {
 constexpr double kStoodPitch = 1.3;      // [rad]
 constexpr double kWalkedDistance = 0.5;  // [m] upright
 
-int runSuite(const SuiteArgs& a) {
-  const ScenarioConfig sc = loadScenarioConfig(a.scenario);
-  fs::create_directories(a.out);
-  std::vector<SplitSummary> splits(2);
-  splits[0].label = "distributed";
-  splits[0].split = a.split.empty() ? sc.split : a.split;
-  splits[1].label = "centralised";
-  splits[1].split = a.baseline;
-  std::ofstream runs_csv(fs::path(a.out) / "runs.csv"), ticks_csv(fs::path(a.out) / "ticks.csv");
-  runs_csv
-      << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
-         "median_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_distance,lifted_touchdowns,"
-         "deadline_misses,healthy,on_time,worst_at_limit_share,worst_velocity_overrun,worst_reversals_per_"
-         "second,"
-         "verdict\n";
-  ticks_csv << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
-  const int total = 2 * a.runs;
-  int done = 0;
-  ProgressPrinter progress(total);
-  for (int r = 0; r < a.runs; ++r) {
-    const unsigned seed = a.seed + static_cast<unsigned>(r);
-    for (auto& s : splits) {
-      ClosedLoopOptions o;
-      o.split = s.split;
-      o.duration = a.duration;
-      o.seed = seed;
-      o.plugin_path = a.plugin_path;
-      if (r == 0) o.log_csv = (fs::path(a.out) / ("log_" + s.label + ".csv")).string();
-      const ClosedLoopResult res = runClosedLoop(sc, o);
-      ++s.runs;
-      s.falls += res.fell;
-      if (!res.fell) {
-        s.mean_velocity.push_back(res.mean_forward_velocity);
-        s.velocity_error.push_back(res.velocity_rms_error);
-        if (!std::isnan(res.end_effector_rms_error))
-          s.end_effector_error.push_back(res.end_effector_rms_error);
-      }
-      if (!std::isnan(res.max_pitch)) {
-        s.max_pitch.push_back(res.max_pitch);
-        s.upright_distance.push_back(res.upright_distance);
-        s.stood_and_walked +=
-            !res.fell && res.max_pitch >= kStoodPitch && res.upright_distance >= kWalkedDistance;
-      }
-      s.slowest_ms.insert(s.slowest_ms.end(), res.slowest_ms.begin(), res.slowest_ms.end());
-      s.wall_ms.insert(s.wall_ms.end(), res.wall_ms.begin(), res.wall_ms.end());
-      s.residual.insert(s.residual.end(), res.residual.begin(), res.residual.end());
-      s.subsystems = res.subsystems.size();
-      s.node_residual.add(res.node_residual);
-      runs_csv << s.label << ',' << seed << ',' << res.fell << ',' << res.fell_at << ','
-               << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
-               << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
-               << quantile(res.residual, 0.5) << ',' << res.failed_ticks << ',' << res.end_effector_rms_error
-               << ',' << res.max_pitch << ',' << res.upright_distance << ',' << res.lifted_touchdowns << ','
-               << res.deadline_misses << ',' << res.verdict.healthy << ',' << res.verdict.on_time << ','
-               << worstOf(res, &JointHealth::at_limit_share) << ','
-               << std::max(0.0, worstOf(res, &JointHealth::max_velocity_overrun)) << ','
-               << worstOf(res, &JointHealth::reversals_per_second) << ',' << csvField(res.verdict.text())
-               << '\n';
-      s.healthy += res.verdict.healthy;
-      s.on_time += res.verdict.on_time;
-      s.failed_ticks += res.failed_ticks;
-      s.runs_failing_at_end += res.failed_at_end;
-      addJointHealth(s, res);
-      if (!res.verdict.healthy)
-        s.unhealthy.push_back("seed " + std::to_string(seed) + ": " + res.verdict.problems);
-      s.ticks += res.ticks;
-      s.deadline_misses += res.deadline_misses;
-      for (std::size_t t = 0; t < res.slowest_ms.size(); ++t)
-        ticks_csv << s.label << ',' << seed << ',' << t + 1 << ',' << (t + 1) / sc.mpc_rate << ','
-                  << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
-      ++done;
-      progress.update(done, "seed " + std::to_string(seed) + " " + s.label + ": " +
-                                (res.fell              ? "fell"
-                                 : res.verdict.healthy ? "healthy"
-                                                       : "unhealthy"));
-    }
+/// One run into its MPC's summary, runs.csv and ticks.csv.
+void addRun(SplitSummary& s, const ClosedLoopResult& res, unsigned seed, double mpc_rate,
+            std::ostream& runs_csv, std::ostream& ticks_csv) {
+  ++s.runs;
+  s.falls += res.fell;
+  if (!res.fell) {
+    s.mean_velocity.push_back(res.mean_forward_velocity);
+    s.velocity_error.push_back(res.velocity_rms_error);
+    if (!std::isnan(res.end_effector_rms_error)) s.end_effector_error.push_back(res.end_effector_rms_error);
   }
-  progress.finish();
-  runs_csv.close();
-  ticks_csv.close();
+  if (!std::isnan(res.max_pitch)) {
+    s.max_pitch.push_back(res.max_pitch);
+    s.upright_distance.push_back(res.upright_distance);
+    s.stood_and_walked +=
+        !res.fell && res.max_pitch >= kStoodPitch && res.upright_distance >= kWalkedDistance;
+  }
+  s.slowest_ms.insert(s.slowest_ms.end(), res.slowest_ms.begin(), res.slowest_ms.end());
+  s.wall_ms.insert(s.wall_ms.end(), res.wall_ms.begin(), res.wall_ms.end());
+  s.residual.insert(s.residual.end(), res.residual.begin(), res.residual.end());
+  s.subsystems = res.subsystems.size();
+  s.node_residual.add(res.node_residual);
+  runs_csv << s.label << ',' << seed << ',' << res.fell << ',' << res.fell_at << ','
+           << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
+           << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
+           << quantile(res.residual, 0.5) << ',' << res.failed_ticks << ',' << res.end_effector_rms_error
+           << ',' << res.max_pitch << ',' << res.upright_distance << ',' << res.lifted_touchdowns << ','
+           << res.deadline_misses << ',' << res.verdict.healthy << ',' << res.verdict.on_time << ','
+           << worstOf(res, &JointHealth::at_limit_share) << ','
+           << std::max(0.0, worstOf(res, &JointHealth::max_velocity_overrun)) << ','
+           << worstOf(res, &JointHealth::reversals_per_second) << ',' << csvField(res.verdict.text()) << '\n';
+  s.healthy += res.verdict.healthy;
+  s.on_time += res.verdict.on_time;
+  s.failed_ticks += res.failed_ticks;
+  s.runs_failing_at_end += res.failed_at_end;
+  addJointHealth(s, res);
+  if (!res.verdict.healthy)
+    s.unhealthy.push_back("seed " + std::to_string(seed) + ": " + res.verdict.problems);
+  s.ticks += res.ticks;
+  s.deadline_misses += res.deadline_misses;
+  for (std::size_t t = 0; t < res.slowest_ms.size(); ++t)
+    ticks_csv << s.label << ',' << seed << ',' << t + 1 << ',' << (t + 1) / mpc_rate << ','
+              << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
+}
 
+/// summary.md's tables (and the same lines on stdout): per MPC the run figures, health,
+/// the unhealthy runs and the stand-up's marks.
+void writeTables(std::ostream& md, const std::vector<SplitSummary>& splits, const SuiteArgs& a) {
   auto mean = [](const std::vector<double>& v) {
     double m = 0;
     for (double x : v) m += x;
     return v.empty() ? NAN : m / v.size();
   };
-  std::ofstream md(fs::path(a.out) / "summary.md");
   md << "# " << fs::path(a.scenario).filename().string() << ": " << a.runs << " seeded runs\n\n"
      << "| MPC | split | runs without a fall | mean forward velocity [m/s] | velocity rms error [m/s] | "
         "solve "
@@ -224,6 +189,12 @@ int runSuite(const SuiteArgs& a) {
     md << "\n" << line;
     std::printf("%s", line);
   }
+}
+
+/// summary.md's solve-time ratio with what the times mean, and where along the horizon a
+/// split's subsystems disagree (residual_by_node.csv).
+void writeTimesAndResidual(std::ostream& md, const std::vector<SplitSummary>& splits, const SuiteArgs& a,
+                           double mpc_rate) {
   const double ratio = quantile(splits[1].slowest_ms, 0.5) / quantile(splits[0].slowest_ms, 0.5);
   char ratio_text[32];
   std::snprintf(ratio_text, sizeof ratio_text, "%.2f", ratio);
@@ -234,7 +205,7 @@ int runSuite(const SuiteArgs& a) {
      << " cores), exchange and dual update included. Where the CPUs share physical cores (as "
         "virtual CPUs can), the distributed solves, which run side by side, take longer than "
         "on independent cores; the centralised solve runs alone. Deadline: the MPC period ("
-     << 1e3 / sc.mpc_rate
+     << 1e3 / mpc_rate
      << " ms): a tick's plan is due by the next tick; the simulation waits for every plan, so a tick "
         "over it (wall time) would have arrived late in real time on this machine.\n";
   std::printf("median solve time centralised / distributed (slowest subsystem): %.2f\n", ratio);
@@ -256,6 +227,52 @@ int runSuite(const SuiteArgs& a) {
   }
   if (!node_labels.empty())
     writeNodeResidualCsv((fs::path(a.out) / "residual_by_node.csv").string(), node_labels, node_profiles);
+}
+
+int runSuite(const SuiteArgs& a) {
+  const ScenarioConfig sc = loadScenarioConfig(a.scenario);
+  fs::create_directories(a.out);
+  std::vector<SplitSummary> splits(2);
+  splits[0].label = "distributed";
+  splits[0].split = a.split.empty() ? sc.split : a.split;
+  splits[1].label = "centralised";
+  splits[1].split = a.baseline;
+  std::ofstream runs_csv(fs::path(a.out) / "runs.csv"), ticks_csv(fs::path(a.out) / "ticks.csv");
+  runs_csv
+      << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
+         "median_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_distance,lifted_touchdowns,"
+         "deadline_misses,healthy,on_time,worst_at_limit_share,worst_velocity_overrun,worst_reversals_per_"
+         "second,"
+         "verdict\n";
+  ticks_csv << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
+  const int total = 2 * a.runs;
+  int done = 0;
+  ProgressPrinter progress(total);
+  for (int r = 0; r < a.runs; ++r) {
+    const unsigned seed = a.seed + static_cast<unsigned>(r);
+    for (auto& s : splits) {
+      ClosedLoopOptions o;
+      o.split = s.split;
+      o.duration = a.duration;
+      o.seed = seed;
+      o.plugin_path = a.plugin_path;
+      if (r == 0) o.log_csv = (fs::path(a.out) / ("log_" + s.label + ".csv")).string();
+      const ClosedLoopResult res = runClosedLoop(sc, o);
+      addRun(s, res, seed, sc.mpc_rate, runs_csv, ticks_csv);
+      ++done;
+      progress.update(done, "seed " + std::to_string(seed) + " " + s.label + ": " +
+                                (res.fell              ? "fell"
+                                 : res.verdict.healthy ? "healthy"
+                                                       : "unhealthy"));
+    }
+  }
+  progress.finish();
+  runs_csv.close();
+  ticks_csv.close();
+
+  std::ofstream md(fs::path(a.out) / "summary.md");
+  writeTables(md, splits, a);
+  writeTimesAndResidual(md, splits, a, sc.mpc_rate);
   md.close();
   std::printf(
       "wrote %s/summary.md, runs.csv, ticks.csv, residual_by_node.csv, log_distributed.csv, "
