@@ -110,128 +110,59 @@ struct RunResult {
   std::string status;
 };
 
-int runConvergence(const StudyArgs& a) {
-  if (a.within > a.iterations)
-    throw CLI::ValidationError("--within", "expected at most --iterations (" + std::to_string(a.iterations) +
-                                               "): a run cannot converge within " + std::to_string(a.within) +
-                                               " iterations when it runs " + std::to_string(a.iterations));
-  const ProblemConfig problem_config = loadProblemConfig(a.problem);
-  const SolverRegistry registry = makeRegistry(a.plugin_path, problem_config);
-  DistributedSetup setup = makeDistributedSetup(problem_config, a.split, registry,
-                                                exchangeSensitivitiesIf(a.exchange_sensitivities));
-  const ProblemConfig& config = setup.config;
-  BuiltProblem& built = setup.built;
-  const RobotModel& m = *built.model;
-  const SplitConfig& split = setup.split;
-
-  // The nominal centralised solution: the warm starts are perturbations of it.
-  SolverHandle central = makeSolver(registry, config.backend, config);
-  central->setup(*built.ocp);
-  OcpTrajectory nominal = built.initial_guess;
-  const SolverStatus s0 = central->solve(nominal);
-  if (isFailure(s0)) {
-    std::fprintf(stderr, "error: the nominal centralised solve of %s failed (%s)\n", a.problem.c_str(),
-                 toString(s0));
-    return 1;
-  }
-  const VecX q_nom = built.ocp->initialConfiguration(), v_nom = built.ocp->initialVelocity();
-  DistributedProblem& dist = setup.dist;
-  ConsensusEngine& engine = *dist.engine;
-  const double tol = split.consensus.tolerance, viol_tol = split.consensus.local_violation_tolerance;
-  std::printf("study convergence: %s on %s, %d runs x %d iterations (tolerance %.1e)\n", a.split.c_str(),
-              a.problem.c_str(), a.runs, a.iterations, tol);
-  // The nominal distributed solution and its duals: what a receding-horizon run carries
-  // from tick to tick, and what every run's warm start perturbs.
-  engine.setTrajectory(nominal);
-  int nominal_iterations = 0;
-  for (; nominal_iterations < 50 * a.iterations; ++nominal_iterations) {
+/// A run's ADMM iterations: each one's residual, times and worst local violation, and
+/// when the residual (and the local violation) first met its tolerance.
+void iterateRun(ConsensusEngine& engine, int iterations, double tol, double viol_tol, RunResult& res) {
+  res.status = "max iterations";
+  for (int it = 0; it < iterations; ++it) {
     const ConsensusReport rep = engine.iterate();
+    const ConsensusIteration& rec = rep.history.front();
+    res.residual.push_back(rec.residual);
+    res.slowest_ms.push_back(1e3 * rec.slowest_seconds);
+    res.wall_ms.push_back(1e3 * rec.wall_seconds);
+    res.violation.push_back(rec.worstViolation());
     if (rep.status == ConsensusStatus::SubsystemFailed) {
-      std::fprintf(stderr, "error: the nominal distributed solve failed: %s\n", rep.failure.c_str());
-      return 1;
+      res.status = "failed: " + rep.failure;
+      break;
     }
-    if (rep.history.front().residual < 0.01 * tol) break;
+    if (res.residual_at < 0 && rec.residual < tol) res.residual_at = it + 1;
+    if (res.converged_at < 0 && rec.residual < tol && rec.worstViolation() <= viol_tol)
+      res.converged_at = it + 1;
   }
-  const OcpTrajectory nominal_distributed = engine.trajectory();
-  const auto nominal_duals = engine.duals();
-  const auto nominal_sensitivities = engine.sensitivities();
-  std::printf("nominal distributed solution: ||r|| < %.1e after %d iterations\n", 0.01 * tol,
-              nominal_iterations + 1);
+}
 
-  std::vector<RunResult> results;
-  ProgressPrinter progress(a.runs);
-  for (int r = 0; r < a.runs; ++r) {
-    std::mt19937 rng(a.seed + static_cast<unsigned>(r));
-    VecX q0 = q_nom, v0 = v_nom;
-    perturbState(m, built.contacts, rng, a.state_noise, q0, v0);
-    const OcpTrajectory warm = perturbedWarmStart(m, nominal_distributed, q0, v0, rng, a.state_noise);
-    RunResult res;
-    // Centralised reference for this run.
-    built.ocp->setInitialState(q0, v0);
-    central->resetWarmStart();
-    const OcpTrajectory central_start = perturbedWarmStart(m, nominal, q0, v0, rng, 0.0);
-    OcpTrajectory wc = central_start;
-    const SolverStatus sc = central->solve(wc);
-    // Distributed: perturbed warm start, nominal duals, cold local solvers.
-    for (auto& s : dist.solvers) s->resetWarmStart();
-    engine.setInitialState(q0, v0);
-    engine.setTrajectory(warm);
-    engine.setDuals(nominal_duals);
-    engine.setSensitivities(nominal_sensitivities);
-    res.status = "max iterations";
-    for (int it = 0; it < a.iterations; ++it) {
-      const ConsensusReport rep = engine.iterate();
-      const ConsensusIteration& rec = rep.history.front();
-      res.residual.push_back(rec.residual);
-      res.slowest_ms.push_back(1e3 * rec.slowest_seconds);
-      res.wall_ms.push_back(1e3 * rec.wall_seconds);
-      res.violation.push_back(rec.worstViolation());
-      if (rep.status == ConsensusStatus::SubsystemFailed) {
-        res.status = "failed: " + rep.failure;
-        break;
-      }
-      if (res.residual_at < 0 && rec.residual < tol) res.residual_at = it + 1;
-      if (res.converged_at < 0 && rec.residual < tol && rec.worstViolation() <= viol_tol)
-        res.converged_at = it + 1;
-    }
-    SolverStatus sc_final = sc;
-    if (isFailure(sc)) {
-      // The centralised solve failed from the perturbed start (its line search, at times):
-      // the distributed result is a nearby start for the same optimum.
-      central->resetWarmStart();
-      wc = engine.trajectory();
-      sc_final = central->solve(wc);
-    }
-    if (isFailure(sc_final) && config.backend != "ipopt") {
-      // Another backend on the same problem, from the perturbed start: the reference is the
-      // optimum, whichever solver finds it.
-      try {
-        SolverHandle other = registry.create("ipopt");
-        other->setup(*built.ocp);
-        wc = central_start;
-        sc_final = other->solve(wc);
-        if (!isFailure(sc_final)) res.status += " (centralised reference by ipopt)";
-      } catch (const std::exception&) {
-        // no ipopt plugin: the run stays without a reference
-      }
-    }
-    if (!isFailure(sc_final)) {
-      const TrajectoryDeviation d = maxDeviation(m, engine.trajectory(), wc);
-      res.base_dev = d.base_position;
-      res.joint_dev = d.joints;
-      res.joint_dev_node = d.joints_node;
-    } else {
-      res.status += " (centralised reference " + std::string(toString(sc_final)) + ")";
-    }
-    if (res.converged_at > 0 && res.status == "max iterations") res.status = "converged";
-    results.push_back(res);
-    char text[160];
-    std::snprintf(text, sizeof text, "last: ||r|| %.2e, %s", res.residual.empty() ? NAN : res.residual.back(),
-                  res.status.c_str());
-    progress.update(r + 1, text);
+/// The centralised reference of a run, wc, after its solve from the perturbed start
+/// returned `first`: when that failed, again from the distributed result, then by ipopt.
+SolverStatus referenceSolve(SolverStatus first, SubsystemSolver& central, const SolverRegistry& registry,
+                            const ProblemConfig& config, OcpProblem& ocp, const ConsensusEngine& engine,
+                            const OcpTrajectory& central_start, OcpTrajectory& wc, RunResult& res) {
+  SolverStatus sc_final = first;
+  if (isFailure(first)) {
+    // The centralised solve failed from the perturbed start (its line search, at times):
+    // the distributed result is a nearby start for the same optimum.
+    central.resetWarmStart();
+    wc = engine.trajectory();
+    sc_final = central.solve(wc);
   }
-  progress.finish();
+  if (isFailure(sc_final) && config.backend != "ipopt") {
+    // Another backend on the same problem, from the perturbed start: the reference is the
+    // optimum, whichever solver finds it.
+    try {
+      SolverHandle other = registry.create("ipopt");
+      other->setup(ocp);
+      wc = central_start;
+      sc_final = other->solve(wc);
+      if (!isFailure(sc_final)) res.status += " (centralised reference by ipopt)";
+    } catch (const std::exception&) {
+      // no ipopt plugin: the run stays without a reference
+    }
+  }
+  return sc_final;
+}
 
+/// residuals.csv, runs.csv, summary.csv and summary.md (its headline printed too), and the plot.
+void writeStudyFiles(const StudyArgs& a, const std::vector<RunResult>& results, double tol, double viol_tol,
+                     int nominal_iterations) {
   // Tables.
   fs::create_directories(a.out);
   std::ofstream per_it(fs::path(a.out) / "residuals.csv"), runs(fs::path(a.out) / "runs.csv"),
@@ -314,6 +245,97 @@ int runConvergence(const StudyArgs& a) {
   std::printf("wrote %s/residuals.csv, runs.csv, summary.csv, summary.md\n", a.out.c_str());
   if (a.plots && runPlotScript("plot_convergence.py", a.out))
     std::printf("wrote %s/residual_convergence.png\n", a.out.c_str());
+}
+
+int runConvergence(const StudyArgs& a) {
+  if (a.within > a.iterations)
+    throw CLI::ValidationError("--within", "expected at most --iterations (" + std::to_string(a.iterations) +
+                                               "): a run cannot converge within " + std::to_string(a.within) +
+                                               " iterations when it runs " + std::to_string(a.iterations));
+  const ProblemConfig problem_config = loadProblemConfig(a.problem);
+  const SolverRegistry registry = makeRegistry(a.plugin_path, problem_config);
+  DistributedSetup setup = makeDistributedSetup(problem_config, a.split, registry,
+                                                exchangeSensitivitiesIf(a.exchange_sensitivities));
+  const ProblemConfig& config = setup.config;
+  BuiltProblem& built = setup.built;
+  const RobotModel& m = *built.model;
+  const SplitConfig& split = setup.split;
+
+  // The nominal centralised solution: the warm starts are perturbations of it.
+  SolverHandle central = makeSolver(registry, config.backend, config);
+  central->setup(*built.ocp);
+  OcpTrajectory nominal = built.initial_guess;
+  const SolverStatus s0 = central->solve(nominal);
+  if (isFailure(s0)) {
+    std::fprintf(stderr, "error: the nominal centralised solve of %s failed (%s)\n", a.problem.c_str(),
+                 toString(s0));
+    return 1;
+  }
+  const VecX q_nom = built.ocp->initialConfiguration(), v_nom = built.ocp->initialVelocity();
+  DistributedProblem& dist = setup.dist;
+  ConsensusEngine& engine = *dist.engine;
+  const double tol = split.consensus.tolerance, viol_tol = split.consensus.local_violation_tolerance;
+  std::printf("study convergence: %s on %s, %d runs x %d iterations (tolerance %.1e)\n", a.split.c_str(),
+              a.problem.c_str(), a.runs, a.iterations, tol);
+  // The nominal distributed solution and its duals: what a receding-horizon run carries
+  // from tick to tick, and what every run's warm start perturbs.
+  engine.setTrajectory(nominal);
+  int nominal_iterations = 0;
+  for (; nominal_iterations < 50 * a.iterations; ++nominal_iterations) {
+    const ConsensusReport rep = engine.iterate();
+    if (rep.status == ConsensusStatus::SubsystemFailed) {
+      std::fprintf(stderr, "error: the nominal distributed solve failed: %s\n", rep.failure.c_str());
+      return 1;
+    }
+    if (rep.history.front().residual < 0.01 * tol) break;
+  }
+  const OcpTrajectory nominal_distributed = engine.trajectory();
+  const auto nominal_duals = engine.duals();
+  const auto nominal_sensitivities = engine.sensitivities();
+  std::printf("nominal distributed solution: ||r|| < %.1e after %d iterations\n", 0.01 * tol,
+              nominal_iterations + 1);
+
+  std::vector<RunResult> results;
+  ProgressPrinter progress(a.runs);
+  for (int r = 0; r < a.runs; ++r) {
+    std::mt19937 rng(a.seed + static_cast<unsigned>(r));
+    VecX q0 = q_nom, v0 = v_nom;
+    perturbState(m, built.contacts, rng, a.state_noise, q0, v0);
+    const OcpTrajectory warm = perturbedWarmStart(m, nominal_distributed, q0, v0, rng, a.state_noise);
+    RunResult res;
+    // Centralised reference for this run.
+    built.ocp->setInitialState(q0, v0);
+    central->resetWarmStart();
+    const OcpTrajectory central_start = perturbedWarmStart(m, nominal, q0, v0, rng, 0.0);
+    OcpTrajectory wc = central_start;
+    const SolverStatus sc = central->solve(wc);
+    // Distributed: perturbed warm start, nominal duals, cold local solvers.
+    for (auto& s : dist.solvers) s->resetWarmStart();
+    engine.setInitialState(q0, v0);
+    engine.setTrajectory(warm);
+    engine.setDuals(nominal_duals);
+    engine.setSensitivities(nominal_sensitivities);
+    iterateRun(engine, a.iterations, tol, viol_tol, res);
+    const SolverStatus sc_final =
+        referenceSolve(sc, *central, registry, config, *built.ocp, engine, central_start, wc, res);
+    if (!isFailure(sc_final)) {
+      const TrajectoryDeviation d = maxDeviation(m, engine.trajectory(), wc);
+      res.base_dev = d.base_position;
+      res.joint_dev = d.joints;
+      res.joint_dev_node = d.joints_node;
+    } else {
+      res.status += " (centralised reference " + std::string(toString(sc_final)) + ")";
+    }
+    if (res.converged_at > 0 && res.status == "max iterations") res.status = "converged";
+    results.push_back(res);
+    char text[160];
+    std::snprintf(text, sizeof text, "last: ||r|| %.2e, %s", res.residual.empty() ? NAN : res.residual.back(),
+                  res.status.c_str());
+    progress.update(r + 1, text);
+  }
+  progress.finish();
+
+  writeStudyFiles(a, results, tol, viol_tol, nominal_iterations);
   return 0;
 }
 

@@ -56,19 +56,11 @@ Vec3 weight3(const TomlTable& t, const std::string& key, const Vec3& fallback) {
   return v;
 }
 
-}  // namespace
-
-ProblemConfig loadProblemConfig(const std::string& path) {
-  const toml::table root = parseTomlFile(path);
-  const TomlTable top(&root, path, "");
-  top.allowOnly(
-      {"robot", "horizon", "gait", "command", "weights", "limits", "solver", "end_effector", "stand_up"});
-  ProblemConfig c;
-  c.file = path;
-
+/// The robot: its URDF, contact frames, nominal posture and ground height.
+void readRobot(const TomlTable& top, const std::string& file, ProblemConfig& c) {
   const TomlTable robot = top.table("robot");
   robot.allowOnly({"urdf", "contacts", "nominal_joints", "ground_height"});
-  c.urdf = pathBeside(path, robot.requiredString("urdf"));
+  c.urdf = pathBeside(file, robot.requiredString("urdf"));
   c.contacts = robot.strings("contacts");
   if (c.contacts.empty())
     throw ConfigError(robot.where("contacts") + ": expected at least one contact frame");
@@ -87,7 +79,10 @@ ProblemConfig loadProblemConfig(const std::string& path) {
     c.nominal_joints.ordered = robot.numbers("nominal_joints", 0, -1e3, 1e3);
   }
   c.ground_height = robot.number("ground_height", 0.0, -100.0, 100.0);
+}
 
+/// The horizon: its node count and intervals.
+void readHorizon(const TomlTable& top, ProblemConfig& c) {
   const TomlTable horizon = top.table("horizon");
   horizon.allowOnly({"nodes", "dt"});
   // A thousand nodes is ten seconds at 0.01 s: far beyond any MPC horizon, and bounds memory.
@@ -100,7 +95,10 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   } else {
     c.dt.assign(nodes, horizon.number("dt", 0.01, 1e-6, 1.0));
   }
+}
 
+/// The gait before any stand-up.
+void readGait(const TomlTable& top, ProblemConfig& c) {
   const TomlTable gait = top.table("gait");
   gait.allowOnly({"duty_factor", "step_frequency", "step_height", "phase_offsets"});
   c.gait.duty_factor = gait.number("duty_factor", 0.65, 0.0, 1.0);
@@ -108,7 +106,10 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   c.gait.step_height = gait.number("step_height", 0.10, 0.0, 1.0);
   if (gait.has("phase_offsets"))
     c.gait.phase_offsets = gait.numbers("phase_offsets", c.contacts.size(), -1e3, 1e3);
+}
 
+/// The stand-up, when the table is there.
+void readStandUp(const TomlTable& top, ProblemConfig& c) {
   const TomlTable up = top.table("stand_up");
   up.allowOnly({"start", "pitch", "rise_time", "lifted", "lift_off", "walk_start", "walk_duty_factor",
                 "walk_step_frequency", "walk_step_height", "walk_phase_offsets", "upright_joints",
@@ -141,7 +142,10 @@ ProblemConfig loadProblemConfig(const std::string& path) {
     }
     su.upright_base_height = up.number("upright_base_height", 0.0, 0.0, 10.0);
   }
+}
 
+/// The motion command.
+void readCommand(const TomlTable& top, ProblemConfig& c) {
   const TomlTable cmd = top.table("command");
   cmd.allowOnly({"base_velocity", "yaw_rate", "base_height", "ramp_time"});
   c.command.ramp_time = cmd.number("ramp_time", 0.0, 0.0, 1e3);
@@ -149,7 +153,10 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   c.command.yaw_rate = cmd.number("yaw_rate", 0.0, -10.0, 10.0);
   c.base_height_given = cmd.has("base_height");
   c.command.base_height = cmd.number("base_height", 0.0, 0.0, 10.0);
+}
 
+/// The cost weights.
+void readWeights(const TomlTable& top, ProblemConfig& c) {
   const TomlTable w = top.table("weights");
   w.allowOnly({"base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
                "joint_position", "joint_velocity", "torque", "contact_force", "foot_position",
@@ -170,7 +177,11 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   W.foot_position = weight3(w, "foot_position", W.foot_position);
   W.terminal_scale = w.number("terminal_scale", W.terminal_scale, 0.0);
   W.stance_foot_velocity = w.number("stance_foot_velocity", W.stance_foot_velocity, 0.0);
+}
 
+/// The end effector and its path, when a frame is named.
+void readEndEffector(const TomlTable& top, ProblemConfig& c) {
+  OcpWeights& W = c.weights;
   const TomlTable ee = top.table("end_effector");
   ee.allowOnly({"frame", "weight", "path", "size", "period", "pitch", "axis"});
   if (ee.has("frame")) {
@@ -190,7 +201,10 @@ ProblemConfig loadProblemConfig(const std::string& path) {
              ee.has("axis")) {
     throw ConfigError(ee.where("frame") + ": missing: the end effector's frame (a URDF link)");
   }
+}
 
+/// The limits: friction, forces, slip, torques and velocities.
+void readLimits(const TomlTable& top, ProblemConfig& c) {
   const TomlTable lim = top.table("limits");
   lim.allowOnly({"friction", "max_normal_force", "slip_tolerance", "torque", "velocity"});
   c.torque_limits = readJointOverrides(lim, "torque", 1e-6, 1e6);      // [Nm]
@@ -198,13 +212,36 @@ ProblemConfig loadProblemConfig(const std::string& path) {
   c.limits.friction = lim.number("friction", c.limits.friction, 1e-6, 10.0);
   c.limits.max_normal_force = lim.number("max_normal_force", c.limits.max_normal_force, 1e-6);
   c.limits.slip_tolerance = lim.number("slip_tolerance", c.limits.slip_tolerance, 1e-9);
+}
 
+/// The backend and its options.
+void readSolver(const TomlTable& top, const std::string& file, ProblemConfig& c) {
   const TomlTable solver = top.table("solver");
   solver.allowOnly({"backend", "plugin_path", "options"});
   c.backend = solver.string("backend", "sqp");
   if (solver.has("plugin_path"))
-    for (const auto& p : solver.strings("plugin_path")) c.plugin_path.push_back(pathBeside(path, p));
+    for (const auto& p : solver.strings("plugin_path")) c.plugin_path.push_back(pathBeside(file, p));
   c.solver_options = solverOptionsFrom(solver.table("options"));
+}
+
+}  // namespace
+
+ProblemConfig loadProblemConfig(const std::string& path) {
+  const toml::table root = parseTomlFile(path);
+  const TomlTable top(&root, path, "");
+  top.allowOnly(
+      {"robot", "horizon", "gait", "command", "weights", "limits", "solver", "end_effector", "stand_up"});
+  ProblemConfig c;
+  c.file = path;
+  readRobot(top, path, c);
+  readHorizon(top, c);
+  readGait(top, c);
+  readStandUp(top, c);
+  readCommand(top, c);
+  readWeights(top, c);
+  readEndEffector(top, c);
+  readLimits(top, c);
+  readSolver(top, path, c);
   return c;
 }
 
