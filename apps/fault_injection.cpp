@@ -27,6 +27,7 @@ class FaultySolver : public SubsystemSolver {
     return step(w, [&] { return inner_->resolveStep(w, change); });
   }
   void resetWarmStart() override { inner_->resetWarmStart(); }
+  void setDiagnosticSink(DiagnosticSink sink) override { inner_->setDiagnosticSink(std::move(sink)); }
   void shiftWarmStart(int nodes) override { inner_->shiftWarmStart(nodes); }
   bool dynamicsMultipliers(std::vector<VecX>& nu) const override { return inner_->dynamicsMultipliers(nu); }
   const SolverStatistics& statistics() const override { return inner_->statistics(); }

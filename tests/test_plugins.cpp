@@ -79,6 +79,13 @@ TEST(Plugins, EveryCallReachesThePlugin) {
   double differs = 0.0;
   for (int k = 0; k <= a.ocp->horizon(); ++k) differs = std::max(differs, (wb.v[k] - wc.v[k]).norm());
   EXPECT_GT(differs, 1e-9);
+  // The diagnostic sink reaches the plugin's solver.
+  std::vector<std::string> lines;
+  plugin->setOptions({{"print_level", 1L}});
+  plugin->setDiagnosticSink([&](const std::string& line) { lines.push_back(line); });
+  plugin->rtiStep(wc);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].rfind("sqp   0", 0), 0u) << lines[0];
 }
 
 TEST(Plugins, UnknownBackendListsWhatWasFoundAndWhere) {

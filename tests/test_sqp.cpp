@@ -2,6 +2,7 @@
 // agreement of its KKT solve with a closed-form Riccati recursion.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <block_tridiagonal_cholesky.hpp>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/gait.hpp>
@@ -74,6 +75,36 @@ TEST(Sqp, StandConverges) {
   const SolverStatus status = solver.solve(w);
   EXPECT_EQ(status, SolverStatus::Converged) << toString(status);
   EXPECT_LE(solver.statistics().violation, 1e-6);
+}
+
+TEST(Sqp, DiagnosticsGoToTheSinkNotToStdout) {
+  // print_level 2: a line per iteration and per line search; with a sink set (before or
+  // after setup) every line reaches it and nothing the terminal.
+  Quadruped r;
+  OcpProblem ocp = r.stand(10);
+  OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+  w.q[3][2] += 0.02;  // off the stand: the solve iterates
+  sqp::SqpSolver solver;
+  solver.setOptions({{"print_level", 2L}});
+  std::vector<std::string> lines;
+  solver.setDiagnosticSink([&](const std::string& line) { lines.push_back(line); });
+  solver.setup(ocp);
+  testing::internal::CaptureStdout();
+  const SolverStatus status = solver.solve(w);
+  const std::string printed = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(status, SolverStatus::Converged) << toString(status);
+  EXPECT_EQ(printed, "");
+  const long iteration_lines =
+      std::count_if(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("sqp ", 0) == 0; });
+  EXPECT_EQ(iteration_lines, solver.statistics().iterations + 1);      // and the final point
+  EXPECT_GT(lines.size(), static_cast<std::size_t>(iteration_lines));  // the line searches' lines
+  for (const auto& l : lines) EXPECT_EQ(l.find('\n'), std::string::npos) << l;
+  // Without a sink: stdout, as before.
+  solver.setDiagnosticSink({});
+  OcpTrajectory w2 = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+  testing::internal::CaptureStdout();
+  solver.solve(w2);
+  EXPECT_NE(testing::internal::GetCapturedStdout().find("sqp   0  cost"), std::string::npos);
 }
 
 TEST(Sqp, TrotConvergesWithinTheLimits) {

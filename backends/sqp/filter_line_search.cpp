@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "sqp_diagnostics.hpp"
+
 namespace dwmpc::sqp {
 
 namespace {
@@ -58,7 +60,7 @@ bool filterLineSearch(SqpWorkspace& ws, OcpTrajectory& w, const std::vector<VecX
   if (ws.theta_max < 0) ws.theta_max = 1e4 * std::max(1.0, theta0);
   const double theta_min = 1e-4 * std::max(1.0, ws.theta_max * 1e-4);
   const double slope = barrierSlope(ws, ws.ev);
-  if (print) std::printf("      theta %.3e phi %.6e slope %.3e\n", theta0, phi0, slope);
+  if (print) diagnostic(ws, "      theta %.3e phi %.6e slope %.3e", theta0, phi0, slope);
   for (int ls = 0; ls < 25; ++ls) {
     OcpTrajectory trial = w;
     ocp.retract(trial, dz, alpha);

@@ -1,9 +1,22 @@
 #include "sqp_diagnostics.hpp"
 
 #include <algorithm>
+#include <cstdarg>
 #include <cstdio>
 
 namespace dwmpc::sqp {
+
+void diagnostic(const SqpWorkspace& ws, const char* format, ...) {
+  char line[256];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(line, sizeof line, format, args);
+  va_end(args);
+  if (ws.diagnostics)
+    ws.diagnostics(line);
+  else
+    std::printf("%s\n", line);
+}
 
 void printStepAccuracy(const SqpWorkspace& ws) {
   double lin = 0.0;  // linearised equality residual after the step: accuracy of the solve
@@ -16,7 +29,7 @@ void printStepAccuracy(const SqpWorkspace& ws) {
       worst_k = k;
     }
   }
-  std::printf("      linearised residual %.3e at node %d\n", lin, worst_k);
+  diagnostic(ws, "      linearised residual %.3e at node %d", lin, worst_k);
   double worst = 0.0;  // the most violated path constraint or dynamics defect (row -2)
   int wk = -1, wi = -1;
   for (int k = 0; k <= ws.N; ++k) {
@@ -35,7 +48,7 @@ void printStepAccuracy(const SqpWorkspace& ws) {
       wi = -2;
     }
   }
-  std::printf("      worst violation %.3e at node %d row %d\n", worst, wk, wi);
+  diagnostic(ws, "      worst violation %.3e at node %d row %d", worst, wk, wi);
 }
 
 }  // namespace dwmpc::sqp

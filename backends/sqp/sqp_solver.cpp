@@ -30,13 +30,17 @@ void SqpSolver::setOptions(const SolverOptions& options) { settings_ = withOptio
 
 void SqpSolver::setup(StageNlp& problem) {
   if (settings_.limit_library_threads) limitLibraryThreads();
+  DiagnosticSink sink = std::move(impl_->diagnostics);  // the user's, whatever the problem
   impl_ = std::make_unique<SqpWorkspace>();
+  impl_->diagnostics = std::move(sink);
   impl_->ocp = &problem;
   impl_->N = problem.horizon();
   impl_->nx = problem.nx();
   impl_->nodes.assign(problem.horizon() + 1, NodeWorkspace());
   impl_->mu = settings_.mu_initial;
 }
+
+void SqpSolver::setDiagnosticSink(DiagnosticSink sink) { impl_->diagnostics = std::move(sink); }
 
 void SqpSolver::resetWarmStart() {
   if (!impl_->ocp) return;
@@ -203,19 +207,19 @@ bool SqpSolver::measureIterate(const OcpTrajectory& w, bool rti, int iteration) 
   stats_.violation_history.push_back(stats_.violation);
   stats_.stationarity_history.push_back(stats_.stationarity);
   if (settings_.print_level > 0)
-    std::printf("sqp %3d  cost %.6e  viol %.2e  stat %.2e  compl %.2e  mu %.1e\n", iteration, stats_.cost,
-                stats_.violation, stats_.stationarity, stats_.complementarity, m.mu);
+    diagnostic(m, "sqp %3d  cost %.6e  viol %.2e  stat %.2e  compl %.2e  mu %.1e", iteration, stats_.cost,
+               stats_.violation, stats_.stationarity, stats_.complementarity, m.mu);
   return true;
 }
 
 std::optional<SolverStatus> SqpSolver::step(OcpTrajectory& w, bool line_search, bool rti) {
   SqpWorkspace& m = *impl_;
   if (!condense(m, m.ev, settings_.regularization)) {
-    if (settings_.print_level > 0) std::printf("sqp: a node Hessian is not positive definite\n");
+    if (settings_.print_level > 0) diagnostic(m, "sqp: a node Hessian is not positive definite");
     return SolverStatus::LinearSolveFailed;
   }
   if (!solveCondensedKkt(m, m.ev)) {
-    if (settings_.print_level > 0) std::printf("sqp: the Schur complement is not positive definite\n");
+    if (settings_.print_level > 0) diagnostic(m, "sqp: the Schur complement is not positive definite");
     return SolverStatus::LinearSolveFailed;
   }
   if (settings_.print_level > 2) printStepAccuracy(m);
@@ -234,7 +238,7 @@ std::optional<SolverStatus> SqpSolver::step(OcpTrajectory& w, bool line_search, 
             settings_.regularization);
     m.ocp->retract(w, dz, 1.0);
     if (settings_.print_level > 1)
-      std::printf("      QP: last alpha primal %.3e dual %.3e\n", alpha_p, alpha_d);
+      diagnostic(m, "      QP: last alpha primal %.3e dual %.3e", alpha_p, alpha_d);
     return std::nullopt;
   }
   if (rti && !line_search) keepLinearisation(m, w);
@@ -253,7 +257,7 @@ bool SqpSolver::takeStep(OcpTrajectory& w, const std::vector<VecX>& dz, double a
     m.ocp->retract(w, dz, alpha);
   }
   if (settings_.print_level > 1)
-    std::printf("      alpha primal %.3e (max %.3e) dual %.3e\n", alpha, alpha_p, alpha_d);
+    diagnostic(m, "      alpha primal %.3e (max %.3e) dual %.3e", alpha, alpha_p, alpha_d);
   acceptSlacks(m, alpha, alpha_d);
   return true;
 }

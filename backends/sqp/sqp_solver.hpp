@@ -38,6 +38,7 @@ class SqpSolver : public SubsystemSolver {
   SolverStatus resolveStep(OcpTrajectory& w, const std::vector<VecX>& gradient_change) override;
   SolverStatus solve(OcpTrajectory& w) override;
   void resetWarmStart() override;
+  void setDiagnosticSink(DiagnosticSink sink) override;
   void shiftWarmStart(int nodes) override;
   bool dynamicsMultipliers(std::vector<VecX>& nu) const override;
   const SolverStatistics& statistics() const override { return stats_; }

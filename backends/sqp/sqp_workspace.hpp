@@ -8,6 +8,7 @@
 
 #include <Eigen/Cholesky>
 #include <dwmpc/solver/stage_nlp.hpp>
+#include <dwmpc/solver/subsystem_solver.hpp>  // DiagnosticSink
 #include <memory>
 #include <tuple>
 #include <vector>
@@ -97,6 +98,7 @@ struct Linearisation {
 
 struct SqpWorkspace {
   StageNlp* ocp = nullptr;
+  DiagnosticSink diagnostics;  // empty: stdout
   int N = 0, nx = 0;
   std::vector<NodeWorkspace> nodes;
   OcpEvaluation ev, trial, qp;

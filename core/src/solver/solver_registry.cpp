@@ -51,6 +51,9 @@ class PluginSolver : public SubsystemSolver {
   void resetWarmStart() override {
     guard("resetWarmStart", [&] { inner_->resetWarmStart(); });
   }
+  void setDiagnosticSink(DiagnosticSink sink) override {
+    guard("setDiagnosticSink", [&] { inner_->setDiagnosticSink(std::move(sink)); });
+  }
   // Every virtual function forwards: a default here would run instead of the plugin's own.
   void shiftWarmStart(int nodes) override {
     guard("shiftWarmStart", [&] { inner_->shiftWarmStart(nodes); });

@@ -5,6 +5,7 @@
 // that the registry loads at run time (solver_registry.hpp).
 
 #include <dwmpc/solver/stage_nlp.hpp>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -14,7 +15,8 @@
 // The version of this interface's binary layout (its virtual functions): a backend plugin
 // reports the version it was built against and the registry refuses any other. Bump it
 // with every change to SubsystemSolver. 2: shiftWarmStart, 3: resolveStep,
-// 4: dynamicsMultipliers, 5: setup on a StageNlp, resolveStep given the gradient change.
+// 4: dynamicsMultipliers, 5: setup on a StageNlp, resolveStep given the gradient change,
+// setDiagnosticSink.
 #define DWMPC_PLUGIN_ABI_VERSION 5
 
 namespace dwmpc {
@@ -56,6 +58,9 @@ class SolverError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Receives a backend's diagnostic lines (without their newline).
+using DiagnosticSink = std::function<void(const std::string& line)>;
+
 class SubsystemSolver {
  public:
   virtual ~SubsystemSolver() = default;
@@ -96,6 +101,10 @@ class SubsystemSolver {
     (void)nu;
     return false;
   }
+  /// Where the diagnostics go that the backend's print level asks for, one line per call,
+  /// possibly from the thread that solves; empty: the backend's default (stdout). A backend
+  /// without diagnostics ignores it (the default).
+  virtual void setDiagnosticSink(DiagnosticSink sink) { (void)sink; }
   /// Of the last call; after rtiStep, those of the point the step was taken from (its
   /// linearisation point: evaluating the new point would cost 15-30 % of the step).
   virtual const SolverStatistics& statistics() const = 0;
