@@ -96,9 +96,8 @@ std::string worstJoint(const ClosedLoopResult& r, Measure measure, const char* f
   return r.joints[worst].name + " " + s;
 }
 
-int runSim(const SimArgs& a) {
-  const ScenarioConfig sc = loadScenarioConfig(a.scenario);
-  std::filesystem::create_directories(a.out);
+/// The closed loop's options from the command line (--image-size and --fault checked).
+ClosedLoopOptions simOptions(const SimArgs& a) {
   ClosedLoopOptions o;
   o.split = a.split;
   o.duration = a.duration;
@@ -119,46 +118,45 @@ int runSim(const SimArgs& a) {
       throw CLI::ValidationError("--fault", e.what());
     }
   }
-  if (!a.json) std::printf("sim %s (seed %u) ...\n", a.scenario.c_str(), a.seed);
-  const ClosedLoopResult r = runClosedLoop(sc, o);
-  const std::string node_csv = (std::filesystem::path(a.out) / "residual_by_node.csv").string();
-  const bool consensus = r.subsystems.size() > 1;  // one subsystem has nothing to agree on
-  if (consensus && r.node_residual.ticks > 0)
-    writeNodeResidualCsv(node_csv, {std::filesystem::path(r.split).stem().string()}, {&r.node_residual});
-  const double res_med = quantile(r.residual, 0.5);
-  // Share of the squared residual on the plan's last fifth (NaN for one subsystem).
-  const double tail_share = consensus ? r.node_residual.tailShare(0.2) : std::nan("");
-  if (a.json) {
-    std::printf(
-        "{\"scenario\": \"%s\", \"split\": \"%s\", \"seed\": %u, \"fell\": %s, \"simulated_s\": %.3f, "
-        "\"mean_forward_velocity\": %s, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %s, "
-        "\"solve_ms\": {\"min\": %s, \"median\": %s, \"p95\": %s, \"max\": %s}, "
-        "\"wall_ms_median\": %s, \"wall_ms_max\": %s, \"deadline_ms\": %.3f, \"deadline_misses\": %d, "
-        "\"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
-        "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s, "
-        "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d, "
-        "\"residual_last_fifth_share\": %s, \"fault\": %s, \"failures\": %s, "
-        "\"failed_at_end\": %s, \"healthy\": %s, \"verdict\": %s, \"on_time\": %s, \"lateness\": %s, "
-        "\"fall_reason\": %s, "
-        "\"push_max_force\": %.3f, \"push_duration\": %.3f, \"robot_mass\": %.3f, \"joints\": %s}\n",
-        a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
-        jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
-        jsonNumber(r.velocity_rms_error).c_str(), jsonNumber(quantile(r.slowest_ms, 0), "%.3f").c_str(),
-        jsonNumber(quantile(r.slowest_ms, 0.5), "%.3f").c_str(),
-        jsonNumber(quantile(r.slowest_ms, 0.95), "%.3f").c_str(),
-        jsonNumber(quantile(r.slowest_ms, 1), "%.3f").c_str(),
-        jsonNumber(quantile(r.wall_ms, 0.5), "%.3f").c_str(),
-        jsonNumber(quantile(r.wall_ms, 1), "%.3f").c_str(), r.deadline_ms, r.deadline_misses,
-        jsonNumber(res_med, "%.3e").c_str(), r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
-        r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
-        jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str(),
-        o.fault ? jsonString(o.fault->describe()).c_str() : "null", jsonString(r.failures).c_str(),
-        r.failed_at_end ? "true" : "false", r.verdict.healthy ? "true" : "false",
-        jsonString(r.verdict.text()).c_str(), r.verdict.on_time ? "true" : "false",
-        jsonString(r.verdict.lateness).c_str(), jsonString(r.fall_reason).c_str(), r.push_max_force,
-        r.push_duration, r.robot_mass, jointsJson(r).c_str());
-  }
-  // The summary: printed unless --json, and kept in summary.md for `dwmpc report`.
+  return o;
+}
+
+/// The run as one JSON object on stdout (--json).
+void printJson(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopResult& r, double res_med,
+               double tail_share) {
+  std::printf(
+      "{\"scenario\": \"%s\", \"split\": \"%s\", \"seed\": %u, \"fell\": %s, \"simulated_s\": %.3f, "
+      "\"mean_forward_velocity\": %s, \"commanded_velocity\": %.4f, \"velocity_rms_error\": %s, "
+      "\"solve_ms\": {\"min\": %s, \"median\": %s, \"p95\": %s, \"max\": %s}, "
+      "\"wall_ms_median\": %s, \"wall_ms_max\": %s, \"deadline_ms\": %.3f, \"deadline_misses\": %d, "
+      "\"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
+      "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s, "
+      "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d, "
+      "\"residual_last_fifth_share\": %s, \"fault\": %s, \"failures\": %s, "
+      "\"failed_at_end\": %s, \"healthy\": %s, \"verdict\": %s, \"on_time\": %s, \"lateness\": %s, "
+      "\"fall_reason\": %s, "
+      "\"push_max_force\": %.3f, \"push_duration\": %.3f, \"robot_mass\": %.3f, \"joints\": %s}\n",
+      a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
+      jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
+      jsonNumber(r.velocity_rms_error).c_str(), jsonNumber(quantile(r.slowest_ms, 0), "%.3f").c_str(),
+      jsonNumber(quantile(r.slowest_ms, 0.5), "%.3f").c_str(),
+      jsonNumber(quantile(r.slowest_ms, 0.95), "%.3f").c_str(),
+      jsonNumber(quantile(r.slowest_ms, 1), "%.3f").c_str(),
+      jsonNumber(quantile(r.wall_ms, 0.5), "%.3f").c_str(),
+      jsonNumber(quantile(r.wall_ms, 1), "%.3f").c_str(), r.deadline_ms, r.deadline_misses,
+      jsonNumber(res_med, "%.3e").c_str(), r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
+      r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
+      jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str(),
+      o.fault ? jsonString(o.fault->describe()).c_str() : "null", jsonString(r.failures).c_str(),
+      r.failed_at_end ? "true" : "false", r.verdict.healthy ? "true" : "false",
+      jsonString(r.verdict.text()).c_str(), r.verdict.on_time ? "true" : "false",
+      jsonString(r.verdict.lateness).c_str(), jsonString(r.fall_reason).c_str(), r.push_max_force,
+      r.push_duration, r.robot_mass, jointsJson(r).c_str());
+}
+
+/// The summary lines: printed unless --json, and kept in summary.md for `dwmpc report`.
+SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopResult& r,
+                        double res_med, double tail_share, const std::string& node_csv) {
   SummaryLines lines;
   lines.add("split          %s (%zu subsystems)", r.split.c_str(), r.subsystems.size());
   lines.add(
@@ -212,6 +210,25 @@ int runSim(const SimArgs& a) {
   lines.add("log            %s", o.log_csv.c_str());
   for (const auto& s : r.snapshots) lines.add("snapshot       %s", s.c_str());
   if (!o.video_path.empty()) lines.add("video          %s", o.video_path.c_str());
+  return lines;
+}
+
+int runSim(const SimArgs& a) {
+  const ScenarioConfig sc = loadScenarioConfig(a.scenario);
+  std::filesystem::create_directories(a.out);
+  const ClosedLoopOptions o = simOptions(a);
+  if (!a.json) std::printf("sim %s (seed %u) ...\n", a.scenario.c_str(), a.seed);
+  const ClosedLoopResult r = runClosedLoop(sc, o);
+  const std::string node_csv = (std::filesystem::path(a.out) / "residual_by_node.csv").string();
+  const bool consensus = r.subsystems.size() > 1;  // one subsystem has nothing to agree on
+  if (consensus && r.node_residual.ticks > 0)
+    writeNodeResidualCsv(node_csv, {std::filesystem::path(r.split).stem().string()}, {&r.node_residual});
+  const double res_med = quantile(r.residual, 0.5);
+  // Share of the squared residual on the plan's last fifth (NaN for one subsystem).
+  const double tail_share = consensus ? r.node_residual.tailShare(0.2) : std::nan("");
+  if (a.json) printJson(a, o, r, res_med, tail_share);
+  // The summary: printed unless --json, and kept in summary.md for `dwmpc report`.
+  const SummaryLines lines = simSummary(a, o, r, res_med, tail_share, node_csv);
   std::ofstream md(std::filesystem::path(a.out) / "summary.md");
   md << "# sim " << std::filesystem::path(a.scenario).filename().string() << " (seed " << a.seed << ")\n\n";
   lines.writeMarkdown(md);

@@ -72,10 +72,9 @@ int runCentralized(const SolveArgs& a) {
 }
 
 int runDistributed(const SolveArgs& a) {
-  const ProblemConfig problem_config = loadProblemConfig(a.problem);
-  const SolverRegistry registry = makeRegistry(a.plugin_path, problem_config);
-  DistributedSetup setup = makeDistributedSetup(problem_config, a.split, registry,
-                                                exchangeSensitivitiesIf(a.exchange_sensitivities));
+  SplitCommandSetup command(loadProblemConfig(a.problem), a.split, a.plugin_path, a.exchange_sensitivities);
+  const SolverRegistry& registry = command.registry;
+  DistributedSetup& setup = command.setup;
   const ProblemConfig& config = setup.config;
   BuiltProblem& built = setup.built;
   const SplitConfig& split = setup.split;

@@ -17,9 +17,17 @@ SolverHandle makeSolver(const SolverRegistry& registry, const std::string& backe
 /// The registry searching the command line's plugin directories, then the problem's.
 SolverRegistry makeRegistry(const std::vector<std::string>& plugin_path, const ProblemConfig& config);
 
-/// The consensus settings with exchanged sensitivities when `on` (--exchange-sensitivities),
-/// else as the split has them.
-ConsensusAdjustment exchangeSensitivitiesIf(bool on);
+/// A problem with a split, as `solve --split` and `study convergence` take them: the
+/// registry (makeRegistry) and the distributed setup, with exchanged sensitivities when
+/// `exchange_sensitivities` (--exchange-sensitivities), else as the split has them. The
+/// registry is declared first: the setup's solvers go before the plugins they came from.
+class SplitCommandSetup {
+ public:
+  SplitCommandSetup(const ProblemConfig& config, const std::string& split_file,
+                    const std::vector<std::string>& plugin_path, bool exchange_sensitivities);
+  const SolverRegistry registry;
+  DistributedSetup setup;
+};
 
 /// q-th quantile (0..1) of values, linear interpolation, NaN entries left out; NaN when
 /// none is left.

@@ -252,10 +252,9 @@ int runConvergence(const StudyArgs& a) {
     throw CLI::ValidationError("--within", "expected at most --iterations (" + std::to_string(a.iterations) +
                                                "): a run cannot converge within " + std::to_string(a.within) +
                                                " iterations when it runs " + std::to_string(a.iterations));
-  const ProblemConfig problem_config = loadProblemConfig(a.problem);
-  const SolverRegistry registry = makeRegistry(a.plugin_path, problem_config);
-  DistributedSetup setup = makeDistributedSetup(problem_config, a.split, registry,
-                                                exchangeSensitivitiesIf(a.exchange_sensitivities));
+  SplitCommandSetup command(loadProblemConfig(a.problem), a.split, a.plugin_path, a.exchange_sensitivities);
+  const SolverRegistry& registry = command.registry;
+  DistributedSetup& setup = command.setup;
   const ProblemConfig& config = setup.config;
   BuiltProblem& built = setup.built;
   const RobotModel& m = *built.model;

@@ -5,21 +5,15 @@
 #include <dwmpc/algorithms/rnea.hpp>
 #include <dwmpc/algorithms/rnea_derivatives.hpp>
 #include <dwmpc/model/model_error.hpp>
+#include <dwmpc/util/index_range.hpp>
 #include <dwmpc/util/small_dense.hpp>
 #include <numeric>
 
 namespace dwmpc {
 
-namespace {
-std::vector<int> range(int n) {
-  std::vector<int> r(n);
-  std::iota(r.begin(), r.end(), 0);
-  return r;
-}
-}  // namespace
-
 EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames)
-    : EulerStep(model, contact_frames, range(model.nj), range(static_cast<int>(contact_frames.size()))) {}
+    : EulerStep(model, contact_frames, indexRange(model.nj),
+                indexRange(static_cast<int>(contact_frames.size()))) {}
 
 EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, std::vector<int> own_joints,
                      std::vector<int> own_contacts, bool own_base)

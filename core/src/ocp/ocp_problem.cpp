@@ -2,6 +2,7 @@
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
+#include <dwmpc/util/index_range.hpp>
 #include <iterator>
 #include <numeric>
 #include <stdexcept>
@@ -11,12 +12,6 @@
 namespace dwmpc {
 
 namespace {
-
-std::vector<int> range(int n) {
-  std::vector<int> r(n);
-  std::iota(r.begin(), r.end(), 0);
-  return r;
-}
 
 /// A group of constraint rows: how many it adds at node k, and adding them.
 struct RowTerm {
@@ -76,8 +71,8 @@ OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames,
 OcpProblem OcpProblem::wholeBody(const RobotModel& model, std::vector<int> contact_frames,
                                  std::vector<double> dt, OcpWeights weights, OcpLimits limits) {
   const int nc = static_cast<int>(contact_frames.size());
-  return OcpProblem(model, std::move(contact_frames), range(model.nj), range(nc), std::move(dt), weights,
-                    limits, true);
+  return OcpProblem(model, std::move(contact_frames), indexRange(model.nj), indexRange(nc), std::move(dt),
+                    weights, limits, true);
 }
 
 void OcpProblem::setEndEffector(int frame) {
