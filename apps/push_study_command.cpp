@@ -7,6 +7,7 @@
 #include <dwmpc/model/urdf_loader.hpp>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 
 #include "cli_checks.hpp"
@@ -40,6 +41,72 @@ struct DirectionResult {
   double fell = NAN;            // [m/s] the smallest seen to fell some seed (NaN: none fell)
   bool survived_upper = false;  // even the bisection's upper end
 };
+
+/// pushes.csv (per MPC and direction), summary.md with the same lines on stdout, the plot.
+void writePushResults(const PushStudyArgs& a, double mass, double push_duration,
+                      const std::vector<std::pair<std::string, std::string>>& mpcs,
+                      const std::vector<DirectionResult>& results) {
+  std::ofstream csv(fs::path(a.out) / "pushes.csv");
+  csv << "mpc,direction_deg,survived_velocity_change,survived_impulse,survived_force,fell_velocity_change,"
+         "survived_upper_end\n";
+  for (const auto& r : results)
+    csv << r.mpc << ',' << r.direction * 180.0 / M_PI << ',' << r.survived << ',' << mass * r.survived << ','
+        << mass * r.survived / push_duration << ',' << r.fell << ',' << r.survived_upper << '\n';
+  csv.close();
+
+  SummaryLines lines;
+  lines.add(
+      "robot          %.2f kg; pushes of %.2f s at the trunk's centre of mass, one per run, %.1f-%.1f s "
+      "into the run (seeded), %.1f s simulated after",
+      mass, push_duration, a.settle, a.settle + 0.5, a.after);
+  lines.add(
+      "survived       the largest velocity change every one of %d seeds survived, per direction "
+      "(bisection, %d steps from %.2f m/s; resolution %.3f m/s)",
+      a.seeds, a.steps, a.max_velocity_change, a.max_velocity_change / std::pow(2.0, a.steps));
+  for (const auto& [label, split] : mpcs) {
+    double worst = INFINITY;
+    for (const auto& r : results)
+      if (r.mpc == label) {
+        worst = std::min(worst, r.survived);
+        lines.add("  %-12s %4.0f deg: %.3f m/s = %.2f N s (%.0f N x %.2f s)%s", label.c_str(),
+                  r.direction * 180.0 / M_PI, r.survived, mass * r.survived,
+                  mass * r.survived / push_duration, push_duration,
+                  r.survived_upper ? ", the upper end: more may be survived" : "");
+      }
+    lines.add("%-14s every direction: %.3f m/s = %.2f N s (%.0f N x %.2f s) (%s)", label.c_str(), worst,
+              mass * worst, mass * worst / push_duration, push_duration, fs::path(split).filename().c_str());
+  }
+  std::ofstream md(fs::path(a.out) / "summary.md");
+  md << "# study pushes " << fs::path(a.scenario).filename().string() << "\n\n";
+  lines.writeMarkdown(md);
+  md.close();
+  lines.print();
+  std::printf("wrote %s/pushes.csv, runs.csv, summary.md\n", a.out.c_str());
+  if (a.plots && runPlotScript("plot_pushes.py", a.out))
+    std::printf("wrote %s/pushes_polar.png\n", a.out.c_str());
+}
+
+/// The largest velocity change `survives` holds, by bisection from `upper` in `steps`
+/// steps, into r (survived, fell, survived_upper); false when the upper end itself is
+/// survived (nothing bisected).
+bool bisect(const std::function<bool(double)>& survives, double upper, int steps, DirectionResult& r) {
+  double lo = 0.0, hi = upper;
+  if (survives(hi)) {
+    r.survived = hi;
+    r.survived_upper = true;
+    return false;
+  }
+  r.fell = hi;
+  for (int step = 0; step < steps; ++step) {
+    const double mid = 0.5 * (lo + hi);
+    if (survives(mid))
+      lo = mid;
+    else
+      hi = r.fell = mid;
+  }
+  r.survived = lo;
+  return true;
+}
 
 int runPushStudy(const PushStudyArgs& a) {
   const ScenarioConfig sc = loadScenarioConfig(a.scenario);
@@ -96,65 +163,14 @@ int runPushStudy(const PushStudyArgs& a) {
         }
         return true;
       };
-      double lo = 0.0, hi = a.max_velocity_change;
-      if (survives(hi)) {
-        r.survived = hi;
-        r.survived_upper = true;
-        done += a.steps * a.seeds;
-      } else {
-        r.fell = hi;
-        for (int step = 0; step < a.steps; ++step) {
-          const double mid = 0.5 * (lo + hi);
-          if (survives(mid))
-            lo = mid;
-          else
-            hi = r.fell = mid;
-        }
-        r.survived = lo;
-      }
+      if (!bisect(survives, a.max_velocity_change, a.steps, r))
+        done += a.steps * a.seeds;  // the upper end stood
       results.push_back(r);
     }
   }
   progress.finish();
   runs_csv.close();
-  std::ofstream csv(fs::path(a.out) / "pushes.csv");
-  csv << "mpc,direction_deg,survived_velocity_change,survived_impulse,survived_force,fell_velocity_change,"
-         "survived_upper_end\n";
-  for (const auto& r : results)
-    csv << r.mpc << ',' << r.direction * 180.0 / M_PI << ',' << r.survived << ',' << mass * r.survived << ','
-        << mass * r.survived / push_duration << ',' << r.fell << ',' << r.survived_upper << '\n';
-  csv.close();
-
-  SummaryLines lines;
-  lines.add(
-      "robot          %.2f kg; pushes of %.2f s at the trunk's centre of mass, one per run, %.1f-%.1f s "
-      "into the run (seeded), %.1f s simulated after",
-      mass, push_duration, a.settle, a.settle + 0.5, a.after);
-  lines.add(
-      "survived       the largest velocity change every one of %d seeds survived, per direction "
-      "(bisection, %d steps from %.2f m/s; resolution %.3f m/s)",
-      a.seeds, a.steps, a.max_velocity_change, a.max_velocity_change / std::pow(2.0, a.steps));
-  for (const auto& [label, split] : mpcs) {
-    double worst = INFINITY;
-    for (const auto& r : results)
-      if (r.mpc == label) {
-        worst = std::min(worst, r.survived);
-        lines.add("  %-12s %4.0f deg: %.3f m/s = %.2f N s (%.0f N x %.2f s)%s", label.c_str(),
-                  r.direction * 180.0 / M_PI, r.survived, mass * r.survived,
-                  mass * r.survived / push_duration, push_duration,
-                  r.survived_upper ? ", the upper end: more may be survived" : "");
-      }
-    lines.add("%-14s every direction: %.3f m/s = %.2f N s (%.0f N x %.2f s) (%s)", label.c_str(), worst,
-              mass * worst, mass * worst / push_duration, push_duration, fs::path(split).filename().c_str());
-  }
-  std::ofstream md(fs::path(a.out) / "summary.md");
-  md << "# study pushes " << fs::path(a.scenario).filename().string() << "\n\n";
-  lines.writeMarkdown(md);
-  md.close();
-  lines.print();
-  std::printf("wrote %s/pushes.csv, runs.csv, summary.md\n", a.out.c_str());
-  if (a.plots && runPlotScript("plot_pushes.py", a.out))
-    std::printf("wrote %s/pushes_polar.png\n", a.out.c_str());
+  writePushResults(a, mass, push_duration, mpcs, results);
   return 0;
 }
 

@@ -278,40 +278,31 @@ VecX resolvePosture(const JointPosture& posture, const RobotModel& model, const 
 
 }  // namespace
 
-BuiltProblem buildProblem(const ProblemConfig& c) {
-  BuiltProblem b;
-  b.model = std::make_unique<RobotModel>(loadUrdf(c.urdf));
-  {  // [limits] torque / velocity over the URDF's
-    RobotModel& m = *b.model;
-    VecX effort(m.nj), velocity(m.nj);
-    for (int j = 0; j < m.nj; ++j) {
-      effort[j] = m.bodies[j + 1].effort;
-      velocity[j] = m.bodies[j + 1].velocity;
-    }
-    applyJointOverrides(m, c.torque_limits, effort);
-    applyJointOverrides(m, c.velocity_limits, velocity);
-    for (int j = 0; j < m.nj; ++j) {
-      m.bodies[j + 1].effort = effort[j];
-      m.bodies[j + 1].velocity = velocity[j];
-    }
+namespace {
+
+/// [limits] torque / velocity over the URDF's.
+void applyLimitOverrides(const ProblemConfig& c, RobotModel& m) {
+  VecX effort(m.nj), velocity(m.nj);
+  for (int j = 0; j < m.nj; ++j) {
+    effort[j] = m.bodies[j + 1].effort;
+    velocity[j] = m.bodies[j + 1].velocity;
   }
-  const RobotModel& model = *b.model;
-  if (model.base != BaseType::Floating)
-    throw ConfigError(c.file + ": robot.urdf: " + c.urdf +
-                      " has a fixed base; the OCP needs a floating base");
-  for (const auto& name : c.contacts) {
-    if (!model.hasFrame(name))
-      throw ConfigError(c.file + ": robot.contacts: no frame '" + name + "' in " + c.urdf +
-                        " (closest: " + closestNames(name, model.frameNames()) + ")");
-    b.contacts.push_back(model.frameId(name));
+  applyJointOverrides(m, c.torque_limits, effort);
+  applyJointOverrides(m, c.velocity_limits, velocity);
+  for (int j = 0; j < m.nj; ++j) {
+    m.bodies[j + 1].effort = effort[j];
+    m.bodies[j + 1].velocity = velocity[j];
   }
+}
+
+/// The nominal and upright postures: one value per joint, each within its limits.
+void checkPostures(const ProblemConfig& c, const RobotModel& model, const VecX& joints) {
   // A joint posture in the file: one value per joint of the model.
   auto checkJointCount = [&](const char* key, std::size_t count) {
     if (static_cast<int>(count) != model.nj)
       throw ConfigError(c.file + ": " + key + ": expected " + std::to_string(model.nj) +
                         " values (the joints of " + c.urdf + "), got " + std::to_string(count));
   };
-  const VecX joints = resolvePosture(c.nominal_joints, model, c.urdf);
   const VecX& upright_joints = c.gait.stand_up.upright_joints;
   if (upright_joints.size()) checkJointCount("stand_up.upright_joints", upright_joints.size());
   auto checkWithinLimits = [&](const char* key, const VecX& posture) {
@@ -327,22 +318,24 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
   };
   checkWithinLimits("robot.nominal_joints", joints);
   if (upright_joints.size()) checkWithinLimits("stand_up.upright_joints", upright_joints);
-  const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);
-  {  // every contact must reach the ground at the nominal posture: the lowest one sets the base height
-    RobotData data(model);
-    forwardKinematics(model, data, q0);
-    for (std::size_t k = 0; k < b.contacts.size(); ++k) {
-      const double above = framePlacement(model, data, b.contacts[k]).p.z() - c.ground_height;
-      if (above > kContactReach)
-        throw ConfigError(
-            c.file + ": robot.contacts: '" + c.contacts[k] + "' is " + std::to_string(above) +
-            " m above the ground at robot.nominal_joints (expected every contact frame within " +
-            std::to_string(kContactReach) + " m of the ground: a foot, not a link above it)");
-    }
+}
+
+/// Every contact must reach the ground at the nominal posture (the lowest one sets the base height).
+void checkContactsReachTheGround(const ProblemConfig& c, const RobotModel& model,
+                                 const std::vector<int>& contacts, const VecX& q0) {
+  RobotData data(model);
+  forwardKinematics(model, data, q0);
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const double above = framePlacement(model, data, contacts[k]).p.z() - c.ground_height;
+    if (above > kContactReach)
+      throw ConfigError(c.file + ": robot.contacts: '" + c.contacts[k] + "' is " + std::to_string(above) +
+                        " m above the ground at robot.nominal_joints (expected every contact frame within " +
+                        std::to_string(kContactReach) + " m of the ground: a foot, not a link above it)");
   }
-  b.command = c.command;
-  if (!c.base_height_given) b.command.base_height = q0[2];
-  const MotionCommand& cmd = b.command;
+}
+
+/// The weights with joint_position_by_prefix spread over the joints.
+OcpWeights weightsFor(const ProblemConfig& c, const RobotModel& model) {
   OcpWeights weights = c.weights;
   if (!c.joint_position_by_prefix.empty()) {
     weights.joint_position_per_joint = VecX::Constant(model.nj, weights.joint_position);
@@ -354,6 +347,33 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
       for (int j : joints) weights.joint_position_per_joint[j] = value;
     }
   }
+  return weights;
+}
+
+}  // namespace
+
+BuiltProblem buildProblem(const ProblemConfig& c) {
+  BuiltProblem b;
+  b.model = std::make_unique<RobotModel>(loadUrdf(c.urdf));
+  applyLimitOverrides(c, *b.model);
+  const RobotModel& model = *b.model;
+  if (model.base != BaseType::Floating)
+    throw ConfigError(c.file + ": robot.urdf: " + c.urdf +
+                      " has a fixed base; the OCP needs a floating base");
+  for (const auto& name : c.contacts) {
+    if (!model.hasFrame(name))
+      throw ConfigError(c.file + ": robot.contacts: no frame '" + name + "' in " + c.urdf +
+                        " (closest: " + closestNames(name, model.frameNames()) + ")");
+    b.contacts.push_back(model.frameId(name));
+  }
+  const VecX joints = resolvePosture(c.nominal_joints, model, c.urdf);
+  checkPostures(c, model, joints);
+  const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);
+  checkContactsReachTheGround(c, model, b.contacts, q0);
+  b.command = c.command;
+  if (!c.base_height_given) b.command.base_height = q0[2];
+  const MotionCommand& cmd = b.command;
+  const OcpWeights weights = weightsFor(c, model);
   b.ocp = std::make_unique<OcpProblem>(OcpProblem::wholeBody(model, b.contacts, c.dt, weights, c.limits));
   std::vector<NodeReference> refs =
       gaitReferences(c.gait, cmd, referenceStartAt(model, b.contacts, q0), joints, c.dt);
