@@ -140,6 +140,19 @@ struct StandUpTracker {
 struct TrackingErrors {
   double vx_sum = 0.0, err_sq = 0.0, ee_err_sq = 0.0;
   int samples = 0;
+
+  void sample(double t, const VecX& q, const VecX& v, const MotionCommand& command, const BuiltProblem& built,
+              RobotData& kinematics) {
+    vx_sum += v[0];
+    err_sq += std::pow(v[0] - command.base_velocity.x(), 2) + std::pow(v[1] - command.base_velocity.y(), 2);
+    ++samples;
+    if (built.end_effector >= 0) {
+      const RobotModel& model = *built.model;
+      forwardKinematics(model, kinematics, q);
+      const Vec3 target = built.end_effector_origin + built.end_effector_path.at(t);
+      ee_err_sq += (framePlacement(model, kinematics, built.end_effector).p - target).squaredNorm();
+    }
+  }
 };
 
 /// The run's summary figures and its health verdict, once the loop has ended.
@@ -174,23 +187,68 @@ void finishResult(ClosedLoopResult& res, const TrackingErrors& e, const StandUpT
   res.verdict = judgeHealth(res.joints, facts);
 }
 
+/// With --fault: the subsystem's backend wrapped to fail as asked at the ticks `tick`
+/// counts; else nothing.
+SolverDecorator faultInjector(const ClosedLoopOptions& o, double mpc_rate, const int* tick) {
+  if (!o.fault) return {};
+  // Late by one and a half MPC periods: past the tick's deadline whatever the solve costs.
+  const double late = 1.5 / mpc_rate;
+  const FaultSpec fault = *o.fault;
+  return [fault, tick, late](const SubsystemSpec& spec, SolverHandle solver) {
+    return spec.name == fault.subsystem ? injectFault(std::move(solver), fault, tick, late)
+                                        : std::move(solver);
+  };
+}
+
+/// The joint-level gains from the simulated robot's inertia at its current (standing)
+/// pose; a ConfigError naming the joint when they are unstable at the physics step.
+JointGains checkedGains(const Simulator& sim, const RobotModel& model, const ScenarioConfig& sc) {
+  const MatX mass_matrix = sim.massMatrix();
+  JointGains gains = jointGains(model, mass_matrix, sc.low_level);
+  if (const std::string unstable = unstableGains(model, mass_matrix, gains, sim.timestep());
+      !unstable.empty())
+    throw ConfigError(sc.file + ": low_level: " + unstable);
+  return gains;
+}
+
+/// The plan before the clock runs: a full solve of the whole-body problem by its own backend.
+OcpTrajectory firstPlan(const SolverRegistry& registry, const ProblemConfig& config, BuiltProblem& built,
+                        const std::string& problem_file) {
+  OcpTrajectory plan = built.initial_guess;
+  SolverHandle central = makeSolver(registry, config.backend, config);
+  central->setup(*built.ocp);
+  const SolverStatus s = central->solve(plan);
+  if (isFailure(s))
+    throw std::runtime_error(problem_file + ": the first plan did not solve (" + std::string(toString(s)) +
+                             ")");
+  return plan;
+}
+
+/// The simulated seconds (the options', else the scenario's), at least one MPC period and
+/// after every snapshot.
+double runDuration(const ClosedLoopOptions& o, const ScenarioConfig& sc) {
+  const double duration = o.duration > 0 ? o.duration : sc.duration;
+  if (duration < 1.0 / sc.mpc_rate)
+    throw std::runtime_error("duration " + std::to_string(duration) + " s is shorter than one MPC period (" +
+                             std::to_string(1.0 / sc.mpc_rate) + " s at " + sc.file + ": scenario.mpc_rate)");
+  for (double t : o.snapshot_times)
+    if (t > duration)
+      throw std::runtime_error("--snapshots: " + std::to_string(t) + " s is past the end of the run (" +
+                               std::to_string(duration) + " s)");
+  return duration;
+}
+
 }  // namespace
 
+// Set-up, then one physics step per loop iteration in the order the simulator needs
+// (state, tick, torques, step, checks, records): its parts are the helpers above.
 ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions& o) {
   ClosedLoopResult res;
   res.split = o.split.empty() ? sc.split : o.split;
   const ProblemConfig problem_config = loadProblemConfig(sc.problem);
   const SolverRegistry registry = makeRegistry(o.plugin_path, problem_config);
   int tick_index = 0;  // MPC ticks since the start, for fault injection
-  SolverDecorator decorate;
-  if (o.fault) {
-    // Late by one and a half MPC periods: past the tick's deadline whatever the solve costs.
-    const double late = 1.5 / sc.mpc_rate;
-    decorate = [&, late](const SubsystemSpec& spec, SolverHandle solver) {
-      return spec.name == o.fault->subsystem ? injectFault(std::move(solver), *o.fault, &tick_index, late)
-                                             : std::move(solver);
-    };
-  }
+  const SolverDecorator decorate = faultInjector(o, sc.mpc_rate, &tick_index);
   DistributedSetup setup = makeDistributedSetup(
       problem_config, res.split, registry, [&](ConsensusSettings& c) { sc.consensus.applyTo(c); }, decorate);
   const ProblemConfig& config = setup.config;
@@ -217,11 +275,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   checkGroundHeight(sim, config, sc.mjcf);
   // Joint-level gains from the simulated robot's inertia at the standing pose, checked
   // against the physics step before anything runs.
-  const MatX mass_matrix = sim.massMatrix();
-  const JointGains gains = jointGains(model, mass_matrix, sc.low_level);
-  if (const std::string unstable = unstableGains(model, mass_matrix, gains, sim.timestep());
-      !unstable.empty())
-    throw ConfigError(sc.file + ": low_level: " + unstable);
+  const JointGains gains = checkedGains(sim, model, sc);
   res.kp = gains.kp;
   res.kd = gains.kd;
   res.reflected_inertia = gains.inertia;
@@ -230,25 +284,10 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   JointHealthMonitor health(model, tau_lower, tau_upper, sim.timestep());
   // The robot stands still before the clock runs: the first plan is a full solve of the
   // whole-body problem (the problem's own backend), then the split's ADMM iterations from it.
-  OcpTrajectory first_plan = built.initial_guess;
-  {
-    SolverHandle central = makeSolver(registry, config.backend, config);
-    central->setup(*built.ocp);
-    const SolverStatus s = central->solve(first_plan);
-    if (isFailure(s))
-      throw std::runtime_error(sc.problem + ": the first plan did not solve (" + std::string(toString(s)) +
-                               ")");
-  }
+  const OcpTrajectory first_plan = firstPlan(registry, config, built, sc.problem);
   mpc.start(q_nom, VecX::Zero(model.nv), first_plan, sc.startup_iterations);
 
-  const double duration = o.duration > 0 ? o.duration : sc.duration;
-  if (duration < 1.0 / sc.mpc_rate)
-    throw std::runtime_error("duration " + std::to_string(duration) + " s is shorter than one MPC period (" +
-                             std::to_string(1.0 / sc.mpc_rate) + " s at " + sc.file + ": scenario.mpc_rate)");
-  for (double t : o.snapshot_times)
-    if (t > duration)
-      throw std::runtime_error("--snapshots: " + std::to_string(t) + " s is past the end of the run (" +
-                               std::to_string(duration) + " s)");
+  const double duration = runDuration(o, sc);
   res.robot_mass = model.totalMass();
   res.push_max_force = pushForceBound(sc.pushes, res.robot_mass);
   res.push_duration = sc.pushes.duration;
@@ -318,17 +357,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       res.fall_reason = std::move(reason);
       break;
     }
-    if (t >= 1.0) {
-      errors.vx_sum += v[0];
-      errors.err_sq +=
-          std::pow(v[0] - command.base_velocity.x(), 2) + std::pow(v[1] - command.base_velocity.y(), 2);
-      ++errors.samples;
-      if (built.end_effector >= 0) {
-        forwardKinematics(model, kinematics, q);
-        const Vec3 target = built.end_effector_origin + built.end_effector_path.at(t);
-        errors.ee_err_sq += (framePlacement(model, kinematics, built.end_effector).p - target).squaredNorm();
-      }
-    }
+    if (t >= 1.0) errors.sample(t, q, v, command, built, kinematics);
   }
   pictures.close();
   finishResult(res, errors, stand_up, duration, built.end_effector >= 0, pushes, health);
