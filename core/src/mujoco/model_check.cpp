@@ -125,6 +125,85 @@ bool ModelCheckResult::passed() const {
          kinematics <= dynamics_bound && step_dx <= derivative_bound && step_du <= derivative_bound;
 }
 
+namespace {
+
+/// Our coordinates and frames -> MuJoCo's, matched by name.
+struct MujocoIndices {
+  std::vector<int> q, v, sites;
+};
+MujocoIndices mujocoIndices(const RobotModel& model, const mjModel* m, const std::string& urdf_path) {
+  MujocoIndices mj;
+  std::vector<int>& qmap = mj.q;
+  std::vector<int>& vmap = mj.v;
+  qmap.resize(model.nq);
+  vmap.resize(model.nv);
+  for (int k = 0; k < model.nbase_q; ++k) qmap[k] = k;
+  for (int k = 0; k < model.nbase_v; ++k) vmap[k] = k;
+  for (int i = 1; i < static_cast<int>(model.bodies.size()); ++i) {
+    const int jid = mj_name2id(m, mjOBJ_JOINT, model.bodies[i].joint_name.c_str());
+    if (jid < 0)
+      throw ModelError(urdf_path + ": joint '" + model.bodies[i].joint_name + "' missing in MuJoCo");
+    qmap[model.bodies[i].idx_q] = m->jnt_qposadr[jid];
+    vmap[model.bodies[i].idx_v] = m->jnt_dofadr[jid];
+  }
+  std::vector<int>& sites = mj.sites;
+  sites.resize(model.frames.size());
+  for (std::size_t f = 0; f < model.frames.size(); ++f) {
+    sites[f] = mj_name2id(m, mjOBJ_SITE, model.frames[f].name.c_str());
+    if (sites[f] < 0)
+      throw ModelError(urdf_path + ": frame '" + model.frames[f].name + "' missing in MuJoCo");
+  }
+  return mj;
+}
+
+/// The contact frames to check the step with: the options', else the tips of the chains.
+std::vector<int> contactFrames(const RobotModel& model, const ModelCheckOptions& options) {
+  std::vector<int> contacts;
+  if (options.contact_frames.empty()) {
+    // The tips of the chains: leaf links on bodies with no moving child (a camera or a
+    // rotor on the trunk or a thigh is no contact).
+    for (std::size_t f = 0; f < model.frames.size(); ++f) {
+      const Frame& frame = model.frames[f];
+      const Body& body = model.bodies[frame.body];
+      if (frame.leaf && frame.body != 0 && body.subtree_end == frame.body + 1)
+        contacts.push_back(static_cast<int>(f));
+    }
+  } else {
+    for (const auto& name : options.contact_frames) contacts.push_back(model.frameId(name));
+  }
+  return contacts;
+}
+
+/// Frame placements and Jacobians (data's kinematics computed) against MuJoCo's sites at
+/// the state in d.
+void compareFrames(const RobotModel& model, const RobotData& data, const mjModel* m, const mjData* d,
+                   const MujocoIndices& mj, ModelCheckResult& r) {
+  const std::vector<int>& sites = mj.sites;
+  const std::vector<int>& vmap = mj.v;
+  MatX J(6, model.nv), Jmj(6, model.nv);
+  std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
+  for (std::size_t f = 0; f < model.frames.size(); ++f) {
+    const Transform X = framePlacement(model, data, static_cast<int>(f));
+    MatX pose(3, 4), pose_mj(3, 4);
+    pose << X.R, X.p;
+    for (int a = 0; a < 3; ++a) {
+      pose_mj(a, 3) = d->site_xpos[3 * sites[f] + a];
+      for (int b = 0; b < 3; ++b) pose_mj(a, b) = d->site_xmat[9 * sites[f] + 3 * a + b];
+    }
+    r.kinematics = std::max(r.kinematics, relativeError(pose, pose_mj));
+    frameJacobian(model, data, static_cast<int>(f), J);
+    mj_jac(m, d, jacp.data(), jacr.data(), d->site_xpos + 3 * sites[f], m->site_bodyid[sites[f]]);
+    for (int k = 0; k < model.nv; ++k)
+      for (int a = 0; a < 3; ++a) {
+        Jmj(a, k) = jacp[a * m->nv + vmap[k]];
+        Jmj(3 + a, k) = jacr[a * m->nv + vmap[k]];
+      }
+    if (Jmj.cwiseAbs().maxCoeff() > 0.0) r.jacobian = std::max(r.jacobian, relativeError(J, Jmj));
+  }
+}
+
+}  // namespace
+
 ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urdf_options,
                             const ModelCheckOptions& options) {
   // MuJoCo rejects unrealisable inertias; both sides get the same balanced ones (the
@@ -147,46 +226,20 @@ ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urd
                      ", nv=" + std::to_string(m->nv) + " but dwmpc has nq=" + std::to_string(model.nq) +
                      ", nv=" + std::to_string(model.nv));
 
-  // Our coordinate -> MuJoCo's, matched by joint name.
-  std::vector<int> qmap(model.nq), vmap(model.nv);
-  for (int k = 0; k < model.nbase_q; ++k) qmap[k] = k;
-  for (int k = 0; k < model.nbase_v; ++k) vmap[k] = k;
-  for (int i = 1; i < static_cast<int>(model.bodies.size()); ++i) {
-    const int jid = mj_name2id(m.get(), mjOBJ_JOINT, model.bodies[i].joint_name.c_str());
-    if (jid < 0)
-      throw ModelError(urdf_path + ": joint '" + model.bodies[i].joint_name + "' missing in MuJoCo");
-    qmap[model.bodies[i].idx_q] = m->jnt_qposadr[jid];
-    vmap[model.bodies[i].idx_v] = m->jnt_dofadr[jid];
-  }
-  std::vector<int> sites(model.frames.size());
-  for (std::size_t f = 0; f < model.frames.size(); ++f) {
-    sites[f] = mj_name2id(m.get(), mjOBJ_SITE, model.frames[f].name.c_str());
-    if (sites[f] < 0)
-      throw ModelError(urdf_path + ": frame '" + model.frames[f].name + "' missing in MuJoCo");
-  }
+  const MujocoIndices mj = mujocoIndices(model, m.get(), urdf_path);
+  const std::vector<int>& qmap = mj.q;
+  const std::vector<int>& vmap = mj.v;
 
-  std::vector<int> contacts;
   ModelCheckResult r;
-  if (options.contact_frames.empty()) {
-    // The tips of the chains: leaf links on bodies with no moving child (a camera or a
-    // rotor on the trunk or a thigh is no contact).
-    for (std::size_t f = 0; f < model.frames.size(); ++f) {
-      const Frame& frame = model.frames[f];
-      const Body& body = model.bodies[frame.body];
-      if (frame.leaf && frame.body != 0 && body.subtree_end == frame.body + 1)
-        contacts.push_back(static_cast<int>(f));
-    }
-  } else {
-    for (const auto& name : options.contact_frames) contacts.push_back(model.frameId(name));
-  }
+  const std::vector<int> contacts = contactFrames(model, options);
   for (int c : contacts) r.contact_frames.push_back(model.frames[c].name);
 
   RobotData data(model);
   EulerStep step(model, contacts);
   std::mt19937 rng(options.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  MatX Mmj(model.nv, model.nv), Mours(model.nv, model.nv), J(6, model.nv), Jmj(6, model.nv);
-  std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv), dense(m->nv * m->nv);
+  MatX Mmj(model.nv, model.nv), Mours(model.nv, model.nv);
+  std::vector<mjtNum> dense(m->nv * m->nv);
   const int deriv_samples = options.derivative_samples < 0 ? options.samples : options.derivative_samples;
 
   for (int s = 0; s < options.samples; ++s) {
@@ -208,25 +261,7 @@ ModelCheckResult checkModel(const std::string& urdf_path, const UrdfOptions& urd
     r.bias = std::max(r.bias, relativeError(bias(model, data, q, v), bmj));
 
     forwardKinematics(model, data, q);
-    for (std::size_t f = 0; f < model.frames.size(); ++f) {
-      const Transform X = framePlacement(model, data, static_cast<int>(f));
-      MatX pose(3, 4), pose_mj(3, 4);
-      pose << X.R, X.p;
-      for (int a = 0; a < 3; ++a) {
-        pose_mj(a, 3) = d->site_xpos[3 * sites[f] + a];
-        for (int b = 0; b < 3; ++b) pose_mj(a, b) = d->site_xmat[9 * sites[f] + 3 * a + b];
-      }
-      r.kinematics = std::max(r.kinematics, relativeError(pose, pose_mj));
-      frameJacobian(model, data, static_cast<int>(f), J);
-      mj_jac(m.get(), d.get(), jacp.data(), jacr.data(), d->site_xpos + 3 * sites[f],
-             m->site_bodyid[sites[f]]);
-      for (int k = 0; k < model.nv; ++k)
-        for (int a = 0; a < 3; ++a) {
-          Jmj(a, k) = jacp[a * m->nv + vmap[k]];
-          Jmj(3 + a, k) = jacr[a * m->nv + vmap[k]];
-        }
-      if (Jmj.cwiseAbs().maxCoeff() > 0.0) r.jacobian = std::max(r.jacobian, relativeError(J, Jmj));
-    }
+    compareFrames(model, data, m.get(), d.get(), mj, r);
 
     if (s < deriv_samples) {
       VecX tau(model.nj), lambda(3 * contacts.size());
