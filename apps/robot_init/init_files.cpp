@@ -99,15 +99,11 @@ std::string defaultSplitFile(const RobotAnatomy& anatomy) {
   return "split_per_limb.toml";
 }
 
-std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
+/// trot.toml: the trot problem, with the robot's feet, pose, gait and mass-scaled weights.
+std::string problemFile(const RobotInitPlan& plan, const std::vector<const Limb*>& legs,
+                        const std::string& mjcf_name) {
   const RobotModel& model = *plan.model;
-  const std::string mjcf_name = model.name + ".xml";
-  const RobotAnatomy& a = plan.anatomy;
-  const auto legs = a.legs();
   const double mass = model.totalMass();
-  std::map<std::string, std::string> files;
-
-  // The problem.
   std::ostringstream p;
   p << "# " << model.name << ": a trot at 0.3 m/s for the closed loop, written by `dwmpc robot init` from\n"
     << "# " << plan.urdf_source << ". Edit freely; `dwmpc robot init` again overwrites it.\n"
@@ -154,7 +150,48 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
     for (const auto& [j, t] : plan.guessed_torque) p << names[j] << " = " << num(t, 3) << "\n";
   }
   p << "\n[solver]\nbackend = \"sqp\"\n\n[solver.options]\nmax_iterations = 100\n";
-  files["trot.toml"] = p.str();
+  return p.str();
+}
+
+/// trot_push.toml: the closed-loop scenario with the shipped quadruped's settings.
+std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name) {
+  const RobotModel& model = *plan.model;
+  const RobotAnatomy& a = plan.anatomy;
+  const double mass = model.totalMass();
+  const auto names = model.jointNames();
+  std::ostringstream c;
+  c << "# " << model.name << " trots at 0.3 m/s for 5 s under random pushes, the distributed MPC at 100 Hz\n"
+    << "# in MuJoCo (written by `dwmpc robot init`; the settings of the shipped quadruped's scenario).\n"
+    << "[scenario]\nproblem = \"trot.toml\"\nsplit = \"" << defaultSplitFile(a)
+    << "\"  # --split overrides; split_centralized.toml for the baseline\n"
+    << "mjcf = \"" << mjcf_name << "\"\nduration = 5.0       # [s] of simulated time\n"
+    << "mpc_rate = 100.0     # [Hz] one node (dt = 0.01 s) per tick\n"
+    << "startup_iterations = 30  # ADMM iterations of the first solve, before the clock runs\n"
+    << "iterations_per_tick = 2  # linearisations per tick: push recovery (docs/benchmarks.md)\n\n"
+    << "# The shipped scenario's consensus weights over the split file's: a stronger base-twist\n"
+    << "# consensus and a light one on the shared forces (tuned in closed loop).\n"
+    << "[consensus]\nrho = 1000.0\nrho_force = 0.01\nexchange_sensitivities = false\n\n"
+    << "[low_level]          # tau = tau_ff + kp (q_des - q) + kd (dq_des - dq), at the physics rate\n"
+    << "# Gains per joint from its reflected inertia I at the standing pose: kp = I w^2, kd = 2 zeta I w;\n"
+    << "# kp / kd = a number, or per joint / prefix, e.g. kd = { " << names.front() << " = 1.0 }.\n"
+    << "bandwidth = 15.0     # [Hz]\ndamping_ratio = 1.5\n"
+    << "reference = \"interpolated\"  # the plan's state at the time: no step in the PD error at a tick\n\n"
+    << "[pushes]             # seeded: one push per interval, at a random time within it\n"
+    << "max_velocity_change = 0.12  # [m/s] impulse per kg: " << num(0.12 * mass / 0.1, 3) << " N x 0.1 s on "
+    << num(mass, 3)
+    << " kg\nduration = 0.1       # [s]\ninterval = 1.0       # [s]\nstart = 0.5          # [s] no push "
+       "before\n";
+  return c.str();
+}
+
+std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
+  const RobotModel& model = *plan.model;
+  const std::string mjcf_name = model.name + ".xml";
+  const RobotAnatomy& a = plan.anatomy;
+  const auto legs = a.legs();
+  std::map<std::string, std::string> files;
+
+  files["trot.toml"] = problemFile(plan, legs, mjcf_name);
 
   // The splits.
   files["split_centralized.toml"] =
@@ -184,30 +221,7 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
     files[defaultSplitFile(a)] = s.str();
   }
 
-  // The closed-loop scenario.
-  std::ostringstream c;
-  c << "# " << model.name << " trots at 0.3 m/s for 5 s under random pushes, the distributed MPC at 100 Hz\n"
-    << "# in MuJoCo (written by `dwmpc robot init`; the settings of the shipped quadruped's scenario).\n"
-    << "[scenario]\nproblem = \"trot.toml\"\nsplit = \"" << defaultSplitFile(a)
-    << "\"  # --split overrides; split_centralized.toml for the baseline\n"
-    << "mjcf = \"" << mjcf_name << "\"\nduration = 5.0       # [s] of simulated time\n"
-    << "mpc_rate = 100.0     # [Hz] one node (dt = 0.01 s) per tick\n"
-    << "startup_iterations = 30  # ADMM iterations of the first solve, before the clock runs\n"
-    << "iterations_per_tick = 2  # linearisations per tick: push recovery (docs/benchmarks.md)\n\n"
-    << "# The shipped scenario's consensus weights over the split file's: a stronger base-twist\n"
-    << "# consensus and a light one on the shared forces (tuned in closed loop).\n"
-    << "[consensus]\nrho = 1000.0\nrho_force = 0.01\nexchange_sensitivities = false\n\n"
-    << "[low_level]          # tau = tau_ff + kp (q_des - q) + kd (dq_des - dq), at the physics rate\n"
-    << "# Gains per joint from its reflected inertia I at the standing pose: kp = I w^2, kd = 2 zeta I w;\n"
-    << "# kp / kd = a number, or per joint / prefix, e.g. kd = { " << names.front() << " = 1.0 }.\n"
-    << "bandwidth = 15.0     # [Hz]\ndamping_ratio = 1.5\n"
-    << "reference = \"interpolated\"  # the plan's state at the time: no step in the PD error at a tick\n\n"
-    << "[pushes]             # seeded: one push per interval, at a random time within it\n"
-    << "max_velocity_change = 0.12  # [m/s] impulse per kg: " << num(0.12 * mass / 0.1, 3) << " N x 0.1 s on "
-    << num(mass, 3)
-    << " kg\nduration = 0.1       # [s]\ninterval = 1.0       # [s]\nstart = 0.5          # [s] no push "
-       "before\n";
-  files["trot_push.toml"] = c.str();
+  files["trot_push.toml"] = scenarioFile(plan, mjcf_name);
 
   MjcfOptions mjcf;
   for (const Limb* l : legs) mjcf.foot_spheres[l->foot] = l->sphere;
