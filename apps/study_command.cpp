@@ -160,6 +160,30 @@ SolverStatus referenceSolve(SolverStatus first, SubsystemSolver& central, const 
   return sc_final;
 }
 
+/// summary.csv's rows: per iteration the mean, std, min and max residual over the runs;
+/// returns the mean at iteration `within`.
+double writeIterationSummary(std::ostream& summary, const std::vector<RunResult>& results, int iterations,
+                             int within) {
+  double mean_within = NAN;
+  for (int i = 0; i < iterations; ++i) {
+    double sum = 0, sq = 0, lo = INFINITY, hi = 0;
+    int n = 0;
+    for (const auto& x : results) {
+      if (i >= static_cast<int>(x.residual.size()) || !std::isfinite(x.residual[i])) continue;
+      sum += x.residual[i];
+      sq += x.residual[i] * x.residual[i];
+      lo = std::min(lo, x.residual[i]);
+      hi = std::max(hi, x.residual[i]);
+      ++n;
+    }
+    if (!n) continue;
+    const double mean = sum / n, var = std::max(0.0, sq / n - mean * mean);
+    summary << i + 1 << ',' << mean << ',' << std::sqrt(var) << ',' << lo << ',' << hi << ',' << n << '\n';
+    if (i + 1 == within) mean_within = mean;
+  }
+  return mean_within;
+}
+
 /// residuals.csv, runs.csv, summary.csv and summary.md (its headline printed too), and the plot.
 void writeStudyFiles(const StudyArgs& a, const std::vector<RunResult>& results, double tol, double viol_tol,
                      int nominal_iterations) {
@@ -189,23 +213,7 @@ void writeStudyFiles(const StudyArgs& a, const std::vector<RunResult>& results, 
     if (std::isfinite(x.base_dev)) worst_base = std::max(worst_base, x.base_dev);
     if (std::isfinite(x.joint_dev)) worst_joint = std::max(worst_joint, x.joint_dev);
   }
-  double mean_within = NAN;
-  for (int i = 0; i < a.iterations; ++i) {
-    double sum = 0, sq = 0, lo = INFINITY, hi = 0;
-    int n = 0;
-    for (const auto& x : results) {
-      if (i >= static_cast<int>(x.residual.size()) || !std::isfinite(x.residual[i])) continue;
-      sum += x.residual[i];
-      sq += x.residual[i] * x.residual[i];
-      lo = std::min(lo, x.residual[i]);
-      hi = std::max(hi, x.residual[i]);
-      ++n;
-    }
-    if (!n) continue;
-    const double mean = sum / n, var = std::max(0.0, sq / n - mean * mean);
-    summary << i + 1 << ',' << mean << ',' << std::sqrt(var) << ',' << lo << ',' << hi << ',' << n << '\n';
-    if (i + 1 == a.within) mean_within = mean;
-  }
+  const double mean_within = writeIterationSummary(summary, results, a.iterations, a.within);
   per_it.close();
   runs.close();
   summary.close();
@@ -247,6 +255,22 @@ void writeStudyFiles(const StudyArgs& a, const std::vector<RunResult>& results, 
     std::printf("wrote %s/residual_convergence.png\n", a.out.c_str());
 }
 
+/// The engine from `start` until the residual is below `residual` (at most `limit`
+/// iterations): the iteration it stopped at, or -1 (printed) when a subsystem failed.
+int iterateToNominal(ConsensusEngine& engine, const OcpTrajectory& start, int limit, double residual) {
+  engine.setTrajectory(start);
+  int iterations = 0;
+  for (; iterations < limit; ++iterations) {
+    const ConsensusReport rep = engine.iterate();
+    if (rep.status == ConsensusStatus::SubsystemFailed) {
+      std::fprintf(stderr, "error: the nominal distributed solve failed: %s\n", rep.failure.c_str());
+      return -1;
+    }
+    if (rep.history.front().residual < residual) break;
+  }
+  return iterations;
+}
+
 int runConvergence(const StudyArgs& a) {
   if (a.within > a.iterations)
     throw CLI::ValidationError("--within", "expected at most --iterations (" + std::to_string(a.iterations) +
@@ -278,16 +302,8 @@ int runConvergence(const StudyArgs& a) {
               a.problem.c_str(), a.runs, a.iterations, tol);
   // The nominal distributed solution and its duals: what a receding-horizon run carries
   // from tick to tick, and what every run's warm start perturbs.
-  engine.setTrajectory(nominal);
-  int nominal_iterations = 0;
-  for (; nominal_iterations < 50 * a.iterations; ++nominal_iterations) {
-    const ConsensusReport rep = engine.iterate();
-    if (rep.status == ConsensusStatus::SubsystemFailed) {
-      std::fprintf(stderr, "error: the nominal distributed solve failed: %s\n", rep.failure.c_str());
-      return 1;
-    }
-    if (rep.history.front().residual < 0.01 * tol) break;
-  }
+  const int nominal_iterations = iterateToNominal(engine, nominal, 50 * a.iterations, 0.01 * tol);
+  if (nominal_iterations < 0) return 1;
   const OcpTrajectory nominal_distributed = engine.trajectory();
   const auto nominal_duals = engine.duals();
   const auto nominal_sensitivities = engine.sensitivities();

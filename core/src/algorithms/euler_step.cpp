@@ -73,6 +73,8 @@ EulerStep::EulerStep(const RobotModel& model, std::vector<int> contact_frames, s
   llt_.compute(MatX::Identity(n, n));
 }
 
+// One function, in the order of the derivation (design-notes section 1): the step and its
+// derivatives share the factorisation, the sweeps and the scratch, and this is the hot path.
 bool EulerStep::compute(RobotData& data, const VecX& q, const VecX& v, const VecX& tau, const VecX& lambda,
                         const VecX& a_other, double dt, bool with_derivatives) {
   const int n = ndof();
