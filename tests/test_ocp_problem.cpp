@@ -68,6 +68,20 @@ OcpEvaluation evaluated(OcpProblem& ocp, const OcpTrajectory& w) {
   return e;
 }
 
+/// The hind pair at a seeded random state, and its evaluation before any node term is
+/// added: the set-up of the node-term tests (rng goes on from there).
+struct HindPairAt {
+  explicit HindPairAt(unsigned seed) : problem(s.hindPair()), rng(seed) {
+    s.prepare(problem, w, rng);
+    plain = evaluated(problem, w);
+  }
+  Scenario s;
+  OcpProblem problem;
+  std::mt19937 rng;
+  OcpTrajectory w;
+  OcpEvaluation plain;
+};
+
 /// Finite differences of a node quantity over z_k via the problem's own retraction.
 MatX nodeFiniteDifferences(OcpProblem& ocp, const OcpTrajectory& w, int node, int at,
                            const std::function<VecX(const OcpEvaluation&)>& pick) {
@@ -175,12 +189,10 @@ class VerticalVelocityTerm : public NodeTerm {
 };
 
 TEST(OcpProblem, NodeTermsAddTheirCostsAndRows) {
-  Scenario s;
-  OcpProblem hind = s.hindPair();
-  std::mt19937 rng(44);
-  OcpTrajectory w;
-  s.prepare(hind, w, rng);
-  const OcpEvaluation plain = evaluated(hind, w);
+  HindPairAt at(44);
+  OcpProblem& hind = at.problem;
+  OcpTrajectory& w = at.w;
+  const OcpEvaluation& plain = at.plain;
   hind.addNodeTerm(std::make_shared<VerticalVelocityTerm>());
   ASSERT_EQ(hind.nodeTerms().size(), 1u);
   checkDerivatives(hind, w);
@@ -207,12 +219,12 @@ TEST(OcpProblem, NodeTermsAddTheirCostsAndRows) {
 }
 
 TEST(OcpProblem, ConsensusTermsMatchFiniteDifferences) {
-  Scenario s;
-  OcpProblem hind = s.hindPair();
-  std::mt19937 rng(43);
-  OcpTrajectory w;
-  s.prepare(hind, w, rng);
-  const OcpEvaluation plain = evaluated(hind, w);
+  HindPairAt at(43);
+  const Scenario& s = at.s;
+  OcpProblem& hind = at.problem;
+  std::mt19937& rng = at.rng;
+  OcpTrajectory& w = at.w;
+  const OcpEvaluation& plain = at.plain;
   ConsensusTerms& ct = addConsensusTerm(hind)->terms;
   ct.active = true;
   ct.rho << 300, 200, 100, 30, 20, 10;
@@ -483,12 +495,12 @@ TEST(OcpProblem, CouplingFactorsGiveTheParameterJacobiansPrices) {
 // The linear price terms of the exchanged sensitivities: their gradient, the base
 // rotation's included, against finite differences.
 TEST(OcpProblem, SensitivityTermsMatchFiniteDifferences) {
-  Scenario s;
-  OcpProblem hind = s.hindPair();
-  std::mt19937 rng(46);
-  OcpTrajectory w;
-  s.prepare(hind, w, rng);
-  const OcpEvaluation plain = evaluated(hind, w);
+  HindPairAt at(46);
+  const Scenario& s = at.s;
+  OcpProblem& hind = at.problem;
+  std::mt19937& rng = at.rng;
+  OcpTrajectory& w = at.w;
+  const OcpEvaluation& plain = at.plain;
   ConsensusTerms& ct = addConsensusTerm(hind)->terms;
   ct.active = true;
   ct.rho.setZero();

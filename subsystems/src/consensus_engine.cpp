@@ -247,9 +247,9 @@ void ConsensusEngine::runLocal(int i, bool same_linearisation) {
     if (settings_.local_solve) {
       wk.status = s.solver->solve(w);
     } else if (same_linearisation) {
-      TargetGradientChange& linear = target_gradient_[i];
-      if (!linear.kept()) linear.keep(*terms_[i], p, w);  // no step yet: the backend takes a new one
-      wk.status = s.solver->resolveStep(w, linear.change(*terms_[i], p));
+      // Pass 0 of this iteration kept the point (reusesLinearisations: same_linearisation
+      // only comes with inner passes over several subsystems).
+      wk.status = s.solver->resolveStep(w, target_gradient_[i].change(*terms_[i], p));
     } else {
       if (reusesLinearisations()) target_gradient_[i].keep(*terms_[i], p, w);
       wk.status = s.solver->rtiStep(w);

@@ -126,7 +126,8 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   // pointer-to-member call (a false "index out of bounds" under -fsanitize=undefined).
   int term_rows[kTerms], row_count = 0, t = 0;
   for (const RowTerm& term : kRowTerms) row_count += term_rows[t++] = (this->*term.count)(k);
-  for (const auto& term : node_terms_) row_count += term->rowCount(*this, k);
+  for (std::size_t i = 0; i < node_terms_.size(); ++i)
+    row_count += node_term_rows_[i] = node_terms_[i]->rowCount(*this, k);
   ConstraintRows rows(e, row_count, nzk);
   if (k < N)
     addDynamics(k, w, e);
@@ -147,11 +148,12 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
     (this->*term.add)(k, w, e, rows);
     checkRowCount(term.name, rows.count() - before, term_rows[t++]);
   }
-  for (const auto& term : node_terms_) {
+  for (std::size_t i = 0; i < node_terms_.size(); ++i) {
     const int before = rows.count();
-    term->addRows(*this, k, w, e, rows);
-    const int added = rows.count() - before, declared = term->rowCount(*this, k);
-    if (added != declared) checkRowCount(term->name().c_str(), added, declared);  // the name only then
+    node_terms_[i]->addRows(*this, k, w, e, rows);
+    const int added = rows.count() - before;
+    if (added != node_term_rows_[i])  // the name only then: it is a string
+      checkRowCount(node_terms_[i]->name().c_str(), added, node_term_rows_[i]);
   }
 }
 
@@ -164,6 +166,7 @@ void OcpProblem::setCostShares(CostShares shares) {
 void OcpProblem::addNodeTerm(std::shared_ptr<NodeTerm> term) {
   if (!term) throw std::invalid_argument("OcpProblem::addNodeTerm: no term");
   node_terms_.push_back(std::move(term));
+  node_term_rows_.resize(node_terms_.size());
 }
 
 void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out) {

@@ -164,6 +164,7 @@ class OcpProblem final : public StageNlp {
   VecX q0_, v0_;
   CostShares shares_;
   std::vector<std::shared_ptr<NodeTerm>> node_terms_;
+  std::vector<int> node_term_rows_;  // each term's rows at the node being evaluated
   // Workspaces: nodes are evaluated one after another, and nothing reads a node's
   // kinematics or step after its evaluation, so one set serves every node. One per node
   // (about 55 KB each, 2.7 MB over 50 nodes) made every evaluation stream them through the

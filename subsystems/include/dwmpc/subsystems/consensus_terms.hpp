@@ -92,7 +92,6 @@ class TargetGradientChange {
   void keep(const ConsensusNodeTerm& term, const OcpProblem& problem, const OcpTrajectory& w);
   /// The change since the last keep() or change(), at the kept point (keep() first).
   const std::vector<VecX>& change(const ConsensusNodeTerm& term, const OcpProblem& problem);
-  bool kept() const { return !point_.q.empty(); }
 
  private:
   OcpTrajectory point_;
