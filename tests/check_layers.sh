@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The layers of the tree, checked on its includes: core includes nothing from the
 # distributed layer, the backends or the apps; a backend (and the example plugin) includes
-# only the plugin SDK and the backend contract (dwmpc/solver/). Exits 1 naming each
+# only the plugin SDK and the backend contract (dwmpc/solver/, and the kept storage its
+# evaluation arrays are made of: dwmpc/util/kept_storage.hpp). Exits 1 naming each
 # offending line. Usage: check_layers.sh SOURCE_DIR
 set -euo pipefail
 root=${1:?usage: check_layers.sh SOURCE_DIR}
@@ -16,5 +17,5 @@ while IFS= read -r line; do offend "core includes a higher layer: $line"; done <
   grep -rnE '#include [<"](dwmpc/(subsystems|app)/|backends/|apps/)' "$root/core" || true)
 while IFS= read -r line; do offend "a backend includes more than the contract: $line"; done < <(
   grep -rnE '#include <dwmpc/' "$root/backends" "$root/plugins/example" |
-    grep -vE '#include <dwmpc/(solver/[a-z_]+\.hpp|plugin\.hpp)>' || true)
+    grep -vE '#include <dwmpc/(solver/[a-z_]+\.hpp|plugin\.hpp|util/kept_storage\.hpp)>' || true)
 exit $status

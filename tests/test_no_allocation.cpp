@@ -9,6 +9,7 @@
 #include <dwmpc/algorithms/euler_step.hpp>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
+#include <dwmpc/subsystems/mpc_controller.hpp>
 #include <functional>
 #include <sqp_solver.hpp>
 
@@ -83,6 +84,23 @@ TEST(NoAllocation, CounterSeesAllocations) {
   EXPECT_EQ(x.sum(), 1000.0);
 }
 
+TEST(NoAllocation, KeptStorageReusesItsLargestSize) {
+  KeptMatrix m;
+  KeptVector v;
+  const Eigen::MatrixXd large = Eigen::MatrixXd::Ones(40, 30);
+  m = large;
+  v.setZero(200);
+  const long count = allocationsDuring([&] {
+    for (int rows = 1; rows <= 40; ++rows) {
+      m.setZero(rows, 30 - rows % 7);
+      m.noalias() = large.topRows(rows) * large.transpose().leftCols(30 - rows % 7);
+      v.setConstant(5 * rows, 1.0);
+    }
+  });
+  EXPECT_EQ(count, 0);
+  EXPECT_EQ(m.rows(), 40);
+}
+
 TEST(NoAllocation, SqpRealTimeStepAfterWarmUp) {
   // The centralised trot with the shipped splits' options: evaluation, step, re-solve.
   BuiltProblem built = shippedProblem("quadruped_trot");
@@ -128,5 +146,65 @@ TEST(NoAllocation, ConsensusIterationAllocatesOnlyItsReport) {
         EXPECT_LE(count, 8) << split_name << (parallel ? " on threads" : " one after another");
       }
     }
+  }
+}
+
+namespace {
+struct TickCounts {
+  std::vector<long> allocations;  // per counted tick
+  int contact_switches = 0;       // changes of node 0's stance over the counted ticks
+  bool all_taken = true;          // every tick's iterations taken
+};
+
+/// Closed-loop ticks of a shipped MPC problem on its own plan (each tick measures the plan's
+/// node-1 state): the gait's contact switches change every node's row counts.
+TickCounts tickAllocations(const std::string& problem, const std::string& split_file, int warm_ticks,
+                           int counted_ticks) {
+  const SolverRegistry registry;
+  DistributedSetup setup = makeDistributedSetup(
+      loadProblemConfig(std::string(DWMPC_CONFIG_DIR) + "/problems/" + problem + ".toml"),
+      std::string(DWMPC_CONFIG_DIR) + "/splits/" + split_file + ".toml", registry);
+  const BuiltProblem& built = setup.built;
+  const RobotModel& model = *built.model;
+  const ConsensusEngine& engine = *setup.dist.engine;
+  const VecX q0 = built.ocp->initialConfiguration();
+  MpcController mpc(model, *setup.dist.engine, setup.config.gait, built.command, q0.tail(model.nj),
+                    referenceStartAt(model, built.contacts, q0), setup.config.dt, 2);
+  if (built.end_effector >= 0) mpc.setEndEffectorPath(built.end_effector_path, built.end_effector_origin);
+  mpc.start(q0, VecX::Zero(model.nv), built.initial_guess, 5);
+  TickCounts counts;
+  const double period = setup.config.dt.front();
+  std::vector<bool> stance = engine.subsystems().front().problem->references().front().stance;
+  for (int i = 1; i <= warm_ticks + counted_ticks; ++i) {
+    const VecX q = engine.trajectory().q[1], v = engine.trajectory().v[1];
+    const long count = allocationsDuring([&] {
+      const MpcTick& tick = mpc.update(i * period, q, v);
+      mpc.commandAt(i * period);
+      counts.all_taken = counts.all_taken && tick.status == ConsensusStatus::IterationTaken;
+    });
+    if (i <= warm_ticks) continue;
+    counts.allocations.push_back(count);
+    const std::vector<bool>& now = engine.subsystems().front().problem->references().front().stance;
+    counts.contact_switches += now != stance;
+    stance = now;
+  }
+  return counts;
+}
+}  // namespace
+
+TEST(NoAllocation, MpcTickAcrossContactSwitches) {
+  // Warm for two gait cycles (1.35 Hz: 74 ticks each), then count over two more: every
+  // node has seen every phase of the gait, and storage is at its largest.
+  for (const auto& [problem, split] : {std::pair{"quadruped_trot_mpc", "quadruped_front_back"},
+                                       std::pair{"quadruped_trot_mpc", "centralized"},
+                                       std::pair{"quadruped_arm_trot_mpc", "quadruped_arm_three"}}) {
+    const TickCounts counts = tickAllocations(problem, split, 150, 150);
+    ASSERT_TRUE(counts.all_taken) << problem << " / " << split;
+    // The precondition: the counted ticks cross contact switches (a trot: 4 per cycle).
+    EXPECT_GE(counts.contact_switches, 6) << problem << " / " << split;
+    long worst = 0, total = 0;
+    for (long c : counts.allocations) worst = std::max(worst, c), total += c;
+    EXPECT_EQ(worst, 0) << problem << " / " << split << ": " << total << " allocations over "
+                        << counts.allocations.size() << " ticks";
   }
 }

@@ -405,7 +405,7 @@ TEST(Sqp, BlockTridiagonalCholeskyMatchesDenseLlt) {
       J.block(offset[k], offset[k] - coupling, sizes[k], coupling) = MatX::Random(sizes[k], coupling);
   }
   const MatX Y = J * J.transpose();
-  std::vector<MatX> diagonal, below;
+  std::vector<sqp::BlockTridiagonalCholesky::Mat> diagonal, below;
   for (int k = 0; k < n_blocks; ++k) {
     diagonal.push_back(Y.block(offset[k], offset[k], sizes[k], sizes[k]));
     if (k + 1 < n_blocks) {
@@ -417,7 +417,7 @@ TEST(Sqp, BlockTridiagonalCholeskyMatchesDenseLlt) {
   sqp::BlockTridiagonalCholesky factor;
   ASSERT_TRUE(factor.factorize(diagonal, below, coupling));
   const VecX b = VecX::Random(n);
-  std::vector<VecX> x(n_blocks);
+  std::vector<sqp::BlockTridiagonalCholesky::Vec> x(n_blocks);
   for (int k = 0; k < n_blocks; ++k) x[k] = b.segment(offset[k], sizes[k]);
   factor.solveInPlace(x);
   const VecX reference = Y.llt().solve(b);

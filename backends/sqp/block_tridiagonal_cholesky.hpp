@@ -8,14 +8,16 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
+#include <dwmpc/util/kept_storage.hpp>
 #include <vector>
 
 namespace dwmpc::sqp {
 
 class BlockTridiagonalCholesky {
  public:
-  using Mat = Eigen::MatrixXd;
-  using Vec = Eigen::VectorXd;
+  // The block sizes change with the rows of the nodes: storage is kept at the largest.
+  using Mat = dwmpc::KeptMatrix;
+  using Vec = dwmpc::KeptVector;
 
   /// Blocks of the matrix: diagonal[k] (m_k x m_k, lower triangle read) and below[k]
   /// (m_{k+1} x coupling: rows of block k+1 against the last `coupling` columns of block
@@ -32,7 +34,7 @@ class BlockTridiagonalCholesky {
       f = diagonal[k];
       // The factorisation reads the lower triangle only: a symmetric rank update.
       if (k > 0 && lower_[k].size()) f.selfadjointView<Eigen::Lower>().rankUpdate(lower_[k], -1.0);
-      Eigen::LLT<Eigen::Ref<Mat>> llt(f);
+      Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(f);
       if (llt.info() != Eigen::Success) return false;
       if (k + 1 < n) {
         const int m = static_cast<int>(diagonal[k].rows());

@@ -33,7 +33,7 @@ class NodeSchurBlocks final : public SchurBlocks {
   int count() const override { return ws_.N + 1; }
   int size(int k) const override { return ws_.nodes[k].m; }
   int coupling() const override { return ws_.nx; }
-  void fill(int k, MatX& diagonal, MatX& below) const override {
+  void fill(int k, KeptMatrix& diagonal, KeptMatrix& below) const override {
     const NodeWorkspace& g = ws_.nodes[k];
     const int nx = ws_.nx;
     diagonal.setZero(g.m, g.m);
@@ -58,8 +58,9 @@ struct KktResidual {
 
 /// The condensed KKT system's residual per node (g: stationarity, r: constraint rows) at
 /// the step dz (null: the step zero, the linearisation point) with multipliers y.
-KktResidual condensedResidual(const SqpWorkspace& ws, const OcpEvaluation& e, const std::vector<VecX>* dz,
-                              const VecX& y, std::vector<VecX>& g, std::vector<VecX>& r) {
+KktResidual condensedResidual(const SqpWorkspace& ws, const OcpEvaluation& e,
+                              const std::vector<KeptVector>* dz, const KeptVector& y,
+                              std::vector<KeptVector>& g, std::vector<KeptVector>& r) {
   const int N = ws.N, nx = ws.nx;
   KktResidual worst;
   for (int k = 0; k <= N; ++k) {
@@ -87,16 +88,16 @@ KktResidual condensedResidual(const SqpWorkspace& ws, const OcpEvaluation& e, co
 /// A Hp^-1 g are V^T w (and Ux^T w_x for the previous node's dynamics rows, as L^-T keeps
 /// the state block apart), and dz = -L^-T (w + V nu + [0; Ux nu_prev]): one triangular
 /// solve each way per node instead of two full solves.
-bool backsolve(SqpWorkspace& ws, const std::vector<VecX>& g, const std::vector<VecX>& r,
-               std::vector<VecX>& dz, VecX& multipliers) {
+bool backsolve(SqpWorkspace& ws, const std::vector<KeptVector>& g, const std::vector<KeptVector>& r,
+               std::vector<KeptVector>& dz, KeptVector& multipliers) {
   const int N = ws.N, nx = ws.nx;
-  std::vector<VecX>& w = ws.w_scratch;
+  std::vector<KeptVector>& w = ws.w_scratch;
   w.resize(N + 1);
   for (int k = 0; k <= N; ++k) {
     w[k] = g[k];
     ws.nodes[k].solveL(w[k]);
   }
-  std::vector<VecX>& rhs = ws.block_rhs;
+  std::vector<KeptVector>& rhs = ws.block_rhs;
   rhs.resize(N + 1);
   for (int k = 0; k <= N; ++k) {
     const NodeWorkspace& n = ws.nodes[k];
@@ -107,7 +108,7 @@ bool backsolve(SqpWorkspace& ws, const std::vector<VecX>& g, const std::vector<V
   if (!ws.schur->solve(rhs, multipliers)) return false;
   for (int k = 0; k <= N; ++k) {
     const NodeWorkspace& n = ws.nodes[k];
-    VecX& t = w[k];
+    KeptVector& t = w[k];
     t.noalias() += n.V * multipliers.segment(n.offset, n.m);
     if (k > 0) {
       const NodeWorkspace& p = ws.nodes[k - 1];
@@ -130,8 +131,8 @@ bool backsolve(SqpWorkspace& ws, const std::vector<VecX>& g, const std::vector<V
 /// steps). A re-solve passes the gradient's change: the residual at the linearisation
 /// point is the kept one moved by it (the multipliers there are the same), which saves a
 /// pass over the nodes. g and r are scratch.
-bool refine(SqpWorkspace& ws, const OcpEvaluation& e, std::vector<VecX>& g, std::vector<VecX>& r,
-            const std::vector<VecX>* delta_g = nullptr) {
+bool refine(SqpWorkspace& ws, const OcpEvaluation& e, std::vector<KeptVector>& g, std::vector<KeptVector>& r,
+            const std::vector<KeptVector>* delta_g = nullptr) {
   const int N = ws.N;
   double scale = 1.0;
   for (int k = 0; k <= N; ++k)
@@ -154,8 +155,8 @@ bool refine(SqpWorkspace& ws, const OcpEvaluation& e, std::vector<VecX>& g, std:
     tolerance_g = std::max(tolerance_g, ws.forcing_tolerance * start.stationarity);
     tolerance_r = std::max(tolerance_r, ws.forcing_tolerance * start.constraints);
   }
-  VecX& dnu = ws.delta_nu;
-  std::vector<VecX>& ddz = ws.delta_step;
+  KeptVector& dnu = ws.delta_nu;
+  std::vector<KeptVector>& ddz = ws.delta_step;
   ddz.resize(N + 1);
   for (int round = 0; round < 3; ++round) {
     const KktResidual worst = condensedResidual(ws, e, &ws.step, ws.nu_new, g, r);
@@ -285,8 +286,8 @@ bool solveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, bool factorize)
   if (factorize && !ws.schur->factorize(NodeSchurBlocks(ws))) return false;
   // Everything below is in the reordered variables (u, x) of each node.
   const int N = ws.N;
-  std::vector<VecX>& g = ws.kkt_g;
-  std::vector<VecX>& r = ws.kkt_r;
+  std::vector<KeptVector>& g = ws.kkt_g;
+  std::vector<KeptVector>& r = ws.kkt_r;
   g.resize(N + 1);
   r.resize(N + 1);
   for (int k = 0; k <= N; ++k) {
@@ -300,19 +301,19 @@ bool solveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, bool factorize)
   return true;
 }
 
-bool resolveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, const std::vector<VecX>& delta_g) {
+bool resolveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, const std::vector<KeptVector>& delta_g) {
   const int N = ws.N;
-  std::vector<VecX>& zero = ws.kkt_r;  // free until refine() below takes it as scratch
-  std::vector<VecX>& ddz = ws.delta_step;
+  std::vector<KeptVector>& zero = ws.kkt_r;  // free until refine() below takes it as scratch
+  std::vector<KeptVector>& ddz = ws.delta_step;
   zero.resize(N + 1);
   ddz.resize(N + 1);
   for (int k = 0; k <= N; ++k) zero[k].setZero(ws.nodes[k].rp.size());
-  VecX& dnu = ws.delta_nu;
+  KeptVector& dnu = ws.delta_nu;
   if (!backsolve(ws, delta_g, zero, ddz, dnu)) return false;
   for (int k = 0; k <= N; ++k) ws.step[k] += ddz[k];
   ws.nu_new += dnu;
-  std::vector<VecX>& g = ws.kkt_g;  // scratch for refine()
-  std::vector<VecX>& r = ws.kkt_r;
+  std::vector<KeptVector>& g = ws.kkt_g;  // scratch for refine()
+  std::vector<KeptVector>& r = ws.kkt_r;
   g.resize(N + 1);
   if (!refine(ws, e, g, r, &delta_g)) return false;
   finishStep(ws);

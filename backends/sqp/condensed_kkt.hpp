@@ -25,6 +25,6 @@ bool solveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, bool factorize 
 /// per node): the system is linear, so the new step is the kept one plus the solution for
 /// delta_g alone. That solution is small, so the kept step's accuracy carries over and
 /// refinement rarely needs a round (a solve from scratch needs one in most steps).
-bool resolveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, const std::vector<VecX>& delta_g);
+bool resolveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, const std::vector<KeptVector>& delta_g);
 
 }  // namespace dwmpc::sqp

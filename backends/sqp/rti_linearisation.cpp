@@ -21,7 +21,7 @@ void keepLinearisation(SqpWorkspace& ws, const OcpTrajectory& w) {
 }
 
 void restoreLinearisation(SqpWorkspace& ws, const std::vector<VecX>& gradient_change,
-                          std::vector<VecX>& delta_gp) {
+                          std::vector<KeptVector>& delta_gp) {
   const int N = ws.N;
   Linearisation& l = ws.last_rti;
   delta_gp.resize(N + 1);  // per node: the last node has no controls, a shared one would be reallocated

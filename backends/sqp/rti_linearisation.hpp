@@ -13,6 +13,6 @@ void keepLinearisation(SqpWorkspace& ws, const OcpTrajectory& w);
 /// node): the warm start restored, the gradients moved (the Hessian does not change);
 /// delta_gp is that change per node in the factor's variable order.
 void restoreLinearisation(SqpWorkspace& ws, const std::vector<VecX>& gradient_change,
-                          std::vector<VecX>& delta_gp);
+                          std::vector<KeptVector>& delta_gp);
 
 }  // namespace dwmpc::sqp

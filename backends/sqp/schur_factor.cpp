@@ -55,7 +55,7 @@ class CholmodSchurFactor final : public SchurFactor {
     return cc_.status == CHOLMOD_OK;
   }
 
-  bool solve(std::vector<VecX>& rhs, VecX& solution) override {
+  bool solve(std::vector<KeptVector>& rhs, KeptVector& solution) override {
     const auto n = static_cast<Eigen::Index>(B_->nrow);
     solution.resize(n);
     auto* bx = static_cast<double*>(B_->x);
@@ -110,7 +110,7 @@ class CholmodSchurFactor final : public SchurFactor {
   cholmod_dense *B_ = nullptr, *X_ = nullptr, *Ywork_ = nullptr, *Ework_ = nullptr;
   std::vector<int> structure_;  // block sizes the symbolic factorisation was made for
   std::vector<int> sizes_now_, offsets_;
-  MatX diagonal_, below_;  // scratch: one block pair at a time
+  KeptMatrix diagonal_, below_;  // scratch: one block pair at a time
 };
 
 class BlockTridiagonalSchurFactor final : public SchurFactor {
@@ -123,7 +123,7 @@ class BlockTridiagonalSchurFactor final : public SchurFactor {
     for (int k = 0; k < n; ++k) y.fill(k, diagonal_[k], k + 1 < n ? below_[k] : unused_);
     return factor_.factorize(diagonal_, below_, y.coupling());
   }
-  bool solve(std::vector<VecX>& rhs, VecX& solution) override {
+  bool solve(std::vector<KeptVector>& rhs, KeptVector& solution) override {
     solution.resize(total_);
     factor_.solveInPlace(rhs);
     for (std::size_t k = 0; k < rhs.size(); ++k) solution.segment(offsets_[k], rhs[k].size()) = rhs[k];
@@ -132,8 +132,8 @@ class BlockTridiagonalSchurFactor final : public SchurFactor {
 
  private:
   BlockTridiagonalCholesky factor_;
-  std::vector<MatX> diagonal_, below_;
-  MatX unused_;  // the last block has none below it
+  std::vector<KeptMatrix> diagonal_, below_;
+  KeptMatrix unused_;  // the last block has none below it
   std::vector<int> offsets_;
   int total_ = 0;
 };

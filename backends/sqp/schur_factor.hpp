@@ -20,7 +20,7 @@ class SchurBlocks {
   virtual int coupling() const = 0;
   /// The lower triangle of diagonal block k, and (k < count() - 1) block (k+1, k)'s last
   /// coupling() columns.
-  virtual void fill(int k, MatX& diagonal, MatX& below) const = 0;
+  virtual void fill(int k, KeptMatrix& diagonal, KeptMatrix& below) const = 0;
 
  protected:
   ~SchurBlocks() = default;
@@ -33,7 +33,7 @@ class SchurFactor {
   virtual bool factorize(const SchurBlocks& y) = 0;
   /// The factorised matrix's inverse applied to rhs (one block per diagonal block; rhs is
   /// scratch), stacked into solution; false when the solve failed or is not finite.
-  virtual bool solve(std::vector<VecX>& rhs, VecX& solution) = 0;
+  virtual bool solve(std::vector<KeptVector>& rhs, KeptVector& solution) = 0;
 };
 
 std::unique_ptr<SchurFactor> makeSchurFactor(SchurFactorization kind);

@@ -66,13 +66,9 @@ void SqpSolver::shiftWarmStart(int nodes) {
       const NodeWorkspace &to = m.nodes[k], &from = m.nodes[k + 1];
       if (from.m == to.m) m.nu.segment(to.offset, to.m) = m.nu_before_shift.segment(from.offset, from.m);
     }
-    // The rest moves down by swaps (a copy between nodes of different sizes would
-    // reallocate), which leaves node 0's old data at node N - 1; that node repeats instead.
-    for (int k = 0; k + 1 < m.N; ++k) {
-      auto to = m.nodes[k].warmStart(), from = m.nodes[k + 1].warmStart();
-      to.swap(from);  // swaps what the references refer to
-    }
-    m.nodes[m.N - 1].warmStart() = m.nodes[m.N - 2].warmStart();
+    // The rest moves down by copies into each node's own storage (kept at the largest
+    // size it held: no allocation once every node has seen each phase of the gait).
+    for (int k = 0; k + 1 < m.N; ++k) m.nodes[k].warmStart() = m.nodes[k + 1].warmStart();
   }
 }
 
@@ -99,7 +95,7 @@ SolverStatus SqpSolver::resolveStep(OcpTrajectory& w, const std::vector<VecX>& g
     throw std::invalid_argument("SqpSolver::resolveStep: expected one gradient change per node");
   m.last_rti.valid = false;  // again below once the step is taken
   const auto t_start = std::chrono::steady_clock::now();
-  std::vector<VecX>& delta_gp = m.delta_gp;
+  std::vector<KeptVector>& delta_gp = m.delta_gp;
   restoreLinearisation(m, gradient_change, delta_gp);
   if (!resolveCondensedKkt(m, m.ev, delta_gp)) return SolverStatus::LinearSolveFailed;
   double alpha_p = 1.0, alpha_d = 1.0;

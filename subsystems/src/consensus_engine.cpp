@@ -373,8 +373,11 @@ void ConsensusEngine::assignWorkers() {
   std::vector<int>& order = order_scratch_;
   order.resize(subsystems_.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [this](int a, int b) { return workers_[a]->seconds > workers_[b]->seconds; });
+  // Ties in their order: stable_sort's result, without its temporary buffer.
+  std::sort(order.begin(), order.end(), [this](int a, int b) {
+    const double ta = workers_[a]->seconds, tb = workers_[b]->seconds;
+    return ta > tb || (ta == tb && a < b);
+  });
   std::vector<double>& load = load_scratch_;
   load.assign(assignment_.size(), 0.0);
   for (auto& a : assignment_) a.clear();
@@ -391,10 +394,21 @@ bool ConsensusEngine::reusesLinearisations() const {
 
 ConsensusReport ConsensusEngine::iterate() {
   ConsensusReport report;
+  iterate(report);
+  return report;
+}
+
+void ConsensusEngine::iterate(ConsensusReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
   if (consensus_.q.empty()) throw std::logic_error("ConsensusEngine::iterate: call setTrajectory first");
-  ConsensusIteration rec;
+  report.failed_subsystem.clear();
+  report.failure.clear();
+  report.iterations = 1;
+  report.history.resize(1);  // the record's storage is the caller's, kept from call to call
+  ConsensusIteration& rec = report.history.front();
   const std::size_t count = subsystems_.size();
+  rec.residual = rec.force_residual = rec.slowest_seconds = 0.0;
+  rec.node_residual.clear();
   rec.subsystem_seconds.assign(count, 0.0);
   rec.subsystem_wall_seconds.assign(count, 0.0);
   rec.subsystem_violation.assign(count, 0.0);
@@ -403,6 +417,7 @@ ConsensusReport ConsensusEngine::iterate() {
   // linearisations with the duals and consensus the pass before left.
   // One subsystem has no consensus to update: its re-solve would repeat its step.
   const int passes = count > 1 ? settings_.inner_iterations : 1;
+  report.status = ConsensusStatus::IterationTaken;
   for (int pass = 0; pass < passes; ++pass) {
     assignWorkers();
     pool_->run([this, pass](int w) {
@@ -427,7 +442,6 @@ ConsensusReport ConsensusEngine::iterate() {
       break;
     }
     combine();
-    report.status = ConsensusStatus::IterationTaken;
     rec.residual = updateDuals(rec.node_residual);
     rec.force_residual = updateForceDuals();
   }
@@ -435,9 +449,6 @@ ConsensusReport ConsensusEngine::iterate() {
     exchangeSensitivities();
   for (double t : rec.subsystem_seconds) rec.slowest_seconds = std::max(rec.slowest_seconds, t);
   rec.wall_seconds = secondsSince(t0);
-  report.history.push_back(std::move(rec));
-  report.iterations = 1;
-  return report;
 }
 
 ConsensusReport ConsensusEngine::solve() {

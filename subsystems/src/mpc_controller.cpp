@@ -22,7 +22,8 @@ MpcController::MpcController(const RobotModel& model, ConsensusEngine& engine, G
 void MpcController::prepare(double t, const VecX& q, const VecX& v) {
   // References restart at the measured base position and yaw: the MPC tracks the
   // commanded velocity, not a position it fell behind.
-  ReferenceStart start = nominal_;
+  ReferenceStart& start = start_;  // kept: the copy reuses the feet's storage
+  start = nominal_;
   start.time = t;
   start.base_position = q.head<3>();
   const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
@@ -92,7 +93,7 @@ ConsensusReport MpcController::start(const VecX& q, const VecX& v, const OcpTraj
   return total;
 }
 
-MpcTick MpcController::update(double t, const VecX& q, const VecX& v) {
+const MpcTick& MpcController::update(double t, const VecX& q, const VecX& v) {
   // Shift by the whole nodes that elapsed since the last tick (node intervals from the front).
   carried_ += t - last_time_;
   last_time_ = t;
@@ -101,9 +102,15 @@ MpcTick MpcController::update(double t, const VecX& q, const VecX& v) {
     carried_ -= dt_[0];
   }
   prepare(t, q, v);
-  MpcTick tick;
+  // Into the kept tick and report: a tick allocates nothing once warm.
+  MpcTick& tick = tick_;
+  tick.status = ConsensusStatus::IterationTaken;
+  tick.failure.clear();
+  tick.slowest_seconds = tick.wall_seconds = tick.residual = tick.violation = 0.0;
+  tick.subsystem_seconds.clear();
   for (int i = 0; i < iterations_per_tick_; ++i) {
-    const ConsensusReport r = engine_.iterate();
+    engine_.iterate(report_);
+    const ConsensusReport& r = report_;
     const ConsensusIteration& rec = r.history.front();
     tick.slowest_seconds += rec.slowest_seconds;
     tick.wall_seconds += rec.wall_seconds;

@@ -4,19 +4,22 @@
 // constraint rows written straight into the node's arrays.
 
 #include <dwmpc/model/spatial.hpp>
+#include <dwmpc/util/kept_storage.hpp>
 #include <vector>
 
 namespace dwmpc {
 
 struct NodeEvaluation {
   double cost = 0.0;
-  VecX gradient;         // nz
-  MatX hessian;          // nz x nz, Gauss-Newton
-  VecX defect;           // nx, k < N: x_{k+1} (-) f(x_k, u_k)
-  MatX defect_z;         // nx x nz: d defect / d z_k
-  MatX defect_next;      // nx x nx: d defect / d dx_{k+1}
-  VecX c, lower, upper;  // path constraints lower <= c <= upper
-  MatX c_z;              // nc x nz
+  VecX gradient;     // nz
+  MatX hessian;      // nz x nz, Gauss-Newton
+  VecX defect;       // nx, k < N: x_{k+1} (-) f(x_k, u_k)
+  MatX defect_z;     // nx x nz: d defect / d z_k
+  MatX defect_next;  // nx x nx: d defect / d dx_{k+1}
+  // Path constraints lower <= c <= upper: their count changes with the contacts, and
+  // their storage is kept at the largest count seen.
+  KeptVector c, lower, upper;
+  KeptMatrix c_z;  // nc x nz
   bool dynamics_ok = true;
 };
 
@@ -39,11 +42,10 @@ class ConstraintRows {
     e.c.resize(rows);
     e.lower.resize(rows);
     e.upper.resize(rows);
-    if (e.c_z.rows() != rows || e.c_z.cols() != nz) e.c_z.resize(rows, nz);
-    e.c_z.setZero();
+    e.c_z.setZero(rows, nz);
   }
   /// Adds a row and returns its Jacobian row to fill.
-  Eigen::Block<MatX, 1, Eigen::Dynamic, false> add(double value, double lower, double upper) {
+  auto add(double value, double lower, double upper) {
     e_.c[next_] = value;
     e_.lower[next_] = lower;
     e_.upper[next_] = upper;

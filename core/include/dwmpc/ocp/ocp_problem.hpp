@@ -171,7 +171,8 @@ class OcpProblem final : public StageNlp {
   // cache, where the solver's own data compete (docs/benchmarks.md).
   std::unique_ptr<EulerStep> step_;
   std::unique_ptr<RobotData> data_;
-  MatX J_, Jq_, dvdq_, Jslip_;
+  MatX J_, Jq_, dvdq_;
+  KeptMatrix Jslip_;                              // one column per variable of the node: fewer at node N
   MatX rows3_, parameter_rows3_, adjoint_cols3_;  // scratch of the base rotation's rows and columns,
                                                   // one per shape (a shared one would be reallocated)
   VecX tau_own_, dq_node_;

@@ -14,10 +14,10 @@
 
 // The version of this interface's binary layout (its virtual functions): a backend plugin
 // reports the version it was built against and the registry refuses any other. Bump it
-// with every change to SubsystemSolver. 2: shiftWarmStart, 3: resolveStep,
-// 4: dynamicsMultipliers, 5: setup on a StageNlp, resolveStep given the gradient change,
-// setDiagnosticSink.
-#define DWMPC_PLUGIN_ABI_VERSION 5
+// with every change to SubsystemSolver or to the data it passes. 2: shiftWarmStart,
+// 3: resolveStep, 4: dynamicsMultipliers, 5: setup on a StageNlp, resolveStep given the
+// gradient change, setDiagnosticSink, 6: a node's constraint arrays in kept storage.
+#define DWMPC_PLUGIN_ABI_VERSION 6
 
 namespace dwmpc {
 

@@ -98,6 +98,8 @@ class ConsensusEngine {
   /// One ADMM iteration (the receding-horizon tick); with settings().inner_iterations > 1,
   /// that many ADMM updates on one linearisation of each local problem, recorded as one.
   ConsensusReport iterate();
+  /// The same into report, in the storage it has: a tick allocates nothing once warm.
+  void iterate(ConsensusReport& report);
   /// Iterates until converged, failed or at max_iterations.
   ConsensusReport solve();
   /// Receding horizon: drops node 0, repeats the last node, shifts the duals (the new last

@@ -36,8 +36,9 @@ class MpcController {
 
   /// The first solve, before the clock runs: iterates the engine from a standing guess.
   ConsensusReport start(const VecX& q, const VecX& v, const OcpTrajectory& guess, int iterations);
-  /// One control tick at time t with the measured state.
-  MpcTick update(double t, const VecX& q, const VecX& v);
+  /// One control tick at time t with the measured state; the record stays valid until the
+  /// next tick.
+  const MpcTick& update(double t, const VecX& q, const VecX& v);
   const MpcCommand& command() const { return command_; }
   /// The plan at time t since the last tick: node k = (t - t_tick) / dt's torques (held per
   /// node, so a tick slower than the nodes still plays the plan as computed) and the joint
@@ -67,6 +68,9 @@ class MpcController {
   std::vector<int> contacts_;
   RobotData data_;
   std::vector<NodeReference> references_;  // the last tick's, rebuilt in place
+  ReferenceStart start_;                   // the last tick's
+  ConsensusReport report_;                 // the last iteration's
+  MpcTick tick_;
   double last_time_ = 0.0, carried_ = 0.0;
   int command_node_ = 0;
   JointReference reference_ = JointReference::Interpolated;
