@@ -123,17 +123,14 @@ int runCheck(const UrdfArgs& args, ModelCheckOptions opts, bool json) {
   return ok ? 0 : 1;
 }
 
-}  // namespace
-
-void addModelCommands(CLI::App& app) {
-  CLI::App* model = app.add_subcommand("model", "Inspect and validate robot models");
-  model->require_subcommand(1);
-
+void addInfoCommand(CLI::App* model) {
   auto info_args = std::make_shared<UrdfArgs>();
   CLI::App* info = model->add_subcommand("info", "Print coordinates, joints with limits, frames and mass");
   addUrdfArgs(info, *info_args);
   info->callback([info_args] { printInfo(*info_args); });
+}
 
+void addCheckCommand(CLI::App* model) {
   auto check_args = std::make_shared<UrdfArgs>();
   auto check_opts = std::make_shared<ModelCheckOptions>();
   auto json = std::make_shared<bool>(false);
@@ -167,7 +164,9 @@ void addModelCommands(CLI::App& app) {
     const int code = runCheck(*check_args, *check_opts, *json);
     if (code != 0) throw CLI::RuntimeError(code);
   });
+}
 
+void addMjcfCommand(CLI::App* model) {
   auto mjcf_args = std::make_shared<UrdfArgs>();
   auto mjcf_opts = std::make_shared<MjcfOptions>();
   auto out = std::make_shared<std::string>();
@@ -212,6 +211,16 @@ void addModelCommands(CLI::App& app) {
       f << text;
     }
   });
+}
+
+}  // namespace
+
+void addModelCommands(CLI::App& app) {
+  CLI::App* model = app.add_subcommand("model", "Inspect and validate robot models");
+  model->require_subcommand(1);
+  addInfoCommand(model);
+  addCheckCommand(model);
+  addMjcfCommand(model);
 }
 
 }  // namespace dwmpc::app

@@ -71,88 +71,109 @@ int runCentralized(const SolveArgs& a) {
   return isFailure(status) ? 1 : 0;
 }
 
-int runDistributed(const SolveArgs& a) {
-  SplitCommandSetup command(loadProblemConfig(a.problem), a.split, a.plugin_path, a.exchange_sensitivities);
-  const SolverRegistry& registry = command.registry;
-  DistributedSetup& setup = command.setup;
-  const ProblemConfig& config = setup.config;
-  BuiltProblem& built = setup.built;
-  const SplitConfig& split = setup.split;
-  const DistributedProblem& dist = setup.dist;
-  ConsensusEngine& engine = *setup.dist.engine;
+/// The centralised solution beside a distributed one: the reference for the deviation.
+struct CentralisedReference {
+  std::string status;
+  double median_ms = std::nan("");
+  double base_deviation = std::nan(""), joint_deviation = std::nan("");
+};
 
-  // The centralised solution of the same problem: the reference for the deviation, and the
-  // start of the ADMM with --from-centralized.
-  std::string central_status;
-  double central_ms = std::nan("");
-  OcpTrajectory wc = built.initial_guess;
-  if (a.compare_centralized || a.from_centralized) {
-    SolverHandle solver = makeSolver(registry, config.backend, config);
-    solver->setup(*built.ocp);
-    central_status = toString(solver->solve(wc));
-    central_ms = 1e3 * median(solver->statistics().iteration_seconds);
-  }
-  engine.setTrajectory(a.from_centralized ? wc : built.initial_guess);
-  const ConsensusReport report = a.rti ? engine.iterate() : engine.solve();
-  const OcpTrajectory& w = engine.trajectory();
+/// Medians over the ADMM iterations.
+struct IterationMedians {
+  double slowest_ms = 0.0, wall_ms = 0.0;
+};
 
-  double dev_base = std::nan(""), dev_joint = std::nan("");
-  if (a.compare_centralized) {
-    const TrajectoryDeviation d = maxDeviation(*built.model, w, wc);
-    dev_base = d.base_position;
-    dev_joint = d.joints;
-  }
+IterationMedians iterationMedians(const ConsensusReport& report) {
   std::vector<double> slowest, wall;
   for (const auto& r : report.history) {
     slowest.push_back(r.slowest_seconds);
     wall.push_back(r.wall_seconds);
   }
+  return {1e3 * median(slowest), 1e3 * median(wall)};
+}
+
+void printDistributedJson(const SolveArgs& a, const ConsensusReport& report, const CentralisedReference& c) {
+  const IterationMedians t = iterationMedians(report);
   const double res = report.history.empty() ? std::nan("") : report.history.back().residual;
-  if (a.json) {
+  std::printf(
+      "{\"problem\": \"%s\", \"split\": \"%s\", \"status\": \"%s\", \"iterations\": %d, "
+      "\"residual\": %.4e, \"median_slowest_subsystem_ms\": %.4f, \"median_wall_ms\": %.4f",
+      a.problem.c_str(), a.split.c_str(), toString(report.status), report.iterations, res, t.slowest_ms,
+      t.wall_ms);
+  if (!report.failed_subsystem.empty())
+    std::printf(", \"failed_subsystem\": \"%s\", \"failure\": \"%s\"", report.failed_subsystem.c_str(),
+                report.failure.c_str());
+  std::printf(", \"residual_history\": [");
+  for (std::size_t i = 0; i < report.history.size(); ++i)
+    std::printf("%s%.4e", i ? ", " : "", report.history[i].residual);
+  std::printf("], \"force_residual_history\": [");
+  for (std::size_t i = 0; i < report.history.size(); ++i)
+    std::printf("%s%.4e", i ? ", " : "", report.history[i].force_residual);
+  std::printf("]");
+  if (a.compare_centralized)
     std::printf(
-        "{\"problem\": \"%s\", \"split\": \"%s\", \"status\": \"%s\", \"iterations\": %d, "
-        "\"residual\": %.4e, \"median_slowest_subsystem_ms\": %.4f, \"median_wall_ms\": %.4f",
-        a.problem.c_str(), a.split.c_str(), toString(report.status), report.iterations, res,
-        1e3 * median(slowest), 1e3 * median(wall));
-    if (!report.failed_subsystem.empty())
-      std::printf(", \"failed_subsystem\": \"%s\", \"failure\": \"%s\"", report.failed_subsystem.c_str(),
-                  report.failure.c_str());
-    std::printf(", \"residual_history\": [");
-    for (std::size_t i = 0; i < report.history.size(); ++i)
-      std::printf("%s%.4e", i ? ", " : "", report.history[i].residual);
-    std::printf("], \"force_residual_history\": [");
-    for (std::size_t i = 0; i < report.history.size(); ++i)
-      std::printf("%s%.4e", i ? ", " : "", report.history[i].force_residual);
-    std::printf("]");
-    if (a.compare_centralized)
-      std::printf(
-          ", \"centralized_status\": \"%s\", \"centralized_median_iteration_ms\": %.4f, "
-          "\"max_base_position_deviation_m\": %.4e, \"max_joint_deviation_rad\": %.4e",
-          central_status.c_str(), central_ms, dev_base, dev_joint);
-    std::printf("}\n");
-  } else {
-    std::printf("problem      %s (N = %d)\n", a.problem.c_str(), built.ocp->horizon());
-    std::printf("split        %s:", a.split.c_str());
-    for (std::size_t i = 0; i < split.subsystems.size(); ++i)
-      std::printf(" %s (%s, nx %d, nu %d)", split.subsystems[i].name.c_str(),
-                  split.subsystems[i].backend.c_str(), dist.problems[i]->nx(), dist.problems[i]->nu());
-    std::printf("\n\n  iter   ||r||_2      ||r_force|| [N]   max local viol   slowest [ms]   wall [ms]\n");
-    for (std::size_t i = 0; i < report.history.size(); ++i) {
-      const ConsensusIteration& r = report.history[i];
-      std::printf("  %4zu   %.4e   %.4e        %.3e        %9.3f   %9.3f\n", i + 1, r.residual,
-                  r.force_residual, r.worstViolation(), 1e3 * r.slowest_seconds, 1e3 * r.wall_seconds);
-    }
-    std::printf("\nstatus       %s after %d iterations\n", toString(report.status), report.iterations);
-    if (!report.failed_subsystem.empty()) std::printf("failed       %s\n", report.failure.c_str());
-    std::printf("time         %.3f ms median slowest subsystem, %.3f ms median wall per iteration\n",
-                1e3 * median(slowest), 1e3 * median(wall));
-    if (a.compare_centralized) {
-      std::printf("centralised  %s (%s), %.3f ms median per iteration\n", central_status.c_str(),
-                  config.backend.c_str(), central_ms);
-      std::printf("deviation    base position %.3e m, joints %.3e rad (max over the horizon)\n", dev_base,
-                  dev_joint);
-    }
+        ", \"centralized_status\": \"%s\", \"centralized_median_iteration_ms\": %.4f, "
+        "\"max_base_position_deviation_m\": %.4e, \"max_joint_deviation_rad\": %.4e",
+        c.status.c_str(), c.median_ms, c.base_deviation, c.joint_deviation);
+  std::printf("}\n");
+}
+
+void printDistributedText(const SolveArgs& a, const DistributedSetup& setup, const ConsensusReport& report,
+                          const CentralisedReference& c) {
+  const SplitConfig& split = setup.split;
+  const DistributedProblem& dist = setup.dist;
+  const IterationMedians t = iterationMedians(report);
+  std::printf("problem      %s (N = %d)\n", a.problem.c_str(), setup.built.ocp->horizon());
+  std::printf("split        %s:", a.split.c_str());
+  for (std::size_t i = 0; i < split.subsystems.size(); ++i)
+    std::printf(" %s (%s, nx %d, nu %d)", split.subsystems[i].name.c_str(),
+                split.subsystems[i].backend.c_str(), dist.problems[i]->nx(), dist.problems[i]->nu());
+  std::printf("\n\n  iter   ||r||_2      ||r_force|| [N]   max local viol   slowest [ms]   wall [ms]\n");
+  for (std::size_t i = 0; i < report.history.size(); ++i) {
+    const ConsensusIteration& r = report.history[i];
+    std::printf("  %4zu   %.4e   %.4e        %.3e        %9.3f   %9.3f\n", i + 1, r.residual,
+                r.force_residual, r.worstViolation(), 1e3 * r.slowest_seconds, 1e3 * r.wall_seconds);
   }
+  std::printf("\nstatus       %s after %d iterations\n", toString(report.status), report.iterations);
+  if (!report.failed_subsystem.empty()) std::printf("failed       %s\n", report.failure.c_str());
+  std::printf("time         %.3f ms median slowest subsystem, %.3f ms median wall per iteration\n",
+              t.slowest_ms, t.wall_ms);
+  if (a.compare_centralized) {
+    std::printf("centralised  %s (%s), %.3f ms median per iteration\n", c.status.c_str(),
+                setup.config.backend.c_str(), c.median_ms);
+    std::printf("deviation    base position %.3e m, joints %.3e rad (max over the horizon)\n",
+                c.base_deviation, c.joint_deviation);
+  }
+}
+
+int runDistributed(const SolveArgs& a) {
+  SplitCommandSetup command(loadProblemConfig(a.problem), a.split, a.plugin_path, a.exchange_sensitivities);
+  DistributedSetup& setup = command.setup;
+  const ProblemConfig& config = setup.config;
+  BuiltProblem& built = setup.built;
+  ConsensusEngine& engine = *setup.dist.engine;
+
+  // The centralised solution of the same problem: the reference for the deviation, and the
+  // start of the ADMM with --from-centralized.
+  CentralisedReference central;
+  OcpTrajectory wc = built.initial_guess;
+  if (a.compare_centralized || a.from_centralized) {
+    SolverHandle solver = makeSolver(command.registry, config.backend, config);
+    solver->setup(*built.ocp);
+    central.status = toString(solver->solve(wc));
+    central.median_ms = 1e3 * median(solver->statistics().iteration_seconds);
+  }
+  engine.setTrajectory(a.from_centralized ? wc : built.initial_guess);
+  const ConsensusReport report = a.rti ? engine.iterate() : engine.solve();
+  if (a.compare_centralized) {
+    const TrajectoryDeviation d = maxDeviation(*built.model, engine.trajectory(), wc);
+    central.base_deviation = d.base_position;
+    central.joint_deviation = d.joints;
+  }
+  if (a.json)
+    printDistributedJson(a, report, central);
+  else
+    printDistributedText(a, setup, report, central);
   return report.status == ConsensusStatus::SubsystemFailed ? 1 : 0;
 }
 

@@ -4,6 +4,7 @@
 // but the inequalities are still violated. It shows the full plugin contract: options
 // with errors, setup, RTI step, solve, statistics, failure statuses.
 #include <Eigen/LU>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <dwmpc/plugin.hpp>
@@ -50,10 +51,9 @@ class DenseExampleSolver : public SubsystemSolver {
     if (!problem_) return SolverStatus::NotSetUp;
     const auto t0 = std::chrono::steady_clock::now();
     StageNlp& p = *problem_;
-    const int N = p.horizon(), nx = p.nx();
+    const int N = p.horizon();
     std::vector<int> offset(N + 2, 0);
     for (int k = 0; k <= N; ++k) offset[k + 1] = offset[k] + p.nz(k);
-    const int nz = offset[N + 1];
     OcpEvaluation e;
     double penalty = penalty_;
     for (long it = 0;; ++it) {
@@ -70,70 +70,82 @@ class DenseExampleSolver : public SubsystemSolver {
         if (penalty > 1e12) return SolverStatus::LineSearchFailed;
       }
       if (it >= iterations) return iterations == 1 ? SolverStatus::StepTaken : SolverStatus::MaxIterations;
-      // Equalities: initial state, node equalities, dynamics.
-      std::vector<Eigen::VectorXd> arows;
-      std::vector<double> res;
-      auto addRow = [&](const Eigen::VectorXd& row, double r) {
-        arows.push_back(row);
-        res.push_back(r);
-      };
-      for (int i = 0; i < nx; ++i) {
-        Eigen::VectorXd row = Eigen::VectorXd::Zero(nz);
-        row.segment(offset[0], nx) = e.initial_defect_z.row(i).transpose();
-        addRow(row, e.initial_defect[i]);
-      }
-      Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nz, nz);
-      Eigen::VectorXd g = Eigen::VectorXd::Zero(nz);
-      for (int k = 0; k <= N; ++k) {
-        const NodeEvaluation& n = e.nodes[k];
-        H.block(offset[k], offset[k], p.nz(k), p.nz(k)) = n.hessian;
-        g.segment(offset[k], p.nz(k)) = n.gradient;
-        for (int i = 0; i < n.c.size(); ++i) {
-          const Eigen::VectorXd cz = n.c_z.row(i).transpose();
-          if (n.lower[i] == n.upper[i]) {
-            Eigen::VectorXd row = Eigen::VectorXd::Zero(nz);
-            row.segment(offset[k], p.nz(k)) = cz;
-            addRow(row, n.c[i] - n.lower[i]);
-            continue;
-          }
-          const double excess = n.c[i] > n.upper[i]   ? n.c[i] - n.upper[i]
-                                : n.c[i] < n.lower[i] ? n.c[i] - n.lower[i]
-                                                      : 0.0;
-          if (excess == 0.0) continue;
-          H.block(offset[k], offset[k], p.nz(k), p.nz(k)) += penalty * cz * cz.transpose();
-          g.segment(offset[k], p.nz(k)) += penalty * excess * cz;
-        }
-        if (k < N) {
-          for (int i = 0; i < nx; ++i) {
-            Eigen::VectorXd row = Eigen::VectorXd::Zero(nz);
-            row.segment(offset[k], p.nz(k)) = n.defect_z.row(i).transpose();
-            row.segment(offset[k + 1], nx) = n.defect_next.row(i).transpose();
-            addRow(row, n.defect[i]);
-          }
-        }
-      }
-      const int m = static_cast<int>(arows.size());
-      Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nz + m, nz + m);
-      Eigen::VectorXd rhs(nz + m);
-      K.topLeftCorner(nz, nz) = H + 1e-8 * Eigen::MatrixXd::Identity(nz, nz);
-      for (int i = 0; i < m; ++i) {
-        K.block(nz + i, 0, 1, nz) = arows[i].transpose();
-        K.block(0, nz + i, nz, 1) = arows[i];
-        rhs[nz + i] = -res[i];
-      }
-      rhs.head(nz) = -g;
-      const Eigen::VectorXd sol = K.partialPivLu().solve(rhs);
-      if (!sol.allFinite()) return SolverStatus::LinearSolveFailed;
-      std::vector<Eigen::VectorXd> dz(N + 1);
-      for (int k = 0; k <= N; ++k) dz[k] = sol.segment(offset[k], p.nz(k));
+      std::vector<Eigen::VectorXd> dz;
+      if (!penaltyNewtonStep(e, offset, penalty, dz)) return SolverStatus::LinearSolveFailed;
       p.retract(w, dz, 1.0);
-      last_step_ = sol.head(nz).cwiseAbs().maxCoeff();
+      last_step_ = 0.0;
+      for (const Eigen::VectorXd& d : dz) last_step_ = std::max(last_step_, d.cwiseAbs().maxCoeff());
       stats_.iterations = static_cast<int>(it + 1);
       stats_.iteration_seconds.push_back(
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t_it).count());
     }
     stats_.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return SolverStatus::Converged;
+  }
+
+  /// The Newton step of the penalised problem: the equalities (initial state, node
+  /// equalities, dynamics) as rows of one dense KKT system, violated inequalities as
+  /// quadratic penalties. offset[k]: node k's first variable in the stacked vector.
+  bool penaltyNewtonStep(const OcpEvaluation& e, const std::vector<int>& offset, double penalty,
+                         std::vector<Eigen::VectorXd>& dz) const {
+    const StageNlp& p = *problem_;
+    const int N = p.horizon(), nx = p.nx(), nz = offset[N + 1];
+    std::vector<Eigen::VectorXd> arows;
+    std::vector<double> res;
+    auto addRow = [&](const Eigen::VectorXd& row, double r) {
+      arows.push_back(row);
+      res.push_back(r);
+    };
+    for (int i = 0; i < nx; ++i) {
+      Eigen::VectorXd row = Eigen::VectorXd::Zero(nz);
+      row.segment(offset[0], nx) = e.initial_defect_z.row(i).transpose();
+      addRow(row, e.initial_defect[i]);
+    }
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nz, nz);
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(nz);
+    for (int k = 0; k <= N; ++k) {
+      const NodeEvaluation& n = e.nodes[k];
+      H.block(offset[k], offset[k], p.nz(k), p.nz(k)) = n.hessian;
+      g.segment(offset[k], p.nz(k)) = n.gradient;
+      for (int i = 0; i < n.c.size(); ++i) {
+        const Eigen::VectorXd cz = n.c_z.row(i).transpose();
+        if (n.lower[i] == n.upper[i]) {
+          Eigen::VectorXd row = Eigen::VectorXd::Zero(nz);
+          row.segment(offset[k], p.nz(k)) = cz;
+          addRow(row, n.c[i] - n.lower[i]);
+          continue;
+        }
+        const double excess = n.c[i] > n.upper[i]   ? n.c[i] - n.upper[i]
+                              : n.c[i] < n.lower[i] ? n.c[i] - n.lower[i]
+                                                    : 0.0;
+        if (excess == 0.0) continue;
+        H.block(offset[k], offset[k], p.nz(k), p.nz(k)) += penalty * cz * cz.transpose();
+        g.segment(offset[k], p.nz(k)) += penalty * excess * cz;
+      }
+      if (k < N) {
+        for (int i = 0; i < nx; ++i) {
+          Eigen::VectorXd row = Eigen::VectorXd::Zero(nz);
+          row.segment(offset[k], p.nz(k)) = n.defect_z.row(i).transpose();
+          row.segment(offset[k + 1], nx) = n.defect_next.row(i).transpose();
+          addRow(row, n.defect[i]);
+        }
+      }
+    }
+    const int m = static_cast<int>(arows.size());
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nz + m, nz + m);
+    Eigen::VectorXd rhs(nz + m);
+    K.topLeftCorner(nz, nz) = H + 1e-8 * Eigen::MatrixXd::Identity(nz, nz);
+    for (int i = 0; i < m; ++i) {
+      K.block(nz + i, 0, 1, nz) = arows[i].transpose();
+      K.block(0, nz + i, nz, 1) = arows[i];
+      rhs[nz + i] = -res[i];
+    }
+    rhs.head(nz) = -g;
+    const Eigen::VectorXd sol = K.partialPivLu().solve(rhs);
+    if (!sol.allFinite()) return false;
+    dz.resize(N + 1);
+    for (int k = 0; k <= N; ++k) dz[k] = sol.segment(offset[k], p.nz(k));
+    return true;
   }
 
   StageNlp* problem_ = nullptr;

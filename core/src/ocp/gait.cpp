@@ -106,96 +106,121 @@ std::vector<NodeReference> gaitReferences(const GaitSettings& gait, const Motion
   return refs;
 }
 
+namespace {
+
+/// The reference curves of one tick, as functions of time: the base's position, yaw and
+/// velocity from the command (zero until the motion starts, then ramped), its height and
+/// pitch from the stand-up schedule, and the nominal footholds under the hips.
+class ReferenceCurves {
+ public:
+  ReferenceCurves(const GaitSettings& gait, const MotionCommand& command, const ReferenceStart& start)
+      : gait_(gait), su_(gait.stand_up), command_(command), start_(start) {
+    // Upright, the standing feet go under their hips as the trunk pitches about them, and
+    // the base rises by the hips' lever (nose-up pitch p moves a hip at x to x cos p, height
+    // -x sin p). Before the walk, the stand-up commands no velocity.
+    int standing = 0;
+    for (int c = 0; c < static_cast<int>(start.nominal_feet.size()); ++c)
+      if (!isLiftedContact(su_, c)) {
+        lever_ += -start.nominal_feet[c].x();
+        ++standing;
+      }
+    if (standing) lever_ /= standing;
+    moving_from_ = su_.enabled ? su_.walk_start : 0.0;
+  }
+
+  double pitch(double t) const { return standUpPitch(su_, t); }
+  Vec3 velocity(double t) const { return ramp(t) * command_.base_velocity; }
+  /// The share of the stand-up's posture change at t (the pitch reference's, a step or its ramp).
+  double rise(double t) const { return su_.pitch != 0.0 ? pitch(t) / su_.pitch : 0.0; }
+  double yaw(double t) const { return start_.yaw + command_.yaw_rate * (t - start_.time); }
+  Vec3 base(double t) const {
+    Vec3 p = start_.base_position + command_.base_velocity * (travelled(t) - travelled(start_.time));
+    p.z() = height(t);
+    return p;
+  }
+  /// Contact c's nominal foothold under its hip at time t.
+  Vec3 foot(int c, double t) const {
+    const Eigen::AngleAxisd turn(yaw(t), Vec3::UnitZ());
+    Vec3 offset = start_.nominal_feet[c];
+    if (upright(gait_, t)) offset.x() *= std::cos(pitch(t));
+    Vec3 p = base(t) + turn * offset;
+    p.z() = start_.ground_height;
+    return p;
+  }
+
+ private:
+  /// The share of the commanded velocity at t, and its integral from the start of the motion.
+  double ramp(double t) const {
+    const double T = command_.ramp_time;
+    return t < moving_from_ ? 0.0 : T > 0.0 ? std::min(1.0, (t - moving_from_) / T) : 1.0;
+  }
+  double travelled(double t) const {
+    const double T = command_.ramp_time;
+    const double s = std::max(0.0, t - moving_from_);
+    return T > 0.0 && s < T ? 0.5 * s * s / T : s - 0.5 * T * (T > 0.0);
+  }
+  double height(double t) const {
+    if (!upright(gait_, t)) return command_.base_height;
+    const double upright_height = su_.upright_base_height > 0
+                                      ? su_.upright_base_height
+                                      : command_.base_height + lever_ * std::sin(su_.pitch);
+    return command_.base_height + rise(t) * (upright_height - command_.base_height);
+  }
+
+  const GaitSettings& gait_;
+  const StandUpSettings& su_;
+  const MotionCommand& command_;
+  const ReferenceStart& start_;
+  double lever_ = 0.0, moving_from_ = 0.0;
+};
+
+/// Contact c's foot target at time t: its foothold in stance (or lifted), else its swing
+/// from lift-off to touchdown, with a Raibert offset of half a stance ahead.
+Vec3 footTarget(const GaitSettings& gait, const ReferenceCurves& curves, const ReferenceStart& start, int c,
+                double t, bool stance, bool lifted) {
+  const FootGait g = footGaitAt(gait, c, t);
+  const double t_stance = g.duty_factor * g.period(), t_swing = (1.0 - g.duty_factor) * g.period();
+  if (stance || lifted || t_swing <= 0.0) return curves.foot(c, t);
+  const double s = (g.phase() - g.duty_factor) / (1.0 - g.duty_factor);
+  const double t_lift = t - s * t_swing, t_touch = t_lift + t_swing;
+  const Vec3 half_stance = curves.velocity(t) * (0.5 * t_stance);
+  const Vec3 lift = curves.foot(c, t_lift) - half_stance, touch = curves.foot(c, t_touch) + half_stance;
+  const double blend = s * s * (3.0 - 2.0 * s);
+  Vec3 p = (1.0 - blend) * lift + blend * touch;
+  p.z() = start.ground_height + g.step_height * std::pow(std::sin(M_PI * s), 2);
+  return p;
+}
+
+}  // namespace
+
 void gaitReferences(const GaitSettings& gait, const MotionCommand& command, const ReferenceStart& start,
                     const VecX& nominal_joints, const std::vector<double>& dt,
                     std::vector<NodeReference>& refs) {
   const int N = static_cast<int>(dt.size());
   const int nc = static_cast<int>(start.nominal_feet.size());
   const StandUpSettings& su = gait.stand_up;
-  // Upright, the standing feet go under their hips as the trunk pitches about them, and
-  // the base rises by the hips' lever (nose-up pitch p moves a hip at x to x cos p, height
-  // -x sin p). Before the walk, the stand-up commands no velocity.
-  double lever = 0.0;
-  int standing = 0;
-  for (int c = 0; c < nc; ++c)
-    if (!isLiftedContact(su, c)) {
-      lever += -start.nominal_feet[c].x();
-      ++standing;
-    }
-  if (standing) lever /= standing;
-  auto pitch_at = [&](double t) { return standUpPitch(su, t); };
-  const double moving_from = su.enabled ? su.walk_start : 0.0;
-  const double T = command.ramp_time;
-  // The share of the commanded velocity at t, and its integral from the start of the motion.
-  auto ramp = [&](double t) {
-    return t < moving_from ? 0.0 : T > 0.0 ? std::min(1.0, (t - moving_from) / T) : 1.0;
-  };
-  auto travelled = [&](double t) {
-    const double s = std::max(0.0, t - moving_from);
-    return T > 0.0 && s < T ? 0.5 * s * s / T : s - 0.5 * T * (T > 0.0);
-  };
-  auto velocity_at = [&](double t) -> Vec3 { return ramp(t) * command.base_velocity; };
-  // Height and posture follow the pitch reference (a step, or its ramp).
-  auto rise_at = [&](double t) { return su.pitch != 0.0 ? pitch_at(t) / su.pitch : 0.0; };
-  auto height_at = [&](double t) {
-    if (!upright(gait, t)) return command.base_height;
-    const double upright_height = su.upright_base_height > 0
-                                      ? su.upright_base_height
-                                      : command.base_height + lever * std::sin(su.pitch);
-    return command.base_height + rise_at(t) * (upright_height - command.base_height);
-  };
-  auto base_at = [&](double t) {
-    // Integrated velocity (zero until the motion starts, then ramped).
-    Vec3 p = start.base_position + command.base_velocity * (travelled(t) - travelled(start.time));
-    p.z() = height_at(t);
-    return p;
-  };
-  auto yaw_at = [&](double t) { return start.yaw + command.yaw_rate * (t - start.time); };
-  auto foot_at = [&](int c, double t) {  // nominal foothold under the hip at time t
-    const Eigen::AngleAxisd yaw(yaw_at(t), Vec3::UnitZ());
-    Vec3 offset = start.nominal_feet[c];
-    if (upright(gait, t)) offset.x() *= std::cos(pitch_at(t));
-    Vec3 p = base_at(t) + yaw * offset;
-    p.z() = start.ground_height;
-    return p;
-  };
-
+  const ReferenceCurves curves(gait, command, start);
   refs.resize(N + 1);
   double t = start.time;
   for (int k = 0; k <= N; ++k) {
     NodeReference& r = refs[k];
     r.track_end_effector = false;  // setEndEffectorReferences sets it where a path is tracked
     r.end_effector_position.setZero();
-    r.base_position = base_at(t);
-    r.base_orientation =
-        Quat(Eigen::AngleAxisd(yaw_at(t), Vec3::UnitZ()) * Eigen::AngleAxisd(-pitch_at(t), Vec3::UnitY()));
-    r.base_linear_velocity = velocity_at(t);
+    r.base_position = curves.base(t);
+    r.base_orientation = Quat(Eigen::AngleAxisd(curves.yaw(t), Vec3::UnitZ()) *
+                              Eigen::AngleAxisd(-curves.pitch(t), Vec3::UnitY()));
+    r.base_linear_velocity = curves.velocity(t);
     r.base_angular_velocity = Vec3(0, 0, command.yaw_rate);
     r.joint_positions = nominal_joints;
     if (upright(gait, t) && su.upright_joints.size())
-      r.joint_positions += rise_at(t) * (su.upright_joints - nominal_joints);
+      r.joint_positions += curves.rise(t) * (su.upright_joints - nominal_joints);
     r.stance.resize(nc);
     r.lifted.assign(nc, false);
     r.foot_positions.resize(nc);
     for (int c = 0; c < nc; ++c) {
-      const FootGait g = footGaitAt(gait, c, t);
-      const bool stance = stanceIn(gait, c, t, g);
-      r.stance[c] = stance;
+      r.stance[c] = stanceIn(gait, c, t, footGaitAt(gait, c, t));
       r.lifted[c] = isLifted(gait, c, t);
-      const double t_stance = g.duty_factor * g.period(), t_swing = (1.0 - g.duty_factor) * g.period();
-      if (stance || r.lifted[c] || t_swing <= 0.0) {
-        r.foot_positions[c] = foot_at(c, t);
-        continue;
-      }
-      // Swing: from lift-off to touchdown, Raibert offset of half a stance ahead.
-      const double s = (g.phase() - g.duty_factor) / (1.0 - g.duty_factor);
-      const double t_lift = t - s * t_swing, t_touch = t_lift + t_swing;
-      const Vec3 half_stance = velocity_at(t) * (0.5 * t_stance);
-      const Vec3 lift = foot_at(c, t_lift) - half_stance, touch = foot_at(c, t_touch) + half_stance;
-      const double blend = s * s * (3.0 - 2.0 * s);
-      Vec3 p = (1.0 - blend) * lift + blend * touch;
-      p.z() = start.ground_height + g.step_height * std::pow(std::sin(M_PI * s), 2);
-      r.foot_positions[c] = p;
+      r.foot_positions[c] = footTarget(gait, curves, start, c, t, r.stance[c], r.lifted[c]);
     }
     if (k < N) t += dt[k];
   }
