@@ -15,6 +15,7 @@
 #include <limits>
 #include <set>
 #include <sqp_solver.hpp>
+#include <thread>
 
 #include "test_helpers.hpp"
 
@@ -261,6 +262,60 @@ TEST(ConsensusEngine, TheThreadScheduleDoesNotChangeTheIterates) {
       EXPECT_EQ(results[r].q[k], results[0].q[k]) << "threads " << r + 1 << ", node " << k;
       EXPECT_EQ(results[r].v[k], results[0].v[k]) << "threads " << r + 1 << ", node " << k;
     }
+}
+
+namespace {
+/// Every array of two evaluations, bit for bit.
+void expectSameEvaluation(const OcpEvaluation& a, const OcpEvaluation& b, const std::string& where) {
+  ASSERT_EQ(a.nodes.size(), b.nodes.size()) << where;
+  EXPECT_EQ(a.cost, b.cost) << where;
+  EXPECT_EQ(a.initial_defect, b.initial_defect) << where;
+  for (std::size_t k = 0; k < a.nodes.size(); ++k) {
+    const NodeEvaluation &x = a.nodes[k], &y = b.nodes[k];
+    const std::string at = where + ", node " + std::to_string(k);
+    EXPECT_EQ(x.gradient, y.gradient) << at;
+    EXPECT_EQ(x.hessian, y.hessian) << at;
+    EXPECT_EQ(x.defect, y.defect) << at;
+    EXPECT_EQ(x.defect_z, y.defect_z) << at;
+    ASSERT_EQ(x.c.size(), y.c.size()) << at;
+    EXPECT_EQ(VecX(x.c), VecX(y.c)) << at;
+    EXPECT_EQ(VecX(x.lower), VecX(y.lower)) << at;
+    EXPECT_EQ(MatX(x.c_z), MatX(y.c_z)) << at;
+  }
+}
+}  // namespace
+
+TEST(OcpData, ThreadsEvaluateOneProblemIntoDataOfTheirOwn) {
+  // A subsystem's problem with its consensus terms active, evaluated at four trajectories
+  // from four threads at once (each with its own OcpData), gives what one thread gives.
+  Case s("problems/quadruped_trot.toml", "splits/quadruped_front_back.toml");
+  SolverRegistry registry;
+  DistributedProblem d = makeDistributed(*s.built.ocp, s.split, registry);
+  d.engine->setTrajectory(s.built.initial_guess);
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(d.engine->iterate().status, ConsensusStatus::IterationTaken);
+  OcpProblem& front = *d.problems.front();
+  ASSERT_FALSE(front.nodeTerms().empty());  // the precondition: the node terms take part
+  std::mt19937 rng(5);
+  std::vector<OcpTrajectory> points(4, d.engine->localTrajectory(0));
+  std::vector<OcpEvaluation> sequential(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    for (VecX& v : points[p].v) v += test::randomVector(rng, static_cast<int>(v.size()), 0.05);
+    front.evaluate(points[p], sequential[p]);
+  }
+  std::vector<OcpEvaluation> parallel(points.size());
+  std::vector<std::thread> threads;
+  for (std::size_t p = 0; p < points.size(); ++p)
+    threads.emplace_back([&, p] {
+      OcpData data(front);
+      for (int repeat = 0; repeat < 3; ++repeat) front.evaluate(points[p], parallel[p], data);
+    });
+  for (std::thread& t : threads) t.join();
+  for (std::size_t p = 0; p < points.size(); ++p)
+    expectSameEvaluation(sequential[p], parallel[p], "point " + std::to_string(p));
+  // Data made for another problem is refused, not misread.
+  OcpData whole_data(*s.built.ocp);
+  OcpEvaluation ignored;
+  EXPECT_THROW(front.evaluate(points[0], ignored, whole_data), std::invalid_argument);
 }
 
 /// The sqp backend without a linearisation to reuse: resolveStep is the interface's

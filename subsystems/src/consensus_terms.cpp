@@ -10,22 +10,29 @@ namespace {
 /// Where node k's forces start in z_k: after the state offsets and the own torques.
 int forceOffset(const OcpProblem& p) { return 2 * p.ndof() + static_cast<int>(p.ownJoints().size()); }
 
+/// One per thread: threads evaluate one problem at once into data of their own (OcpData).
+VecX& stateOffsetScratch() {
+  thread_local VecX dq;
+  return dq;
+}
+
 }  // namespace
 
 template <class Scalar, class Rotation>
 void ConsensusNodeTerm::forEachStateOffset(const OcpProblem& p, int k, const OcpTrajectory& w,
                                            const VecX& q_anchor, const VecX& v_anchor, Scalar&& scalar,
-                                           Rotation&& rotation) {
+                                           Rotation&& rotation) const {
   const int n = p.ndof();
   const std::vector<int>& dofs = p.dofs();
-  p.model().difference(q_anchor, w.q[k], dq_);
+  VecX& dq = stateOffsetScratch();
+  p.model().difference(q_anchor, w.q[k], dq);
   for (int i = 0; i < n; ++i) {
     const int d = dofs[i];
     scalar(n + i, w.v[k][d] - v_anchor[d]);
     if (p.ownsBase() && i >= 3 && i < 6) continue;  // rotation below
-    scalar(i, dq_[d]);
+    scalar(i, dq[d]);
   }
-  if (p.ownsBase()) rotation(Vec3(dq_.segment<3>(3)));
+  if (p.ownsBase()) rotation(Vec3(dq.segment<3>(3)));
 }
 
 template <class F>
@@ -69,7 +76,7 @@ void ConsensusNodeTerm::addTargetCosts(const OcpProblem& p, int k, const OcpTraj
 }
 
 void ConsensusNodeTerm::addProximalCost(const OcpProblem& p, int k, const OcpTrajectory& w,
-                                        NodeEvaluation& e) {
+                                        NodeEvaluation& e) const {
   const ConsensusTerms& ct = terms;
   if (k == 0 || ct.sigma <= 0.0 || ct.proximal_q.empty()) return;
   forEachStateOffset(
@@ -79,7 +86,7 @@ void ConsensusNodeTerm::addProximalCost(const OcpProblem& p, int k, const OcpTra
 }
 
 void ConsensusNodeTerm::addSensitivityCost(const OcpProblem& p, int k, const OcpTrajectory& w,
-                                           NodeEvaluation& e) {
+                                           NodeEvaluation& e) const {
   const ConsensusTerms& ct = terms;
   if (k == 0 || ct.sensitivity_gradient.empty()) return;
   const VecX& g = ct.sensitivity_gradient.at(k);

@@ -20,7 +20,8 @@ int OcpProblem::torqueLimitRowCount(int k) const {
   return count;
 }
 
-void OcpProblem::addTorqueLimitRows(int k, const OcpTrajectory& w, NodeEvaluation&, ConstraintRows& rows) {
+void OcpProblem::addTorqueLimitRows(OcpData&, int k, const OcpTrajectory& w, NodeEvaluation&,
+                                    ConstraintRows& rows) const {
   if (k == horizon()) return;
   const int zt = 2 * ndof_, nt = static_cast<int>(own_joints_.size());
   for (int t = 0; t < nt; ++t) {
@@ -37,8 +38,8 @@ int OcpProblem::jointPositionLimitRowCount(int k) const {
   return count;
 }
 
-void OcpProblem::addJointPositionLimitRows(int k, const OcpTrajectory& w, NodeEvaluation&,
-                                           ConstraintRows& rows) {
+void OcpProblem::addJointPositionLimitRows(OcpData&, int k, const OcpTrajectory& w, NodeEvaluation&,
+                                           ConstraintRows& rows) const {
   const int nt = static_cast<int>(own_joints_.size());
   for (int t = 0; t < nt && k > 0; ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];
@@ -54,8 +55,8 @@ int OcpProblem::jointVelocityLimitRowCount(int k) const {
   return count;
 }
 
-void OcpProblem::addJointVelocityLimitRows(int k, const OcpTrajectory& w, NodeEvaluation&,
-                                           ConstraintRows& rows) {
+void OcpProblem::addJointVelocityLimitRows(OcpData&, int k, const OcpTrajectory& w, NodeEvaluation&,
+                                           ConstraintRows& rows) const {
   const int n = ndof_, nt = static_cast<int>(own_joints_.size());
   for (int t = 0; t < nt && k > 0; ++t) {
     const Body& b = model_.bodies[own_joints_[t] + 1];

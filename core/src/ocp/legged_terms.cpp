@@ -22,31 +22,33 @@ int OcpProblem::stanceRowCount() const {
   return 1 + slip_rows;
 }
 
-void OcpProblem::addStanceRows(int k, int c, NodeEvaluation& e, ConstraintRows& rows) {
+void OcpProblem::addStanceRows(OcpData& data, int k, int c, NodeEvaluation& e, ConstraintRows& rows) const {
   // State rows: the node's kinematics are computed.
   const int n = ndof_, nzk = nz(k);
-  RobotData& d = *data_;
+  const RobotData& d = data.robot;
+  MatX &J = data.J, &dvdq = data.dvdq;
   const NodeReference& ref = references_[k];
   const int f = contact_frames_[c];
-  frameJacobian(model_, d, f, J_);
-  frameLinearVelocityDerivative(model_, d, f, dvdq_);
+  frameJacobian(model_, d, f, J);
+  frameLinearVelocityDerivative(model_, d, f, dvdq);
   const Vec3 p = framePlacement(model_, d, f).p;
   const Vec3 vel = frameLinearVelocity(model_, d, f);
   auto height = rows.add(p.z(), ref.foot_positions[c].z(), ref.foot_positions[c].z());
-  for (int i = 0; i < n; ++i) height[i] = J_(2, dofs_[i]);
+  for (int i = 0; i < n; ++i) height[i] = J(2, dofs_[i]);
   if (weights_.stance_foot_velocity > 0.0) {
-    Jslip_.setZero(3, nzk);
+    KeptMatrix& Jslip = data.Jslip;
+    Jslip.setZero(3, nzk);
     for (int i = 0; i < n; ++i) {
-      Jslip_.col(i) = dvdq_.col(dofs_[i]);
-      Jslip_.col(n + i) = J_.block<3, 1>(0, dofs_[i]);
+      Jslip.col(i) = dvdq.col(dofs_[i]);
+      Jslip.col(n + i) = J.block<3, 1>(0, dofs_[i]);
     }
-    addResidual(e, vel, Jslip_, Vec3::Constant(weights_.stance_foot_velocity), 0);
+    addResidual(e, vel, Jslip, Vec3::Constant(weights_.stance_foot_velocity), 0);
   } else {
     for (int a = 0; a < 3; ++a) {
       auto r = rows.add(vel[a], -limits_.slip_tolerance, limits_.slip_tolerance);
       for (int i = 0; i < n; ++i) {
-        r[i] = dvdq_(a, dofs_[i]);
-        r[n + i] = J_(a, dofs_[i]);
+        r[i] = dvdq(a, dofs_[i]);
+        r[n + i] = J(a, dofs_[i]);
       }
     }
   }
@@ -78,14 +80,15 @@ int OcpProblem::contactRowCount(int k) const {
   return count;
 }
 
-void OcpProblem::addContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows) {
+void OcpProblem::addContactRows(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e,
+                                ConstraintRows& rows) const {
   const NodeReference& ref = references_[k];
   if (k == horizon()) {
     // The last state too: without these rows the plan ends with stance legs jerked by
     // their last contact forces (nothing holds the feet at node N), an artefact that the
     // other subsystems see through the joint accelerations they take as parameters.
     for (int c : own_contacts_)
-      if (ref.stance[c]) addStanceRows(k, c, e, rows);
+      if (ref.stance[c]) addStanceRows(data, k, c, e, rows);
     return;
   }
   const int zl = 2 * ndof_ + static_cast<int>(own_joints_.size());
@@ -98,7 +101,7 @@ void OcpProblem::addContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e
       // would be redundant with it (or infeasible); only the forces are constrained.
       addFrictionRows(lam, zf, rows);
     } else if (ref.stance[c]) {
-      addStanceRows(k, c, e, rows);
+      addStanceRows(data, k, c, e, rows);
       addFrictionRows(lam, zf, rows);
     } else {
       for (int a = 0; a < 3; ++a) rows.add(lam[a], 0.0, 0.0)[zf + a] = 1.0;
@@ -113,7 +116,8 @@ int OcpProblem::sharedContactRowCount(int k) const {
   return count;
 }
 
-void OcpProblem::addSharedContactRows(int k, const OcpTrajectory& w, NodeEvaluation&, ConstraintRows& rows) {
+void OcpProblem::addSharedContactRows(OcpData&, int k, const OcpTrajectory& w, NodeEvaluation&,
+                                      ConstraintRows& rows) const {
   // Their owner keeps the feet in place; here only the forces' pyramid.
   if (k == horizon()) return;
   const int zl = 2 * ndof_ + static_cast<int>(own_joints_.size());

@@ -15,7 +15,8 @@ Vec3 weights3(const Vec3& w, double scale = 1.0) { return scale * w; }
 
 }  // namespace
 
-void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale) {
+void OcpProblem::addStateCosts(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e,
+                               double scale) const {
   const NodeReference& ref = references_[k];
   const VecX& q = w.q[k];
   const VecX& v = w.v[k];
@@ -42,28 +43,30 @@ void OcpProblem::addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e,
     addScalarResidual(e, v[b.idx_v], scale * W.joint_velocity, n + zi);
   }
   if (carries_end_effector_ && ref.track_end_effector)
-    addFramePositionCost(end_effector_, ref.end_effector_position, weights3(W.end_effector_position, scale),
-                         e);
+    addFramePositionCost(data, end_effector_, ref.end_effector_position,
+                         weights3(W.end_effector_position, scale), e);
   // Swing feet along their trajectories.
   for (int c : own_contacts_)
     if (!ref.stance[c] && !(c < static_cast<int>(ref.lifted.size()) && ref.lifted[c]))
-      addFramePositionCost(contact_frames_[c], ref.foot_positions[c], weights3(W.foot_position, scale), e);
+      addFramePositionCost(data, contact_frames_[c], ref.foot_positions[c], weights3(W.foot_position, scale),
+                           e);
 }
 
-void OcpProblem::addFramePositionCost(int frame, const Vec3& target, const Vec3& W, NodeEvaluation& e) {
+void OcpProblem::addFramePositionCost(OcpData& data, int frame, const Vec3& target, const Vec3& W,
+                                      NodeEvaluation& e) const {
   // The frame's world position against the target, its Jacobian over the own coordinates.
-  RobotData& d = *data_;
-  frameJacobian(model_, d, frame, J_);
-  for (int i = 0; i < ndof_; ++i) Jq_.col(i) = J_.block<3, 1>(0, dofs_[i]);
-  addResidual(e, framePlacement(model_, d, frame).p - target, Jq_, W, 0);
+  const RobotData& d = data.robot;
+  frameJacobian(model_, d, frame, data.J);
+  for (int i = 0; i < ndof_; ++i) data.Jq.col(i) = data.J.block<3, 1>(0, dofs_[i]);
+  addResidual(e, framePlacement(model_, d, frame).p - target, data.Jq, W, 0);
 }
 
-void OcpProblem::addControlCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+void OcpProblem::addControlCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) const {
   const int zt = 2 * ndof_, nt = static_cast<int>(own_joints_.size());
   for (int t = 0; t < nt; ++t) addScalarResidual(e, w.tau[k][own_joints_[t]], weights_.torque, zt + t);
 }
 
-void OcpProblem::addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+void OcpProblem::addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) const {
   const int zl = 2 * ndof_ + static_cast<int>(own_joints_.size());
   for (std::size_t cc = 0; cc < force_contacts_.size(); ++cc) {
     const int c = force_contacts_[cc];

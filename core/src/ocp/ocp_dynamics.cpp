@@ -5,18 +5,20 @@
 
 namespace dwmpc {
 
-void OcpProblem::addDynamics(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+void OcpProblem::addDynamics(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e) const {
   const int N = horizon(), n = ndof_, nzk = nz(k);
   const int nt = static_cast<int>(own_joints_.size());
-  RobotData& d = *data_;
+  RobotData& d = data.robot;
+  VecX& tau_own = data.tau_own;
   // Dynamics: defect = x_{k+1} (-) f(x_k, u_k) on the own coordinates.
-  tau_own_.resize(nt);
-  for (int t = 0; t < nt; ++t) tau_own_[t] = w.tau[k][own_joints_[t]];
+  tau_own.resize(nt);
+  for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
   const VecX none;
-  EulerStep& st = *step_;
+  EulerStep& st = *data.step;
   e.dynamics_ok =
-      st.compute(d, w.q[k], w.v[k], tau_own_, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k], true);
-  VecX& dq = dq_node_;
+      st.compute(d, w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k], true);
+  VecX& dq = data.dq_node;
+  std::vector<MatX>&defect_p = data.defect_p, &coupling = data.coupling, &adjoint = data.adjoint;
   model_.difference(st.qNext(), w.q[k + 1], dq);
   e.defect.resize(2 * n);
   for (int i = 0; i < n; ++i) {
@@ -29,50 +31,49 @@ void OcpProblem::addDynamics(int k, const OcpTrajectory& w, NodeEvaluation& e) {
   e.defect_z.leftCols(2 * n) = -st.Fx();
   e.defect_z.rightCols(nu()) = -st.Fu();
   if (parameter_jacobians_) {
-    defect_p_.resize(N);
+    defect_p.resize(N);
     if (e.dynamics_ok) {
       st.computeParameterDerivatives(d, w.lambda[k], dt_[k]);
-      defect_p_[k] = -st.Fp();
+      defect_p[k] = -st.Fp();
     } else {
-      defect_p_[k].setZero(2 * n, 3 * static_cast<int>(st.parameterDofs().size()));
+      defect_p[k].setZero(2 * n, 3 * static_cast<int>(st.parameterDofs().size()));
     }
   }
-  if (!coupling_.empty()) {
-    coupling_[k] = st.coupling();
-    adjoint_[k] = st.adjoint();
+  if (!coupling.empty()) {
+    coupling[k] = st.coupling();
+    adjoint[k] = st.adjoint();
     if (!e.dynamics_ok) {
-      coupling_[k].setZero();
-      adjoint_[k].setZero();
+      coupling[k].setZero();
+      adjoint[k].setZero();
     }
   }
   if (nbase_ > 0) {
     const Vec3 r = e.defect.segment<3>(3);
     e.defect_next.block<3, 3>(3, 3) = rightJacobianInverseSO3(r);
     const Mat3 jl = rightJacobianInverseSO3(-r);
-    rows3_.noalias() = jl * e.defect_z.middleRows(3, 3);
-    e.defect_z.middleRows(3, 3) = rows3_;
+    data.rows3.noalias() = jl * e.defect_z.middleRows(3, 3);
+    e.defect_z.middleRows(3, 3) = data.rows3;
     if (parameter_jacobians_) {
-      parameter_rows3_.noalias() = jl * defect_p_[k].middleRows(3, 3);
-      defect_p_[k].middleRows(3, 3) = parameter_rows3_;
+      data.parameter_rows3.noalias() = jl * defect_p[k].middleRows(3, 3);
+      defect_p[k].middleRows(3, 3) = data.parameter_rows3;
     }
-    if (!coupling_.empty()) {  // defect_p = -T Fp, T = jl on the rotation rows
-      adjoint_cols3_.noalias() = adjoint_[k].middleCols(3, 3) * jl.transpose();
-      adjoint_[k].middleCols(3, 3) = adjoint_cols3_;
+    if (!coupling.empty()) {  // defect_p = -T Fp, T = jl on the rotation rows
+      data.adjoint_cols3.noalias() = adjoint[k].middleCols(3, 3) * jl.transpose();
+      adjoint[k].middleCols(3, 3) = data.adjoint_cols3;
     }
   }
 }
 
-const std::vector<int>& OcpProblem::parameterDofs() const { return step_->parameterDofs(); }
+const std::vector<int>& OcpProblem::parameterDofs() const { return data_->step->parameterDofs(); }
 
 void OcpProblem::setCouplingRows(std::vector<int> rows) {
-  step_->setCouplingRows(std::move(rows));
-  coupling_.assign(horizon(), MatX());
-  adjoint_.assign(horizon(), MatX());
+  coupling_rows_ = std::move(rows);
+  data_ = std::make_unique<OcpData>(*this);  // the problem's own data follows its configuration
 }
 
 std::vector<int> OcpProblem::pricedRows() const {
   std::vector<int> rows;
-  for (int i : step_->pricedRows()) rows.push_back(dofs_[i]);
+  for (int i : data_->step->pricedRows()) rows.push_back(dofs_[i]);
   return rows;
 }
 

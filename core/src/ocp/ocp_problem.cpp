@@ -17,7 +17,8 @@ namespace {
 struct RowTerm {
   const char* name;
   int (OcpProblem::*count)(int k) const;
-  void (OcpProblem::*add)(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
+  void (OcpProblem::*add)(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e,
+                          ConstraintRows& rows) const;
 };
 
 void checkRowCount(const char* term, int added, int declared) {
@@ -44,6 +45,7 @@ OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames,
     if (!(h > 0.0)) throw std::invalid_argument("OcpProblem: every dt must be positive");
   if (weights_.joint_position_per_joint.size() && weights_.joint_position_per_joint.size() != model.nj)
     throw std::invalid_argument("OcpProblem: joint_position_per_joint needs one weight per joint");
+  own_base_ = own_base;
   nbase_ = own_base ? model.nbase_v : 0;
   for (int c : shared_contacts_)
     if (std::find(own_contacts_.begin(), own_contacts_.end(), c) != own_contacts_.end())
@@ -59,11 +61,7 @@ OcpProblem::OcpProblem(const RobotModel& model, std::vector<int> contact_frames,
     dofs_.push_back(model.nbase_v + own_joints_[t]);
   }
   ndof_ = static_cast<int>(dofs_.size());
-  data_ = std::make_unique<RobotData>(model);
-  step_ = std::make_unique<EulerStep>(model, contact_frames_, own_joints_, force_contacts_, own_base);
-  J_ = MatX::Zero(6, model.nv);
-  Jq_ = MatX::Zero(3, ndof_);
-  dvdq_ = MatX::Zero(3, model.nv);
+  data_ = std::make_unique<OcpData>(*this);
   q0_ = model.neutral();
   v0_ = VecX::Zero(model.nv);
 }
@@ -105,7 +103,7 @@ void OcpProblem::setInitialState(const VecX& q0, const VecX& v0) {
   v0_ = v0;
 }
 
-void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) {
+void OcpProblem::evaluateNode(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e) const {
   // The rows in this order: each term's rows at the same place at every evaluation.
   static constexpr RowTerm kRowTerms[] = {
       {"contact", &OcpProblem::contactRowCount, &OcpProblem::addContactRows},
@@ -127,15 +125,15 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   int term_rows[kTerms], row_count = 0, t = 0;
   for (const RowTerm& term : kRowTerms) row_count += term_rows[t++] = (this->*term.count)(k);
   for (std::size_t i = 0; i < node_terms_.size(); ++i)
-    row_count += node_term_rows_[i] = node_terms_[i]->rowCount(*this, k);
+    row_count += data.node_term_rows[i] = node_terms_[i]->rowCount(*this, k);
   ConstraintRows rows(e, row_count, nzk);
   if (k < N)
-    addDynamics(k, w, e);
+    addDynamics(data, k, w, e);
   else
-    forwardKinematics(model_, *data_, w.q[k], w.v[k]);
+    forwardKinematics(model_, data.robot, w.q[k], w.v[k]);
   // The costs, then the rows (a stance foot's velocity cost, when it has one, with its
   // rows): the order of the sums is the same at every evaluation.
-  addStateCosts(k, w, e, k < N ? 1.0 : weights_.terminal_scale);
+  addStateCosts(data, k, w, e, k < N ? 1.0 : weights_.terminal_scale);
   for (const auto& term : node_terms_) term->addCosts(*this, k, w, e);
   if (k < N) {
     addControlCosts(k, w, e);
@@ -145,15 +143,15 @@ void OcpProblem::evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e) 
   t = 0;
   for (const RowTerm& term : kRowTerms) {
     const int before = rows.count();
-    (this->*term.add)(k, w, e, rows);
+    (this->*term.add)(data, k, w, e, rows);
     checkRowCount(term.name, rows.count() - before, term_rows[t++]);
   }
   for (std::size_t i = 0; i < node_terms_.size(); ++i) {
     const int before = rows.count();
     node_terms_[i]->addRows(*this, k, w, e, rows);
     const int added = rows.count() - before;
-    if (added != node_term_rows_[i])  // the name only then: it is a string
-      checkRowCount(node_terms_[i]->name().c_str(), added, node_term_rows_[i]);
+    if (added != data.node_term_rows[i])  // the name only then: it is a string
+      checkRowCount(node_terms_[i]->name().c_str(), added, data.node_term_rows[i]);
   }
 }
 
@@ -166,19 +164,23 @@ void OcpProblem::setCostShares(CostShares shares) {
 void OcpProblem::addNodeTerm(std::shared_ptr<NodeTerm> term) {
   if (!term) throw std::invalid_argument("OcpProblem::addNodeTerm: no term");
   node_terms_.push_back(std::move(term));
-  node_term_rows_.resize(node_terms_.size());
 }
 
-void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out) {
+void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out) { evaluate(w, out, *data_); }
+
+void OcpProblem::evaluate(const OcpTrajectory& w, OcpEvaluation& out, OcpData& data) const {
   const int N = horizon(), n = ndof_;
   if (references_.empty()) throw std::logic_error("OcpProblem::evaluate: set the references first");
+  if (data.Jq.cols() != ndof_ || data.robot.M.rows() != model_.nv)
+    throw std::invalid_argument("OcpProblem::evaluate: the data was made for another problem");
+  data.node_term_rows.resize(node_terms_.size());
   out.nodes.resize(N + 1);
   out.cost = 0.0;
   for (int k = 0; k <= N; ++k) {
-    evaluateNode(k, w, out.nodes[k]);
+    evaluateNode(data, k, w, out.nodes[k]);
     out.cost += out.nodes[k].cost;
   }
-  VecX& dq = dq_node_;
+  VecX& dq = data.dq_node;
   model_.difference(q0_, w.q[0], dq);
   out.initial_defect.resize(2 * n);
   for (int i = 0; i < n; ++i) {
@@ -211,15 +213,17 @@ void OcpProblem::retract(OcpTrajectory& w, const std::vector<VecX>& dz, double a
 
 void OcpProblem::rollout(OcpTrajectory& w, int from) {
   const int N = horizon(), nt = static_cast<int>(own_joints_.size());
-  VecX& tau_own = tau_own_;  // the evaluation's scratch: a shift allocates nothing
+  OcpData& data = *data_;
+  VecX& tau_own = data.tau_own;  // the evaluation's scratch: a shift allocates nothing
   tau_own.resize(nt);
   const VecX none;
   for (int k = std::max(0, from); k < N; ++k) {
     for (int t = 0; t < nt; ++t) tau_own[t] = w.tau[k][own_joints_[t]];
-    EulerStep& st = *step_;
-    if (!st.compute(*data_, w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k], false))
+    EulerStep& st = *data.step;
+    if (!st.compute(data.robot, w.q[k], w.v[k], tau_own, w.lambda[k], w.a.empty() ? none : w.a[k], dt_[k],
+                    false))
       return;  // leave the rest as it is: the solver will see the defect
-    VecX& dq = dq_node_;
+    VecX& dq = data.dq_node;
     model_.difference(w.q[k + 1], st.qNext(), dq);
     VecX& dq_own = retract_dq_;
     dq_own.setZero(model_.nv);
@@ -248,6 +252,20 @@ OcpTrajectory OcpProblem::constantTrajectory(const VecX& q, const VecX& v) const
         w.lambda[k][3 * c + 2] = -model_.gravity.z() * model_.totalMass() / stance;
   }
   return w;
+}
+
+OcpData::OcpData(const OcpProblem& p)
+    : step(std::make_unique<EulerStep>(p.model(), p.contactFrames(), p.ownJoints(), p.forceContacts(),
+                                       p.own_base_)),
+      robot(p.model()),
+      J(MatX::Zero(6, p.model().nv)),
+      Jq(MatX::Zero(3, p.ndof())),
+      dvdq(MatX::Zero(3, p.model().nv)) {
+  if (p.coupling_rows_) {
+    step->setCouplingRows(*p.coupling_rows_);
+    coupling.assign(p.horizon(), MatX());
+    adjoint.assign(p.horizon(), MatX());
+  }
 }
 
 }  // namespace dwmpc

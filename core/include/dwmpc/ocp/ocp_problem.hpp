@@ -19,9 +19,11 @@
 #include <dwmpc/algorithms/euler_step.hpp>
 #include <dwmpc/ocp/node_evaluation.hpp>
 #include <dwmpc/ocp/node_term.hpp>
+#include <dwmpc/ocp/ocp_data.hpp>
 #include <dwmpc/ocp/ocp_types.hpp>
 #include <dwmpc/solver/stage_nlp.hpp>
 #include <memory>
+#include <optional>
 
 namespace dwmpc {
 
@@ -88,8 +90,12 @@ class OcpProblem final : public StageNlp {
   void addNodeTerm(std::shared_ptr<NodeTerm> term);
   const std::vector<std::shared_ptr<NodeTerm>>& nodeTerms() const { return node_terms_; }
 
-  /// Evaluates everything at w. Not thread-safe (uses the problem's workspaces).
+  /// Evaluates everything at w into the problem's own data. Not thread-safe: threads
+  /// evaluate into data of their own (below).
   void evaluate(const OcpTrajectory& w, OcpEvaluation& out) override;
+  /// The same into data made for this problem (OcpData(problem)): the problem is only
+  /// read, and so are its node terms (theirs must be safe to call from several threads).
+  void evaluate(const OcpTrajectory& w, OcpEvaluation& out, OcpData& data) const;
   /// When on, evaluate() also keeps each dynamics defect's Jacobian with respect to the
   /// parameters (the other subsystems' coordinates, parameterDofs()): the exact form of
   /// the prices the consensus engine computes from setCouplingRows' factors (the tests
@@ -97,9 +103,10 @@ class OcpProblem final : public StageNlp {
   void setParameterJacobians(bool on) { parameter_jacobians_ = on; }
   /// The coordinates that are parameters here, ascending in the full velocity vector.
   const std::vector<int>& parameterDofs() const;
-  /// d defect_k / d(dq_P, v_P, a_P) at the last evaluate(), nx x 3 |P| (k < N; empty
-  /// unless setParameterJacobians(true)).
-  const std::vector<MatX>& defectParameterJacobians() const { return defect_p_; }
+  bool parameterJacobians() const { return parameter_jacobians_; }
+  /// d defect_k / d(dq_P, v_P, a_P) at the last evaluate() into the problem's own data,
+  /// nx x 3 |P| (k < N; empty unless setParameterJacobians(true)).
+  const std::vector<MatX>& defectParameterJacobians() const { return data_->defect_p; }
 
   /// The same prices without a sweep per parameter (EulerStep::setCouplingRows): evaluate()
   /// keeps per node k < N how the own motion moves the rows `rows` (full velocity indices)
@@ -111,8 +118,8 @@ class OcpProblem final : public StageNlp {
   void setCouplingRows(std::vector<int> rows);
   /// Full velocity indices of the own rows some parameter moves.
   std::vector<int> pricedRows() const;
-  const std::vector<MatX>& couplingBlocks() const { return coupling_; }  // |rows| x 3 ndof
-  const std::vector<MatX>& defectAdjoints() const { return adjoint_; }   // |priced| x nx
+  const std::vector<MatX>& couplingBlocks() const { return data_->coupling; }  // |rows| x 3 ndof
+  const std::vector<MatX>& defectAdjoints() const { return data_->adjoint; }   // |priced| x nx
   /// w <- w (+) alpha dz on the own variables (dz: one vector per node, nz(k) each).
   void retract(OcpTrajectory& w, const std::vector<VecX>& dz, double alpha) const override;
   /// Recomputes the own state of nodes from + 1 .. N by the dynamics from node `from` on,
@@ -128,27 +135,33 @@ class OcpProblem final : public StageNlp {
   // each declare their count at node k beside the code that adds them: the legged terms
   // (legged_terms.cpp) and the joint limits (joint_limit_terms.cpp); then the node terms
   // others added.
-  void evaluateNode(int k, const OcpTrajectory& w, NodeEvaluation& e);
-  void addDynamics(int k, const OcpTrajectory& w, NodeEvaluation& e);
-  void addStateCosts(int k, const OcpTrajectory& w, NodeEvaluation& e, double scale);
-  void addControlCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  void evaluateNode(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e) const;
+  void addDynamics(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e) const;
+  void addStateCosts(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e, double scale) const;
+  void addControlCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) const;
   int contactRowCount(int k) const;
-  void addContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
+  void addContactRows(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e,
+                      ConstraintRows& rows) const;
   int sharedContactRowCount(int k) const;
-  void addSharedContactRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
+  void addSharedContactRows(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e,
+                            ConstraintRows& rows) const;
   int torqueLimitRowCount(int k) const;
-  void addTorqueLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
+  void addTorqueLimitRows(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e,
+                          ConstraintRows& rows) const;
   int jointPositionLimitRowCount(int k) const;
-  void addJointPositionLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
+  void addJointPositionLimitRows(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e,
+                                 ConstraintRows& rows) const;
   int jointVelocityLimitRowCount(int k) const;
-  void addJointVelocityLimitRows(int k, const OcpTrajectory& w, NodeEvaluation& e, ConstraintRows& rows);
+  void addJointVelocityLimitRows(OcpData& data, int k, const OcpTrajectory& w, NodeEvaluation& e,
+                                 ConstraintRows& rows) const;
   /// A stance foot's rows at node k: its height, and its velocity unless a cost holds it.
   int stanceRowCount() const;
-  void addStanceRows(int k, int c, NodeEvaluation& e, ConstraintRows& rows);
+  void addStanceRows(OcpData& data, int k, int c, NodeEvaluation& e, ConstraintRows& rows) const;
   void addFrictionRows(const Vec3& lam, int zf, ConstraintRows& rows) const;
-  void addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e);
+  void addForceCosts(int k, const OcpTrajectory& w, NodeEvaluation& e) const;
   /// cost += 1/2 ||p_frame - target||^2_W at the node being evaluated (its kinematics computed).
-  void addFramePositionCost(int frame, const Vec3& target, const Vec3& W, NodeEvaluation& e);
+  void addFramePositionCost(OcpData& data, int frame, const Vec3& target, const Vec3& W,
+                            NodeEvaluation& e) const;
 
   const RobotModel& model_;
   std::vector<int> contact_frames_, own_joints_, own_contacts_, shared_contacts_, force_contacts_, dofs_;
@@ -164,22 +177,12 @@ class OcpProblem final : public StageNlp {
   VecX q0_, v0_;
   CostShares shares_;
   std::vector<std::shared_ptr<NodeTerm>> node_terms_;
-  std::vector<int> node_term_rows_;  // each term's rows at the node being evaluated
-  // Workspaces: nodes are evaluated one after another, and nothing reads a node's
-  // kinematics or step after its evaluation, so one set serves every node. One per node
-  // (about 55 KB each, 2.7 MB over 50 nodes) made every evaluation stream them through the
-  // cache, where the solver's own data compete (docs/benchmarks.md).
-  std::unique_ptr<EulerStep> step_;
-  std::unique_ptr<RobotData> data_;
-  MatX J_, Jq_, dvdq_;
-  KeptMatrix Jslip_;                              // one column per variable of the node: fewer at node N
-  MatX rows3_, parameter_rows3_, adjoint_cols3_;  // scratch of the base rotation's rows and columns,
-                                                  // one per shape (a shared one would be reallocated)
-  VecX tau_own_, dq_node_;
-  mutable VecX retract_dq_, retract_q_;  // retract() is const: its scratch
+  friend struct OcpData;  // made from the problem's configuration
+  bool own_base_ = true;
+  std::optional<std::vector<int>> coupling_rows_;  // once setCouplingRows is called (none is a choice too)
   bool parameter_jacobians_ = false;
-  std::vector<MatX> defect_p_;
-  std::vector<MatX> coupling_, adjoint_;  // per node once setCouplingRows is called
+  std::unique_ptr<OcpData> data_;        // evaluate(w, out) and rollout() write here
+  mutable VecX retract_dq_, retract_q_;  // retract() is const: its scratch
 };
 
 }  // namespace dwmpc

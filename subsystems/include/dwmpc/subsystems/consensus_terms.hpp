@@ -75,13 +75,11 @@ class ConsensusNodeTerm final : public NodeTerm {
   /// J_r^-1(r)) when the base is own.
   template <class Scalar, class Rotation>
   void forEachStateOffset(const OcpProblem& problem, int k, const OcpTrajectory& w, const VecX& q_anchor,
-                          const VecX& v_anchor, Scalar&& scalar, Rotation&& rotation);
+                          const VecX& v_anchor, Scalar&& scalar, Rotation&& rotation) const;
   void addTargetCosts(const OcpProblem& problem, int k, const OcpTrajectory& w, NodeEvaluation& e, bool twist,
                       bool forces) const;
-  void addProximalCost(const OcpProblem& problem, int k, const OcpTrajectory& w, NodeEvaluation& e);
-  void addSensitivityCost(const OcpProblem& problem, int k, const OcpTrajectory& w, NodeEvaluation& e);
-
-  VecX dq_;  // scratch of the state offsets
+  void addProximalCost(const OcpProblem& problem, int k, const OcpTrajectory& w, NodeEvaluation& e) const;
+  void addSensitivityCost(const OcpProblem& problem, int k, const OcpTrajectory& w, NodeEvaluation& e) const;
 };
 
 /// The linear terms a re-solve of one linearisation needs (SubsystemSolver::resolveStep):
