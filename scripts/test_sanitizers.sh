@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test suite instrumented: AddressSanitizer with leak checking and
 # UndefinedBehaviorSanitizer (no recovery: undefined behaviour fails its test) over every
-# test, then ThreadSanitizer over the consensus engine's tests. Run by test.sh after the
+# test, then ThreadSanitizer over the consensus engine's tests and the threaded evaluation. Run by test.sh after the
 # plain suite; builds in build-asan and build-tsan.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -36,7 +36,7 @@ grep -q libasan <<<"$asan_libs" && grep -q libubsan <<<"$asan_libs" \
   ctest -j"$jobs" --output-on-failure --timeout 1200 -E "$asan_skip"
 )
 
-echo "==> sanitizer stage: ThreadSanitizer over the consensus engine (build-tsan)"
+echo "==> sanitizer stage: ThreadSanitizer over the consensus engine and the threaded evaluation (build-tsan)"
 mkdir -p build-tsan
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DDWMPC_SANITIZE=thread -DDWMPC_BUILD_BENCHMARKS=OFF > build-tsan/setup.log 2>&1 \
@@ -48,5 +48,5 @@ grep -q libtsan <<<"$tsan_libs" || { echo "build-tsan/tests/test_consensus is no
 (
   cd build-tsan
   export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
-  ctest -j"$jobs" --output-on-failure --timeout 1200 -R '^(ConsensusEngine|WorkerPool)\.'
+  ctest -j"$jobs" --output-on-failure --timeout 1200 -R '^(ConsensusEngine|WorkerPool|OcpData)\.'
 )
