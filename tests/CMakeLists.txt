@@ -22,7 +22,8 @@ if(NOT DWMPC_SANITIZE)
   add_dependencies(test_no_allocation dwmpc_backend_sqp)  # the engine loads the plugin
 endif()
 dwmpc_test(test_ocp_problem)
-target_link_libraries(test_ocp_problem PRIVATE dwmpc_subsystems)  # the consensus terms through the node-term hook
+dwmpc_test(test_ocp_consensus_terms)
+target_link_libraries(test_ocp_consensus_terms PRIVATE dwmpc_subsystems)  # the consensus terms through the node-term hook
 dwmpc_test(test_config)
 target_link_libraries(test_config PRIVATE dwmpc_subsystems)
 dwmpc_test(test_split_config)
@@ -93,6 +94,9 @@ target_link_libraries(test_sqp PRIVATE dwmpc_sqp dwmpc_subsystems)  # consensus 
 dwmpc_test(test_consensus)
 target_link_libraries(test_consensus PRIVATE dwmpc_sqp dwmpc_subsystems)
 add_dependencies(test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)  # loaded by the registry
+dwmpc_test(test_consensus_receding_horizon)
+target_link_libraries(test_consensus_receding_horizon PRIVATE dwmpc_sqp dwmpc_subsystems)
+add_dependencies(test_consensus_receding_horizon dwmpc_backend_sqp)  # loaded by the registry
 
 # Plugins that misbehave, for the registry's error paths (not on the default search path).
 set(DWMPC_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/misbehaving_plugins)
