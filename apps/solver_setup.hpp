@@ -1,21 +1,12 @@
 #pragma once
-// What the commands share: making a configured backend for a problem file, and the
-// statistics of recorded times (median, quantiles).
+// What the commands share: a problem with a split, and the statistics of recorded times
+// (median, quantiles); the configured backend is core's (configured_solver.hpp).
 #include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/solver/configured_solver.hpp>
 #include <dwmpc/solver/solver_registry.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
 
 namespace dwmpc::app {
-
-/// The backend from the registry, given the problem's [solver.options] when it is the
-/// problem's own backend, then `extra` (from `extra_where`, e.g. a suite's case table).
-/// Option errors are ConfigErrors naming the file and table they came from.
-SolverHandle makeSolver(const SolverRegistry& registry, const std::string& backend,
-                        const ProblemConfig& config, const SolverOptions* extra = nullptr,
-                        const std::string& extra_where = "");
-
-/// The registry searching the command line's plugin directories, then the problem's.
-SolverRegistry makeRegistry(const std::vector<std::string>& plugin_path, const ProblemConfig& config);
 
 /// A problem with a split, as `solve --split` and `study convergence` take them: the
 /// registry (makeRegistry) and the distributed setup, with exchanged sensitivities when

@@ -32,6 +32,7 @@ add_library(dwmpc_core SHARED
   src/ocp/trajectory_deviation.cpp
   src/solver/subsystem_solver.cpp
   src/solver/solver_registry.cpp
+  src/solver/configured_solver.cpp
   src/config/toml_reader.cpp
   src/config/problem_config.cpp
   src/config/joint_overrides.cpp

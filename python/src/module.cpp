@@ -1,0 +1,28 @@
+// `import dwmpc`: the robot model and its dynamics, problems from their TOML files and the
+// backends that solve them, and the MuJoCo simulator, on NumPy arrays. C++ errors become
+// Python exceptions with the same messages.
+#include <pybind11/pybind11.h>
+
+#include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/model/model_error.hpp>
+#include <dwmpc/solver/solver_registry.hpp>
+#include <dwmpc/solver/subsystem_solver.hpp>
+
+#include "bindings.hpp"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(dwmpc, m) {
+  m.doc() =
+      "dwmpc: distributed whole-body model predictive control of legged robots.\n\n"
+      "RobotModel.from_urdf loads a robot; Problem.from_toml a problem file; Solver(problem, backend)\n"
+      "solves it with a backend plugin; Simulator steps the robot in MuJoCo. Arrays are NumPy float64.";
+  // Bad files and keys are bad values; a missing plugin is an environment error.
+  py::register_exception<dwmpc::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  py::register_exception<dwmpc::ModelError>(m, "ModelError", PyExc_ValueError);
+  py::register_exception<dwmpc::SolverError>(m, "SolverError", PyExc_ValueError);
+  py::register_exception<dwmpc::PluginError>(m, "PluginError", PyExc_RuntimeError);
+  dwmpc::python::bindModel(m);
+  dwmpc::python::bindProblem(m);
+  dwmpc::python::bindSimulator(m);
+}
