@@ -5,7 +5,6 @@
 #include <Eigen/Eigenvalues>
 #include <dwmpc/ocp/ocp_problem.hpp>
 #include <functional>
-#include <memory>
 #include <random>
 
 #include "test_helpers.hpp"

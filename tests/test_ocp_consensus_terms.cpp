@@ -3,11 +3,10 @@
 // exchanged sensitivities) against finite differences.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <dwmpc/algorithms/euler_step.hpp>
-#include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
 #include <dwmpc/subsystems/consensus_terms.hpp>
+#include <memory>
 
 #include "ocp_test_scenario.hpp"
 #include "test_helpers.hpp"

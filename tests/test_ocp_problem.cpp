@@ -3,12 +3,10 @@
 // NLP and the end-effector path.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
-#include <dwmpc/algorithms/euler_step.hpp>
-#include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/ocp/end_effector_path.hpp>
 #include <dwmpc/ocp/ocp_problem.hpp>
 #include <dwmpc/solver/flat_nlp.hpp>
+#include <memory>
 
 #include "ocp_test_scenario.hpp"
 #include "test_helpers.hpp"

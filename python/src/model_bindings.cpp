@@ -47,12 +47,6 @@ VecX contactForces(const std::optional<VecX>& forces, std::size_t frames) {
   return *forces;
 }
 
-VecX limits(const RobotModel& model, double Body::*field) {
-  VecX x(model.nj);
-  for (int j = 0; j < model.nj; ++j) x[j] = model.bodies[j + 1].*field;
-  return x;
-}
-
 Eigen::Matrix4d homogeneous(const Transform& T) {
   Eigen::Matrix4d H = Eigen::Matrix4d::Identity();
   H.topLeftCorner<3, 3>() = T.R;
@@ -131,8 +125,7 @@ ModelError naming the file and the element.)")
       .def_property_readonly("lower_limits", [](const Robot& r) { return r.model->lowerLimits(); })
       .def_property_readonly("upper_limits", [](const Robot& r) { return r.model->upperLimits(); })
       .def_property_readonly("effort_limits", [](const Robot& r) { return r.model->effortLimits(); })
-      .def_property_readonly("velocity_limits",
-                             [](const Robot& r) { return limits(*r.model, &Body::velocity); })
+      .def_property_readonly("velocity_limits", [](const Robot& r) { return r.model->velocityLimits(); })
       .def_property_readonly("total_mass", [](const Robot& r) { return r.model->totalMass(); })
       .def_property_readonly("gravity", [](const Robot& r) { return VecX(r.model->gravity); })
       .def(

@@ -19,6 +19,7 @@ def test_dimensions_and_names(configs, name):
     assert m.nq == m.nv + 1 == 7 + m.nj
     assert len(m.joint_names) == m.nj
     assert m.lower_limits.shape == (m.nj,) and np.all(m.lower_limits < m.upper_limits)
+    assert m.velocity_limits.shape == (m.nj,) and np.all(m.velocity_limits > 0)
     assert m.total_mass > 1.0
     assert m.joint_index(m.joint_names[-1]) == m.nj - 1
 

@@ -282,11 +282,7 @@ namespace {
 
 /// [limits] torque / velocity over the URDF's.
 void applyLimitOverrides(const ProblemConfig& c, RobotModel& m) {
-  VecX effort(m.nj), velocity(m.nj);
-  for (int j = 0; j < m.nj; ++j) {
-    effort[j] = m.bodies[j + 1].effort;
-    velocity[j] = m.bodies[j + 1].velocity;
-  }
+  VecX effort = m.effortLimits(), velocity = m.velocityLimits();
   applyJointOverrides(m, c.torque_limits, effort);
   applyJointOverrides(m, c.velocity_limits, velocity);
   for (int j = 0; j < m.nj; ++j) {

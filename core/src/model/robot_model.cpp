@@ -97,6 +97,12 @@ VecX RobotModel::effortLimits() const {
   return e;
 }
 
+VecX RobotModel::velocityLimits() const {
+  VecX v(nj);
+  for (int i = 0; i < nj; ++i) v[i] = bodies[i + 1].velocity;
+  return v;
+}
+
 VecX RobotModel::neutral() const {
   VecX q = VecX::Zero(nq);
   if (base == BaseType::Floating) q[3] = 1.0;

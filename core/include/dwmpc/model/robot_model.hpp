@@ -78,6 +78,7 @@ class RobotModel {
   VecX lowerLimits() const;
   VecX upperLimits() const;
   VecX effortLimits() const;
+  VecX velocityLimits() const;  // [rad/s or m/s]; 1e20 where the URDF gives none
 
   /// Zero joints, identity base orientation, base at the origin.
   VecX neutral() const;
