@@ -19,17 +19,18 @@ namespace {
 /// into its OCP).
 struct Problem {
   explicit Problem(const std::string& path) : config(loadProblemConfig(path)), built(buildProblem(config)) {
-    robot = std::make_shared<Robot>(
-        std::shared_ptr<const RobotModel>(built.model.get(), [](const RobotModel*) {}));
+    robot = std::make_shared<Robot>(std::shared_ptr<const RobotModel>(std::move(built.model)));
   }
   ProblemConfig config;
+  // Owns the model, taken out of `built` (whose model is then empty): a simulator or a Python
+  // handle made from it keeps it alive after the problem. Declared first, destroyed last.
+  std::shared_ptr<Robot> robot;
   BuiltProblem built;
-  std::shared_ptr<Robot> robot;  // the model is the problem's own; the problem outlives it (keep_alive)
 };
 
 /// One row per node.
-MatX stacked(const std::vector<VecX>& rows, Eigen::Index width) {
-  MatX out(static_cast<Eigen::Index>(rows.size()), width);
+MatX stacked(const std::vector<VecX>& rows) {
+  MatX out(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : rows[0].size());
   for (std::size_t k = 0; k < rows.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = rows[k].transpose();
   return out;
 }
@@ -121,20 +122,19 @@ attribute gives a copy; assigning one checks its shape.)")
       .def(py::init<const OcpTrajectory&>(), py::arg("other"), "a copy")
       .def_property_readonly("horizon", [](const OcpTrajectory& w) { return static_cast<int>(w.tau.size()); })
       .def_property(
-          "q", [](const OcpTrajectory& w) { return stacked(w.q, w.q.empty() ? 0 : w.q[0].size()); },
+          "q", [](const OcpTrajectory& w) { return stacked(w.q); },
           [](OcpTrajectory& w, const MatX& x) { unstack(x, w.q, "q"); })
       .def_property(
-          "v", [](const OcpTrajectory& w) { return stacked(w.v, w.v.empty() ? 0 : w.v[0].size()); },
+          "v", [](const OcpTrajectory& w) { return stacked(w.v); },
           [](OcpTrajectory& w, const MatX& x) { unstack(x, w.v, "v"); })
       .def_property(
-          "tau", [](const OcpTrajectory& w) { return stacked(w.tau, w.tau.empty() ? 0 : w.tau[0].size()); },
+          "tau", [](const OcpTrajectory& w) { return stacked(w.tau); },
           [](OcpTrajectory& w, const MatX& x) { unstack(x, w.tau, "tau"); })
       .def_property(
-          "forces",
-          [](const OcpTrajectory& w) { return stacked(w.lambda, w.lambda.empty() ? 0 : w.lambda[0].size()); },
+          "forces", [](const OcpTrajectory& w) { return stacked(w.lambda); },
           [](OcpTrajectory& w, const MatX& x) { unstack(x, w.lambda, "forces"); })
       .def_property(
-          "a", [](const OcpTrajectory& w) { return stacked(w.a, w.a.empty() ? 0 : w.a[0].size()); },
+          "a", [](const OcpTrajectory& w) { return stacked(w.a); },
           [](OcpTrajectory& w, const MatX& x) { unstack(x, w.a, "a"); });
 
   py::class_<Problem, std::shared_ptr<Problem>>(m, "Problem",
@@ -151,8 +151,7 @@ attribute gives a copy; assigning one checks its shape.)")
       .def_property_readonly(
           "backend", [](const Problem& p) { return p.config.backend; }, "the file's solver.backend")
       .def_property_readonly(
-          "model", [](const Problem& p) { return p.robot; }, py::keep_alive<0, 1>(),
-          "the problem's robot (RobotModel)")
+          "model", [](const Problem& p) { return p.robot; }, "the problem's robot (RobotModel)")
       .def_property_readonly(
           "initial_guess", [](const Problem& p) { return p.built.initial_guess; },
           "the standing guess every solve starts from (a copy)");

@@ -1,5 +1,6 @@
 """Problems and solvers from Python: the same solve as `dwmpc solve`, backends compared,
 the GIL released while solving, and bad files raising the C++ messages."""
+import gc
 import json
 import subprocess
 import threading
@@ -83,3 +84,21 @@ def test_bad_files_and_options_raise_the_cpp_messages(configs, tmp_path):
         dwmpc.Solver(problem, "sqp", {"no_such_option": 1})
     with pytest.raises(TypeError, match=r"options\[\"max_iterations\"\]"):
         dwmpc.Solver(problem, "sqp", {"max_iterations": [1]})
+
+
+
+def test_a_problems_model_outlives_the_problem(configs):
+    mjcf = str(configs / "robots" / "quadruped.xml")
+    problem = dwmpc.Problem.from_toml(str(configs / "problems" / "quadruped_stand.toml"))
+    model, sim = problem.model, dwmpc.Simulator(problem.model, mjcf)
+    q = problem.initial_guess.q[0]
+    del problem
+    gc.collect()
+    reference = dwmpc.RobotModel.from_urdf(str(configs / "robots" / "quadruped.urdf"))
+    np.testing.assert_array_equal(model.crba(q), reference.crba(q))
+    del model
+    gc.collect()
+    sim.set_state(q, np.zeros(18))  # sized by the model the simulator keeps
+    twin = dwmpc.Simulator(reference, mjcf)
+    twin.set_state(q, np.zeros(18))
+    np.testing.assert_array_equal(sim.mass_matrix(), twin.mass_matrix())
