@@ -5,16 +5,17 @@
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/mujoco/ground_height_check.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
-#include <dwmpc/subsystems/distributed_problem.hpp>
-#include <dwmpc/subsystems/joint_gains.hpp>
-#include <dwmpc/subsystems/mpc_controller.hpp>
+#include <dwmpc/subsystems/push_schedule.hpp>
+#include <dwmpc/subsystems/scenario_mpc.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <limits>
 #include <memory>
 
-#include "push_schedule.hpp"
 #include "scene_pictures.hpp"
 #include "solver_setup.hpp"
 
@@ -33,25 +34,6 @@ std::string fallReason(const VecX& q, double nominal_height, bool stand_up) {
   if (tipped) return "tipped over";
   if (q[2] < 0.5 * nominal_height) return "trunk below half its standing height";
   return "";
-}
-
-/// The problem's ground height must put the MJCF's lowest foot on its floor at the standing
-/// pose: a wrong one (e.g. left at 0 with feet of 2.65 cm radius) has the MPC plan every
-/// contact a radius off, and the robot trots on.
-void checkGroundHeight(const Simulator& sim, const ProblemConfig& config, const std::string& mjcf) {
-  constexpr double kTolerance = 2e-3;  // [m] a millimetre or two of penetration is contact
-  double lowest = INFINITY;
-  for (double c : sim.footClearance())
-    if (std::isfinite(c)) lowest = std::min(lowest, c);
-  if (!std::isfinite(lowest) || std::abs(lowest) <= kTolerance) return;
-  char text[400];
-  std::snprintf(
-      text, sizeof(text),
-      ": robot.ground_height: %.4f m puts the lowest foot sphere of %s %.1f mm %s its floor at the "
-      "standing pose; the ground height is where the contact frames are when the feet touch: try %.4f",
-      config.ground_height, mjcf.c_str(), 1e3 * std::abs(lowest), lowest > 0 ? "above" : "into",
-      config.ground_height - lowest);
-  throw ConfigError(config.file + text);
 }
 
 /// log.csv: per physics step the state, commanded and applied torques, contacts, push
@@ -78,10 +60,14 @@ class ClosedLoopLog {
            const MpcTick& tick, const ClosedLoopResult& res) {
     const int nj = model_.nj;
     log_ << t;
+    // The state to the last bit (a run can be compared or restarted from its log), the rest
+    // to six digits.
+    log_ << std::setprecision(std::numeric_limits<double>::max_digits10);
     for (int k = 0; k < 7; ++k) log_ << ',' << q[k];
     for (int k = 0; k < 6; ++k) log_ << ',' << v[k];
     for (int j = 0; j < nj; ++j) log_ << ',' << q[7 + j];
     for (int j = 0; j < nj; ++j) log_ << ',' << v[6 + j];
+    log_ << std::setprecision(6);
     for (int j = 0; j < nj; ++j) log_ << ',' << tau[j];
     for (int j = 0; j < nj; ++j) log_ << ',' << tau_applied[j];
     for (bool c : contacts) log_ << ',' << c;
@@ -160,9 +146,10 @@ void finishResult(ClosedLoopResult& res, const TrackingErrors& e, const StandUpT
                   double duration, bool tracks_end_effector, const PushSchedule& pushes,
                   const JointHealthMonitor& health) {
   res.simulated_seconds = res.fell ? res.fell_at : duration;
-  if (res.fell)  // the pushes the robot received, not those scheduled after its fall
-    res.pushes = static_cast<int>(std::count_if(pushes.pushes().begin(), pushes.pushes().end(),
-                                                [&](const auto& p) { return p.begin < res.fell_at; }));
+  // The pushes the robot received: not those scheduled after its fall, nor one whose random
+  // time in the last interval fell past the end of the run.
+  res.pushes = static_cast<int>(std::count_if(pushes.pushes().begin(), pushes.pushes().end(),
+                                              [&](const auto& p) { return p.begin < res.simulated_seconds; }));
   res.mean_forward_velocity = e.samples ? e.vx_sum / e.samples : NAN;
   res.velocity_rms_error = e.samples ? std::sqrt(e.err_sq / e.samples) : NAN;
   if (tracks_end_effector && e.samples) res.end_effector_rms_error = std::sqrt(e.ee_err_sq / e.samples);
@@ -200,30 +187,6 @@ SolverDecorator faultInjector(const ClosedLoopOptions& o, double mpc_rate, const
   };
 }
 
-/// The joint-level gains from the simulated robot's inertia at its current (standing)
-/// pose; a ConfigError naming the joint when they are unstable at the physics step.
-JointGains checkedGains(const Simulator& sim, const RobotModel& model, const ScenarioConfig& sc) {
-  const MatX mass_matrix = sim.massMatrix();
-  JointGains gains = jointGains(model, mass_matrix, sc.low_level);
-  if (const std::string unstable = unstableGains(model, mass_matrix, gains, sim.timestep());
-      !unstable.empty())
-    throw ConfigError(sc.file + ": low_level: " + unstable);
-  return gains;
-}
-
-/// The plan before the clock runs: a full solve of the whole-body problem by its own backend.
-OcpTrajectory firstPlan(const SolverRegistry& registry, const ProblemConfig& config, BuiltProblem& built,
-                        const std::string& problem_file) {
-  OcpTrajectory plan = built.initial_guess;
-  SolverHandle central = makeSolver(registry, config.backend, config);
-  central->setup(*built.ocp);
-  const SolverStatus s = central->solve(plan);
-  if (isFailure(s))
-    throw std::runtime_error(problem_file + ": the first plan did not solve (" + std::string(toString(s)) +
-                             ")");
-  return plan;
-}
-
 /// The simulated seconds (the options', else the scenario's), at least one MPC period and
 /// after every snapshot.
 double runDuration(const ClosedLoopOptions& o, const ScenarioConfig& sc) {
@@ -244,38 +207,32 @@ double runDuration(const ClosedLoopOptions& o, const ScenarioConfig& sc) {
 // (state, tick, torques, step, checks, records): its parts are the helpers above.
 ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions& o) {
   ClosedLoopResult res;
-  res.split = o.split.empty() ? sc.split : o.split;
-  const ProblemConfig problem_config = loadProblemConfig(sc.problem);
-  const SolverRegistry registry = makeRegistry(o.plugin_path, problem_config);
   int tick_index = 0;  // MPC ticks since the start, for fault injection
-  const SolverDecorator decorate = faultInjector(o, sc.mpc_rate, &tick_index);
-  DistributedSetup setup = makeDistributedSetup(
-      problem_config, res.split, registry, [&](ConsensusSettings& c) { sc.consensus.applyTo(c); }, decorate);
-  const ProblemConfig& config = setup.config;
-  BuiltProblem& built = setup.built;
-  DistributedProblem& dist = setup.dist;
-  const RobotModel& model = *built.model;
-  for (const auto& s : setup.split.subsystems) res.subsystems.push_back(s.name);
+  ScenarioMpcOptions mpc_options;
+  mpc_options.split = o.split;
+  mpc_options.plugin_path = o.plugin_path;
+  mpc_options.decorate = faultInjector(o, sc.mpc_rate, &tick_index);
+  ScenarioMpc mpc(sc, mpc_options);
+  res.split = mpc.splitFile();
+  const ProblemConfig& config = mpc.config();
+  const BuiltProblem& built = mpc.built();
+  const RobotModel& model = mpc.model();
+  for (const auto& s : mpc.split().subsystems) res.subsystems.push_back(s.name);
   if (o.fault &&
       std::find(res.subsystems.begin(), res.subsystems.end(), o.fault->subsystem) == res.subsystems.end())
     throw std::invalid_argument("--fault: no subsystem '" + o.fault->subsystem + "' in " + res.split +
                                 " (closest: " + closestNames(o.fault->subsystem, res.subsystems) + ")");
 
-  const VecX q_nom = built.ocp->initialConfiguration();
-  const VecX joints_nom = q_nom.tail(model.nj);
+  const VecX& q_nom = mpc.nominalConfiguration();
   const MotionCommand& command = built.command;
-  MpcController mpc(model, *dist.engine, config.gait, command, joints_nom,
-                    referenceStartAt(model, built.contacts, q_nom), config.dt, sc.iterations_per_tick);
   res.node_residual.time.assign(1, 0.0);
   for (double dt : config.dt) res.node_residual.time.push_back(res.node_residual.time.back() + dt);
-  if (built.end_effector >= 0) mpc.setEndEffectorPath(built.end_effector_path, built.end_effector_origin);
-  mpc.setJointReference(sc.low_level.reference);
   Simulator sim(model, sc.mjcf, config.contacts);
   sim.setState(q_nom, VecX::Zero(model.nv));
   checkGroundHeight(sim, config, sc.mjcf);
   // Joint-level gains from the simulated robot's inertia at the standing pose, checked
   // against the physics step before anything runs.
-  const JointGains gains = checkedGains(sim, model, sc);
+  const JointGains gains = mpc.gains(sim.massMatrix(), sim.timestep());
   res.kp = gains.kp;
   res.kd = gains.kd;
   res.reflected_inertia = gains.inertia;
@@ -284,8 +241,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   JointHealthMonitor health(model, tau_lower, tau_upper, sim.timestep());
   // The robot stands still before the clock runs: the first plan is a full solve of the
   // whole-body problem (the problem's own backend), then the split's ADMM iterations from it.
-  const OcpTrajectory first_plan = firstPlan(registry, config, built, sc.problem);
-  mpc.start(q_nom, VecX::Zero(model.nv), first_plan, sc.startup_iterations);
+  mpc.start();
 
   const double duration = runDuration(o, sc);
   res.robot_mass = model.totalMass();
@@ -301,7 +257,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   const int steps_per_tick = std::max(1, static_cast<int>(std::round(period / h)));
   const double nominal_height = q_nom[2];
 
-  ClosedLoopLog log(o.log_csv, model, config.contacts, dist.engine->subsystems());
+  ClosedLoopLog log(o.log_csv, model, config.contacts, mpc.engine().subsystems());
   ScenePictures pictures(sim, o.snapshot_times, o.picture_dir, o.video_path, o.image_width, o.image_height,
                          o.video_fps);
   StandUpTracker stand_up{config.gait.stand_up, -M_PI, 0.0, q_nom[0]};
@@ -331,8 +287,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       recordTick(tick, t, res);
     }
     const MpcCommand& cmd = mpc.commandAt(t);
-    tau = cmd.tau_ff + gains.kp.cwiseProduct(cmd.q_des - q.tail(model.nj)) +
-          gains.kd.cwiseProduct(cmd.v_des - v.tail(model.nj));
+    jointTorques(gains, cmd.tau_ff, cmd.q_des, cmd.v_des, q, v, tau);
     if (!tau.allFinite()) {
       stopRun(t, "the commanded joint torques are not finite");
       break;

@@ -3,13 +3,13 @@
 // on the consensus engine, joint PD around the prediction, seeded pushes. Simulated time
 // does not depend on compute time; every solve time is recorded.
 #include <cmath>
+#include <dwmpc/subsystems/push_schedule.hpp>
 #include <dwmpc/subsystems/scenario_config.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "fault_injection.hpp"
-#include "push_schedule.hpp"
 #include "run_health.hpp"
 
 namespace dwmpc::app {

@@ -160,9 +160,9 @@ SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const Clos
   SummaryLines lines;
   lines.add("split          %s (%zu subsystems)", r.split.c_str(), r.subsystems.size());
   lines.add(
-      "result         %s after %.2f s simulated, %d pushes (up to %.1f N x %.2f s: %.3f m/s on %.1f kg)",
+      "result         %s after %.2f s simulated, %d push%s (up to %.1f N x %.2f s: %.3f m/s on %.1f kg)",
       r.fell ? ((r.stopped ? "STOPPED (" : "FELL (") + r.fall_reason + ")").c_str() : "did not fall",
-      r.simulated_seconds, r.pushes, r.push_max_force, r.push_duration,
+      r.simulated_seconds, r.pushes, r.pushes == 1 ? "" : "es", r.push_max_force, r.push_duration,
       r.push_max_force * r.push_duration / r.robot_mass, r.robot_mass);
   lines.add("health         %s", r.verdict.text().c_str());
   lines.add("real time      %s", r.verdict.on_time ? "on time (at most 1 % of ticks past the deadline)"

@@ -10,3 +10,8 @@ add_executable(bench_consensus bench_consensus.cpp)
 target_link_libraries(bench_consensus PRIVATE dwmpc_core dwmpc_subsystems dwmpc_sqp benchmark::benchmark)
 target_compile_definitions(bench_consensus PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(bench_consensus dwmpc_backend_sqp)
+
+add_executable(bench_mpc_tick bench_mpc_tick.cpp)
+target_link_libraries(bench_mpc_tick PRIVATE dwmpc_core dwmpc_subsystems benchmark::benchmark)
+target_compile_definitions(bench_mpc_tick PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_dependencies(bench_mpc_tick dwmpc_backend_sqp)

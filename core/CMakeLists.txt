@@ -56,7 +56,7 @@ target_include_directories(dwmpc_core PRIVATE ${urdfdom_INCLUDE_DIRS})
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
 add_library(dwmpc_mujoco SHARED src/mujoco/model_check.cpp src/mujoco/simulator.cpp src/mujoco/renderer.cpp
-  src/mujoco/mjcf_validation.cpp)
+  src/mujoco/mjcf_validation.cpp src/mujoco/ground_height_check.cpp)
 add_library(dwmpc::mujoco ALIAS dwmpc_mujoco)
 set_target_properties(dwmpc_mujoco PROPERTIES EXPORT_NAME mujoco OUTPUT_NAME dwmpc_mujoco)
 target_link_libraries(dwmpc_mujoco PUBLIC dwmpc_core PRIVATE mujoco::mujoco spdlog::spdlog OpenGL::OpenGL OpenGL::EGL

@@ -13,12 +13,15 @@ pybind11_add_module(dwmpc_python MODULE NO_EXTRAS
   src/module.cpp
   src/model_bindings.cpp
   src/problem_bindings.cpp
-  src/simulator_bindings.cpp)
+  src/simulator_bindings.cpp
+  src/distributed_bindings.cpp
+  src/mpc_bindings.cpp
+  src/config_dicts.cpp)
 set_target_properties(dwmpc_python PROPERTIES
   OUTPUT_NAME dwmpc
   CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(dwmpc_python PRIVATE dwmpc_core dwmpc_mujoco)
+target_link_libraries(dwmpc_python PRIVATE dwmpc_core dwmpc_subsystems dwmpc_mujoco tomlplusplus::tomlplusplus)
 # Solvers come from the backend plugins: build them with the module.
 add_dependencies(dwmpc_python dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)
 # Relative to the install prefix: /usr/local/lib/python3.X/dist-packages is on Debian's
@@ -28,7 +31,7 @@ set(DWMPC_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSIO
 install(TARGETS dwmpc_python LIBRARY DESTINATION ${DWMPC_PYTHON_INSTALL_DIR})
 
 if(DWMPC_BUILD_TESTS)
-  foreach(test model problem examples)
+  foreach(test model problem mpc examples)
     add_test(NAME python.${test}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${test}.py)
     set_tests_properties(python.${test} PROPERTIES

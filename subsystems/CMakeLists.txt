@@ -12,6 +12,8 @@ add_library(dwmpc_subsystems SHARED
   src/consensus_sensitivities.cpp
   src/mpc_controller.cpp
   src/joint_gains.cpp
+  src/push_schedule.cpp
+  src/scenario_mpc.cpp
 )
 add_library(dwmpc::subsystems ALIAS dwmpc_subsystems)
 set_target_properties(dwmpc_subsystems PROPERTIES EXPORT_NAME subsystems OUTPUT_NAME dwmpc_subsystems)

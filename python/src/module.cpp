@@ -25,4 +25,6 @@ PYBIND11_MODULE(dwmpc, m) {
   dwmpc::python::bindModel(m);
   dwmpc::python::bindProblem(m);
   dwmpc::python::bindSimulator(m);
+  dwmpc::python::bindDistributed(m);
+  dwmpc::python::bindMpc(m);
 }

@@ -5,28 +5,17 @@
 #include <pybind11/stl.h>
 
 #include <dwmpc/config/problem_config.hpp>
+#include <dwmpc/config/toml_file.hpp>
 #include <dwmpc/solver/configured_solver.hpp>
 
 #include "bindings.hpp"
+#include "config_dicts.hpp"
 
 namespace py = pybind11;
 
 namespace dwmpc::python {
 
 namespace {
-
-/// A problem file loaded and built; shared by the solvers made on it (they keep pointers
-/// into its OCP).
-struct Problem {
-  explicit Problem(const std::string& path) : config(loadProblemConfig(path)), built(buildProblem(config)) {
-    robot = std::make_shared<Robot>(std::shared_ptr<const RobotModel>(std::move(built.model)));
-  }
-  ProblemConfig config;
-  // Owns the model, taken out of `built` (whose model is then empty): a simulator or a Python
-  // handle made from it keeps it alive after the problem. Declared first, destroyed last.
-  std::shared_ptr<Robot> robot;
-  BuiltProblem built;
-};
 
 /// One row per node.
 MatX stacked(const std::vector<VecX>& rows) {
@@ -140,9 +129,20 @@ attribute gives a copy; assigning one checks its shape.)")
   py::class_<Problem, std::shared_ptr<Problem>>(m, "Problem",
                                                 "An optimal control problem from its TOML file.")
       .def_static(
-          "from_toml", [](const std::string& path) { return std::make_shared<Problem>(path); },
+          "from_toml",
+          [](const std::string& path) { return std::make_shared<Problem>(loadProblemConfig(path)); },
           py::arg("path"),
           "Loads and builds configs/problems/*.toml; raises ConfigError naming the file and the key.")
+      .def_static(
+          "from_dict",
+          [](const py::dict& d, const std::string& base_dir) {
+            const toml::table root = tomlTable(d);
+            return std::make_shared<Problem>(readProblemConfig(root, dictDocumentName(base_dir, "problem")));
+          },
+          py::arg("problem"), py::arg("base_dir") = "",
+          R"(Builds a problem from a dict with the tables of a problem file ({"robot": {"urdf": ...},
+"horizon": {...}, ...}): the same checks and messages as from_toml, naming the key. Paths
+are relative to base_dir (default: the working directory).)")
       .def_property_readonly("file", [](const Problem& p) { return p.config.file; })
       .def_property_readonly("horizon", [](const Problem& p) { return p.built.ocp->horizon(); })
       .def_property_readonly(

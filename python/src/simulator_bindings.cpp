@@ -1,9 +1,11 @@
 // The MuJoCo simulator in Python: the robot's state and torques in dwmpc's order, a push
 // at the trunk, physics steps; and `check_model`, our dynamics against MuJoCo's.
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <dwmpc/mujoco/model_check.hpp>
+#include <dwmpc/mujoco/renderer.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
 
 #include "bindings.hpp"
@@ -14,12 +16,13 @@ namespace dwmpc::python {
 
 namespace {
 
-/// A simulator with the model it was made for (it keeps a reference to it).
-struct Sim {
-  Sim(std::shared_ptr<Robot> r, const std::string& mjcf, const std::vector<std::string>& feet)
-      : robot(std::move(r)), sim(*robot->model, mjcf, feet) {}
-  std::shared_ptr<Robot> robot;
-  Simulator sim;
+/// Headless pictures of one simulator; holds the Python object so the simulator outlives it.
+struct Render {
+  Render(py::object owner, int width, int height, const CameraView& view)
+      : sim_object(std::move(owner)), sim(sim_object.cast<Sim&>()), renderer(sim.sim, width, height, view) {}
+  py::object sim_object;
+  Sim& sim;
+  OffscreenRenderer renderer;
 };
 
 py::dict checkResult(const ModelCheckResult& r) {
@@ -101,6 +104,36 @@ whose contacts foot_contacts() reports. Raises ModelError naming the file.)")
           "advances the physics; returns why MuJoCo diverged, or an empty string while it is sound")
       .def(
           "foot_contacts", [](const Sim& s) { return s.sim.footContacts(); }, "per foot: touching the floor");
+
+  py::class_<Render>(m, "Renderer", R"(Headless pictures of a Simulator (EGL, no display needed).
+
+Renderer(simulator, width=640, height=480, distance=1.6, azimuth=135, elevation=-20): a
+camera that follows the trunk at distance [m], azimuth and elevation [deg]. Raises
+RuntimeError naming what failed when no off-screen OpenGL context can be made.)")
+      .def(py::init(
+               [](py::object sim, int width, int height, double distance, double azimuth, double elevation) {
+                 sim.cast<Sim&>();  // a TypeError for anything but a Simulator
+                 if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
+                   throw py::value_error("width, height: expected 1..8192 pixels, got " +
+                                         std::to_string(width) + " x " + std::to_string(height));
+                 return std::make_unique<Render>(std::move(sim), width, height,
+                                                 CameraView{distance, azimuth, elevation});
+               }),
+           py::arg("simulator"), py::arg("width") = 640, py::arg("height") = 480, py::arg("distance") = 1.6,
+           py::arg("azimuth") = 135.0, py::arg("elevation") = -20.0)
+      .def(
+          "render",
+          [](Render& r) {
+            r.renderer.render(r.sim.sim);
+            py::array_t<unsigned char> image({r.renderer.height(), r.renderer.width(), 3});
+            std::copy(r.renderer.rgb().begin(), r.renderer.rgb().end(), image.mutable_data());
+            return image;
+          },
+          "The simulator's current state as an (height, width, 3) uint8 RGB array, top row first.")
+      .def(
+          "save_png", [](const Render& r, const std::string& path) { r.renderer.savePng(path); },
+          py::arg("path"),
+          "Writes the last render as a PNG; raises RuntimeError naming the file on failure.");
 
   m.def(
       "check_model",

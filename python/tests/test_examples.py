@@ -30,3 +30,11 @@ def test_compare_backends():
     out = run("compare_backends.py", CONFIGS / "problems" / "quadruped_stand.toml", "sqp", "ipopt")
     rows = [line.split() for line in out.splitlines()[1:3]]
     assert [r[0] for r in rows] == ["sqp", "ipopt"] and all(r[1] == "converged" for r in rows), out
+
+
+def test_closed_loop(tmp_path):
+    figure, picture = tmp_path / "loop.png", tmp_path / "last.png"
+    out = run("closed_loop.py", CONFIGS / "scenarios" / "quadruped_trot_push.toml", "--duration", "0.5",
+              "--out", figure, "--picture", picture)
+    assert out.startswith("ran to the end; 49 ticks, 0 failed"), out
+    assert figure.stat().st_size > 10_000 and picture.stat().st_size > 10_000

@@ -102,3 +102,51 @@ def test_a_problems_model_outlives_the_problem(configs):
     twin = dwmpc.Simulator(reference, mjcf)
     twin.set_state(q, np.zeros(18))
     np.testing.assert_array_equal(sim.mass_matrix(), twin.mass_matrix())
+
+
+def test_a_problem_from_a_dict_is_the_problem_of_its_file(configs):
+    import tomllib
+    path = configs / "problems" / "quadruped_stand.toml"
+    with open(path, "rb") as f:
+        tables = tomllib.load(f)
+    from_dict = dwmpc.Problem.from_dict(tables, base_dir=str(path.parent))
+    a, wa = dwmpc.Solver(from_dict).solve()
+    b, wb = dwmpc.Solver(dwmpc.Problem.from_toml(str(path))).solve()
+    assert a["iterations"] == b["iterations"] and a["cost"] == b["cost"] and np.array_equal(wa.q, wb.q)
+    tables["horizon"]["nodes"] = -3
+    with pytest.raises(dwmpc.ConfigError, match=r"<problem dict>: horizon.nodes"):
+        dwmpc.Problem.from_dict(tables, base_dir=str(path.parent))
+    tables["horizon"]["nodes"] = object()
+    with pytest.raises(TypeError, match=r"horizon.nodes: expected a bool, int, float, str, list or dict, got object"):
+        dwmpc.Problem.from_dict(tables, base_dir=str(path.parent))
+
+
+def test_a_distributed_solve_equals_the_command_line(configs, cli):
+    problem_path = configs / "problems" / "quadruped_trot.toml"
+    split_path = configs / "splits" / "quadruped_front_back.toml"
+    solver = dwmpc.DistributedSolver(dwmpc.Problem.from_toml(str(problem_path)), str(split_path))
+    assert solver.subsystems == ["front", "hind"] and solver.backends == ["sqp", "sqp"]
+    report, w = solver.solve()
+    ran = subprocess.run([cli, "solve", "--problem", str(problem_path), "--split", str(split_path), "--json"],
+                         capture_output=True, text=True, check=True)
+    expected = json.loads(ran.stdout)
+    assert report["status"] == expected["status"] and report["iterations"] == expected["iterations"]
+    # Every ADMM iterate's residual, to the JSON's five digits.
+    assert len(report["residual_history"]) == len(expected["residual_history"]) == report["iterations"]
+    for got, want in zip(report["residual_history"], expected["residual_history"]):
+        assert float(f"{got:.4e}") == want
+    assert w.q.shape == (51, 19) and 0 < np.abs(solver.local_plan(1).v[:, :6] - w.v[:, :6]).max()
+    with pytest.raises(IndexError):
+        solver.local_plan(5)
+
+
+def test_a_split_from_a_dict_and_its_errors(configs):
+    problem = dwmpc.Problem.from_toml(str(configs / "problems" / "quadruped_trot.toml"))
+    one = {"subsystems": {"whole_body": {"joint_prefixes": [""], "contacts": "all", "backend": "sqp"}}}
+    report, _ = dwmpc.DistributedSolver(problem, one).iterate()
+    assert report["iterations"] == 1 and not report["failed"]
+    one["subsystems"]["whole_body"]["backend"] = "no_such_backend"
+    with pytest.raises(dwmpc.PluginError, match=r"no_such_backend"):
+        dwmpc.DistributedSolver(problem, one)
+    with pytest.raises(dwmpc.ConfigError, match=r"<split dict>: subsystems: expected at least one"):
+        dwmpc.DistributedSolver(problem, {"subsystems": {}})

@@ -63,10 +63,15 @@ DistributedProblem makeDistributed(const OcpProblem& whole, const SplitConfig& s
 DistributedSetup makeDistributedSetup(ProblemConfig config, const std::string& split_file,
                                       const SolverRegistry& registry, const ConsensusAdjustment& adjust,
                                       const SolverDecorator& decorate) {
+  return makeDistributedSetup(std::move(config), loadSplitConfig(split_file), registry, adjust, decorate);
+}
+
+DistributedSetup makeDistributedSetup(ProblemConfig config, SplitConfig split, const SolverRegistry& registry,
+                                      const ConsensusAdjustment& adjust, const SolverDecorator& decorate) {
   DistributedSetup s;
   s.config = std::move(config);
   s.built = buildProblem(s.config);
-  s.split = loadSplitConfig(split_file);
+  s.split = std::move(split);
   resolveSplit(s.split, *s.built.model, s.config.contacts);
   if (adjust) adjust(s.split.consensus);
   s.dist = makeDistributed(*s.built.ocp, s.split, registry, decorate);

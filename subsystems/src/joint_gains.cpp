@@ -60,6 +60,12 @@ double jointLoopSpectralRadius(const MatX& mass_matrix, int nbase_v, const VecX&
   return radius;
 }
 
+void jointTorques(const JointGains& gains, const VecX& tau_ff, const VecX& q_des, const VecX& v_des,
+                  const VecX& q, const VecX& v, VecX& tau) {
+  const Eigen::Index nj = tau_ff.size();
+  tau = tau_ff + gains.kp.cwiseProduct(q_des - q.tail(nj)) + gains.kd.cwiseProduct(v_des - v.tail(nj));
+}
+
 std::string unstableGains(const RobotModel& model, const MatX& mass_matrix, const JointGains& g, double h) {
   const std::vector<std::string> names = model.jointNames();
   for (int j = 0; j < model.nj; ++j) {

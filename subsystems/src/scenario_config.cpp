@@ -1,5 +1,5 @@
-#include <dwmpc/config/toml_file.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/subsystems/config_tables.hpp>
 #include <dwmpc/subsystems/scenario_config.hpp>
 #include <dwmpc/util/input_file.hpp>
 #include <filesystem>
@@ -9,7 +9,10 @@
 namespace dwmpc {
 
 ScenarioConfig loadScenarioConfig(const std::string& path) {
-  const toml::table root = parseTomlFile(path);
+  return readScenarioConfig(parseTomlFile(path), path);
+}
+
+ScenarioConfig readScenarioConfig(const toml::table& root, const std::string& path) {
   const TomlTable top(&root, path, "");
   top.allowOnly({"scenario", "low_level", "pushes", "consensus"});
   ScenarioConfig c;

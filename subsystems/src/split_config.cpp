@@ -1,6 +1,6 @@
 #include <dwmpc/config/problem_config.hpp>
-#include <dwmpc/config/toml_file.hpp>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/subsystems/config_tables.hpp>
 #include <dwmpc/subsystems/split_config.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <map>
@@ -83,8 +83,9 @@ void ConsensusOverrides::applyTo(ConsensusSettings& s) const {
   set(s.threads, threads);
 }
 
-SplitConfig loadSplitConfig(const std::string& path) {
-  const toml::table root = parseTomlFile(path);
+SplitConfig loadSplitConfig(const std::string& path) { return readSplitConfig(parseTomlFile(path), path); }
+
+SplitConfig readSplitConfig(const toml::table& root, const std::string& path) {
   const TomlTable top(&root, path, "");
   top.allowOnly({"subsystems", "consensus"});
   const toml::table* subs = root["subsystems"].as_table();

@@ -227,7 +227,10 @@ void readSolver(const TomlTable& top, const std::string& file, ProblemConfig& c)
 }  // namespace
 
 ProblemConfig loadProblemConfig(const std::string& path) {
-  const toml::table root = parseTomlFile(path);
+  return readProblemConfig(parseTomlFile(path), path);
+}
+
+ProblemConfig readProblemConfig(const toml::table& root, const std::string& path) {
   const TomlTable top(&root, path, "");
   top.allowOnly(
       {"robot", "horizon", "gait", "command", "weights", "limits", "solver", "end_effector", "stand_up"});

@@ -15,4 +15,9 @@ toml::table parseTomlFile(const std::string& path);
 /// `relative` resolved against the folder of `file`, normalised.
 std::string pathBeside(const std::string& file, const std::string& relative);
 
+struct ProblemConfig;
+/// loadProblemConfig of a parsed document (e.g. built in memory): `file` names it in the
+/// messages, and the paths it gives are relative to its folder.
+ProblemConfig readProblemConfig(const toml::table& root, const std::string& file);
+
 }  // namespace dwmpc

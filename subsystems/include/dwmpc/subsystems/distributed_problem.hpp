@@ -50,5 +50,9 @@ using ConsensusAdjustment = std::function<void(ConsensusSettings&)>;
 DistributedSetup makeDistributedSetup(ProblemConfig config, const std::string& split_file,
                                       const SolverRegistry& registry, const ConsensusAdjustment& adjust = {},
                                       const SolverDecorator& decorate = {});
+/// The same with the split already read.
+DistributedSetup makeDistributedSetup(ProblemConfig config, SplitConfig split, const SolverRegistry& registry,
+                                      const ConsensusAdjustment& adjust = {},
+                                      const SolverDecorator& decorate = {});
 
 }  // namespace dwmpc

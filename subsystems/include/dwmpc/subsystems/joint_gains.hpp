@@ -26,6 +26,12 @@ VecX reflectedInertia(const MatX& mass_matrix, int nbase_v);
 /// joint, with the closest names.
 JointGains jointGains(const RobotModel& model, const MatX& mass_matrix, const LowLevelSettings& settings);
 
+/// The joint-level law into tau (nj): tau_ff + kp (q_des - q_j) + kd (v_des - v_j), with q_j
+/// and v_j the joint part of the measured q (nq) and v (nv). One compiled expression for
+/// every loop (command line and Python), so that they round alike.
+void jointTorques(const JointGains& gains, const VecX& tau_ff, const VecX& q_des, const VecX& v_des,
+                  const VecX& q, const VecX& v, VecX& tau);
+
 /// Whether the PD loop is stable at the physics step h (semi-implicit Euler, as MuJoCo's
 /// default integrator, with the torques computed from the state before the step). Per
 /// joint with its reflected inertia I: stable iff h kd / I < 2 and

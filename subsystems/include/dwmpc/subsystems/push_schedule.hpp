@@ -4,7 +4,7 @@
 #include <dwmpc/subsystems/scenario_config.hpp>
 #include <vector>
 
-namespace dwmpc::app {
+namespace dwmpc {
 
 /// A force on the trunk's centre of mass over [begin, end).
 struct ScheduledPush {
@@ -29,4 +29,4 @@ class PushSchedule {
   std::vector<ScheduledPush> pushes_;  // in time order, not overlapping
 };
 
-}  // namespace dwmpc::app
+}  // namespace dwmpc

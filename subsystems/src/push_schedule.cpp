@@ -1,10 +1,9 @@
-#include "push_schedule.hpp"
-
 #include <algorithm>
 #include <cmath>
+#include <dwmpc/subsystems/push_schedule.hpp>
 #include <random>
 
-namespace dwmpc::app {
+namespace dwmpc {
 
 double pushForceBound(const PushSettings& pushes, double robot_mass) {
   if (pushes.max_force > 0.0) return pushes.max_force;
@@ -29,4 +28,4 @@ Vec3 PushSchedule::at(double t) const {
   return t < it->end ? it->force : Vec3::Zero();
 }
 
-}  // namespace dwmpc::app
+}  // namespace dwmpc
