@@ -50,10 +50,17 @@ int runCentralized(const SolveArgs& a) {
         "{\"problem\": \"%s\", \"backend\": \"%s\", \"status\": \"%s\", \"iterations\": %d, \"cost\": %.10e, "
         "\"violation\": %.3e, \"stationarity\": %.3e, \"complementarity\": %.3e, \"median_iteration_ms\": "
         "%.4f, "
-        "\"total_s\": %.4f, \"nodes\": %d, \"nx\": %d, \"nu\": %d}\n",
+        "\"total_s\": %.4f, \"nodes\": %d, \"nx\": %d, \"nu\": %d",
         a.problem.c_str(), backend.c_str(), toString(status), s.iterations, s.cost, s.violation,
         s.stationarity, s.complementarity, med_ms, s.total_seconds, built.ocp->horizon(), built.ocp->nx(),
         built.ocp->nu());
+    // Every iterate's cost and violation, as the backend recorded them (the start first).
+    std::printf(", \"cost_history\": [");
+    for (std::size_t i = 0; i < s.cost_history.size(); ++i) std::printf("%s%.10e", i ? ", " : "", s.cost_history[i]);
+    std::printf("], \"violation_history\": [");
+    for (std::size_t i = 0; i < s.violation_history.size(); ++i)
+      std::printf("%s%.3e", i ? ", " : "", s.violation_history[i]);
+    std::printf("]}\n");
   } else {
     std::printf("problem      %s (N = %d, nx = %d, nu = %d per node)\n", a.problem.c_str(),
                 built.ocp->horizon(), built.ocp->nx(), built.ocp->nu());

@@ -20,6 +20,12 @@ def test_solve_equals_the_command_line(configs, cli):
     assert stats["iterations"] == expected["iterations"]
     assert stats["cost"] == pytest.approx(expected["cost"], rel=1e-10)  # the JSON's 11 digits
     assert stats["cost_history"][-1] == pytest.approx(stats["cost"], rel=1e-12)
+    # Every iterate: its cost to the JSON's 11 digits, its violation to its 4.
+    assert len(stats["cost_history"]) == len(expected["cost_history"]) == stats["iterations"] + 1
+    for got, want in zip(stats["cost_history"], expected["cost_history"]):
+        assert float(f"{got:.10e}") == want
+    for got, want in zip(stats["violation_history"], expected["violation_history"]):
+        assert float(f"{got:.3e}") == want
     assert w.q.shape == (11, 19) and w.tau.shape == (10, 12) and w.forces.shape == (10, 12)
 
 

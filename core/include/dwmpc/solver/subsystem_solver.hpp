@@ -37,7 +37,9 @@ inline bool isFailure(SolverStatus s) {
   return s != SolverStatus::Converged && s != SolverStatus::StepTaken && s != SolverStatus::MaxIterations;
 }
 
-/// Per-solve statistics; histories have one entry per iteration.
+/// Per-solve statistics. iteration_seconds has one entry per iteration; the cost and
+/// violation histories one per iterate, the start first where the backend sees it (sqp
+/// and Ipopt: iterations + 1 entries; NLopt counts each evaluation as an iteration).
 struct SolverStatistics {
   int iterations = 0;
   double cost = 0.0;
