@@ -1,5 +1,5 @@
-// `import dwmpc`: the robot model and its dynamics, problems from their TOML files and the
-// backends that solve them, and the MuJoCo simulator, on NumPy arrays. C++ errors become
+// `import dwmpc`: the robot model and its dynamics, problems and the backends that solve
+// them, the distributed engine, a scenario's MPC and the MuJoCo simulator, on NumPy arrays. C++ errors become
 // Python exceptions with the same messages.
 #include <pybind11/pybind11.h>
 
@@ -15,8 +15,10 @@ namespace py = pybind11;
 PYBIND11_MODULE(dwmpc, m) {
   m.doc() =
       "dwmpc: distributed whole-body model predictive control of legged robots.\n\n"
-      "RobotModel.from_urdf loads a robot; Problem.from_toml a problem file; Solver(problem, backend)\n"
-      "solves it with a backend plugin; Simulator steps the robot in MuJoCo. Arrays are NumPy float64.";
+      "RobotModel.from_urdf loads a robot; Problem.from_toml (or from_dict) a problem; Solver(problem,\n"
+      "backend) solves it with a backend plugin, DistributedSolver(problem, split) by consensus ADMM;\n"
+      "Mpc(scenario) is a closed-loop scenario's MPC, ticked from your own loop; Simulator steps the\n"
+      "robot in MuJoCo and Renderer pictures it headless. Arrays are NumPy float64.";
   // Bad files and keys are bad values; a missing plugin is an environment error.
   py::register_exception<dwmpc::ConfigError>(m, "ConfigError", PyExc_ValueError);
   py::register_exception<dwmpc::ModelError>(m, "ModelError", PyExc_ValueError);
