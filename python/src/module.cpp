@@ -1,6 +1,6 @@
 // `import dwmpc`: the robot model and its dynamics, problems and the backends that solve
-// them, the distributed engine, a scenario's MPC and the MuJoCo simulator, on NumPy arrays. C++ errors become
-// Python exceptions with the same messages.
+// them, the distributed engine, a scenario's MPC and the MuJoCo simulator, on NumPy
+// arrays. C++ errors become Python exceptions with the same messages.
 #include <pybind11/pybind11.h>
 
 #include <dwmpc/config/toml_reader.hpp>
