@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <cmath>
 #include <dwmpc/mujoco/ground_height_check.hpp>
 #include <dwmpc/subsystems/config_tables.hpp>
 #include <dwmpc/subsystems/push_schedule.hpp>
@@ -45,6 +46,14 @@ struct Mpc {
   ConsensusReport start_report;
   std::optional<MpcTick> last;  // none before the first step
   double tick_seconds = 0.0;    // the last step's time in C++: the tick and its command
+  double tick_time = 0.0;       // [s] of the last tick (the first plan's: 0)
+
+  /// The plan is made at tick_time and shifted forward only: t must be at or after it.
+  void checkTime(double t, const char* what) const {
+    if (!std::isfinite(t) || t < tick_time)
+      throw py::value_error(std::string("t: expected a finite time at or after the last tick (") +
+                            std::to_string(tick_time) + " s) " + what + ", got " + std::to_string(t));
+  }
 };
 
 py::tuple commandTuple(const MpcCommand& c) { return py::make_tuple(c.tau_ff, c.q_des, c.v_des); }
@@ -212,6 +221,7 @@ v (nv,) with the base twist first; the commands have one entry per moving joint.
           "step",
           [](Mpc& m, double t, const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& v) {
             checkState(m.mpc->model(), q, v);
+            m.checkTime(t, "for the next tick");
             const MpcCommand* c;
             {
               py::gil_scoped_release release;
@@ -221,16 +231,22 @@ v (nv,) with the base twist first; the commands have one entry per moving joint.
               m.tick_seconds =
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
               m.last = tick;  // a copy for Python: part of the binding's cost
+              m.tick_time = t;
             }
             return commandTuple(*c);
           },
           py::arg("t"), py::arg("q"), py::arg("v"),
-          "One MPC tick at time t [s] with the measured state (GIL released): shifts the plan, rebuilds "
+          "One MPC tick at time t [s] (at or after the last tick) with the measured state (GIL released): "
+          "shifts the plan, rebuilds "
           "the gait references, takes the scenario's ADMM iterations. Returns (tau_ff, q_des, dq_des) at t. "
           "A failed subsystem does not raise: last_tick says so and the plan is the last good one.")
       .def(
-          "command_at", [](Mpc& m, double t) { return commandTuple(m.mpc->commandAt(t)); }, py::arg("t"),
-          "(tau_ff, q_des, dq_des) of the last tick's plan at time t [s], between ticks.")
+          "command_at",
+          [](Mpc& m, double t) {
+            m.checkTime(t, "for its plan");
+            return commandTuple(m.mpc->commandAt(t));
+          },
+          py::arg("t"), "(tau_ff, q_des, dq_des) of the last tick's plan at time t [s], between ticks.")
       .def_property_readonly(
           "last_tick",
           [](const Mpc& m) -> py::object {

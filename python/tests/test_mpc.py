@@ -5,6 +5,8 @@ import csv
 import pydoc
 import subprocess
 import sys
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -87,6 +89,33 @@ def test_ticks_report_the_consensus_and_the_plans():
         mpc.local_plan(2)
 
 
+def test_ticks_release_the_gil():
+    mpc = dwmpc.Mpc(str(SCENARIOS / "quadruped_trot_push.toml"))
+    q, v = mpc.nominal_q, np.zeros(mpc.model.nv)
+    stamps, done = [], threading.Event()
+
+    def count():  # a Python thread runs only while no other thread holds the GIL
+        while not done.is_set():
+            stamps.append(time.perf_counter())
+            done.wait(0.0005)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    steps = []
+    for k in range(1, 41):
+        begin = time.perf_counter()
+        mpc.step(k * mpc.period, q, v)
+        steps.append((begin, time.perf_counter()))
+    done.set()
+    counter.join()
+    # With the GIL held through a step's solve a stamp could fall inside a step only on its
+    # way in or out of C++ (two at most); released, one per half millisecond of the solve.
+    inside = sum(1 for t in stamps for begin, end in steps if begin < t < end)
+    seconds = sum(end - begin for begin, end in steps)
+    assert seconds >= 0.002 * len(steps), "ticks too short to tell a released GIL from a held one"
+    assert inside >= 2.5 * len(steps), (inside, len(stamps), seconds)
+
+
 def test_a_simulator_from_the_mpc_outlives_it():
     mpc = dwmpc.Mpc(str(SCENARIOS / "quadruped_trot_push.toml"))
     model = mpc.model
@@ -124,6 +153,18 @@ def test_bad_input_raises_the_cpp_messages(tmp_path):
         mpc.step(0.01, np.zeros(7), np.zeros(18))
     with pytest.raises(ValueError, match=r"duration: expected > 0 s"):
         mpc.pushes(-1.0)
+    mpc.step(0.02, mpc.nominal_q, np.zeros(18))
+    with pytest.raises(ValueError, match=r"t: expected a finite time at or after the last tick \(0.020000 s\)"):
+        mpc.step(0.01, mpc.nominal_q, np.zeros(18))
+    with pytest.raises(ValueError, match=r"t: expected a finite time"):
+        mpc.command_at(float("nan"))
+    # A non-finite measurement is a failed tick, not an exception: the loop goes on.
+    q = mpc.nominal_q.copy()
+    q[0] = np.nan
+    mpc.step(0.03, q, np.zeros(18))
+    assert mpc.last_tick["failed"] and "numerical error" in mpc.last_tick["failure"]
+    command = mpc.step(0.04, mpc.nominal_q, np.zeros(18))
+    assert not mpc.last_tick["failed"] and all(np.isfinite(c).all() for c in command)
 
 
 def test_unstable_gains_are_refused_with_the_joint_named(tmp_path):
