@@ -148,8 +148,9 @@ void finishResult(ClosedLoopResult& res, const TrackingErrors& e, const StandUpT
   res.simulated_seconds = res.fell ? res.fell_at : duration;
   // The pushes the robot received: not those scheduled after its fall, nor one whose random
   // time in the last interval fell past the end of the run.
-  res.pushes = static_cast<int>(std::count_if(pushes.pushes().begin(), pushes.pushes().end(),
-                                              [&](const auto& p) { return p.begin < res.simulated_seconds; }));
+  res.pushes =
+      static_cast<int>(std::count_if(pushes.pushes().begin(), pushes.pushes().end(),
+                                     [&](const auto& p) { return p.begin < res.simulated_seconds; }));
   res.mean_forward_velocity = e.samples ? e.vx_sum / e.samples : NAN;
   res.velocity_rms_error = e.samples ? std::sqrt(e.err_sq / e.samples) : NAN;
   if (tracks_end_effector && e.samples) res.end_effector_rms_error = std::sqrt(e.ee_err_sq / e.samples);
@@ -209,7 +210,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   ClosedLoopResult res;
   int tick_index = 0;  // MPC ticks since the start, for fault injection
   ScenarioMpcOptions mpc_options;
-  mpc_options.split = o.split;
+  if (!o.split.empty()) mpc_options.split = loadSplitConfig(o.split);
   mpc_options.plugin_path = o.plugin_path;
   mpc_options.decorate = faultInjector(o, sc.mpc_rate, &tick_index);
   ScenarioMpc mpc(sc, mpc_options);
@@ -249,7 +250,6 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   res.push_duration = sc.pushes.duration;
   const PushSchedule pushes = o.only_push ? PushSchedule(*o.only_push)
                                           : PushSchedule(sc.pushes, res.push_max_force, duration, o.seed);
-  res.pushes = static_cast<int>(pushes.pushes().size());
   res.commanded_velocity = command.base_velocity.x();
   const double h = sim.timestep(), period = 1.0 / sc.mpc_rate;
   res.deadline_ms = 1e3 * period;

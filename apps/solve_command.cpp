@@ -56,7 +56,8 @@ int runCentralized(const SolveArgs& a) {
         built.ocp->nu());
     // Every iterate's cost and violation, as the backend recorded them (the start first).
     std::printf(", \"cost_history\": [");
-    for (std::size_t i = 0; i < s.cost_history.size(); ++i) std::printf("%s%.10e", i ? ", " : "", s.cost_history[i]);
+    for (std::size_t i = 0; i < s.cost_history.size(); ++i)
+      std::printf("%s%.10e", i ? ", " : "", s.cost_history[i]);
     std::printf("], \"violation_history\": [");
     for (std::size_t i = 0; i < s.violation_history.size(); ++i)
       std::printf("%s%.3e", i ? ", " : "", s.violation_history[i]);
@@ -154,7 +155,9 @@ void printDistributedText(const SolveArgs& a, const DistributedSetup& setup, con
 }
 
 int runDistributed(const SolveArgs& a) {
-  SplitCommandSetup command(loadProblemConfig(a.problem), a.split, a.plugin_path, a.exchange_sensitivities);
+  // Braces: the problem file is read before the split file, whose errors come second.
+  RegisteredDistributedSetup command{loadProblemConfig(a.problem), loadSplitConfig(a.split), a.plugin_path,
+                                     exchangeSensitivitiesWhenAsked(a.exchange_sensitivities)};
   DistributedSetup& setup = command.setup;
   const ProblemConfig& config = setup.config;
   BuiltProblem& built = setup.built;

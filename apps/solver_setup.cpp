@@ -20,12 +20,4 @@ double quantile(std::vector<double> v, double q) {
 
 double median(const std::vector<double>& values) { return values.empty() ? 0.0 : quantile(values, 0.5); }
 
-SplitCommandSetup::SplitCommandSetup(const ProblemConfig& config, const std::string& split_file,
-                                     const std::vector<std::string>& plugin_path, bool exchange_sensitivities)
-    : registry(makeRegistry(plugin_path, config)),
-      setup(
-          makeDistributedSetup(config, split_file, registry, [exchange_sensitivities](ConsensusSettings& c) {
-            if (exchange_sensitivities) c.exchange_sensitivities = true;
-          })) {}
-
 }  // namespace dwmpc::app

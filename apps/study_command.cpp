@@ -276,7 +276,9 @@ int runConvergence(const StudyArgs& a) {
     throw CLI::ValidationError("--within", "expected at most --iterations (" + std::to_string(a.iterations) +
                                                "): a run cannot converge within " + std::to_string(a.within) +
                                                " iterations when it runs " + std::to_string(a.iterations));
-  SplitCommandSetup command(loadProblemConfig(a.problem), a.split, a.plugin_path, a.exchange_sensitivities);
+  // Braces: the problem file is read before the split file, whose errors come second.
+  RegisteredDistributedSetup command{loadProblemConfig(a.problem), loadSplitConfig(a.split), a.plugin_path,
+                                     exchangeSensitivitiesWhenAsked(a.exchange_sensitivities)};
   const SolverRegistry& registry = command.registry;
   DistributedSetup& setup = command.setup;
   const ProblemConfig& config = setup.config;

@@ -1,7 +1,7 @@
 #pragma once
 // The Python module's parts, one per layer: the robot model and its dynamics, problems
-// and their solvers, the MuJoCo simulator, the MPC of a closed-loop scenario. Each adds its classes to the
-// module.
+// and their solvers, the MuJoCo simulator, the distributed engine and a scenario's MPC.
+// Each adds its classes to the module.
 #include <pybind11/pybind11.h>
 
 #include <dwmpc/config/problem_config.hpp>
@@ -13,7 +13,10 @@
 
 namespace dwmpc {
 struct ConsensusReport;
-}
+class ConsensusEngine;
+struct OcpTrajectory;
+struct SplitConfig;
+}  // namespace dwmpc
 
 namespace dwmpc::python {
 
@@ -41,7 +44,8 @@ struct Problem {
   }
   ProblemConfig config;
   // Owns the model, taken out of `built` (whose model is then empty): a simulator or a Python
-  // handle made from it keeps it alive after the problem. Declared first, destroyed last.
+  // handle made from it keeps it alive after the problem. Declared before `built`, so
+  // destroyed after it.
   std::shared_ptr<Robot> robot;
   BuiltProblem built;
 };
@@ -51,6 +55,13 @@ pybind11::dict consensusReportDict(const ConsensusReport& report);
 
 /// A file argument, str or os.PathLike; TypeError naming the argument otherwise.
 std::string pathArgument(const pybind11::object& value, const char* name);
+/// A split argument: its file, or a dict with its tables (paths relative to base_dir).
+SplitConfig splitArgument(const pybind11::object& split, const std::string& base_dir);
+
+/// The engine's subsystem names, in order.
+std::vector<std::string> subsystemNames(const ConsensusEngine& engine);
+/// Subsystem i's own iterate; IndexError naming the range otherwise.
+OcpTrajectory localPlan(const ConsensusEngine& engine, int i);
 
 /// Throws ValueError unless x has `expected` entries: "NAME: expected N entries (WHAT), got M".
 void checkSize(const Eigen::Ref<const VecX>& x, Eigen::Index expected, const char* name, const char* what);

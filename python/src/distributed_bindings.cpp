@@ -18,27 +18,21 @@ namespace dwmpc::python {
 
 namespace {
 
-/// The split's own copy of the problem and its engine. The registry is declared first so
-/// that the solvers go before the plugin libraries they came from.
+/// The split's own copy of the problem, its engine and the registry of its backends.
 struct Distributed {
   Distributed(const Problem& problem, const py::object& split, const std::vector<std::string>& plugin_path,
               bool exchange_sensitivities, const std::string& base_dir)
-      : registry(makeRegistry(plugin_path, problem.config)),
-        setup(
-            makeDistributedSetup(problem.config,
-                                 py::isinstance<py::dict>(split)
-                                     ? readSplitConfig(tomlTable(split), dictDocumentName(base_dir, "split"))
-                                     : loadSplitConfig(pathArgument(split, "split")),
-                                 registry, [exchange_sensitivities](ConsensusSettings& c) {
-                                   if (exchange_sensitivities) c.exchange_sensitivities = true;
-                                 })) {}
-  const SolverRegistry registry;
-  DistributedSetup setup;
-  ConsensusEngine& engine() { return *setup.dist.engine; }
+      : distributed(problem.config, splitArgument(split, base_dir), plugin_path,
+                    exchangeSensitivitiesWhenAsked(exchange_sensitivities)) {}
+  RegisteredDistributedSetup distributed;
+  DistributedSetup& setup() { return distributed.setup; }
+  const DistributedSetup& setup() const { return distributed.setup; }
+  ConsensusEngine& engine() { return *setup().dist.engine; }
+  const ConsensusEngine& engine() const { return *setup().dist.engine; }
 };
 
 py::tuple run(Distributed& d, const std::optional<OcpTrajectory>& start, bool one_iteration) {
-  d.engine().setTrajectory(start ? *start : d.setup.built.initial_guess);
+  d.engine().setTrajectory(start ? *start : d.setup().built.initial_guess);
   ConsensusReport report;
   {
     py::gil_scoped_release release;
@@ -70,6 +64,25 @@ py::dict consensusReportDict(const ConsensusReport& r) {
   return d;
 }
 
+SplitConfig splitArgument(const py::object& split, const std::string& base_dir) {
+  return py::isinstance<py::dict>(split)
+             ? readSplitConfig(tomlTable(split), dictDocumentName(base_dir, "split"))
+             : loadSplitConfig(pathArgument(split, "split"));
+}
+
+std::vector<std::string> subsystemNames(const ConsensusEngine& engine) {
+  std::vector<std::string> names;
+  for (const auto& s : engine.subsystems()) names.push_back(s.name);
+  return names;
+}
+
+OcpTrajectory localPlan(const ConsensusEngine& engine, int i) {
+  const int n = static_cast<int>(engine.subsystems().size());
+  if (i < 0 || i >= n)
+    throw py::index_error("subsystem " + std::to_string(i) + ": expected 0.." + std::to_string(n - 1));
+  return engine.localTrajectory(i);
+}
+
 std::string pathArgument(const py::object& value, const char* name) {
   if (py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__"))
     return py::str(py::module_::import("os").attr("fspath")(value));
@@ -94,18 +107,13 @@ split file and key.)")
            py::arg("problem"), py::arg("split"), py::arg("plugin_path") = std::vector<std::string>{},
            py::arg("exchange_sensitivities") = false, py::arg("base_dir") = "")
       .def_property_readonly(
-          "subsystems",
-          [](const Distributed& d) {
-            std::vector<std::string> names;
-            for (const auto& s : d.setup.split.subsystems) names.push_back(s.name);
-            return names;
-          },
+          "subsystems", [](const Distributed& d) { return subsystemNames(d.engine()); },
           "the split's subsystem names")
       .def_property_readonly(
           "backends",
           [](const Distributed& d) {
             std::vector<std::string> names;
-            for (const auto& s : d.setup.split.subsystems) names.push_back(s.backend);
+            for (const auto& s : d.setup().split.subsystems) names.push_back(s.backend);
             return names;
           },
           "each subsystem's backend")
@@ -119,14 +127,7 @@ split file and key.)")
           py::arg("start") = py::none(),
           "One ADMM iteration from start; returns (report dict, consensus Trajectory).")
       .def(
-          "local_plan",
-          [](Distributed& d, int i) {
-            const int n = static_cast<int>(d.setup.split.subsystems.size());
-            if (i < 0 || i >= n)
-              throw py::index_error("subsystem " + std::to_string(i) + ": expected 0.." +
-                                    std::to_string(n - 1));
-            return d.engine().localTrajectory(i);
-          },
+          "local_plan", [](const Distributed& d, int i) { return localPlan(d.engine(), i); },
           py::arg("subsystem"), "Subsystem i's own iterate (a Trajectory copy).");
 }
 

@@ -28,10 +28,7 @@ struct Mpc {
       const std::string& base_dir) {
     ScenarioMpcOptions options;
     options.plugin_path = plugin_path;
-    if (py::isinstance<py::dict>(split))
-      options.split_config = readSplitConfig(tomlTable(split), dictDocumentName(base_dir, "split"));
-    else if (!split.is_none())
-      options.split = pathArgument(split, "split");
+    if (!split.is_none()) options.split = splitArgument(split, base_dir);
     mpc = std::make_shared<ScenarioMpc>(
         py::isinstance<py::dict>(scenario)
             ? readScenarioConfig(tomlTable(scenario), dictDocumentName(base_dir, "scenario"))
@@ -46,13 +43,13 @@ struct Mpc {
   ConsensusReport start_report;
   std::optional<MpcTick> last;  // none before the first step
   double tick_seconds = 0.0;    // the last step's time in C++: the tick and its command
-  double tick_time = 0.0;       // [s] of the last tick (the first plan's: 0)
 
-  /// The plan is made at tick_time and shifted forward only: t must be at or after it.
+  /// The plan is made at the last tick and shifted forward only: t must be at or after it.
   void checkTime(double t, const char* what) const {
-    if (!std::isfinite(t) || t < tick_time)
+    const double last_tick = mpc->controller().lastTickTime();
+    if (!std::isfinite(t) || t < last_tick)
       throw py::value_error(std::string("t: expected a finite time at or after the last tick (") +
-                            std::to_string(tick_time) + " s) " + what + ", got " + std::to_string(t));
+                            std::to_string(last_tick) + " s) " + what + ", got " + std::to_string(t));
   }
 };
 
@@ -174,12 +171,7 @@ v (nv,) with the base twist first; the commands have one entry per moving joint.
           "commanded_velocity", [](const Mpc& m) { return Vec3(m.mpc->built().command.base_velocity); },
           "the problem's base velocity command [m/s], world frame")
       .def_property_readonly(
-          "subsystems",
-          [](const Mpc& m) {
-            std::vector<std::string> names;
-            for (const auto& s : m.mpc->engine().subsystems()) names.push_back(s.name);
-            return names;
-          },
+          "subsystems", [](const Mpc& m) { return subsystemNames(m.mpc->engine()); },
           "the split's subsystem names")
       .def_property_readonly(
           "model", [](const Mpc& m) { return m.robot; }, "the MPC's robot (RobotModel)")
@@ -231,7 +223,6 @@ v (nv,) with the base twist first; the commands have one entry per moving joint.
               m.tick_seconds =
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
               m.last = tick;  // a copy for Python: part of the binding's cost
-              m.tick_time = t;
             }
             return commandTuple(*c);
           },
@@ -265,14 +256,7 @@ v (nv,) with the base twist first; the commands have one entry per moving joint.
           "plan", [](const Mpc& m) { return m.mpc->engine().trajectory(); },
           "The consensus plan over the horizon (a Trajectory copy).")
       .def(
-          "local_plan",
-          [](const Mpc& m, int i) {
-            const int n = static_cast<int>(m.mpc->engine().subsystems().size());
-            if (i < 0 || i >= n)
-              throw py::index_error("subsystem " + std::to_string(i) + ": expected 0.." +
-                                    std::to_string(n - 1));
-            return m.mpc->engine().localTrajectory(i);
-          },
+          "local_plan", [](const Mpc& m, int i) { return localPlan(m.mpc->engine(), i); },
           py::arg("subsystem"), "Subsystem i's own plan (a Trajectory copy).");
 }
 

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <dwmpc/config/toml_reader.hpp>
+#include <dwmpc/solver/configured_solver.hpp>
 #include <dwmpc/subsystems/distributed_problem.hpp>
 
 namespace dwmpc {
@@ -76,6 +77,19 @@ DistributedSetup makeDistributedSetup(ProblemConfig config, SplitConfig split, c
   if (adjust) adjust(s.split.consensus);
   s.dist = makeDistributed(*s.built.ocp, s.split, registry, decorate);
   return s;
+}
+
+RegisteredDistributedSetup::RegisteredDistributedSetup(ProblemConfig config, SplitConfig split,
+                                                       const std::vector<std::string>& plugin_path,
+                                                       const ConsensusAdjustment& adjust,
+                                                       const SolverDecorator& decorate)
+    : registry(makeRegistry(plugin_path, config)),
+      setup(makeDistributedSetup(std::move(config), std::move(split), registry, adjust, decorate)) {}
+
+ConsensusAdjustment exchangeSensitivitiesWhenAsked(bool asked) {
+  return [asked](ConsensusSettings& c) {
+    if (asked) c.exchange_sensitivities = true;
+  };
 }
 
 }  // namespace dwmpc

@@ -7,20 +7,16 @@ namespace dwmpc {
 
 ScenarioMpc::ScenarioMpc(ScenarioConfig scenario, const ScenarioMpcOptions& options)
     : scenario_(std::move(scenario)),
-      split_file_(options.split_config    ? options.split_config->file
-                  : options.split.empty() ? scenario_.split
-                                          : options.split),
-      problem_(loadProblemConfig(scenario_.problem)),
-      registry_(makeRegistry(options.plugin_path, problem_)),
-      setup_(makeDistributedSetup(
-          problem_, options.split_config ? *options.split_config : loadSplitConfig(split_file_), registry_,
-          [this](ConsensusSettings& c) { scenario_.consensus.applyTo(c); }, options.decorate)),
-      q_nominal_(setup_.built.ocp->initialConfiguration()) {
+      // Braces: the problem file is read before the scenario's split file.
+      distributed_{loadProblemConfig(scenario_.problem),
+                   options.split ? *options.split : loadSplitConfig(scenario_.split), options.plugin_path,
+                   [this](ConsensusSettings& c) { scenario_.consensus.applyTo(c); }, options.decorate},
+      q_nominal_(built().ocp->initialConfiguration()) {
   const RobotModel& m = model();
-  const BuiltProblem& b = setup_.built;
-  mpc_ = std::make_unique<MpcController>(m, *setup_.dist.engine, setup_.config.gait, b.command,
+  const BuiltProblem& b = built();
+  mpc_ = std::make_unique<MpcController>(m, *distributed_.setup.dist.engine, config().gait, b.command,
                                          q_nominal_.tail(m.nj), referenceStartAt(m, b.contacts, q_nominal_),
-                                         setup_.config.dt, scenario_.iterations_per_tick);
+                                         config().dt, scenario_.iterations_per_tick);
   if (b.end_effector >= 0) mpc_->setEndEffectorPath(b.end_effector_path, b.end_effector_origin);
   mpc_->setJointReference(scenario_.low_level.reference);
 }
@@ -33,9 +29,9 @@ JointGains ScenarioMpc::gains(const MatX& mass_matrix, double h) const {
 }
 
 ConsensusReport ScenarioMpc::start() {
-  OcpTrajectory plan = setup_.built.initial_guess;
-  SolverHandle central = makeSolver(registry_, setup_.config.backend, setup_.config);
-  central->setup(*setup_.built.ocp);
+  OcpTrajectory plan = built().initial_guess;
+  SolverHandle central = makeSolver(distributed_.registry, config().backend, config());
+  central->setup(*built().ocp);
   if (const SolverStatus s = central->solve(plan); isFailure(s))
     throw std::runtime_error(scenario_.problem + ": the first plan did not solve (" +
                              std::string(toString(s)) + ")");

@@ -55,4 +55,20 @@ DistributedSetup makeDistributedSetup(ProblemConfig config, SplitConfig split, c
                                       const ConsensusAdjustment& adjust = {},
                                       const SolverDecorator& decorate = {});
 
+/// A distributed setup with the registry its backends came from (makeRegistry over the
+/// plugin path and the problem's), what `solve --split`, `study convergence`, the scenario
+/// MPC and Python's DistributedSolver hold. The registry is declared first: the setup's
+/// solvers go before the plugins they came from.
+struct RegisteredDistributedSetup {
+  RegisteredDistributedSetup(ProblemConfig config, SplitConfig split,
+                             const std::vector<std::string>& plugin_path,
+                             const ConsensusAdjustment& adjust = {}, const SolverDecorator& decorate = {});
+  const SolverRegistry registry;
+  DistributedSetup setup;
+};
+
+/// The adjustment of an --exchange-sensitivities flag: exchanged when asked, else as the
+/// split has it.
+ConsensusAdjustment exchangeSensitivitiesWhenAsked(bool asked);
+
 }  // namespace dwmpc

@@ -44,6 +44,8 @@ class MpcController {
   /// node, so a tick slower than the nodes still plays the plan as computed) and the joint
   /// state of setJointReference.
   const MpcCommand& commandAt(double t);
+  /// [s] of the last tick (0 after start): the plan shifts forward from it.
+  double lastTickTime() const { return last_time_; }
   void setJointReference(JointReference reference) { reference_ = reference; }
   const ConsensusEngine& engine() const { return engine_; }
   void setCommand(const MotionCommand& command) { motion_ = command; }

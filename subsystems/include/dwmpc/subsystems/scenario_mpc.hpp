@@ -16,8 +16,7 @@
 namespace dwmpc {
 
 struct ScenarioMpcOptions {
-  std::string split;                        // empty: the scenario's
-  std::optional<SplitConfig> split_config;  // a split already read (from Python): over both
+  std::optional<SplitConfig> split;  // read (from a file or in memory); none: the scenario's
   std::vector<std::string> plugin_path;
   SolverDecorator decorate;  // when given, wraps each subsystem's backend (fault injection)
 };
@@ -31,13 +30,13 @@ class ScenarioMpc {
   ScenarioMpc& operator=(const ScenarioMpc&) = delete;
 
   const ScenarioConfig& scenario() const { return scenario_; }
-  /// The split's file (the given split's `file` when it was read in memory).
-  const std::string& splitFile() const { return split_file_; }
-  const ProblemConfig& config() const { return setup_.config; }
-  const BuiltProblem& built() const { return setup_.built; }
-  const SplitConfig& split() const { return setup_.split; }
-  const RobotModel& model() const { return *setup_.built.model; }
-  const ConsensusEngine& engine() const { return *setup_.dist.engine; }
+  /// The split's file (the name it was given when read in memory).
+  const std::string& splitFile() const { return split().file; }
+  const ProblemConfig& config() const { return distributed_.setup.config; }
+  const BuiltProblem& built() const { return distributed_.setup.built; }
+  const SplitConfig& split() const { return distributed_.setup.split; }
+  const RobotModel& model() const { return *built().model; }
+  const ConsensusEngine& engine() const { return *distributed_.setup.dist.engine; }
   MpcController& controller() { return *mpc_; }
   /// The standing configuration a run starts from (at rest).
   const VecX& nominalConfiguration() const { return q_nominal_; }
@@ -59,10 +58,7 @@ class ScenarioMpc {
 
  private:
   ScenarioConfig scenario_;
-  std::string split_file_;
-  ProblemConfig problem_;    // as loaded; the setup holds the split's adjusted copy
-  SolverRegistry registry_;  // before the setup: its solvers go before the plugins they came from
-  DistributedSetup setup_;
+  RegisteredDistributedSetup distributed_;
   VecX q_nominal_;
   std::unique_ptr<MpcController> mpc_;
 };
