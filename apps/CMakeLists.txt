@@ -11,7 +11,7 @@ target_compile_definitions(dwmpc PRIVATE DWMPC_SCRIPT_DIR="${PROJECT_SOURCE_DIR}
   DWMPC_BUILD_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   DWMPC_VERSION="${PROJECT_VERSION}")
 add_dependencies(dwmpc dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)  # backends are plugins
-target_link_libraries(dwmpc PRIVATE dwmpc_robot_init dwmpc_core dwmpc_subsystems dwmpc_mujoco CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(dwmpc PRIVATE dwmpc_robot_init dwmpc_core dwmpc_subsystems dwmpc_mpi dwmpc_mujoco CLI11::CLI11 spdlog::spdlog)
 install(TARGETS dwmpc EXPORT dwmpcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The plot scripts the commands run (found next to the installed executable).
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_closed_loop.py ${PROJECT_SOURCE_DIR}/scripts/plot_convergence.py

@@ -1,12 +1,14 @@
 #include "closed_loop.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/mujoco/ground_height_check.hpp>
 #include <dwmpc/mujoco/simulator.hpp>
+#include <dwmpc/subsystems/measurement_relay.hpp>
 #include <dwmpc/subsystems/push_schedule.hpp>
 #include <dwmpc/subsystems/scenario_mpc.hpp>
 #include <dwmpc/util/strings.hpp>
@@ -89,9 +91,11 @@ class ClosedLoopLog {
 };
 
 /// An MPC tick's figures into the result.
-void recordTick(const MpcTick& tick, double t, ClosedLoopResult& res) {
+/// relay_seconds: handing the measurement to the other processes before the tick.
+void recordTick(const MpcTick& tick, double t, double relay_seconds, ClosedLoopResult& res) {
   res.slowest_ms.push_back(1e3 * tick.slowest_seconds);
-  res.wall_ms.push_back(1e3 * tick.wall_seconds);
+  res.wall_ms.push_back(1e3 * (tick.wall_seconds + relay_seconds));
+  res.exchange_ms.push_back(1e3 * (tick.exchange_seconds + relay_seconds));
   if (res.wall_ms.back() > res.deadline_ms) ++res.deadline_misses;
   res.residual.push_back(tick.residual);
   if (tick.status != ConsensusStatus::SubsystemFailed) res.node_residual.addTick(tick.node_residual);
@@ -202,6 +206,19 @@ double runDuration(const ClosedLoopOptions& o, const ScenarioConfig& sc) {
   return duration;
 }
 
+/// A process that solves subsystems for the root: the first plan, then a tick on every
+/// measurement the root sends, until the run ends.
+void followRoot(ScenarioMpc& mpc, ConsensusTransport& transport, int& tick_index) {
+  mpc.start();
+  MeasurementRelay relay(&transport);
+  double t = 0.0;
+  VecX q = mpc.nominalConfiguration(), v = VecX::Zero(mpc.model().nv);
+  while (relay.receive(t, q, v)) {
+    ++tick_index;  // the fault injection counts ticks in the process that solves
+    mpc.update(t, q, v);
+  }
+}
+
 }  // namespace
 
 // Set-up, then one physics step per loop iteration in the order the simulator needs
@@ -223,6 +240,19 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       std::find(res.subsystems.begin(), res.subsystems.end(), o.fault->subsystem) == res.subsystems.end())
     throw std::invalid_argument("--fault: no subsystem '" + o.fault->subsystem + "' in " + res.split +
                                 " (closest: " + closestNames(o.fault->subsystem, res.subsystems) + ")");
+
+  std::shared_ptr<ConsensusTransport> transport;
+  if (o.transport) {
+    transport = o.transport(res.subsystems);
+    res.transport = transport->describe();
+    mpc.setTransport(transport);
+    if (!transport->isRoot()) {
+      followRoot(mpc, *transport, tick_index);
+      res.follower = true;
+      return res;
+    }
+  }
+  MeasurementRelay relay(transport.get());
 
   const VecX& q_nom = mpc.nominalConfiguration();
   const MotionCommand& command = built.command;
@@ -283,8 +313,17 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     const bool solved = is_tick && i > 0;  // the first plan was made before the clock ran
     if (solved) {
       ++tick_index;
-      tick = mpc.update(t, q, v);
-      recordTick(tick, t, res);
+      const auto relay_start = std::chrono::steady_clock::now();
+      relay.send(t, q, v);
+      const double relay_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - relay_start).count();
+      try {
+        tick = mpc.update(t, q, v);
+      } catch (const std::runtime_error& e) {  // a transport that lost a process
+        throw std::runtime_error("MPC tick " + std::to_string(tick_index) + " at t = " + std::to_string(t) +
+                                 " s: " + e.what());
+      }
+      recordTick(tick, t, relay_seconds, res);
     }
     const MpcCommand& cmd = mpc.commandAt(t);
     jointTorques(gains, cmd.tau_ff, cmd.q_des, cmd.v_des, q, v, tau);
@@ -314,6 +353,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     }
     if (t >= 1.0) errors.sample(t, q, v, command, built, kinematics);
   }
+  relay.end();
   pictures.close();
   finishResult(res, errors, stand_up, duration, built.end_effector >= 0, pushes, health);
   return res;

@@ -3,6 +3,7 @@
 // on the consensus engine, joint PD around the prediction, seeded pushes. Simulated time
 // does not depend on compute time; every solve time is recorded.
 #include <cmath>
+#include <dwmpc/subsystems/consensus_transport.hpp>
 #include <dwmpc/subsystems/push_schedule.hpp>
 #include <dwmpc/subsystems/scenario_config.hpp>
 #include <optional>
@@ -28,6 +29,9 @@ struct ClosedLoopOptions {
   double video_fps = 30.0;
   std::optional<FaultSpec> fault;          // a subsystem's backend misbehaving during some ticks
   std::optional<ScheduledPush> only_push;  // instead of the scenario's pushes
+  // Subsystems in other processes (--transport mpi): the root runs the loop, the others
+  // solve their subsystems on the measurements it sends. Empty: all in this process.
+  TransportFactory transport;
 };
 
 /// Where along the horizon the subsystems disagree, over ticks (and runs): per node
@@ -50,7 +54,10 @@ struct ClosedLoopResult {
   double mean_forward_velocity = 0.0, commanded_velocity = 0.0;
   double velocity_rms_error = 0.0;  // base (vx, vy) against the command, after the first second
   std::vector<double> slowest_ms, wall_ms, residual;  // per MPC tick
-  NodeResidualProfile node_residual;                  // where along the horizon the subsystems disagree
+  std::vector<double> exchange_ms;  // per MPC tick, of wall_ms: between processes (measurement included)
+  std::string transport;            // where the subsystems ran, e.g. "mpi, 3 processes: front on rank 0, ..."
+  bool follower = false;            // this process solved subsystems for the root: no figures here
+  NodeResidualProfile node_residual;  // where along the horizon the subsystems disagree
   int ticks = 0, failed_ticks = 0, pushes = 0;
   std::string failures;  // what failed at the failed ticks: each distinct report once, in order
   // A tick's plan is due by the next tick: the MPC period is its deadline. The simulation

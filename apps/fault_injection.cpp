@@ -1,6 +1,7 @@
 #include "fault_injection.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -42,6 +43,9 @@ class FaultySolver : public SubsystemSolver {
       case FaultSpec::Kind::Late:
         std::this_thread::sleep_for(std::chrono::duration<double>(late_seconds_));
         return real();
+      case FaultSpec::Kind::Kill:  // as the kernel ends a process that ran out of memory
+        std::raise(SIGKILL);
+        return real();
       case FaultSpec::Kind::Nan: {
         const SolverStatus s = real();
         if (!w.q.empty()) w.q.back().setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -59,7 +63,10 @@ class FaultySolver : public SubsystemSolver {
 }  // namespace
 
 std::string FaultSpec::describe() const {
-  const char* what = kind == Kind::Nan ? "returns nan" : kind == Kind::Throw ? "throws" : "is late";
+  const char* what = kind == Kind::Nan     ? "returns nan"
+                     : kind == Kind::Throw ? "throws"
+                     : kind == Kind::Kill  ? "kills its process"
+                                           : "is late";
   const std::string ticks = first_tick == last_tick
                                 ? "tick " + std::to_string(first_tick)
                                 : "ticks " + std::to_string(first_tick) + "-" + std::to_string(last_tick);
@@ -69,7 +76,7 @@ std::string FaultSpec::describe() const {
 FaultSpec parseFaultSpec(const std::string& text) {
   const std::string expected =
       "expected SUBSYSTEM:KIND@TICK or SUBSYSTEM:KIND@FIRST-LAST with KIND nan, "
-      "throw or late and ticks >= 1 (e.g. front:throw@30-34), got '" +
+      "throw, late or kill and ticks >= 1 (e.g. front:throw@30-34), got '" +
       text + "'";
   const auto colon = text.find(':'), at = text.find('@');
   if (colon == std::string::npos || at == std::string::npos || colon == 0 || at < colon)
@@ -83,6 +90,8 @@ FaultSpec parseFaultSpec(const std::string& text) {
     f.kind = FaultSpec::Kind::Throw;
   else if (kind == "late")
     f.kind = FaultSpec::Kind::Late;
+  else if (kind == "kill")
+    f.kind = FaultSpec::Kind::Kill;
   else
     throw std::invalid_argument(expected);
   const std::string ticks = text.substr(at + 1);

@@ -1,14 +1,15 @@
 #pragma once
 // Fault injection for the closed loop (`dwmpc sim --fault`): one subsystem's backend
 // misbehaves during chosen MPC ticks, so that the control loop's handling of a failing
-// solver can be tested: it returns a non-finite iterate, throws, or overruns its deadline.
+// solver can be tested: it returns a non-finite iterate, throws, overruns its deadline, or
+// kills the process it runs in (SIGKILL: with --transport mpi, one rank dies mid-run).
 #include <dwmpc/solver/solver_registry.hpp>
 #include <string>
 
 namespace dwmpc::app {
 
 struct FaultSpec {
-  enum class Kind { Nan, Throw, Late };
+  enum class Kind { Nan, Throw, Late, Kill };
   std::string subsystem;
   Kind kind = Kind::Throw;
   int first_tick = 0, last_tick = 0;  // MPC ticks, counted from 1 (the first after the start)

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <dwmpc/mpi/mpi_transport.hpp>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,7 @@ struct SimArgs {
   std::vector<double> snapshots;
   std::string image_size = "960x540";
   std::string fault;
+  std::string transport = "threads";
 };
 
 /// A JSON string literal.
@@ -135,7 +139,8 @@ void printJson(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopRes
       "\"residual_last_fifth_share\": %s, \"fault\": %s, \"failures\": %s, "
       "\"failed_at_end\": %s, \"healthy\": %s, \"verdict\": %s, \"on_time\": %s, \"lateness\": %s, "
       "\"fall_reason\": %s, "
-      "\"push_max_force\": %.3f, \"push_duration\": %.3f, \"robot_mass\": %.3f, \"joints\": %s}\n",
+      "\"push_max_force\": %.3f, \"push_duration\": %.3f, \"robot_mass\": %.3f, \"joints\": %s, "
+      "\"transport\": %s, \"exchange_ms_median\": %s}\n",
       a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
       jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
       jsonNumber(r.velocity_rms_error).c_str(), jsonNumber(quantile(r.slowest_ms, 0), "%.3f").c_str(),
@@ -151,7 +156,9 @@ void printJson(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopRes
       r.failed_at_end ? "true" : "false", r.verdict.healthy ? "true" : "false",
       jsonString(r.verdict.text()).c_str(), r.verdict.on_time ? "true" : "false",
       jsonString(r.verdict.lateness).c_str(), jsonString(r.fall_reason).c_str(), r.push_max_force,
-      r.push_duration, r.robot_mass, jointsJson(r).c_str());
+      r.push_duration, r.robot_mass, jointsJson(r).c_str(),
+      jsonString(r.transport.empty() ? "threads" : r.transport).c_str(),
+      jsonNumber(quantile(r.exchange_ms, 0.5), "%.4f").c_str());
 }
 
 /// The summary lines: printed unless --json, and kept in summary.md for `dwmpc report`.
@@ -199,6 +206,12 @@ SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const Clos
       figure(quantile(r.slowest_ms, 0), "%.2f").c_str(), figure(quantile(r.slowest_ms, 0.5), "%.2f").c_str(),
       figure(quantile(r.slowest_ms, 0.95), "%.2f").c_str(), figure(quantile(r.slowest_ms, 1), "%.2f").c_str(),
       figure(quantile(r.wall_ms, 0.5), "%.2f").c_str());
+  if (!r.transport.empty())
+    lines.add(
+        "transport      %s; exchanges median %s ms per tick (waits for the slowest process and the "
+        "measurement included)",
+        r.transport.c_str(), figure(quantile(r.exchange_ms, 0.5), "%.3f").c_str());
+
   lines.add("deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %s ms)",
             r.deadline_ms, r.deadline_misses, r.ticks, figure(quantile(r.wall_ms, 1), "%.2f").c_str());
   lines.add("residual       median %s over %d MPC ticks (%d with a failed subsystem)",
@@ -215,10 +228,26 @@ SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const Clos
 
 int runSim(const SimArgs& a) {
   const ScenarioConfig sc = loadScenarioConfig(a.scenario);
-  std::filesystem::create_directories(a.out);
-  const ClosedLoopOptions o = simOptions(a);
-  if (!a.json) std::printf("sim %s (seed %u) ...\n", a.scenario.c_str(), a.seed);
+  ClosedLoopOptions o = simOptions(a);
+  if (const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+      size && a.transport != "mpi" && std::atoi(size) > 1)
+    throw CLI::ValidationError("--transport", "started by mpirun as " + std::string(size) +
+                                                  " processes: add --transport mpi (else each would run the "
+                                                  "whole simulation into the same --out)");
+  // MPI before any thread starts; it lives until the run's transport is gone.
+  std::unique_ptr<MpiSession> mpi;
+  if (a.transport == "mpi") {
+    mpi = std::make_unique<MpiSession>();
+    const MpiSession* session = mpi.get();
+    o.transport = [session](const std::vector<std::string>& names) {
+      return std::make_shared<MpiTransport>(*session, names);
+    };
+  }
+  const bool root = !mpi || mpi->rank() == 0;
+  if (root) std::filesystem::create_directories(a.out);
+  if (!a.json && root) std::printf("sim %s (seed %u) ...\n", a.scenario.c_str(), a.seed);
   const ClosedLoopResult r = runClosedLoop(sc, o);
+  if (r.follower) return 0;  // the root reports
   const std::string node_csv = (std::filesystem::path(a.out) / "residual_by_node.csv").string();
   const bool consensus = r.subsystems.size() > 1;  // one subsystem has nothing to agree on
   if (consensus && r.node_residual.ticks > 0)
@@ -259,8 +288,14 @@ void addSimCommand(CLI::App& app) {
       ->delimiter(',')
       ->check(finiteIn(0.0, kMaxScenarioDuration, "seconds"));
   cmd->add_option("--fault", args->fault,
-                  "Inject a fault: SUBSYSTEM:KIND@TICK[-LAST], KIND nan (a non-finite iterate), throw, or "
-                  "late (1.5 MPC periods late); e.g. front:throw@30-34");
+                  "Inject a fault: SUBSYSTEM:KIND@TICK[-LAST], KIND nan (a non-finite iterate), throw, "
+                  "late (1.5 MPC periods late) or kill (SIGKILL to the process solving it); e.g. "
+                  "front:throw@30-34");
+  cmd->add_option("--transport", args->transport,
+                  "Where the subsystems are solved: threads (this process) or mpi (one process per "
+                  "subsystem or fewer, started by mpirun; rank 0 runs the simulation)")
+      ->check(CLI::IsMember({"threads", "mpi"}))
+      ->capture_default_str();
   cmd->add_flag("--video", args->video, "Also write OUT/sim.mp4 (30 fps, through ffmpeg)");
   cmd->add_option("--image-size", args->image_size, "Snapshot and video size WIDTHxHEIGHT")
       ->capture_default_str();

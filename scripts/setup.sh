@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libsuitesparse-dev coinor-libipopt-dev libnlopt-dev python3-matplotlib
   pybind11-dev python3-dev python3-numpy python3-pytest
+  openmpi-bin libopenmpi-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev ffmpeg
   # The BLAS variant Debian installs by default, named so that every machine builds what a
   # fresh one does (the OpenMP variant would bring a libgomp that hides plugin-unload bugs).

@@ -36,17 +36,17 @@ grep -q libasan <<<"$asan_libs" && grep -q libubsan <<<"$asan_libs" \
   ctest -j"$jobs" --output-on-failure --timeout 1200 -E "$asan_skip"
 )
 
-echo "==> sanitizer stage: ThreadSanitizer over the consensus engine and the threaded evaluation (build-tsan)"
+echo "==> sanitizer stage: ThreadSanitizer over the consensus engine, its transport and the threaded evaluation (build-tsan)"
 mkdir -p build-tsan
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DDWMPC_SANITIZE=thread -DDWMPC_BUILD_BENCHMARKS=OFF > build-tsan/setup.log 2>&1 \
   || { cat build-tsan/setup.log; exit 1; }
-cmake --build build-tsan -j"$jobs" --target test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt \
+cmake --build build-tsan -j"$jobs" --target test_consensus test_consensus_transport dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt \
   >> build-tsan/setup.log 2>&1 || { tail -50 build-tsan/setup.log; exit 1; }
 tsan_libs=$(ldd build-tsan/tests/test_consensus)
 grep -q libtsan <<<"$tsan_libs" || { echo "build-tsan/tests/test_consensus is not linked with libtsan"; exit 1; }
 (
   cd build-tsan
   export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
-  ctest -j"$jobs" --output-on-failure --timeout 1200 -R '^(ConsensusEngine|WorkerPool|OcpData)\.'
+  ctest -j"$jobs" --output-on-failure --timeout 1200 -R '^(ConsensusEngine|ConsensusTransport|WorkerPool|OcpData)\.'
 )

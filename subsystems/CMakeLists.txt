@@ -10,6 +10,8 @@ add_library(dwmpc_subsystems SHARED
   src/consensus_terms.cpp
   src/consensus_engine.cpp
   src/consensus_sensitivities.cpp
+  src/consensus_transport.cpp
+  src/measurement_relay.cpp
   src/mpc_controller.cpp
   src/joint_gains.cpp
   src/push_schedule.cpp

@@ -94,6 +94,9 @@ target_link_libraries(test_sqp PRIVATE dwmpc_sqp dwmpc_subsystems)  # consensus 
 dwmpc_test(test_consensus)
 target_link_libraries(test_consensus PRIVATE dwmpc_sqp dwmpc_subsystems)
 add_dependencies(test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)  # loaded by the registry
+dwmpc_test(test_consensus_transport)
+target_link_libraries(test_consensus_transport PRIVATE dwmpc_sqp dwmpc_subsystems)
+add_dependencies(test_consensus_transport dwmpc_backend_sqp)  # loaded by the registry
 dwmpc_test(test_consensus_receding_horizon)
 target_link_libraries(test_consensus_receding_horizon PRIVATE dwmpc_sqp dwmpc_subsystems)
 add_dependencies(test_consensus_receding_horizon dwmpc_backend_sqp)  # loaded by the registry
@@ -394,3 +397,18 @@ add_test(NAME cli.robot_init_no_overwrite
   COMMAND dwmpc robot init ${PROJECT_SOURCE_DIR}/configs/robots/quadruped.urdf --out ${init_dir})
 set_tests_properties(cli.robot_init_no_overwrite PROPERTIES FIXTURES_REQUIRED robot_init_files PASS_REGULAR_EXPRESSION
   "exists \\(nothing written\\); --force overwrites")
+
+# The closed loop over MPI, processes on this machine (mpirun --oversubscribe: more processes
+# than its cores). The Python of Debian runs the script (the PATH's may be another).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(case identical prices rank_dies misuse)
+  add_test(NAME mpi.closed_loop_${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_closed_loop.py ${case} $<TARGET_FILE:dwmpc>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_${case})
+  # OpenMPI refuses root unless told; leak checking leaves OpenMPI's own allocations out.
+  set_tests_properties(mpi.closed_loop_${case} PROPERTIES TIMEOUT 600
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/data/lsan_openmpi.supp")
+endforeach()

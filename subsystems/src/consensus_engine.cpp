@@ -117,10 +117,7 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
   for (int owner : contact_owner_)
     if (owner < 0) throw std::invalid_argument("ConsensusEngine: a contact is in no subsystem");
   const int n = static_cast<int>(subsystems_.size());
-  const int cpus = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int workers = !settings_.parallel ? 1 : settings_.threads > 0 ? settings_.threads : std::min(n, cpus);
-  pool_ = std::make_unique<WorkerPool>(std::min(workers, n), settings_.pin_threads);
-  assignment_.assign(pool_->size(), {});
+  makeWorkerPool();
   local_.resize(n);
   last_good_.resize(n);
   target_gradient_.resize(n);
@@ -154,9 +151,83 @@ ConsensusEngine::ConsensusEngine(std::vector<ConsensusSubsystem> subsystems, Con
 
 ConsensusEngine::~ConsensusEngine() = default;
 
+void ConsensusEngine::makeWorkerPool() {
+  int here = 0;
+  for (std::size_t i = 0; i < subsystems_.size(); ++i) here += solvesHere(static_cast<int>(i));
+  const int cpus = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = !settings_.parallel     ? 1
+                      : settings_.threads > 0 ? settings_.threads
+                                              : std::min(std::max(here, 1), cpus);
+  pool_ = std::make_unique<WorkerPool>(std::min(workers, std::max(here, 1)), settings_.pin_threads);
+  assignment_.assign(pool_->size(), {});
+}
+
+void ConsensusEngine::setTransport(std::shared_ptr<ConsensusTransport> transport) {
+  transport_ = std::move(transport);
+  messages_.resize(subsystems_.size());
+  makeWorkerPool();
+}
+
+void ConsensusEngine::pack(const OcpTrajectory& w, PackedMessage& m) const {
+  for (const auto* set : {&w.q, &w.v, &w.tau, &w.lambda, &w.a}) {
+    m.put(static_cast<double>(set->size()));
+    for (const VecX& x : *set) m.put(x);
+  }
+}
+
+void ConsensusEngine::unpack(PackedMessage& m, OcpTrajectory& w) const {
+  for (auto* set : {&w.q, &w.v, &w.tau, &w.lambda, &w.a}) {
+    if (m.takeDouble() != static_cast<double>(set->size()))
+      throw std::runtime_error("consensus transport: a trajectory of another horizon arrived");
+    for (VecX& x : *set) m.take(x);
+  }
+}
+
+double ConsensusEngine::shareLocalSolves() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(subsystems_.size());
+  for (int i = 0; i < n; ++i) {
+    PackedMessage& m = messages_[i];
+    m.clear();
+    if (!solvesHere(i)) {
+      last_good_[i] = local_[i];  // as runLocal keeps it where the subsystem is solved
+      continue;
+    }
+    const Worker& wk = *workers_[i];
+    m.put(static_cast<double>(static_cast<int>(wk.status)));
+    m.put(wk.seconds);
+    m.put(wk.wall_seconds);
+    m.put(wk.violation);
+    m.put(wk.failure);
+    pack(local_[i], m);
+  }
+  transport_->shareFromOwners(messages_);
+  for (int i = 0; i < n; ++i) {
+    if (solvesHere(i)) continue;
+    PackedMessage& m = messages_[i];
+    m.rewind();
+    Worker& wk = *workers_[i];
+    wk.status = static_cast<SolverStatus>(static_cast<int>(m.takeDouble()));
+    wk.seconds = m.takeDouble();
+    wk.wall_seconds = m.takeDouble();
+    wk.violation = m.takeDouble();
+    wk.failure = m.takeString();
+    unpack(m, local_[i]);
+  }
+  return secondsSince(t0);
+}
+
 void ConsensusEngine::setTrajectory(const OcpTrajectory& w, bool keep_duals) {
   for (auto& t : terms_) t->terms.sensitivity_gradient.clear();
   consensus_ = w;
+  if (transport_) {  // every process starts from the root's plan, to the last bit
+    PackedMessage& m = messages_.front();
+    m.clear();
+    if (transport_->isRoot()) pack(w, m);
+    transport_->broadcastFromRoot(m);
+    m.rewind();
+    unpack(m, consensus_);
+  }
   accelerationsFromVelocities();
   for (auto& l : local_) l = consensus_;
   last_good_ = local_;
@@ -382,6 +453,7 @@ void ConsensusEngine::assignWorkers() {
   load.assign(assignment_.size(), 0.0);
   for (auto& a : assignment_) a.clear();
   for (int i : order) {
+    if (!solvesHere(i)) continue;
     const auto w = std::min_element(load.begin(), load.end()) - load.begin();
     assignment_[w].push_back(i);
     load[w] += std::max(workers_[i]->seconds, 1e-9);
@@ -407,7 +479,7 @@ void ConsensusEngine::iterate(ConsensusReport& report) {
   report.history.resize(1);  // the record's storage is the caller's, kept from call to call
   ConsensusIteration& rec = report.history.front();
   const std::size_t count = subsystems_.size();
-  rec.residual = rec.force_residual = rec.slowest_seconds = 0.0;
+  rec.residual = rec.force_residual = rec.slowest_seconds = rec.exchange_seconds = 0.0;
   rec.node_residual.clear();
   rec.subsystem_seconds.assign(count, 0.0);
   rec.subsystem_wall_seconds.assign(count, 0.0);
@@ -423,6 +495,7 @@ void ConsensusEngine::iterate(ConsensusReport& report) {
     pool_->run([this, pass](int w) {
       for (int i : assignment_[w]) runLocal(i, pass > 0);
     });
+    if (transport_) rec.exchange_seconds += shareLocalSolves();
     for (std::size_t i = 0; i < count; ++i) {
       const Worker& wk = *workers_[i];
       rec.subsystem_seconds[i] += wk.seconds;
@@ -445,8 +518,10 @@ void ConsensusEngine::iterate(ConsensusReport& report) {
     rec.residual = updateDuals(rec.node_residual);
     rec.force_residual = updateForceDuals();
   }
-  if (settings_.exchange_sensitivities && count > 1 && report.status == ConsensusStatus::IterationTaken)
+  if (settings_.exchange_sensitivities && count > 1 && report.status == ConsensusStatus::IterationTaken) {
     exchangeSensitivities();
+    rec.exchange_seconds += sensitivity_exchange_seconds_;
+  }
   for (double t : rec.subsystem_seconds) rec.slowest_seconds = std::max(rec.slowest_seconds, t);
   rec.wall_seconds = secondsSince(t0);
 }

@@ -2,6 +2,7 @@
 // exchange_sensitivities): each subsystem's motion priced by the multipliers of the other
 // subsystems' dynamics, so that the consensus fixed point is the centralised optimum.
 #include <algorithm>
+#include <chrono>
 #include <dwmpc/subsystems/consensus_engine.hpp>
 #include <stdexcept>
 
@@ -78,22 +79,38 @@ void ConsensusEngine::exchangeSensitivities() {
   const int N = p0.horizon();
   const int nbv = p0.model().nbase_v;
   const int nforce = 3 * static_cast<int>(contact_owner_.size());
+  sensitivity_exchange_seconds_ = 0.0;
+  // Each subsystem's adjoint times its multipliers, where it is solved; then everywhere.
+  adjoint_times_nu_.resize(n);
+  for (int j = 0; j < n; ++j) {
+    if (!solvesHere(j)) continue;
+    const OcpProblem& pj = *subsystems_[j].problem;
+    const auto& adjoint = pj.defectAdjoints();
+    std::vector<VecX>& u = adjoint_times_nu_[j];
+    if (static_cast<int>(adjoint.size()) != N || adjoint[0].size() == 0) {  // not linearised yet
+      u.clear();
+      continue;
+    }
+    std::vector<VecX>& multipliers = multipliers_by_subsystem_[j];  // sized at construction
+    subsystems_[j].solver->dynamicsMultipliers(multipliers);        // provided: checked at construction
+    u.resize(N);
+    for (int k = 0; k < N; ++k) u[k].noalias() = adjoint[k] * multipliers[k];
+  }
+  if (transport_) shareAdjointProducts();
   std::vector<std::vector<VecX>>& g = price_scratch_;  // kept: an iteration allocates nothing once warm
   g.resize(n);
   for (int i = 0; i < n; ++i) {
     g[i].resize(N + 1);
     for (VecX& gk : g[i]) gk.setZero(subsystems_[i].problem->nx() + nforce);
   }
+  // The prices of the subsystems solved here, from everybody's adjoint products and their
+  // own coupling blocks.
   for (int j = 0; j < n; ++j) {
     const OcpProblem& pj = *subsystems_[j].problem;
-    const auto& adjoint = pj.defectAdjoints();
-    if (static_cast<int>(adjoint.size()) != N || adjoint[0].size() == 0) continue;  // not linearised yet
-    std::vector<VecX>& multipliers = multipliers_by_subsystem_[j];                  // sized at construction
-    subsystems_[j].solver->dynamicsMultipliers(multipliers);  // provided: checked at construction
+    if (adjoint_times_nu_[j].empty()) continue;
     const std::vector<int>& rows = priced_rows_[j];
     for (int k = 0; k < N; ++k) {
-      VecX& u = adjoint_times_nu_;
-      u.noalias() = adjoint[k] * multipliers[k];
+      const VecX& u = adjoint_times_nu_[j][k];
       const double dt = p0.dt()[k];
       // Column col of subsystem i's coupling block on j's priced rows, times u.
       auto price = [&](int i, const MatX& b, int col) {
@@ -103,6 +120,7 @@ void ConsensusEngine::exchangeSensitivities() {
       };
       for (int d : pj.parameterDofs()) {
         auto give = [&](int i, double share) {
+          if (!solvesHere(i)) return;
           const MatX& b = subsystems_[i].problem->couplingBlocks()[k];
           if (b.size() == 0) return;  // the owner has not been linearised
           const int slot = dof_slot_[i][d], ni = subsystems_[i].problem->ndof();
@@ -122,6 +140,7 @@ void ConsensusEngine::exchangeSensitivities() {
       for (std::size_t c = 0; c < contact_copies_.size(); ++c) {
         if (hasCopy(c, j)) continue;
         for (int i : contact_copies_[c]) {
+          if (!solvesHere(i)) continue;
           const MatX& b = subsystems_[i].problem->couplingBlocks()[k];
           if (b.size() == 0) continue;
           const auto& fc = subsystems_[i].problem->forceContacts();
@@ -135,10 +154,62 @@ void ConsensusEngine::exchangeSensitivities() {
     }
   }
   relaxPrices(g);
+  if (transport_) sharePrices();
+}
+
+void ConsensusEngine::shareAdjointProducts() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(subsystems_.size());
+  for (int j = 0; j < n; ++j) {
+    PackedMessage& m = messages_[j];
+    m.clear();
+    if (!solvesHere(j)) continue;
+    m.put(static_cast<double>(adjoint_times_nu_[j].size()));
+    for (const VecX& u : adjoint_times_nu_[j]) {
+      m.put(static_cast<double>(u.size()));
+      m.put(u);
+    }
+  }
+  transport_->shareFromOwners(messages_);
+  for (int j = 0; j < n; ++j) {
+    if (solvesHere(j)) continue;
+    PackedMessage& m = messages_[j];
+    m.rewind();
+    std::vector<VecX>& u = adjoint_times_nu_[j];
+    u.resize(static_cast<std::size_t>(m.takeDouble()));
+    for (VecX& uk : u) {
+      uk.resize(static_cast<Eigen::Index>(m.takeDouble()));
+      m.take(uk);
+    }
+  }
+  sensitivity_exchange_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void ConsensusEngine::sharePrices() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(subsystems_.size());
+  for (int i = 0; i < n; ++i) {
+    PackedMessage& m = messages_[i];
+    m.clear();
+    if (!solvesHere(i)) continue;
+    for (const VecX& gk : terms_[i]->terms.sensitivity_gradient) m.put(gk);
+  }
+  transport_->shareFromOwners(messages_);
+  std::vector<std::vector<VecX>>& g = price_scratch_;
+  for (int i = 0; i < n; ++i) {
+    if (solvesHere(i)) continue;
+    messages_[i].rewind();
+    for (VecX& gk : g[i]) messages_[i].take(gk);
+    setPrices(i, g[i]);
+  }
+  sensitivity_exchange_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void ConsensusEngine::relaxPrices(std::vector<std::vector<VecX>>& g) {
   for (std::size_t i = 0; i < g.size(); ++i) {
+    if (!solvesHere(static_cast<int>(i))) continue;  // its owner relaxes them (sharePrices)
     // Relaxed: the Jacobi iteration on first-order prices overshoots where the coupling is
     // strong (the arm's reaction on the base: undamped, the three-way split does not
     // converge). The fixed point is the same.

@@ -106,7 +106,7 @@ const MpcTick& MpcController::update(double t, const VecX& q, const VecX& v) {
   MpcTick& tick = tick_;
   tick.status = ConsensusStatus::IterationTaken;
   tick.failure.clear();
-  tick.slowest_seconds = tick.wall_seconds = tick.residual = tick.violation = 0.0;
+  tick.slowest_seconds = tick.wall_seconds = tick.exchange_seconds = tick.residual = tick.violation = 0.0;
   tick.subsystem_seconds.clear();
   for (int i = 0; i < iterations_per_tick_; ++i) {
     engine_.iterate(report_);
@@ -114,6 +114,7 @@ const MpcTick& MpcController::update(double t, const VecX& q, const VecX& v) {
     const ConsensusIteration& rec = r.history.front();
     tick.slowest_seconds += rec.slowest_seconds;
     tick.wall_seconds += rec.wall_seconds;
+    tick.exchange_seconds += rec.exchange_seconds;
     tick.subsystem_seconds.resize(rec.subsystem_seconds.size(), 0.0);
     for (std::size_t j = 0; j < rec.subsystem_seconds.size(); ++j)
       tick.subsystem_seconds[j] += rec.subsystem_seconds[j];

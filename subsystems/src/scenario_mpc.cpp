@@ -28,13 +28,20 @@ JointGains ScenarioMpc::gains(const MatX& mass_matrix, double h) const {
   return g;
 }
 
+void ScenarioMpc::setTransport(std::shared_ptr<ConsensusTransport> transport) {
+  distributed_.setup.dist.engine->setTransport(std::move(transport));
+}
+
 ConsensusReport ScenarioMpc::start() {
   OcpTrajectory plan = built().initial_guess;
-  SolverHandle central = makeSolver(distributed_.registry, config().backend, config());
-  central->setup(*built().ocp);
-  if (const SolverStatus s = central->solve(plan); isFailure(s))
-    throw std::runtime_error(scenario_.problem + ": the first plan did not solve (" +
-                             std::string(toString(s)) + ")");
+  // Over a transport the root's plan starts every process (ConsensusEngine::setTrajectory).
+  if (!engine().transport() || engine().transport()->isRoot()) {
+    SolverHandle central = makeSolver(distributed_.registry, config().backend, config());
+    central->setup(*built().ocp);
+    if (const SolverStatus s = central->solve(plan); isFailure(s))
+      throw std::runtime_error(scenario_.problem + ": the first plan did not solve (" +
+                               std::string(toString(s)) + ")");
+  }
   return mpc_->start(q_nominal_, VecX::Zero(model().nv), plan, scenario_.startup_iterations);
 }
 

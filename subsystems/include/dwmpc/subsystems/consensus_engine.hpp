@@ -26,6 +26,7 @@
 #include <dwmpc/solver/subsystem_solver.hpp>
 #include <dwmpc/subsystems/consensus_settings.hpp>
 #include <dwmpc/subsystems/consensus_terms.hpp>
+#include <dwmpc/subsystems/consensus_transport.hpp>
 #include <dwmpc/subsystems/worker_pool.hpp>
 #include <memory>
 #include <string>
@@ -49,6 +50,9 @@ struct ConsensusIteration {
   std::vector<double> node_residual;
   double force_residual = 0.0;  // the same for the shared contact forces [N]
   double wall_seconds = 0.0;    // the whole iteration: parallel solves, exchange, duals
+  /// Of wall_seconds, the time spent handing results between processes (a transport's
+  /// exchanges, waiting for the slowest process included); 0 in one process.
+  double exchange_seconds = 0.0;
   /// Each local solve's compute time: the CPU time of the thread that ran it, which is what
   /// the subsystem costs on a core of its own. With more subsystems than cores (three on
   /// this 2-core machine) the wall clock of a solve also counts the time it waited for a
@@ -84,7 +88,13 @@ class ConsensusEngine {
   const std::vector<ConsensusSubsystem>& subsystems() const { return subsystems_; }
   const ConsensusSettings& settings() const { return settings_; }
 
+  /// Solves only this process's subsystems and exchanges the iterates through transport
+  /// (consensus_transport.hpp); before setTrajectory. Null: every subsystem here.
+  void setTransport(std::shared_ptr<ConsensusTransport> transport);
+  const ConsensusTransport* transport() const { return transport_.get(); }
+
   /// Initial guess of every subsystem and of the consensus; duals to zero unless kept.
+  /// With a transport every process starts from the root's.
   void setTrajectory(const OcpTrajectory& w, bool keep_duals = false);
   /// The consensus trajectory: base averaged, everything else from its owner.
   const OcpTrajectory& trajectory() const { return consensus_; }
@@ -130,6 +140,14 @@ class ConsensusEngine {
   bool reusesLinearisations() const;
   /// Which subsystems each worker solves this iteration (assignment_).
   void assignWorkers();
+  /// The worker threads for the subsystems solved in this process.
+  void makeWorkerPool();
+  bool solvesHere(int i) const { return !transport_ || transport_->solvesHere(i); }
+  /// With a transport: every process gets the other processes' local iterates and solve
+  /// records of this pass; returns the seconds it took.
+  double shareLocalSolves();
+  void pack(const OcpTrajectory& w, PackedMessage& m) const;
+  void unpack(PackedMessage& m, OcpTrajectory& w) const;
   void combine();
   /// The scaled dual update; returns ||r||_2 and fills its norm per node.
   double updateDuals(std::vector<double>& node_residual);
@@ -139,6 +157,10 @@ class ConsensusEngine {
   /// multipliers and defect adjoints and the owners' coupling blocks, all at their last
   /// linearisation.
   void exchangeSensitivities();
+  /// With a transport: everybody's adjoint products, and the relaxed prices of the
+  /// subsystems solved elsewhere.
+  void shareAdjointProducts();
+  void sharePrices();
   /// Sizes what the exchange needs and tells each subsystem the rows to keep the coupling of.
   void setUpSensitivityExchange();
   /// New prices g relaxed against the current ones (sensitivity_relaxation), then set.
@@ -159,6 +181,8 @@ class ConsensusEngine {
   std::vector<std::vector<int>> contact_copies_;  // per contact: subsystems with its force
   std::vector<std::vector<VecX>> force_duals_;    // per subsystem, N: 3 per contact
   std::unique_ptr<WorkerPool> pool_;
+  std::shared_ptr<ConsensusTransport> transport_;
+  std::vector<PackedMessage> messages_;       // per subsystem, the transport's
   std::vector<std::vector<int>> assignment_;  // per worker: the subsystems it solves
   std::vector<Vec6> previous_twist_;
   std::vector<int> base_owners_;                 // consensus base twist of the last iterate
@@ -170,7 +194,11 @@ class ConsensusEngine {
   std::vector<std::vector<VecX>> multipliers_by_subsystem_;
   // Scratch of exchangeSensitivities() and assignWorkers(), kept between iterations.
   std::vector<std::vector<VecX>> price_scratch_;
-  VecX adjoint_times_nu_;
+  /// Per subsystem j and node k, j's adjoint times its dynamics multipliers on its priced
+  /// rows (empty before j's first linearisation): what the others' prices are made of.
+  std::vector<std::vector<VecX>> adjoint_times_nu_;
+  /// The exchange's share of exchangeSensitivities' time in this iteration [s].
+  double sensitivity_exchange_seconds_ = 0.0;
   std::vector<int> order_scratch_;
   std::vector<double> load_scratch_;
 };

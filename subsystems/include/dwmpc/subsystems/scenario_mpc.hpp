@@ -47,6 +47,9 @@ class ScenarioMpc {
   /// pose and its physics step h; throws ConfigError naming the scenario and the joint
   /// when they are unstable at h.
   JointGains gains(const MatX& mass_matrix, double h) const;
+  /// Solve only this process's subsystems and exchange the rest (consensus_transport.hpp);
+  /// before start().
+  void setTransport(std::shared_ptr<ConsensusTransport> transport);
   /// The plan before the clock runs: a full solve of the whole-body problem by its own
   /// backend, then the scenario's start-up ADMM iterations from it, at rest at the nominal
   /// pose. Throws std::runtime_error when the full solve fails.
