@@ -6,7 +6,7 @@ target_include_directories(dwmpc_robot_init PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(dwmpc main.cpp model_commands.cpp solve_command.cpp compare_command.cpp
   study_command.cpp sim_command.cpp suite_command.cpp report_command.cpp closed_loop.cpp run_health.cpp push_study_command.cpp solver_setup.cpp
-  plot_script.cpp fault_injection.cpp robot_init/robot_init_command.cpp)
+  plot_script.cpp fault_injection.cpp suite_records.cpp robot_init/robot_init_command.cpp)
 target_compile_definitions(dwmpc PRIVATE DWMPC_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts"
   DWMPC_BUILD_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   DWMPC_VERSION="${PROJECT_VERSION}")

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <dwmpc/mpi/mpi_transport.hpp>
 #include <dwmpc/util/strings.hpp>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <sstream>
 #include <thread>
 
 #include "cli_checks.hpp"
@@ -13,6 +16,7 @@
 #include "plot_script.hpp"
 #include "progress_bar.hpp"
 #include "solver_setup.hpp"
+#include "suite_records.hpp"
 #include "summary_lines.hpp"
 
 namespace dwmpc::app {
@@ -28,6 +32,8 @@ struct SuiteArgs {
   double duration = -1;
   bool plots = true;
   std::vector<std::string> plugin_path;
+  std::string shard;               // I/N, mpi, or empty: every run here
+  std::vector<std::string> merge;  // shard files to merge instead of running
 };
 
 struct SplitSummary {
@@ -229,61 +235,246 @@ void writeTimesAndResidual(std::ostream& md, const std::vector<SplitSummary>& sp
     writeNodeResidualCsv((fs::path(a.out) / "residual_by_node.csv").string(), node_labels, node_profiles);
 }
 
-int runSuite(const SuiteArgs& a) {
-  const ScenarioConfig sc = loadScenarioConfig(a.scenario);
-  fs::create_directories(a.out);
-  std::vector<SplitSummary> splits(2);
-  splits[0].label = "distributed";
-  splits[0].split = a.split.empty() ? sc.split : a.split;
-  splits[1].label = "centralised";
-  splits[1].split = a.baseline;
-  std::ofstream runs_csv(fs::path(a.out) / "runs.csv"), ticks_csv(fs::path(a.out) / "ticks.csv");
-  runs_csv
-      << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
-         "median_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_distance,lifted_touchdowns,"
-         "deadline_misses,healthy,on_time,worst_at_limit_share,worst_velocity_overrun,worst_reversals_per_"
-         "second,"
-         "verdict\n";
-  ticks_csv << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
-  const int total = 2 * a.runs;
+/// The summary files of a suite, fed its runs in the order one process runs them (run 0's
+/// two MPCs, then run 1's, ...): runs.csv and ticks.csv as they come, the tables at the end.
+class SuiteWriter {
+ public:
+  SuiteWriter(const SuiteArgs& a, const ScenarioConfig& sc) : a_(a), mpc_rate_(sc.mpc_rate), splits_(2) {
+    fs::create_directories(a.out);
+    splits_[0].label = "distributed";
+    splits_[0].split = a.split.empty() ? sc.split : a.split;
+    splits_[1].label = "centralised";
+    splits_[1].split = a.baseline;
+    runs_csv_.open(fs::path(a.out) / "runs.csv");
+    ticks_csv_.open(fs::path(a.out) / "ticks.csv");
+    if (!runs_csv_ || !ticks_csv_) throw std::runtime_error(a.out + ": cannot write runs.csv and ticks.csv");
+    runs_csv_
+        << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
+           "median_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_distance,lifted_touchdowns,"
+           "deadline_misses,healthy,on_time,worst_at_limit_share,worst_velocity_overrun,worst_reversals_per_"
+           "second,"
+           "verdict\n";
+    ticks_csv_ << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
+  }
+  void add(const SuiteRun& run) {
+    addRun(splits_[run.mpc], run.result, run.seed, mpc_rate_, runs_csv_, ticks_csv_);
+  }
+  void finish() {
+    runs_csv_.close();
+    ticks_csv_.close();
+    std::ofstream md(fs::path(a_.out) / "summary.md");
+    writeTables(md, splits_, a_);
+    writeTimesAndResidual(md, splits_, a_, mpc_rate_);
+    md.close();
+    std::printf(
+        "wrote %s/summary.md, runs.csv, ticks.csv, residual_by_node.csv, log_distributed.csv, "
+        "log_centralised.csv\n",
+        a_.out.c_str());
+    if (a_.plots && runPlotScript("plot_closed_loop.py", a_.out))
+      std::printf(
+          "wrote %s/solve_time_histogram.png, residual_over_time.png, residual_along_horizon.png, "
+          "phase_plots.png\n",
+          a_.out.c_str());
+  }
+
+ private:
+  const SuiteArgs& a_;
+  double mpc_rate_;
+  std::vector<SplitSummary> splits_;
+  std::ofstream runs_csv_, ticks_csv_;
+};
+
+constexpr const char* kMpcLabels[2] = {"distributed", "centralised"};
+
+/// The runs r with r % shards == shard, both MPCs each, handed to `sink` as they end.
+template <typename Sink>
+void runShard(const SuiteArgs& a, const ScenarioConfig& sc, int shard, int shards, Sink&& sink) {
+  const std::string splits[2] = {a.split, a.baseline};
+  const int mine = (a.runs - shard + shards - 1) / shards;
+  ProgressPrinter progress(2 * mine);
   int done = 0;
-  ProgressPrinter progress(total);
-  for (int r = 0; r < a.runs; ++r) {
+  for (int r = shard; r < a.runs; r += shards) {
     const unsigned seed = a.seed + static_cast<unsigned>(r);
-    for (auto& s : splits) {
+    for (int m = 0; m < 2; ++m) {
       ClosedLoopOptions o;
-      o.split = s.split;
+      o.split = splits[m];
       o.duration = a.duration;
       o.seed = seed;
       o.plugin_path = a.plugin_path;
-      if (r == 0) o.log_csv = (fs::path(a.out) / ("log_" + s.label + ".csv")).string();
-      const ClosedLoopResult res = runClosedLoop(sc, o);
-      addRun(s, res, seed, sc.mpc_rate, runs_csv, ticks_csv);
+      if (r == 0) o.log_csv = (fs::path(a.out) / ("log_" + std::string(kMpcLabels[m]) + ".csv")).string();
+      SuiteRun run{r, m, seed, runClosedLoop(sc, o)};
       ++done;
-      progress.update(done, "seed " + std::to_string(seed) + " " + s.label + ": " +
-                                (res.fell              ? "fell"
-                                 : res.verdict.healthy ? "healthy"
-                                                       : "unhealthy"));
+      progress.update(done, "seed " + std::to_string(seed) + " " + kMpcLabels[m] + ": " +
+                                (run.result.fell              ? "fell"
+                                 : run.result.verdict.healthy ? "healthy"
+                                                              : "unhealthy"));
+      sink(run);
     }
   }
   progress.finish();
-  runs_csv.close();
-  ticks_csv.close();
+}
 
-  std::ofstream md(fs::path(a.out) / "summary.md");
-  writeTables(md, splits, a);
-  writeTimesAndResidual(md, splits, a, sc.mpc_rate);
-  md.close();
-  std::printf(
-      "wrote %s/summary.md, runs.csv, ticks.csv, residual_by_node.csv, log_distributed.csv, "
-      "log_centralised.csv\n",
-      a.out.c_str());
-  if (a.plots && runPlotScript("plot_closed_loop.py", a.out))
-    std::printf(
-        "wrote %s/solve_time_histogram.png, residual_over_time.png, residual_along_horizon.png, "
-        "phase_plots.png\n",
-        a.out.c_str());
+SuiteIdentity identityOf(const SuiteArgs& a, int shard, int shards) {
+  SuiteIdentity id;
+  id.scenario = a.scenario;
+  id.split = a.split;
+  id.baseline = a.baseline;
+  id.runs = a.runs;
+  id.seed = a.seed;
+  id.duration = a.duration;
+  id.shard = shard;
+  id.shards = shards;
+  return id;
+}
+
+/// The shards' runs in one process's order; throws naming what is missing, doubled or from
+/// another suite.
+std::vector<SuiteRun> mergedRuns(std::vector<SuiteShard> shards, const std::vector<std::string>& files) {
+  if (shards.empty()) throw std::runtime_error("--merge: no shard files");
+  const SuiteIdentity& id = shards.front().id;
+  std::vector<std::string> shard_file(static_cast<std::size_t>(id.shards));
+  for (std::size_t k = 0; k < shards.size(); ++k) {
+    const SuiteIdentity& other = shards[k].id;
+    if (!other.sameSuiteAs(id))
+      throw std::runtime_error("--merge: " + files[k] + " is from another suite (" + other.describe() +
+                               ") than " + files[0] + " (" + id.describe() + ")");
+    std::string& seen = shard_file[static_cast<std::size_t>(other.shard)];
+    if (!seen.empty())
+      throw std::runtime_error("--merge: shard " + std::to_string(other.shard) + " twice (" + seen + ", " +
+                               files[k] + ")");
+    seen = files[k];
+  }
+  for (int k = 0; k < id.shards; ++k)
+    if (shard_file[static_cast<std::size_t>(k)].empty())
+      throw std::runtime_error("--merge: shard " + std::to_string(k) + " of " + std::to_string(id.shards) +
+                               " is missing (shard_" + std::to_string(k) + "_of_" +
+                               std::to_string(id.shards) + ".runs)");
+  std::vector<SuiteRun> runs(static_cast<std::size_t>(2 * id.runs));
+  std::vector<bool> have(runs.size(), false);
+  for (std::size_t k = 0; k < shards.size(); ++k)
+    for (SuiteRun& run : shards[k].runs) {
+      if (run.run < 0 || run.run >= id.runs || run.run % id.shards != shards[k].id.shard)
+        throw std::runtime_error("--merge: " + files[k] + " has run " + std::to_string(run.run) +
+                                 ", which is not its shard's");
+      const std::size_t at = static_cast<std::size_t>(2 * run.run + run.mpc);
+      if (have[at])
+        throw std::runtime_error("--merge: " + files[k] + " has run " + std::to_string(run.run) + " twice");
+      have[at] = true;
+      runs[at] = std::move(run);
+    }
+  for (std::size_t at = 0; at < runs.size(); ++at)
+    if (!have[at])
+      throw std::runtime_error("--merge: run " + std::to_string(at / 2) + " (" + kMpcLabels[at % 2] +
+                               ", seed " + std::to_string(id.seed + at / 2) +
+                               ") is in no shard file: is a shard still running?");
+  return runs;
+}
+
+/// The suite the shards' headers name, merged into a.out as one process would have written it.
+int writeMerged(SuiteArgs a, const std::vector<SuiteShard>& shards, const std::vector<std::string>& files) {
+  std::vector<SuiteRun> runs = mergedRuns(shards, files);
+  const SuiteIdentity& id = shards.front().id;
+  a.scenario = id.scenario;
+  a.split = id.split;
+  a.baseline = id.baseline;
+  a.runs = id.runs;
+  a.seed = id.seed;
+  a.duration = id.duration;
+  const ScenarioConfig sc = loadScenarioConfig(a.scenario);
+  SuiteWriter writer(a, sc);
+  for (const SuiteRun& run : runs) writer.add(run);
+  // Run 0's logs are beside shard 0's records.
+  for (std::size_t k = 0; k < shards.size(); ++k) {
+    if (shards[k].id.shard != 0) continue;
+    for (const char* label : kMpcLabels) {
+      const fs::path log = fs::path(files[k]).parent_path() / ("log_" + std::string(label) + ".csv");
+      const fs::path target = fs::path(a.out) / log.filename();
+      if (fs::exists(log) && !fs::equivalent(log.parent_path(), fs::path(a.out)))
+        fs::copy_file(log, target, fs::copy_options::overwrite_existing);
+    }
+  }
+  writer.finish();
   return 0;
+}
+
+int mergeSuite(const SuiteArgs& a) {
+  std::vector<SuiteShard> shards;
+  for (const std::string& file : a.merge) {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("--merge: " + file + ": cannot read");
+    shards.push_back(readSuiteShard(in, file));
+  }
+  return writeMerged(a, shards, a.merge);
+}
+
+/// I/N into shard and shards; throws CLI::ValidationError saying what was expected.
+void parseShard(const std::string& text, int runs, int& shard, int& shards) {
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &shard, &slash, &shards, &extra) != 3 || slash != '/' ||
+      shards < 1 || shard < 0 || shard >= shards)
+    throw CLI::ValidationError("--shard",
+                               "expected I/N with 0 <= I < N (e.g. 0/4), or mpi; got '" + text + "'");
+  if (shards > runs)
+    throw CLI::ValidationError("--shard", std::to_string(shards) + " shards for " + std::to_string(runs) +
+                                              " runs: some would have nothing to run");
+}
+
+int runSuite(const SuiteArgs& a) {
+  if (!a.merge.empty()) return mergeSuite(a);
+  if (a.scenario.empty() || a.baseline.empty())
+    throw CLI::ValidationError("suite", "--scenario and --baseline are required (unless --merge)");
+  const ScenarioConfig sc = loadScenarioConfig(a.scenario);
+  if (a.shard.empty()) {
+    SuiteWriter writer(a, sc);
+    runShard(a, sc, 0, 1, [&](const SuiteRun& run) { writer.add(run); });
+    writer.finish();
+    return 0;
+  }
+  std::unique_ptr<MpiSession> mpi;
+  int shard = 0, shards = 1;
+  if (a.shard == "mpi") {
+    mpi = std::make_unique<MpiSession>();
+    shard = mpi->rank();
+    shards = mpi->size();
+    if (shards > a.runs)
+      throw CLI::ValidationError("--shard", std::to_string(shards) + " MPI processes for " +
+                                                std::to_string(a.runs) +
+                                                " runs: some would have nothing to run");
+  } else {
+    parseShard(a.shard, a.runs, shard, shards);
+  }
+  // Each shard's records as they come (a shard cut short keeps what it ran).
+  fs::create_directories(a.out);
+  const std::string file =
+      (fs::path(a.out) / ("shard_" + std::to_string(shard) + "_of_" + std::to_string(shards) + ".runs"))
+          .string();
+  std::ofstream records(file);
+  if (!records) throw std::runtime_error(file + ": cannot write");
+  std::ostringstream copy;  // what an MPI shard sends the root
+  writeSuiteHeader(records, identityOf(a, shard, shards));
+  writeSuiteHeader(copy, identityOf(a, shard, shards));
+  runShard(a, sc, shard, shards, [&](const SuiteRun& run) {
+    writeSuiteRun(records, run);
+    records.flush();
+    if (mpi) writeSuiteRun(copy, run);
+  });
+  records.close();
+  std::printf("wrote %s\n", file.c_str());
+  if (!mpi) {
+    std::printf("merge the %d shards with: dwmpc suite --merge SHARD_FILES... --out DIR\n", shards);
+    return 0;
+  }
+  const std::vector<std::string> texts = gatherToRoot(*mpi, copy.str());
+  if (mpi->rank() != 0) return 0;
+  std::vector<SuiteShard> parts;
+  std::vector<std::string> names;
+  for (std::size_t r = 0; r < texts.size(); ++r) {
+    names.push_back("rank " + std::to_string(r) + "'s shard");
+    std::istringstream in(texts[r]);
+    parts.push_back(readSuiteShard(in, names.back()));
+  }
+  names.front() = file;  // run 0's logs are beside it
+  return writeMerged(a, parts, names);
 }
 
 }  // namespace
@@ -294,13 +485,12 @@ void addSuiteCommand(CLI::App& app) {
       "suite",
       "Seeded Monte Carlo of a closed-loop scenario: the scenario's (distributed) split against the "
       "centralised MPC, summary table and PNG figures");
-  cmd->add_option("--scenario", args->scenario, "Scenario file (configs/scenarios/*.toml)")
-      ->required()
+  cmd->add_option("--scenario", args->scenario,
+                  "Scenario file (configs/scenarios/*.toml); required unless --merge")
       ->check(CLI::ExistingFile);
   cmd->add_option("--split", args->split, "Split of the distributed MPC (default: the scenario's)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--baseline", args->baseline, "Split of the centralised MPC")
-      ->required()
+  cmd->add_option("--baseline", args->baseline, "Split of the centralised MPC; required unless --merge")
       ->check(CLI::ExistingFile);
   cmd->add_option("--runs", args->runs, "Seeds per MPC")->check(integerIn(1, 100000))->capture_default_str();
   cmd->add_option("--seed", args->seed, "First seed")->capture_default_str();
@@ -311,6 +501,17 @@ void addSuiteCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
   cmd->add_flag("!--no-plots", args->plots, "Skip the PNG figures");
+  cmd->add_option(
+      "--shard", args->shard,
+      "Run part of the suite: I/N runs the runs r with r mod N = I into OUT/shard_I_of_N.runs (merge "
+      "them with --merge); mpi: one shard per process of mpirun, merged by rank 0 into OUT");
+  cmd->add_option(
+         "--merge", args->merge,
+         "Shard files (shard_I_of_N.runs) to merge into OUT's summary, runs.csv, ticks.csv and figures, "
+         "as one process would have written them; the suite is the one their headers name")
+      ->check(CLI::ExistingFile)
+      ->excludes("--scenario")
+      ->excludes("--shard");
   cmd->callback([args] { runSuite(*args); });
 }
 

@@ -94,6 +94,10 @@ target_link_libraries(test_sqp PRIVATE dwmpc_sqp dwmpc_subsystems)  # consensus 
 dwmpc_test(test_consensus)
 target_link_libraries(test_consensus PRIVATE dwmpc_sqp dwmpc_subsystems)
 add_dependencies(test_consensus dwmpc_backend_sqp dwmpc_backend_ipopt dwmpc_backend_nlopt)  # loaded by the registry
+dwmpc_test(test_suite_records)
+target_sources(test_suite_records PRIVATE ${PROJECT_SOURCE_DIR}/apps/suite_records.cpp)
+target_include_directories(test_suite_records PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(test_suite_records PRIVATE dwmpc_subsystems)
 dwmpc_test(test_consensus_transport)
 target_link_libraries(test_consensus_transport PRIVATE dwmpc_sqp dwmpc_subsystems)
 add_dependencies(test_consensus_transport dwmpc_backend_sqp)  # loaded by the registry
@@ -412,3 +416,9 @@ foreach(case identical prices rank_dies misuse)
   set_tests_properties(mpi.closed_loop_${case} PROPERTIES TIMEOUT 600
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/data/lsan_openmpi.supp")
 endforeach()
+# A suite in shards (--shard I/N and --merge, and --shard mpi) gives the one-process suite.
+add_test(NAME cli.suite_shards
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/suite_shards.py $<TARGET_FILE:dwmpc> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/suite_shards)
+set_tests_properties(cli.suite_shards PROPERTIES TIMEOUT 900
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/data/lsan_openmpi.supp")

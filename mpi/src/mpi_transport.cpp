@@ -14,6 +14,7 @@ volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void onTerminate(int signal) { stop_signal = signal; }
 
 constexpr int kBroadcastTag = 1 << 20;  // above every subsystem's tag (its index)
+constexpr int kGatherTag = kBroadcastTag + 1;
 
 void check(int code, const char* call) {
   if (code == MPI_SUCCESS) return;
@@ -172,6 +173,34 @@ void MpiTransport::broadcastFromRoot(PackedMessage& message) {
     receives.push_back({0, kBroadcastTag, &data, "rank 0 (" + subsystemsOf(0) + ", the root)"});
   }
   await(receives, sends, self());
+}
+
+std::vector<std::string> gatherToRoot(const MpiSession& session, const std::string& text) {
+  const std::string self = "rank " + std::to_string(session.rank());
+  PackedMessage mine;
+  mine.put(text);
+  std::vector<MPI_Request> sends;
+  std::vector<Awaited> receives;
+  std::vector<PackedMessage> received(static_cast<std::size_t>(session.size()));
+  if (session.rank() != 0) {
+    sends.emplace_back();
+    check(MPI_Isend(mine.data().data(), static_cast<int>(mine.data().size()), MPI_DOUBLE, 0, kGatherTag,
+                    MPI_COMM_WORLD, &sends.back()),
+          "MPI_Isend");
+  } else {
+    for (int r = 1; r < session.size(); ++r)
+      receives.push_back(
+          {r, kGatherTag, &received[static_cast<std::size_t>(r)].data(), "rank " + std::to_string(r)});
+  }
+  await(receives, sends, self);
+  std::vector<std::string> out;
+  if (session.rank() != 0) return out;
+  out.push_back(text);
+  for (int r = 1; r < session.size(); ++r) {
+    received[static_cast<std::size_t>(r)].rewind();
+    out.push_back(received[static_cast<std::size_t>(r)].takeString());
+  }
+  return out;
 }
 
 }  // namespace dwmpc

@@ -54,4 +54,8 @@ class MpiTransport : public ConsensusTransport {
   std::vector<std::string> names_;
 };
 
+/// Every process's text at rank 0, in rank order (the others get an empty list): shards of
+/// a suite run by one mpirun. Waits as the transport does (a process that fails stops it).
+std::vector<std::string> gatherToRoot(const MpiSession& session, const std::string& text);
+
 }  // namespace dwmpc
