@@ -5,10 +5,13 @@
 #include <cstdio>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
+#include <dwmpc/mpi/mpi_transport.hpp>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <random>
+#include <sstream>
 
 #include "cli_checks.hpp"
 #include "closed_loop.hpp"
@@ -31,6 +34,7 @@ struct PushStudyArgs {
   double settle = 1.0;               // [s] no push before
   double after = 1.5;                // [s] simulated after the push's start
   bool plots = true;
+  std::string shard;  // mpi: the bisections spread over the processes of mpirun
 };
 
 /// One MPC's result in one direction: the largest velocity change every seed survived.
@@ -108,13 +112,58 @@ bool bisect(const std::function<bool(double)>& survives, double upper, int steps
   return true;
 }
 
+/// One bisection's outcome and the runs.csv lines it wrote: what a process hands rank 0.
+struct UnitOutcome {
+  DirectionResult result;
+  std::string runs_csv;
+};
+
+/// The units as text for gatherToRoot: per unit its index, the result's numbers in
+/// hexadecimal floating point (exact) and its runs.csv lines.
+std::string packUnits(const std::vector<std::pair<int, UnitOutcome>>& units) {
+  std::string out;
+  char head[200];
+  for (const auto& [index, u] : units) {
+    const std::size_t lines =
+        static_cast<std::size_t>(std::count(u.runs_csv.begin(), u.runs_csv.end(), '\n'));
+    std::snprintf(head, sizeof head, "%d %a %a %d %zu\n", index, u.result.survived, u.result.fell,
+                  u.result.survived_upper ? 1 : 0, lines);
+    out += head + u.runs_csv;
+  }
+  return out;
+}
+
+void unpackUnits(const std::string& text, std::vector<UnitOutcome>& units) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    int index = -1, upper = 0;
+    double survived = NAN, fell = NAN;
+    std::size_t lines = 0;
+    char survived_text[64], fell_text[64];
+    if (std::sscanf(line.c_str(), "%d %63s %63s %d %zu", &index, survived_text, fell_text, &upper, &lines) !=
+            5 ||
+        index < 0 || index >= static_cast<int>(units.size()))
+      throw std::runtime_error("study pushes: a malformed result from another process: '" + line + "'");
+    survived = std::strtod(survived_text, nullptr);
+    fell = std::strtod(fell_text, nullptr);
+    UnitOutcome& u = units[static_cast<std::size_t>(index)];
+    u.result.survived = survived;
+    u.result.fell = fell;
+    u.result.survived_upper = upper != 0;
+    for (std::size_t k = 0; k < lines && std::getline(in, line); ++k) u.runs_csv += line + "\n";
+  }
+}
+
 int runPushStudy(const PushStudyArgs& a) {
   const ScenarioConfig sc = loadScenarioConfig(a.scenario);
   const double mass = buildProblem(loadProblemConfig(sc.problem)).model->totalMass();
   const double push_duration = sc.pushes.duration > 0 ? sc.pushes.duration : 0.1;
-  fs::create_directories(a.out);
-  std::ofstream runs_csv(fs::path(a.out) / "runs.csv");
-  runs_csv << "mpc,direction_deg,seed,push_time,velocity_change,impulse,force,fell,fell_at,healthy\n";
+  // With --shard mpi each process bisects every size-th direction; rank 0 writes the results.
+  std::unique_ptr<MpiSession> mpi;
+  if (a.shard == "mpi") mpi = std::make_unique<MpiSession>();
+  const int rank = mpi ? mpi->rank() : 0, processes = mpi ? mpi->size() : 1;
+  if (rank == 0) fs::create_directories(a.out);
   std::vector<std::pair<std::string, std::string>> mpcs = {
       {"distributed", a.split.empty() ? sc.split : a.split}};
   if (!a.baseline.empty()) mpcs.emplace_back("centralised", a.baseline);
@@ -124,51 +173,78 @@ int runPushStudy(const PushStudyArgs& a) {
     std::mt19937 rng(a.seed + static_cast<unsigned>(s));
     push_time[static_cast<std::size_t>(s)] = a.settle + std::uniform_real_distribution<double>(0.0, 0.5)(rng);
   }
+  // A unit: one MPC's bisection in one direction, in the order one process runs them.
+  const int units = static_cast<int>(mpcs.size()) * a.directions;
+  if (processes > units)
+    throw CLI::ValidationError("--shard", std::to_string(processes) + " MPI processes for " +
+                                              std::to_string(units) +
+                                              " bisections: some would have nothing to do");
+  const int mine = (units - rank + processes - 1) / processes;
   // At most steps + 1 magnitudes per direction, each run over the seeds until one falls.
-  const int total = static_cast<int>(mpcs.size()) * a.directions * (a.steps + 1) * a.seeds;
-  ProgressPrinter progress(total);
+  ProgressPrinter progress(mine * (a.steps + 1) * a.seeds);
   int done = 0;
-  std::vector<DirectionResult> results;
-  for (const auto& [label, split] : mpcs) {
-    for (int d = 0; d < a.directions; ++d) {
-      DirectionResult r;
-      r.mpc = label;
-      r.direction = 2.0 * M_PI * d / a.directions;
-      int first_seed = 0;  // the seed that fell last is tried first
-      // Whether every seed survives a push of this velocity change.
-      auto survives = [&](double dv) {
-        for (int k = 0; k < a.seeds; ++k) {
-          const int s = (first_seed + k) % a.seeds;
-          ClosedLoopOptions o;
-          o.split = split;
-          o.plugin_path = a.plugin_path;
-          o.seed = a.seed + static_cast<unsigned>(s);
-          const double t0 = push_time[static_cast<std::size_t>(s)], f = mass * dv / push_duration;
-          o.only_push = ScheduledPush{t0, t0 + push_duration,
-                                      f * Vec3(std::cos(r.direction), std::sin(r.direction), 0)};
-          o.duration = t0 + a.after;
-          const ClosedLoopResult res = runClosedLoop(sc, o);
-          runs_csv << label << ',' << r.direction * 180.0 / M_PI << ',' << o.seed << ',' << t0 << ',' << dv
-                   << ',' << mass * dv << ',' << f << ',' << res.fell << ',' << res.fell_at << ','
-                   << res.verdict.healthy << '\n';
-          char text[160];
-          std::snprintf(text, sizeof(text), "%s %.0f deg, %.3f m/s, seed %u: %s", label.c_str(),
-                        r.direction * 180.0 / M_PI, dv, o.seed, res.fell ? "fell" : "stood");
-          progress.update(++done, text);
-          if (res.fell) {
-            first_seed = s;
-            done += a.seeds - 1 - k;  // the seeds not run at this magnitude
-            return false;
-          }
+  std::vector<UnitOutcome> outcomes(static_cast<std::size_t>(units));
+  std::vector<std::pair<int, UnitOutcome>> my_units;
+  for (int unit = rank; unit < units; unit += processes) {
+    const auto& [label, split] = mpcs[static_cast<std::size_t>(unit / a.directions)];
+    const int d = unit % a.directions;
+    UnitOutcome& out = outcomes[static_cast<std::size_t>(unit)];
+    DirectionResult& r = out.result;
+    r.mpc = label;
+    r.direction = 2.0 * M_PI * d / a.directions;
+    int first_seed = 0;  // the seed that fell last is tried first
+    std::ostringstream runs_csv;
+    // Whether every seed survives a push of this velocity change.
+    auto survives = [&](double dv) {
+      for (int k = 0; k < a.seeds; ++k) {
+        const int s = (first_seed + k) % a.seeds;
+        ClosedLoopOptions o;
+        o.split = split;
+        o.plugin_path = a.plugin_path;
+        o.seed = a.seed + static_cast<unsigned>(s);
+        const double t0 = push_time[static_cast<std::size_t>(s)], f = mass * dv / push_duration;
+        o.only_push =
+            ScheduledPush{t0, t0 + push_duration, f * Vec3(std::cos(r.direction), std::sin(r.direction), 0)};
+        o.duration = t0 + a.after;
+        const ClosedLoopResult res = runClosedLoop(sc, o);
+        runs_csv << label << ',' << r.direction * 180.0 / M_PI << ',' << o.seed << ',' << t0 << ',' << dv
+                 << ',' << mass * dv << ',' << f << ',' << res.fell << ',' << res.fell_at << ','
+                 << res.verdict.healthy << '\n';
+        char text[160];
+        std::snprintf(text, sizeof(text), "%s %.0f deg, %.3f m/s, seed %u: %s", label.c_str(),
+                      r.direction * 180.0 / M_PI, dv, o.seed, res.fell ? "fell" : "stood");
+        progress.update(++done, text);
+        if (res.fell) {
+          first_seed = s;
+          done += a.seeds - 1 - k;  // the seeds not run at this magnitude
+          return false;
         }
-        return true;
-      };
-      if (!bisect(survives, a.max_velocity_change, a.steps, r))
-        done += a.steps * a.seeds;  // the upper end stood
-      results.push_back(r);
-    }
+      }
+      return true;
+    };
+    if (!bisect(survives, a.max_velocity_change, a.steps, r))
+      done += a.steps * a.seeds;  // the upper end stood
+    out.runs_csv = runs_csv.str();
+    my_units.emplace_back(unit, out);
   }
   progress.finish();
+  if (mpi) {
+    const std::vector<std::string> texts = gatherToRoot(*mpi, packUnits(my_units));
+    if (rank != 0) return 0;
+    for (std::size_t p = 1; p < texts.size(); ++p) unpackUnits(texts[p], outcomes);
+    for (int unit = 0; unit < units; ++unit) {  // the labels and directions are everybody's
+      DirectionResult& r = outcomes[static_cast<std::size_t>(unit)].result;
+      r.mpc = mpcs[static_cast<std::size_t>(unit / a.directions)].first;
+      r.direction = 2.0 * M_PI * (unit % a.directions) / a.directions;
+    }
+  }
+  std::ofstream runs_csv(fs::path(a.out) / "runs.csv");
+  runs_csv << "mpc,direction_deg,seed,push_time,velocity_change,impulse,force,fell,fell_at,healthy\n";
+  std::vector<DirectionResult> results;
+  for (const UnitOutcome& u : outcomes) {
+    runs_csv << u.runs_csv;
+    results.push_back(u.result);
+  }
   runs_csv.close();
   writePushResults(a, mass, push_duration, mpcs, results);
   return 0;
@@ -215,6 +291,10 @@ void addPushStudy(CLI::App* study) {
   cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
   cmd->add_option("--plugin-path", args->plugin_path, "Extra directories to search for backend plugins");
   cmd->add_flag("!--no-plots", args->plots, "Skip the PNG");
+  cmd->add_option("--shard", args->shard,
+                  "mpi: spread the bisections (MPC x direction) over the processes of mpirun; rank 0 writes "
+                  "the results, the same as one process would")
+      ->check(CLI::IsMember({"mpi"}));
   cmd->callback([args] { runPushStudy(*args); });
 }
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A suite in shards gives the suite of one process.
+"""A suite in shards gives the suite of one process; so does a push study over MPI.
 
 Usage: suite_shards.py DWMPC SOURCE_DIR WORK_DIR
 Runs a short suite in one process, as two shards merged with --merge, and as two MPI
@@ -79,4 +79,17 @@ with open(shard1) as f, open(cut, "w") as g:
 p = run([dwmpc, "suite", "--merge", shard0, cut, "--out", out("refused")], expect_ok=False)
 if p.returncode == 0 or "cut short" not in p.stdout + p.stderr:
     fail("a shard cut short was not refused:\n" + p.stdout + p.stderr)
+
+# The push study's bisections over three MPI processes (four bisections: one process takes two).
+study = ["study", "pushes", "--scenario", os.path.join(source, "configs/scenarios/quadruped_trot_push.toml"),
+         "--baseline", os.path.join(source, "configs/splits/centralized.toml"), "--seeds", "1", "--directions",
+         "2", "--steps", "1", "--max-velocity-change", "2", "--after", "1", "--no-plots"]
+run([dwmpc] + study + ["--out", out("pushes_one")])
+run(["mpirun", "--oversubscribe", "-np", "3", dwmpc] + study + ["--shard", "mpi", "--out", out("pushes_mpi")])
+for name in ("pushes.csv", "runs.csv", "summary.md"):
+    with open(os.path.join(out("pushes_one"), name)) as f, open(os.path.join(out("pushes_mpi"), name)) as g:
+        one, over_mpi = f.read(), g.read()
+    if one != over_mpi or one.count("\n") < 3:
+        fail(f"study pushes: {name} over MPI differs from one process's:\n{one}\n---\n{over_mpi}")
+    print(f"study pushes {name}: identical")
 print("PASS")
