@@ -15,3 +15,7 @@ add_executable(bench_mpc_tick bench_mpc_tick.cpp)
 target_link_libraries(bench_mpc_tick PRIVATE dwmpc_core dwmpc_subsystems benchmark::benchmark)
 target_compile_definitions(bench_mpc_tick PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(bench_mpc_tick dwmpc_backend_sqp)
+
+add_executable(bench_mpi_exchange bench_mpi_exchange.cpp)
+target_link_libraries(bench_mpi_exchange PRIVATE dwmpc_core dwmpc_mpi benchmark::benchmark)
+target_compile_definitions(bench_mpi_exchange PRIVATE DWMPC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
