@@ -313,10 +313,12 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     const bool solved = is_tick && i > 0;  // the first plan was made before the clock ran
     if (solved) {
       ++tick_index;
-      const auto relay_start = std::chrono::steady_clock::now();
-      relay.send(t, q, v);
-      const double relay_seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - relay_start).count();
+      double relay_seconds = 0.0;  // nothing to hand on in one process
+      if (transport) {
+        const auto relay_start = std::chrono::steady_clock::now();
+        relay.send(t, q, v);
+        relay_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - relay_start).count();
+      }
       try {
         tick = mpc.update(t, q, v);
       } catch (const std::runtime_error& e) {  // a transport that lost a process

@@ -412,13 +412,14 @@ foreach(case identical prices rank_dies misuse)
   add_test(NAME mpi.closed_loop_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_closed_loop.py ${case} $<TARGET_FILE:dwmpc>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_${case})
-  # OpenMPI refuses root unless told; leak checking leaves OpenMPI's own allocations out.
+  # OpenMPI refuses root unless told (the script says so); leak checking leaves OpenMPI's own
+  # allocations out (tests/data/lsan_openmpi.supp).
   set_tests_properties(mpi.closed_loop_${case} PROPERTIES TIMEOUT 600
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/data/lsan_openmpi.supp")
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/data/lsan_openmpi.supp:fast_unwind_on_malloc=0")
 endforeach()
 # A suite in shards (--shard I/N and --merge, and --shard mpi) gives the one-process suite.
 add_test(NAME cli.suite_shards
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/suite_shards.py $<TARGET_FILE:dwmpc> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/suite_shards)
 set_tests_properties(cli.suite_shards PROPERTIES TIMEOUT 900
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/data/lsan_openmpi.supp")
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/data/lsan_openmpi.supp:fast_unwind_on_malloc=0")

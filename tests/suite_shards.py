@@ -39,7 +39,8 @@ def run(args, expect_ok=True):
 def table(path):
     with open(path) as f:
         rows = list(csv.reader(f))
-    keep = [i for i, name in enumerate(rows[0]) if name not in TIMING and "_ms_" not in name]
+    keep = [i for i, name in enumerate(rows[0])
+            if name not in TIMING and not name.endswith("_ms") and "_ms_" not in name]
     return [[r[i] for i in keep] for r in rows]
 
 
