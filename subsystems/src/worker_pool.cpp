@@ -7,13 +7,19 @@ namespace dwmpc {
 
 WorkerPool::WorkerPool(int workers, bool pin_to_cpus) : workers_(workers < 1 ? 1 : workers) {
   if (workers_ == 1) return;
-  const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
+  // The CPUs this process may use (mpirun or taskset may have narrowed them), in order.
+  std::vector<int> cpus;
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof(allowed), &allowed) == 0)
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (CPU_ISSET(c, &allowed)) cpus.push_back(c);
   for (int i = 0; i < workers_; ++i) {
     threads_.emplace_back([this, i] { loop(i); });
-    if (pin_to_cpus) {
+    if (pin_to_cpus && !cpus.empty()) {
       cpu_set_t set;
       CPU_ZERO(&set);
-      CPU_SET(i % cpus, &set);
+      CPU_SET(cpus[static_cast<std::size_t>(i) % cpus.size()], &set);
       pthread_setaffinity_np(threads_.back().native_handle(), sizeof(set), &set);
     }
   }

@@ -53,7 +53,10 @@ struct ConsensusSettings {
   // subsystems than workers a worker runs several solves one after the other (the longest
   // of the last iteration spread first) instead of threads preempting each other mid-solve.
   int threads = 0;
-  bool pin_threads = false;  // worker i on CPU i
+  // Worker i on the process's i-th CPU. Unpinned workers woken together were measured to
+  // share one CPU until the scheduler moved one: trot tick wall median 7.0-7.4 ms against
+  // 4.6 ms pinned, the slowest solve 4.3 ms either way (docs/benchmarks.md section 11).
+  bool pin_threads = true;
 };
 
 /// The keys one [consensus] table gives, each over a ConsensusSettings (absent: as it was):

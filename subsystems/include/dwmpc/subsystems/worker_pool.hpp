@@ -1,7 +1,8 @@
 #pragma once
 // A fixed set of worker threads, one per parallel task, kept alive between runs so that a
 // control tick pays no thread start-up. run() hands task(i) to worker i and returns when
-// every worker is done. Optional pinning puts worker i on CPU i (modulo the CPU count).
+// every worker is done. Optional pinning puts worker i on the i-th CPU the process may use
+// (modulo their count).
 
 #include <condition_variable>
 #include <functional>
