@@ -15,7 +15,10 @@ jobs=$(nproc)
 #    stage runs it.
 #  - cli.sim_biped_walks*: the 7 s stand-up-and-walk runs take too long instrumented for
 #    CI's budget; cli.sim_stand_up runs the same code (stand-up scenario, both MPCs' paths).
-asan_skip='install\.consumer|cli\.sim_biped_walks'
+#  - cli.suite_shards: seven suites and studies, past 15 minutes instrumented on two busy
+#    cores; its parts run instrumented in mpi.closed_loop_* (the MPI transport) and
+#    SuiteRecords.* (the shard files).
+asan_skip='install\.consumer|cli\.sim_biped_walks|cli\.suite_shards'
 
 echo "==> sanitizer stage: AddressSanitizer + UndefinedBehaviorSanitizer (build-asan)"
 mkdir -p build-asan
