@@ -183,38 +183,44 @@ void ConsensusEngine::unpack(PackedMessage& m, OcpTrajectory& w) const {
   }
 }
 
-double ConsensusEngine::shareLocalSolves() {
+double ConsensusEngine::exchangeWithOwners(const std::function<void(int, PackedMessage&)>& pack,
+                                           const std::function<void(int, PackedMessage&)>& unpack) {
   const auto t0 = std::chrono::steady_clock::now();
   const int n = static_cast<int>(subsystems_.size());
   for (int i = 0; i < n; ++i) {
-    PackedMessage& m = messages_[i];
-    m.clear();
-    if (!solvesHere(i)) {
-      last_good_[i] = local_[i];  // as runLocal keeps it where the subsystem is solved
-      continue;
-    }
-    const Worker& wk = *workers_[i];
-    m.put(static_cast<double>(static_cast<int>(wk.status)));
-    m.put(wk.seconds);
-    m.put(wk.wall_seconds);
-    m.put(wk.violation);
-    m.put(wk.failure);
-    pack(local_[i], m);
+    messages_[i].clear();
+    if (solvesHere(i)) pack(i, messages_[i]);
   }
   transport_->shareFromOwners(messages_);
   for (int i = 0; i < n; ++i) {
     if (solvesHere(i)) continue;
-    PackedMessage& m = messages_[i];
-    m.rewind();
-    Worker& wk = *workers_[i];
-    wk.status = static_cast<SolverStatus>(static_cast<int>(m.takeDouble()));
-    wk.seconds = m.takeDouble();
-    wk.wall_seconds = m.takeDouble();
-    wk.violation = m.takeDouble();
-    wk.failure = m.takeString();
-    unpack(m, local_[i]);
+    messages_[i].rewind();
+    unpack(i, messages_[i]);
   }
   return secondsSince(t0);
+}
+
+double ConsensusEngine::shareLocalSolves() {
+  return exchangeWithOwners(
+      [this](int i, PackedMessage& m) {
+        const Worker& wk = *workers_[i];
+        m.put(static_cast<double>(static_cast<int>(wk.status)));
+        m.put(wk.seconds);
+        m.put(wk.wall_seconds);
+        m.put(wk.violation);
+        m.put(wk.failure);
+        pack(local_[i], m);
+      },
+      [this](int i, PackedMessage& m) {
+        Worker& wk = *workers_[i];
+        wk.status = static_cast<SolverStatus>(static_cast<int>(m.takeDouble()));
+        wk.seconds = m.takeDouble();
+        wk.wall_seconds = m.takeDouble();
+        wk.violation = m.takeDouble();
+        wk.failure = m.takeString();
+        last_good_[i] = local_[i];  // as runLocal keeps it where the subsystem is solved
+        unpack(m, local_[i]);
+      });
 }
 
 void ConsensusEngine::setTrajectory(const OcpTrajectory& w, bool keep_duals) {

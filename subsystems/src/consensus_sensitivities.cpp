@@ -2,7 +2,6 @@
 // exchange_sensitivities): each subsystem's motion priced by the multipliers of the other
 // subsystems' dynamics, so that the consensus fixed point is the centralised optimum.
 #include <algorithm>
-#include <chrono>
 #include <dwmpc/subsystems/consensus_engine.hpp>
 #include <stdexcept>
 
@@ -158,53 +157,34 @@ void ConsensusEngine::exchangeSensitivities() {
 }
 
 void ConsensusEngine::shareAdjointProducts() {
-  const auto t0 = std::chrono::steady_clock::now();
-  const int n = static_cast<int>(subsystems_.size());
-  for (int j = 0; j < n; ++j) {
-    PackedMessage& m = messages_[j];
-    m.clear();
-    if (!solvesHere(j)) continue;
-    m.put(static_cast<double>(adjoint_times_nu_[j].size()));
-    for (const VecX& u : adjoint_times_nu_[j]) {
-      m.put(static_cast<double>(u.size()));
-      m.put(u);
-    }
-  }
-  transport_->shareFromOwners(messages_);
-  for (int j = 0; j < n; ++j) {
-    if (solvesHere(j)) continue;
-    PackedMessage& m = messages_[j];
-    m.rewind();
-    std::vector<VecX>& u = adjoint_times_nu_[j];
-    u.resize(static_cast<std::size_t>(m.takeDouble()));
-    for (VecX& uk : u) {
-      uk.resize(static_cast<Eigen::Index>(m.takeDouble()));
-      m.take(uk);
-    }
-  }
-  sensitivity_exchange_seconds_ +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sensitivity_exchange_seconds_ += exchangeWithOwners(
+      [this](int j, PackedMessage& m) {
+        m.put(static_cast<double>(adjoint_times_nu_[j].size()));
+        for (const VecX& u : adjoint_times_nu_[j]) {
+          m.put(static_cast<double>(u.size()));
+          m.put(u);
+        }
+      },
+      [this](int j, PackedMessage& m) {
+        std::vector<VecX>& u = adjoint_times_nu_[j];
+        u.resize(static_cast<std::size_t>(m.takeDouble()));
+        for (VecX& uk : u) {
+          uk.resize(static_cast<Eigen::Index>(m.takeDouble()));
+          m.take(uk);
+        }
+      });
 }
 
 void ConsensusEngine::sharePrices() {
-  const auto t0 = std::chrono::steady_clock::now();
-  const int n = static_cast<int>(subsystems_.size());
-  for (int i = 0; i < n; ++i) {
-    PackedMessage& m = messages_[i];
-    m.clear();
-    if (!solvesHere(i)) continue;
-    for (const VecX& gk : terms_[i]->terms.sensitivity_gradient) m.put(gk);
-  }
-  transport_->shareFromOwners(messages_);
-  std::vector<std::vector<VecX>>& g = price_scratch_;
-  for (int i = 0; i < n; ++i) {
-    if (solvesHere(i)) continue;
-    messages_[i].rewind();
-    for (VecX& gk : g[i]) messages_[i].take(gk);
-    setPrices(i, g[i]);
-  }
-  sensitivity_exchange_seconds_ +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sensitivity_exchange_seconds_ += exchangeWithOwners(
+      [this](int i, PackedMessage& m) {
+        for (const VecX& gk : terms_[i]->terms.sensitivity_gradient) m.put(gk);
+      },
+      [this](int i, PackedMessage& m) {
+        std::vector<VecX>& g = price_scratch_[i];
+        for (VecX& gk : g) m.take(gk);
+        setPrices(i, g);
+      });
 }
 
 void ConsensusEngine::relaxPrices(std::vector<std::vector<VecX>>& g) {

@@ -28,6 +28,7 @@
 #include <dwmpc/subsystems/consensus_terms.hpp>
 #include <dwmpc/subsystems/consensus_transport.hpp>
 #include <dwmpc/subsystems/worker_pool.hpp>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -146,6 +147,10 @@ class ConsensusEngine {
   /// With a transport: every process gets the other processes' local iterates and solve
   /// records of this pass; returns the seconds it took.
   double shareLocalSolves();
+  /// messages_[i] packed where subsystem i is solved, shared, and unpacked everywhere else;
+  /// returns the seconds it took.
+  double exchangeWithOwners(const std::function<void(int, PackedMessage&)>& pack,
+                            const std::function<void(int, PackedMessage&)>& unpack);
   void pack(const OcpTrajectory& w, PackedMessage& m) const;
   void unpack(PackedMessage& m, OcpTrajectory& w) const;
   void combine();
