@@ -414,7 +414,8 @@ foreach(case identical prices rank_dies misuse)
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_${case})
   # OpenMPI refuses root unless told (the script says so); leak checking leaves OpenMPI's own
   # allocations out (tests/data/lsan_openmpi.supp).
-  set_tests_properties(mpi.closed_loop_${case} PROPERTIES TIMEOUT 600
+  # Alone: under a loaded ctest -j a process stopped by mpirun may be killed before it speaks.
+  set_tests_properties(mpi.closed_loop_${case} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/data/lsan_openmpi.supp:fast_unwind_on_malloc=0")
 endforeach()
 # A suite in shards (--shard I/N and --merge, and --shard mpi) gives the one-process suite.
