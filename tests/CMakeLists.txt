@@ -9,6 +9,7 @@ function(dwmpc_test name)
 endfunction()
 
 dwmpc_test(test_spatial)
+dwmpc_test(test_small_dense)
 dwmpc_test(test_closed_form)
 dwmpc_test(test_urdf_loader)
 dwmpc_test(test_xml_guard)
