@@ -177,6 +177,24 @@ TEST(RobotInit, PublicQuadrupedsFeetAndOffsets) {
   }
 }
 
+TEST(RobotInit, BipedsAreToldWhatTheWrittenFilesCannotDo) {
+  for (const char* robot : {"bolt", "talos_reduced_box"}) {
+    const std::string urdf = referenceRobot(std::string(robot) + ".urdf");
+    if (!fs::exists(urdf)) GTEST_SKIP() << "no ../shared/reference/robots beside the checkout";
+    InitPlanResult r = planRobotInit(request(urdf));
+    ASSERT_EQ(r.plan.anatomy.legs().size(), 2u) << robot;
+    ASSERT_EQ(app::unsupportedFor(r.plan).size(), 1u) << robot;
+    EXPECT_NE(app::unsupportedFor(r.plan).front().find("2 legs on point feet"), std::string::npos);
+    const std::string scenario = app::initFiles(r.plan).at("trot_push.toml");
+    EXPECT_EQ(scenario.rfind("# NOT SUPPORTED YET: 2 legs on point feet", 0), 0u) << robot;
+  }
+  const std::string a1 = referenceRobot("a1.urdf");
+  if (!fs::exists(a1)) GTEST_SKIP() << "no ../shared/reference/robots beside the checkout";
+  InitPlanResult quadruped = planRobotInit(request(a1, referenceRobot("a1.srdf")));
+  EXPECT_TRUE(app::unsupportedFor(quadruped.plan).empty());
+  EXPECT_EQ(app::initFiles(quadruped.plan).at("trot_push.toml").find("NOT SUPPORTED"), std::string::npos);
+}
+
 TEST(RobotInit, SrdfErrorsNameTheFileThePostureAndTheJoint) {
   const std::string urdf = test::robotPath("quadruped");
   const std::string bad_joint = test::writeTemp("bad_joint.srdf",

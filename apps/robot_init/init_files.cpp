@@ -153,6 +153,20 @@ std::string problemFile(const RobotInitPlan& plan, const std::vector<const Limb*
   return p.str();
 }
 
+/// text as "# " comment lines of at most 90 characters, broken at spaces.
+std::string commentWrapped(const std::string& text) {
+  std::istringstream words(text);
+  std::string out, line, word;
+  while (words >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > 88) {
+      out += "# " + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  return line.empty() ? out : out + "# " + line + "\n";
+}
+
 /// trot_push.toml: the closed-loop scenario with the shipped quadruped's settings.
 std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name) {
   const RobotModel& model = *plan.model;
@@ -160,6 +174,7 @@ std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name
   const double mass = model.totalMass();
   const auto names = model.jointNames();
   std::ostringstream c;
+  for (const std::string& line : unsupportedFor(plan)) c << commentWrapped("NOT SUPPORTED YET: " + line);
   c << "# " << model.name << " trots at 0.3 m/s for 5 s under random pushes, the distributed MPC at 100 Hz\n"
     << "# in MuJoCo (written by `dwmpc robot init`; the settings of the shipped quadruped's scenario).\n"
     << "[scenario]\nproblem = \"trot.toml\"\nsplit = \"" << defaultSplitFile(a)
@@ -182,6 +197,17 @@ std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name
     << " kg\nduration = 0.1       # [s]\ninterval = 1.0       # [s]\nstart = 0.5          # [s] no push "
        "before\n";
   return c.str();
+}
+
+std::vector<std::string> unsupportedFor(const RobotInitPlan& plan) {
+  const std::size_t legs = plan.anatomy.legs().size();
+  if (legs >= 4) return {};
+  // Measured with the written files: Bolt falls after 0.8 s (distributed) and 1.1 s
+  // (centralised), Talos on its box feet after 0.9 s and 1.3 s (docs/benchmarks.md).
+  return {std::to_string(legs) + (legs == 1 ? " leg" : " legs") +
+          " on point feet: the robot cannot stand still on them, and the written gait (the "
+          "quadruped's trot, alternating) is not known to walk it; the public biped and humanoid "
+          "fall within 1.4 s. Feet as contact surfaces are not implemented."};
 }
 
 std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {

@@ -26,6 +26,10 @@ struct RobotInitPlan {
 /// MuJoCo first: ModelError if it refuses it), trot.toml, the splits, trot_push.toml.
 std::map<std::string, std::string> initFiles(const RobotInitPlan& plan);
 
+/// What the written files cannot do for this robot, one sentence each (empty: nothing
+/// known): printed by `dwmpc robot init` and written at the top of the scenario.
+std::vector<std::string> unsupportedFor(const RobotInitPlan& plan);
+
 /// The name of the scenario's default split file for this robot.
 std::string defaultSplitFile(const RobotAnatomy& anatomy);
 

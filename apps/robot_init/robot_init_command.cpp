@@ -61,6 +61,7 @@ void runInit(const InitArgs& args) {
               millimetres(plan.ground_height).c_str());
   std::printf("guessed%s\n", guessed.empty() ? ": nothing" : "");
   for (const auto& g : guessed) std::printf("  %s\n", g.c_str());
+  for (const std::string& line : unsupportedFor(plan)) std::printf("not supported yet\n  %s\n", line.c_str());
   std::printf("wrote %s:", out.string().c_str());
   for (const auto& [name, text] : files) std::printf(" %s", name.c_str());
   std::printf("\nnext   dwmpc sim --scenario %s --out %s\n", (out / "trot_push.toml").string().c_str(),
