@@ -51,7 +51,7 @@ class ClosedLoopLog {
     for (const char* prefix : {",q_", ",dq_", ",tau_cmd_", ",tau_"})  // tau_: applied
       for (int j = 0; j < model.nj; ++j) log_ << prefix << model.bodies[j + 1].joint_name;
     for (const auto& c : contacts) log_ << ",contact_" << c;
-    log_ << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,exchange_ms,residual";
+    log_ << ",push_x,push_y,push_z,mpc_tick,slowest_ms,wall_ms,exchange_ms,residual,force_residual";
     for (const auto& sub : subsystems) log_ << ",solve_ms_" << sub.name;
     log_ << ",status\n";
   }
@@ -75,7 +75,8 @@ class ClosedLoopLog {
     for (bool c : contacts) log_ << ',' << c;
     log_ << ',' << push.x() << ',' << push.y() << ',' << push.z() << ',' << is_tick << ','
          << (solved ? res.slowest_ms.back() : NAN) << ',' << (solved ? res.wall_ms.back() : NAN) << ','
-         << (solved ? res.exchange_ms.back() : NAN) << ',' << (solved ? res.residual.back() : NAN);
+         << (solved ? res.exchange_ms.back() : NAN) << ',' << (solved ? res.residual.back() : NAN) << ','
+         << (solved ? res.force_residual.back() : NAN);
     for (std::size_t j = 0; j < subsystems_; ++j)
       log_ << ',' << (solved && j < tick.subsystem_seconds.size() ? 1e3 * tick.subsystem_seconds[j] : NAN);
     log_ << ','
@@ -98,6 +99,7 @@ void recordTick(const MpcTick& tick, double t, double relay_seconds, ClosedLoopR
   res.exchange_ms.push_back(1e3 * (tick.exchange_seconds + relay_seconds));
   if (res.wall_ms.back() > res.deadline_ms) ++res.deadline_misses;
   res.residual.push_back(tick.residual);
+  res.force_residual.push_back(tick.force_residual);
   if (tick.status != ConsensusStatus::SubsystemFailed) res.node_residual.addTick(tick.node_residual);
   ++res.ticks;
   if (tick.status == ConsensusStatus::SubsystemFailed) {

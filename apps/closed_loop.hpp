@@ -54,6 +54,7 @@ struct ClosedLoopResult {
   double mean_forward_velocity = 0.0, commanded_velocity = 0.0;
   double velocity_rms_error = 0.0;  // base (vx, vy) against the command, after the first second
   std::vector<double> slowest_ms, wall_ms, residual;  // per MPC tick
+  std::vector<double> force_residual;                 // per MPC tick: the shared contact forces' [N]
   std::vector<double> exchange_ms;  // per MPC tick, of wall_ms: between processes (measurement included)
   std::string transport;            // where the subsystems ran, e.g. "mpi, 3 processes: front on rank 0, ..."
   bool follower = false;            // this process solved subsystems for the root: no figures here

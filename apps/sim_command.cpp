@@ -140,7 +140,7 @@ void printJson(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopRes
       "\"failed_at_end\": %s, \"healthy\": %s, \"verdict\": %s, \"on_time\": %s, \"lateness\": %s, "
       "\"fall_reason\": %s, "
       "\"push_max_force\": %.3f, \"push_duration\": %.3f, \"robot_mass\": %.3f, \"joints\": %s, "
-      "\"transport\": %s, \"exchange_ms_median\": %s}\n",
+      "\"transport\": %s, \"exchange_ms_median\": %s, \"force_residual_median\": %s}\n",
       a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
       jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
       jsonNumber(r.velocity_rms_error).c_str(), jsonNumber(quantile(r.slowest_ms, 0), "%.3f").c_str(),
@@ -158,7 +158,8 @@ void printJson(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopRes
       jsonString(r.verdict.lateness).c_str(), jsonString(r.fall_reason).c_str(), r.push_max_force,
       r.push_duration, r.robot_mass, jointsJson(r).c_str(),
       jsonString(r.transport.empty() ? "threads" : r.transport).c_str(),
-      jsonNumber(quantile(r.exchange_ms, 0.5), "%.4f").c_str());
+      jsonNumber(quantile(r.exchange_ms, 0.5), "%.4f").c_str(),
+      jsonNumber(quantile(r.force_residual, 0.5), "%.3e").c_str());
 }
 
 /// The summary lines: printed unless --json, and kept in summary.md for `dwmpc report`.
@@ -220,6 +221,9 @@ SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const Clos
     lines.add(
         "               along the horizon: the plan's last fifth holds %.0f %% of the squared residual (%s)",
         100.0 * tail_share, node_csv.c_str());
+  if (std::any_of(r.force_residual.begin(), r.force_residual.end(), [](double f) { return f > 0.0; }))
+    lines.add("               shared contact forces (the copies against their mean): median %s N",
+              figure(quantile(r.force_residual, 0.5), "%.2e").c_str());
   lines.add("log            %s", o.log_csv.c_str());
   for (const auto& s : r.snapshots) lines.add("snapshot       %s", s.c_str());
   if (!o.video_path.empty()) lines.add("video          %s", o.video_path.c_str());

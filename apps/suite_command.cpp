@@ -104,9 +104,10 @@ void addRun(SplitSummary& s, const ClosedLoopResult& res, unsigned seed, double 
   runs_csv << s.label << ',' << seed << ',' << res.fell << ',' << res.fell_at << ','
            << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
            << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
-           << quantile(res.residual, 0.5) << ',' << res.failed_ticks << ',' << res.end_effector_rms_error
-           << ',' << res.max_pitch << ',' << res.upright_distance << ',' << res.lifted_touchdowns << ','
-           << res.deadline_misses << ',' << res.verdict.healthy << ',' << res.verdict.on_time << ','
+           << quantile(res.residual, 0.5) << ',' << quantile(res.force_residual, 0.5) << ','
+           << res.failed_ticks << ',' << res.end_effector_rms_error << ',' << res.max_pitch << ','
+           << res.upright_distance << ',' << res.lifted_touchdowns << ',' << res.deadline_misses << ','
+           << res.verdict.healthy << ',' << res.verdict.on_time << ','
            << worstOf(res, &JointHealth::at_limit_share) << ','
            << std::max(0.0, worstOf(res, &JointHealth::max_velocity_overrun)) << ','
            << worstOf(res, &JointHealth::reversals_per_second) << ',' << csvField(res.verdict.text()) << '\n';
@@ -121,7 +122,8 @@ void addRun(SplitSummary& s, const ClosedLoopResult& res, unsigned seed, double 
   s.deadline_misses += res.deadline_misses;
   for (std::size_t t = 0; t < res.slowest_ms.size(); ++t)
     ticks_csv << s.label << ',' << seed << ',' << t + 1 << ',' << (t + 1) / mpc_rate << ','
-              << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << '\n';
+              << res.slowest_ms[t] << ',' << res.wall_ms[t] << ',' << res.residual[t] << ','
+              << res.force_residual[t] << '\n';
 }
 
 /// summary.md's tables (and the same lines on stdout): per MPC the run figures, health,
@@ -250,11 +252,12 @@ class SuiteWriter {
     if (!runs_csv_ || !ticks_csv_) throw std::runtime_error(a.out + ": cannot write runs.csv and ticks.csv");
     runs_csv_
         << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
-           "median_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_distance,lifted_touchdowns,"
+           "median_residual,median_force_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_"
+           "distance,lifted_touchdowns,"
            "deadline_misses,healthy,on_time,worst_at_limit_share,worst_velocity_overrun,worst_reversals_per_"
            "second,"
            "verdict\n";
-    ticks_csv_ << "mpc,seed,tick,time,slowest_ms,wall_ms,residual\n";
+    ticks_csv_ << "mpc,seed,tick,time,slowest_ms,wall_ms,residual,force_residual\n";
   }
   void add(const SuiteRun& run) {
     addRun(splits_[run.mpc], run.result, run.seed, mpc_rate_, runs_csv_, ticks_csv_);

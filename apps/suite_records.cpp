@@ -131,6 +131,7 @@ void writeSuiteRun(std::ostream& out, const SuiteRun& s) {
   numbers(out, "slowest_ms", r.slowest_ms);
   numbers(out, "wall_ms", r.wall_ms);
   numbers(out, "residual", r.residual);
+  numbers(out, "force_residual", r.force_residual);
   numbers(out, "node_squared", r.node_residual.squared);
   num("node_ticks", r.node_residual.ticks);
   numbers(out, "node_time", r.node_residual.time);
@@ -187,6 +188,7 @@ SuiteRun runFrom(const Fields& f) {
   r.slowest_ms = f.list("slowest_ms");
   r.wall_ms = f.list("wall_ms");
   r.residual = f.list("residual");
+  r.force_residual = f.list("force_residual");
   r.node_residual.squared = f.list("node_squared");
   r.node_residual.ticks = f.integer("node_ticks");
   r.node_residual.time = f.list("node_time");

@@ -197,7 +197,10 @@ endfunction()
 # Pushes are a velocity change of the robot: 0.12 m/s over 0.1 s is 29.9 N on its 24.9 kg
 # (30.2 kg with the arm: 36.2 N, sim_arm_spiral).
 dwmpc_sim_test(sim_short quadruped_trot_push 0.5
-  "\"fell\": false.*\"deadline_ms\": 10\\.000, \"deadline_misses\": [0-9]+, .*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+, \"fault\": null, \"failures\": \"\", .*\"fall_reason\": \"\", \"push_max_force\": 29\\.9[0-9]*, \"push_duration\": 0\\.100, \"robot_mass\": 24\\.9[0-9]*, \"joints\": \\[{\"name\": \"FL_hip_joint\"")
+  "\"fell\": false.*\"deadline_ms\": 10\\.000, \"deadline_misses\": [0-9]+, .*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+, \"fault\": null, \"failures\": \"\", .*\"fall_reason\": \"\", \"push_max_force\": 29\\.9[0-9]*, \"push_duration\": 0\\.100, \"robot_mass\": 24\\.9[0-9]*, \"joints\": \\[{\"name\": \"FL_hip_joint\".*\"force_residual_median\": [1-9]\\.[0-9]+e[-+][0-9]+}")
+# One subsystem shares no forces: its force residual is zero, not missing.
+dwmpc_sim_test(sim_short_centralised quadruped_trot_push 0.2 "\"failed_ticks\": 0.*\"force_residual_median\": 0\\.000e\\+00}"
+  --split ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml)
 # Pictures rendered headless during a run (EGL, no display).
 add_test(NAME cli.sim_snapshot
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml

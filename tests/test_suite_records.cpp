@@ -52,6 +52,7 @@ TEST(SuiteRecords, RunsComeBackToTheBit) {
   r.subsystems = {"front", "hind"};
   r.slowest_ms.assign(std::begin(awkward), std::end(awkward));
   r.wall_ms = {1.5};
+  r.force_residual = {awkward[1], std::nan("")};  // a failed tick's is NaN
   r.node_residual.squared = {0.0, 2.5e-7};
   r.node_residual.ticks = 48;
   r.node_residual.time = {0.0, 0.02};
@@ -86,6 +87,9 @@ TEST(SuiteRecords, RunsComeBackToTheBit) {
   ASSERT_EQ(b.slowest_ms.size(), r.slowest_ms.size());
   for (std::size_t k = 0; k < r.slowest_ms.size(); ++k)
     EXPECT_TRUE(sameBits(b.slowest_ms[k], r.slowest_ms[k])) << k;
+  ASSERT_EQ(b.force_residual.size(), 2u);
+  EXPECT_TRUE(sameBits(b.force_residual[0], r.force_residual[0]));
+  EXPECT_TRUE(std::isnan(b.force_residual[1]));
   EXPECT_EQ(b.verdict.problems, r.verdict.problems);
   EXPECT_EQ(b.verdict.lateness, "2.0 % of ticks past the deadline");
   EXPECT_FALSE(b.verdict.healthy);

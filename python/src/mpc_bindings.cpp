@@ -61,6 +61,7 @@ py::dict tickDict(const MpcTick& t, const ConsensusEngine& engine) {
   d["failed"] = t.status == ConsensusStatus::SubsystemFailed;
   d["failure"] = t.failure;
   d["residual"] = t.residual;
+  d["force_residual"] = t.force_residual;
   d["node_residual"] = t.node_residual;
   d["violation"] = t.violation;
   d["slowest_seconds"] = t.slowest_seconds;
@@ -246,7 +247,8 @@ v (nv,) with the base twist first; the commands have one entry per moving joint.
             d["tick_seconds"] = m.tick_seconds;
             return d;
           },
-          "The last tick's consensus report: status, failure, residual (and per node), violation, times "
+          "The last tick's consensus report: status, failure, residual (and per node), force_residual, "
+          "violation, times "
           "(tick_seconds: the step's time in C++, the tick and its command, without the call from "
           "Python); None before the first step.")
       .def_property_readonly(

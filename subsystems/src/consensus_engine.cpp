@@ -517,7 +517,7 @@ void ConsensusEngine::iterate(ConsensusReport& report) {
       // Keep the last good iterate everywhere: a half-updated consensus would mix iterates.
       local_ = last_good_;
       report.status = ConsensusStatus::SubsystemFailed;
-      rec.residual = std::nan("");
+      rec.residual = rec.force_residual = std::nan("");
       break;
     }
     combine();

@@ -107,6 +107,7 @@ const MpcTick& MpcController::update(double t, const VecX& q, const VecX& v) {
   tick.status = ConsensusStatus::IterationTaken;
   tick.failure.clear();
   tick.slowest_seconds = tick.wall_seconds = tick.exchange_seconds = tick.residual = tick.violation = 0.0;
+  tick.force_residual = 0.0;
   tick.subsystem_seconds.clear();
   for (int i = 0; i < iterations_per_tick_; ++i) {
     engine_.iterate(report_);
@@ -120,6 +121,7 @@ const MpcTick& MpcController::update(double t, const VecX& q, const VecX& v) {
       tick.subsystem_seconds[j] += rec.subsystem_seconds[j];
     tick.residual = rec.residual;
     tick.node_residual = rec.node_residual;
+    tick.force_residual = rec.force_residual;
     tick.status = r.status;
     tick.violation = rec.worstViolation();
     if (r.status == ConsensusStatus::SubsystemFailed) {

@@ -23,6 +23,7 @@ struct MpcTick {
   double slowest_seconds = 0.0, wall_seconds = 0.0, residual = 0.0;
   double exchange_seconds = 0.0;          // of wall_seconds, between processes (ConsensusIteration)
   std::vector<double> node_residual;      // the last iteration's ||r_k||_2 per node (ConsensusIteration)
+  double force_residual = 0.0;            // ... and of the shared contact forces [N]
   std::vector<double> subsystem_seconds;  // each subsystem's solve (CPU) over the tick
   double violation = 0.0;                 // largest local constraint violation after the tick's iterations
 };
