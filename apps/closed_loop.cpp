@@ -237,7 +237,10 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   const ProblemConfig& config = mpc.config();
   const BuiltProblem& built = mpc.built();
   const RobotModel& model = mpc.model();
-  for (const auto& s : mpc.split().subsystems) res.subsystems.push_back(s.name);
+  for (const auto& s : mpc.split().subsystems) {
+    res.subsystems.push_back(s.name);
+    if (s.owns_base) res.base_owners.push_back(s.name);
+  }
   if (o.fault &&
       std::find(res.subsystems.begin(), res.subsystems.end(), o.fault->subsystem) == res.subsystems.end())
     throw std::invalid_argument("--fault: no subsystem '" + o.fault->subsystem + "' in " + res.split +

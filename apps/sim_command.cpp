@@ -43,6 +43,13 @@ std::string jsonString(const std::string& text) {
   return out + "\"";
 }
 
+/// A JSON array of string literals.
+std::string jsonStrings(const std::vector<std::string>& texts) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < texts.size(); ++i) out += (i ? ", " : "") + jsonString(texts[i]);
+  return out + "]";
+}
+
 /// A JSON number, or null for NaN (JSON has no NaN).
 std::string jsonNumber(double x, const char* format = "%.5f") {
   if (!std::isfinite(x)) return "null";
@@ -140,7 +147,7 @@ void printJson(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopRes
       "\"failed_at_end\": %s, \"healthy\": %s, \"verdict\": %s, \"on_time\": %s, \"lateness\": %s, "
       "\"fall_reason\": %s, "
       "\"push_max_force\": %.3f, \"push_duration\": %.3f, \"robot_mass\": %.3f, \"joints\": %s, "
-      "\"transport\": %s, \"exchange_ms_median\": %s, \"force_residual_median\": %s}\n",
+      "\"transport\": %s, \"exchange_ms_median\": %s, \"force_residual_median\": %s, \"base_owners\": %s}\n",
       a.scenario.c_str(), r.split.c_str(), a.seed, r.fell ? "true" : "false", r.simulated_seconds,
       jsonNumber(r.mean_forward_velocity).c_str(), r.commanded_velocity,
       jsonNumber(r.velocity_rms_error).c_str(), jsonNumber(quantile(r.slowest_ms, 0), "%.3f").c_str(),
@@ -159,7 +166,7 @@ void printJson(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopRes
       r.push_duration, r.robot_mass, jointsJson(r).c_str(),
       jsonString(r.transport.empty() ? "threads" : r.transport).c_str(),
       jsonNumber(quantile(r.exchange_ms, 0.5), "%.4f").c_str(),
-      jsonNumber(quantile(r.force_residual, 0.5), "%.3e").c_str());
+      jsonNumber(quantile(r.force_residual, 0.5), "%.3e").c_str(), jsonStrings(r.base_owners).c_str());
 }
 
 /// The summary lines: printed unless --json, and kept in summary.md for `dwmpc report`.
@@ -215,8 +222,14 @@ SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const Clos
 
   lines.add("deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %s ms)",
             r.deadline_ms, r.deadline_misses, r.ticks, figure(quantile(r.wall_ms, 1), "%.2f").c_str());
-  lines.add("residual       median %s over %d MPC ticks (%d with a failed subsystem)",
-            figure(res_med, "%.2e").c_str(), r.ticks, r.failed_ticks);
+  if (r.subsystems.size() > 1 && r.base_owners.size() == 1)
+    lines.add(
+        "residual       none: %s alone has the floating base, the others take its motion (%d of %d MPC "
+        "ticks with a failed subsystem)",
+        r.base_owners.front().c_str(), r.failed_ticks, r.ticks);
+  else
+    lines.add("residual       median %s over %d MPC ticks (%d with a failed subsystem)",
+              figure(res_med, "%.2e").c_str(), r.ticks, r.failed_ticks);
   if (std::isfinite(tail_share))
     lines.add(
         "               along the horizon: the plan's last fifth holds %.0f %% of the squared residual (%s)",

@@ -128,6 +128,7 @@ void writeSuiteRun(std::ostream& out, const SuiteRun& s) {
   out << "problems " << oneLine(r.verdict.problems) << '\n';
   out << "lateness " << oneLine(r.verdict.lateness) << '\n';
   num("subsystems", static_cast<double>(r.subsystems.size()));
+  num("base_owners", static_cast<double>(r.base_owners.size()));
   numbers(out, "slowest_ms", r.slowest_ms);
   numbers(out, "wall_ms", r.wall_ms);
   numbers(out, "residual", r.residual);
@@ -185,6 +186,7 @@ SuiteRun runFrom(const Fields& f) {
   r.verdict.problems = f.text("problems");
   r.verdict.lateness = f.text("lateness");
   r.subsystems.assign(static_cast<std::size_t>(f.integer("subsystems")), std::string());
+  r.base_owners.assign(static_cast<std::size_t>(f.integer("base_owners")), std::string());
   r.slowest_ms = f.list("slowest_ms");
   r.wall_ms = f.list("wall_ms");
   r.residual = f.list("residual");

@@ -197,9 +197,9 @@ endfunction()
 # Pushes are a velocity change of the robot: 0.12 m/s over 0.1 s is 29.9 N on its 24.9 kg
 # (30.2 kg with the arm: 36.2 N, sim_arm_spiral).
 dwmpc_sim_test(sim_short quadruped_trot_push 0.5
-  "\"fell\": false.*\"deadline_ms\": 10\\.000, \"deadline_misses\": [0-9]+, .*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+, \"fault\": null, \"failures\": \"\", .*\"fall_reason\": \"\", \"push_max_force\": 29\\.9[0-9]*, \"push_duration\": 0\\.100, \"robot_mass\": 24\\.9[0-9]*, \"joints\": \\[{\"name\": \"FL_hip_joint\".*\"force_residual_median\": [1-9]\\.[0-9]+e[-+][0-9]+}")
+  "\"fell\": false.*\"deadline_ms\": 10\\.000, \"deadline_misses\": [0-9]+, .*\"ticks\": 49, \"failed_ticks\": 0.*\"residual_last_fifth_share\": 0\\.[0-9]+, \"fault\": null, \"failures\": \"\", .*\"fall_reason\": \"\", \"push_max_force\": 29\\.9[0-9]*, \"push_duration\": 0\\.100, \"robot_mass\": 24\\.9[0-9]*, \"joints\": \\[{\"name\": \"FL_hip_joint\".*\"force_residual_median\": [1-9]\\.[0-9]+e[-+][0-9]+, \"base_owners\": \\[\"front\", \"hind\"\\]}")
 # One subsystem shares no forces: its force residual is zero, not missing.
-dwmpc_sim_test(sim_short_centralised quadruped_trot_push 0.2 "\"failed_ticks\": 0.*\"force_residual_median\": 0\\.000e\\+00}"
+dwmpc_sim_test(sim_short_centralised quadruped_trot_push 0.2 "\"failed_ticks\": 0.*\"force_residual_median\": 0\\.000e\\+00, \"base_owners\": \\[\"whole_body\"\\]}"
   --split ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml)
 # Pictures rendered headless during a run (EGL, no display).
 add_test(NAME cli.sim_snapshot
@@ -250,9 +250,11 @@ dwmpc_sim_test(sim_stand_up biped_stand_up 0.7
   "\"fell\": false.*\"max_pitch_rad\": 0\\.[1-9][0-9]*, \"upright_distance_m\": 0")
 # The whole stand-up (the scenario's 7 s): up on the hind legs (pitch >= 1.3 rad), then
 # >= 0.5 m walked on them without a fall; distributed (about 8 s) and centralised (12 s).
+# The distributed run is also healthy, its hind legs alone carrying the base.
 set(biped_walks_regex
   "\"fell\": false.*\"max_pitch_rad\": 1\\.(3|4|5)[0-9]*, \"upright_distance_m\": 0\\.[5-9]")
-dwmpc_sim_test(sim_biped_walks biped_stand_up 7.0 "${biped_walks_regex}")
+dwmpc_sim_test(sim_biped_walks biped_stand_up 7.0
+  "${biped_walks_regex}.*\"healthy\": true.*\"base_owners\": \\[\"hind\"\\]}")
 dwmpc_sim_test(sim_biped_walks_centralised biped_stand_up 7.0 "${biped_walks_regex}"
   --split ${PROJECT_SOURCE_DIR}/configs/splits/centralized.toml)
 

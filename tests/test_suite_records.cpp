@@ -50,6 +50,7 @@ TEST(SuiteRecords, RunsComeBackToTheBit) {
   r.verdict.on_time = false;
   r.verdict.lateness = "2.0 % of ticks\npast the deadline";  // a newline is flattened
   r.subsystems = {"front", "hind"};
+  r.base_owners = {"hind"};
   r.slowest_ms.assign(std::begin(awkward), std::end(awkward));
   r.wall_ms = {1.5};
   r.force_residual = {awkward[1], std::nan("")};  // a failed tick's is NaN
@@ -96,6 +97,7 @@ TEST(SuiteRecords, RunsComeBackToTheBit) {
   EXPECT_FALSE(b.verdict.on_time);
   EXPECT_TRUE(b.failed_at_end);
   EXPECT_EQ(b.subsystems.size(), 2u);
+  EXPECT_EQ(b.base_owners.size(), 1u);
   EXPECT_EQ(b.node_residual.squared, r.node_residual.squared);
   EXPECT_EQ(b.node_residual.ticks, 48);
   EXPECT_EQ(b.joints[0].name, "FL hip");
