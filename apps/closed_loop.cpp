@@ -176,7 +176,7 @@ void finishResult(ClosedLoopResult& res, const TrackingErrors& e, const StandUpT
   res.failed_at_end =
       res.failed_ticks > 0 && res.last_failed_tick_time >= res.simulated_seconds - HealthLimits::kQuietTail;
   facts.failed_in_quiet_tail = res.failed_at_end;
-  facts.consensus = res.subsystems.size() > 1;
+  facts.consensus = res.hasBaseConsensus();
   facts.residual_median = quantile(res.residual, 0.5);
   res.verdict = judgeHealth(res.joints, facts);
 }

@@ -69,10 +69,12 @@ struct ClosedLoopResult {
   double simulated_seconds = 0.0;
   std::string split;
   std::vector<std::string> subsystems;
-  std::vector<std::string> base_owners;  // the subsystems with the floating base: one has no
-                                         // base-twist consensus (the others take its motion)
-  std::vector<std::string> snapshots;    // files written
-  double end_effector_rms_error = NAN;   // [m] against its path after the first second (NaN: none)
+  std::vector<std::string> base_owners;  // the subsystems with the floating base
+  /// Several subsystems hold the base: a base-twist consensus, and a residual to judge. With
+  /// one, the others take its motion as a parameter (the residual is zero by construction).
+  bool hasBaseConsensus() const { return base_owners.size() > 1; }
+  std::vector<std::string> snapshots;   // files written
+  double end_effector_rms_error = NAN;  // [m] against its path after the first second (NaN: none)
   // Stand-up scenarios (problem [stand_up]); NaN otherwise:
   double max_pitch = NAN;         // [rad] largest nose-up base pitch
   double upright_distance = NAN;  // [m] forward base travel while upright (pitch >= 1 rad) with

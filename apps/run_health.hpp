@@ -64,7 +64,7 @@ struct RunFacts {  // what the verdict reads besides the joints
   double fell_at = -1.0;
   int ticks = 0, failed_ticks = 0, deadline_misses = 0;
   bool failed_in_quiet_tail = false;  // a failed tick in the run's last kQuietTail seconds
-  bool consensus = false;             // more than one subsystem
+  bool consensus = false;             // several subsystems hold the base (a residual to judge)
   double residual_median = NAN;
 };
 

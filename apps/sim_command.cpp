@@ -222,7 +222,7 @@ SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const Clos
 
   lines.add("deadline       %.2f ms (the MPC period): %d of %d ticks over it (wall time; the longest %s ms)",
             r.deadline_ms, r.deadline_misses, r.ticks, figure(quantile(r.wall_ms, 1), "%.2f").c_str());
-  if (r.subsystems.size() > 1 && r.base_owners.size() == 1)
+  if (r.subsystems.size() > 1 && !r.hasBaseConsensus())
     lines.add(
         "residual       none: %s alone has the floating base, the others take its motion (%d of %d MPC "
         "ticks with a failed subsystem)",
@@ -266,7 +266,7 @@ int runSim(const SimArgs& a) {
   const ClosedLoopResult r = runClosedLoop(sc, o);
   if (r.follower) return 0;  // the root reports
   const std::string node_csv = (std::filesystem::path(a.out) / "residual_by_node.csv").string();
-  const bool consensus = r.subsystems.size() > 1;  // one subsystem has nothing to agree on
+  const bool consensus = r.hasBaseConsensus();  // one base owner has nothing to agree on
   if (consensus && r.node_residual.ticks > 0)
     writeNodeResidualCsv(node_csv, {std::filesystem::path(r.split).stem().string()}, {&r.node_residual});
   const double res_med = quantile(r.residual, 0.5);

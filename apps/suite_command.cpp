@@ -47,7 +47,7 @@ struct SplitSummary {
   int deadline_misses = 0;            // ticks whose wall time passed the MPC period, over the runs
   NodeResidualProfile node_residual;  // over the runs' ticks
   std::size_t subsystems = 0;
-  std::size_t base_owners = 0;   // 1 of several subsystems: no base-twist consensus to measure
+  bool base_consensus = false;   // ClosedLoopResult::hasBaseConsensus
   int healthy = 0, on_time = 0;  // runs
   double worst_at_limit = 0.0, worst_overrun = 0.0, worst_reversals = 0.0;  // over runs and joints
   std::string worst_at_limit_joint, worst_overrun_joint, worst_reversals_joint;
@@ -101,7 +101,7 @@ void addRun(SplitSummary& s, const ClosedLoopResult& res, unsigned seed, double 
   s.wall_ms.insert(s.wall_ms.end(), res.wall_ms.begin(), res.wall_ms.end());
   s.residual.insert(s.residual.end(), res.residual.begin(), res.residual.end());
   s.subsystems = res.subsystems.size();
-  s.base_owners = res.base_owners.size();
+  s.base_consensus = res.hasBaseConsensus();
   s.node_residual.add(res.node_residual);
   runs_csv << s.label << ',' << seed << ',' << res.fell << ',' << res.fell_at << ','
            << res.mean_forward_velocity << ',' << res.velocity_rms_error << ','
@@ -131,7 +131,7 @@ void addRun(SplitSummary& s, const ClosedLoopResult& res, unsigned seed, double 
 /// The residual median, or why there is none: one subsystem, or one carrying the base.
 std::string residualFigure(const SplitSummary& s) {
   if (s.subsystems < 2) return "-";
-  if (s.base_owners == 1) return "none (one subsystem has the base)";
+  if (!s.base_consensus) return "none (one subsystem has the base)";
   return figure(quantile(s.residual, 0.5), "%.2e");
 }
 
@@ -231,7 +231,7 @@ void writeTimesAndResidual(std::ostream& md, const std::vector<SplitSummary>& sp
   std::vector<std::string> node_labels;
   std::vector<const NodeResidualProfile*> node_profiles;
   for (const auto& s : splits) {
-    if (s.subsystems < 2 || s.base_owners == 1 || s.node_residual.ticks == 0) continue;
+    if (!s.base_consensus || s.node_residual.ticks == 0) continue;
     node_labels.push_back(s.label);
     node_profiles.push_back(&s.node_residual);
     char line[200];

@@ -207,7 +207,7 @@ std::vector<std::string> unsupportedFor(const RobotInitPlan& plan) {
   return {std::to_string(legs) + (legs == 1 ? " leg" : " legs") +
           " on point feet: the robot cannot stand still on them, and the written gait (the "
           "quadruped's trot, alternating) is not known to walk it; the public biped and humanoid "
-          "fall within 1.4 s. Feet as contact surfaces are not implemented."};
+          "fall within 1.4 s. dwmpc models each foot as one point contact."};
 }
 
 std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
