@@ -498,3 +498,33 @@ TEST(Sqp, ShortTrotConvergesWithBothFactorizations) {
     EXPECT_LE(run.stats.complementarity, 1e-6) << name;
   }
 }
+
+TEST(Sqp, StepProfileAccountsForTheRealTimeStep) {
+  // The roofline's figures (bench_ocp): each phase of a real-time step measured, within the
+  // step's own time, and its operations counted from the kernel sizes. A node of the trot
+  // has at least its 36 dynamics rows, so the Schur factor's pivots alone are 36^3 / 3 per
+  // node; the node factors are at least the 36 x 36 state block's.
+  Quadruped r;
+  OcpProblem ocp = r.trot();
+  sqp::SqpSolver solver;
+  solver.setOptions({{"schur_factorization", std::string("block_tridiagonal")}, {"mu_rti", 1e-2}});
+  solver.setup(ocp);
+  OcpTrajectory w = ocp.constantTrajectory(r.q_stand, VecX::Zero(r.model.nv));
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(solver.rtiStep(w), SolverStatus::StepTaken);
+  const sqp::StepProfile& p = solver.profile();
+  for (double s : {p.evaluate_seconds, p.condense_seconds, p.factorize_seconds, p.solve_seconds})
+    EXPECT_GT(s, 0.0);
+  EXPECT_LE(p.evaluate_seconds + p.condense_seconds + p.factorize_seconds + p.solve_seconds,
+            solver.statistics().total_seconds);
+  // One solve, then at most three refinement rounds, each after a residual.
+  EXPECT_GE(p.backsolves, 1);
+  EXPECT_LE(p.backsolves, 4);
+  EXPECT_GE(p.residual_passes, p.backsolves - 1);
+  EXPECT_LE(p.residual_passes, 3);
+  const sqp::StepFlops f = solver.stepFlops();
+  const double nodes = ocp.horizon();
+  EXPECT_GE(f.factorize, nodes * 36.0 * 36.0 * 36.0 / 3.0);
+  EXPECT_GE(f.condense, nodes * 36.0 * 36.0 * 36.0 / 3.0);
+  EXPECT_GT(f.solve, 0.0);
+  EXPECT_DOUBLE_EQ(f.total(), f.condense + f.factorize + f.solve);
+}

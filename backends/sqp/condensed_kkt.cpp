@@ -1,11 +1,15 @@
 #include "condensed_kkt.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace dwmpc::sqp {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// Hp = L L^T in place in n.L, block by block when the controls and the state decouple.
 bool factorNode(NodeWorkspace& n, int nx) {
@@ -58,11 +62,11 @@ struct KktResidual {
 
 /// The condensed KKT system's residual per node (g: stationarity, r: constraint rows) at
 /// the step dz (null: the step zero, the linearisation point) with multipliers y.
-KktResidual condensedResidual(const SqpWorkspace& ws, const OcpEvaluation& e,
-                              const std::vector<KeptVector>* dz, const KeptVector& y,
-                              std::vector<KeptVector>& g, std::vector<KeptVector>& r) {
+KktResidual condensedResidual(SqpWorkspace& ws, const OcpEvaluation& e, const std::vector<KeptVector>* dz,
+                              const KeptVector& y, std::vector<KeptVector>& g, std::vector<KeptVector>& r) {
   const int N = ws.N, nx = ws.nx;
   KktResidual worst;
+  ++(dz ? ws.profile.residual_passes : ws.profile.start_residual_passes);
   for (int k = 0; k <= N; ++k) {
     const NodeWorkspace& n = ws.nodes[k];
     g[k] = n.gp;
@@ -91,6 +95,7 @@ KktResidual condensedResidual(const SqpWorkspace& ws, const OcpEvaluation& e,
 bool backsolve(SqpWorkspace& ws, const std::vector<KeptVector>& g, const std::vector<KeptVector>& r,
                std::vector<KeptVector>& dz, KeptVector& multipliers) {
   const int N = ws.N, nx = ws.nx;
+  ++ws.profile.backsolves;
   std::vector<KeptVector>& w = ws.w_scratch;
   w.resize(N + 1);
   for (int k = 0; k <= N; ++k) {
@@ -248,6 +253,7 @@ void assembleEqualities(SqpWorkspace& ws, int k, const OcpEvaluation& e) {
 }
 
 bool condense(SqpWorkspace& ws, const OcpEvaluation& e, double regularization) {
+  const auto t0 = Clock::now();
   for (int k = 0; k <= ws.N; ++k) {
     NodeWorkspace& n = ws.nodes[k];
     const NodeEvaluation& ne = e.nodes[k];
@@ -279,11 +285,15 @@ bool condense(SqpWorkspace& ws, const OcpEvaluation& e, double regularization) {
       n.L.bottomRightCorner(ws.nx, ws.nx).triangularView<Eigen::Lower>().solveInPlace(n.Ux);
     }
   }
+  ws.profile.condense_seconds += secondsSince(t0);
   return true;
 }
 
 bool solveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, bool factorize) {
+  auto t0 = Clock::now();
   if (factorize && !ws.schur->factorize(NodeSchurBlocks(ws))) return false;
+  ws.profile.factorize_seconds += secondsSince(t0);
+  t0 = Clock::now();
   // Everything below is in the reordered variables (u, x) of each node.
   const int N = ws.N;
   std::vector<KeptVector>& g = ws.kkt_g;
@@ -298,10 +308,12 @@ bool solveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, bool factorize)
   if (!backsolve(ws, g, r, ws.step, ws.nu_new)) return false;
   if (!refine(ws, e, g, r)) return false;
   finishStep(ws);
+  ws.profile.solve_seconds += secondsSince(t0);
   return true;
 }
 
 bool resolveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, const std::vector<KeptVector>& delta_g) {
+  const auto t0 = Clock::now();
   const int N = ws.N;
   std::vector<KeptVector>& zero = ws.kkt_r;  // free until refine() below takes it as scratch
   std::vector<KeptVector>& ddz = ws.delta_step;
@@ -317,6 +329,7 @@ bool resolveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, const std::ve
   g.resize(N + 1);
   if (!refine(ws, e, g, r, &delta_g)) return false;
   finishStep(ws);
+  ws.profile.solve_seconds += secondsSince(t0);
   return true;
 }
 

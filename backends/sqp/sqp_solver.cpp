@@ -12,6 +12,7 @@
 #include "rti_linearisation.hpp"
 #include "sqp_diagnostics.hpp"
 #include "sqp_workspace.hpp"
+#include "step_flops.hpp"
 
 namespace dwmpc::sqp {
 
@@ -39,6 +40,9 @@ void SqpSolver::setup(StageNlp& problem) {
   impl_->nodes.assign(problem.horizon() + 1, NodeWorkspace());
   impl_->mu = settings_.mu_initial;
 }
+
+const StepProfile& SqpSolver::profile() const { return impl_->profile; }
+StepFlops SqpSolver::stepFlops() const { return countStepFlops(*impl_); }
 
 void SqpSolver::setDiagnosticSink(DiagnosticSink sink) { impl_->diagnostics = std::move(sink); }
 
@@ -95,6 +99,7 @@ SolverStatus SqpSolver::resolveStep(OcpTrajectory& w, const std::vector<VecX>& g
     throw std::invalid_argument("SqpSolver::resolveStep: expected one gradient change per node");
   m.last_rti.valid = false;  // again below once the step is taken
   const auto t_start = std::chrono::steady_clock::now();
+  m.profile = StepProfile();
   std::vector<KeptVector>& delta_gp = m.delta_gp;
   restoreLinearisation(m, gradient_change, delta_gp);
   if (!resolveCondensedKkt(m, m.ev, delta_gp)) return SolverStatus::LinearSolveFailed;
@@ -187,11 +192,14 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
 
 bool SqpSolver::measureIterate(const OcpTrajectory& w, bool rti, int iteration) {
   SqpWorkspace& m = *impl_;
+  const auto t_start = std::chrono::steady_clock::now();
+  m.profile = StepProfile();  // of the step from this iterate
   m.ocp->evaluate(w, m.ev);
   if (!m.ev.ok()) return false;
   partition(m, m.ev);
   m.warm = true;
   for (int k = 0; k <= m.N; ++k) assembleEqualities(m, k, m.ev);
+  m.profile.evaluate_seconds = seconds(t_start);
   stats_.cost = m.ev.cost;
   stats_.violation = m.ev.violation();
   // A real-time iteration tests no convergence: it skips these two passes over the nodes

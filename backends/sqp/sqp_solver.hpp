@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "sqp_settings.hpp"
+#include "step_profile.hpp"
 
 namespace dwmpc::sqp {
 
@@ -43,6 +44,9 @@ class SqpSolver : public SubsystemSolver {
   bool dynamicsMultipliers(std::vector<VecX>& nu) const override;
   const SolverStatistics& statistics() const override { return stats_; }
   const SqpSettings& settings() const { return settings_; }
+  /// The last step's phases: their seconds and their linear algebra's operations.
+  const StepProfile& profile() const;
+  StepFlops stepFlops() const;
 
  private:
   SolverStatus iterate(OcpTrajectory& w, int max_iterations, bool line_search, bool rti);

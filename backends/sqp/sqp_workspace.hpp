@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "schur_factor.hpp"
+#include "step_profile.hpp"
 
 namespace dwmpc::sqp {
 
@@ -123,6 +124,7 @@ struct SqpWorkspace {
   double start_constraints = 0.0;          // and its largest constraint residual there
 
   Linearisation last_rti;
+  StepProfile profile;  // of the last step
 
   // Scratch, kept so that a real-time step allocates nothing once warm.
   std::vector<int> is_fixed;                // per variable of a node
