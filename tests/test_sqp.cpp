@@ -527,4 +527,20 @@ TEST(Sqp, StepProfileAccountsForTheRealTimeStep) {
   EXPECT_GE(f.condense, nodes * 36.0 * 36.0 * 36.0 / 3.0);
   EXPECT_GT(f.solve, 0.0);
   EXPECT_DOUBLE_EQ(f.total(), f.condense + f.factorize + f.solve);
+  EXPECT_EQ(p.condensations, 1);
+  EXPECT_EQ(p.factorizations, 1);
+  // A re-solve of the kept step only back-solves: its profile has no condensation and no
+  // factorisation, and neither do its counted operations.
+  OcpEvaluation e;
+  ocp.evaluate(w, e);
+  std::vector<VecX> no_change;
+  for (const auto& node : e.nodes) no_change.push_back(VecX::Zero(node.gradient.size()));
+  ASSERT_EQ(solver.rtiStep(w), SolverStatus::StepTaken);
+  ASSERT_EQ(solver.resolveStep(w, no_change), SolverStatus::StepTaken);
+  EXPECT_EQ(solver.profile().condensations, 0);
+  EXPECT_EQ(solver.profile().factorizations, 0);
+  EXPECT_GE(solver.profile().backsolves, 1);
+  EXPECT_EQ(solver.stepFlops().condense, 0.0);
+  EXPECT_EQ(solver.stepFlops().factorize, 0.0);
+  EXPECT_GT(solver.stepFlops().solve, 0.0);
 }

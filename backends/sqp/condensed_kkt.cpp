@@ -286,13 +286,17 @@ bool condense(SqpWorkspace& ws, const OcpEvaluation& e, double regularization) {
     }
   }
   ws.profile.condense_seconds += secondsSince(t0);
+  ++ws.profile.condensations;
   return true;
 }
 
 bool solveCondensedKkt(SqpWorkspace& ws, const OcpEvaluation& e, bool factorize) {
   auto t0 = Clock::now();
-  if (factorize && !ws.schur->factorize(NodeSchurBlocks(ws))) return false;
-  ws.profile.factorize_seconds += secondsSince(t0);
+  if (factorize) {
+    if (!ws.schur->factorize(NodeSchurBlocks(ws))) return false;
+    ws.profile.factorize_seconds += secondsSince(t0);
+    ++ws.profile.factorizations;
+  }
   t0 = Clock::now();
   // Everything below is in the reordered variables (u, x) of each node.
   const int N = ws.N;

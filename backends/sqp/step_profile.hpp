@@ -12,6 +12,8 @@ struct StepProfile {
   double condense_seconds = 0.0;   // barrier terms into the nodes, node factors, V and Ux
   double factorize_seconds = 0.0;  // Schur complement formed and factorised
   double solve_seconds = 0.0;      // back-solves and refinement
+  int condensations = 0;           // passes of condense (a re-solve of a kept step takes none)
+  int factorizations = 0;          // of the Schur complement
   int backsolves = 0;              // through the node factors and the Schur factor
   int residual_passes = 0;         // condensed KKT residuals at a step (refinement)
   int start_residual_passes = 0;   // ... at the linearisation point (the forcing tolerance)
