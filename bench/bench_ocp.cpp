@@ -38,15 +38,8 @@ void BM_RtiStep(benchmark::State& state, const char* problem, const char* schur_
     built.ocp->setInitialState(q0, v);
     failed += solver.rtiStep(w) != SolverStatus::StepTaken;
     benchmark::DoNotOptimize(w.q.back().data());
-    const sqp::StepProfile& p = solver.profile();
-    spent.evaluate_seconds += p.evaluate_seconds;
-    spent.condense_seconds += p.condense_seconds;
-    spent.factorize_seconds += p.factorize_seconds;
-    spent.solve_seconds += p.solve_seconds;
-    const sqp::StepFlops f = solver.stepFlops();
-    flops.condense += f.condense;
-    flops.factorize += f.factorize;
-    flops.solve += f.solve;
+    spent += solver.profile();
+    flops += solver.stepFlops();
   }
   state.counters["failed"] = static_cast<double>(failed);
   state.counters["nodes"] = built.ocp->horizon();

@@ -1,7 +1,6 @@
 #include "condensed_kkt.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace dwmpc::sqp {
@@ -9,7 +8,6 @@ namespace dwmpc::sqp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// Hp = L L^T in place in n.L, block by block when the controls and the state decouple.
 bool factorNode(NodeWorkspace& n, int nx) {

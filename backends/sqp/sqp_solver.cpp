@@ -16,14 +16,6 @@
 
 namespace dwmpc::sqp {
 
-namespace {
-
-double seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
-
 SqpSolver::SqpSolver() : impl_(std::make_unique<SqpWorkspace>()) {}
 SqpSolver::~SqpSolver() = default;
 
@@ -112,7 +104,7 @@ SolverStatus SqpSolver::resolveStep(OcpTrajectory& w, const std::vector<VecX>& g
   takeStep(w, dz, alpha_p, alpha_p, alpha_d, false);
   m.last_rti.valid = true;
   // The statistics stay those of the linearisation point, as after the step it repeats.
-  stats_.total_seconds = seconds(t_start);
+  stats_.total_seconds = secondsSince(t_start);
   return SolverStatus::StepTaken;
 }
 
@@ -184,9 +176,9 @@ SolverStatus SqpSolver::iterate(OcpTrajectory& w, int max_iterations, bool line_
       break;
     }
     stats_.iterations = it + 1;
-    stats_.iteration_seconds.push_back(seconds(t_it));
+    stats_.iteration_seconds.push_back(secondsSince(t_it));
   }
-  stats_.total_seconds = seconds(t_start);
+  stats_.total_seconds = secondsSince(t_start);
   return status;
 }
 
@@ -199,7 +191,7 @@ bool SqpSolver::measureIterate(const OcpTrajectory& w, bool rti, int iteration) 
   partition(m, m.ev);
   m.warm = true;
   for (int k = 0; k <= m.N; ++k) assembleEqualities(m, k, m.ev);
-  m.profile.evaluate_seconds = seconds(t_start);
+  m.profile.evaluate_seconds = secondsSince(t_start);
   stats_.cost = m.ev.cost;
   stats_.violation = m.ev.violation();
   // A real-time iteration tests no convergence: it skips these two passes over the nodes
