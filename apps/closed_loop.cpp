@@ -263,7 +263,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   const MotionCommand& command = built.command;
   res.node_residual.time.assign(1, 0.0);
   for (double dt : config.dt) res.node_residual.time.push_back(res.node_residual.time.back() + dt);
-  Simulator sim(model, sc.mjcf, config.contacts);
+  Simulator sim(model, sc.mjcf, config.feet);
   sim.setState(q_nom, VecX::Zero(model.nv));
   checkGroundHeight(sim, config, sc.mjcf);
   // Joint-level gains from the simulated robot's inertia at the standing pose, checked
@@ -292,7 +292,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
   const int steps_per_tick = std::max(1, static_cast<int>(std::round(period / h)));
   const double nominal_height = q_nom[2];
 
-  ClosedLoopLog log(o.log_csv, model, config.contacts, mpc.engine().subsystems());
+  ClosedLoopLog log(o.log_csv, model, config.feet, mpc.engine().subsystems());
   ScenePictures pictures(sim, o.snapshot_times, o.picture_dir, o.video_path, o.image_width, o.image_height,
                          o.video_fps);
   StandUpTracker stand_up{config.gait.stand_up, -M_PI, 0.0, q_nom[0]};
@@ -351,7 +351,12 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     tau_applied = sim.appliedJointTorques();
     health.sample(tau, tau_applied, v.tail(model.nj));
     if (log.open()) log.row(t, q, v, tau, tau_applied, contacts_now, push, is_tick, solved, tick, res);
-    if (stand_up.settings.enabled) stand_up.sample(t, q, sim.footContacts());
+    if (stand_up.settings.enabled) {
+      const std::vector<bool> feet_touching = sim.footContacts();
+      std::vector<bool> touching;  // per contact point, from its foot
+      for (int f : config.contact_foot) touching.push_back(feet_touching[static_cast<std::size_t>(f)]);
+      stand_up.sample(t, q, touching);
+    }
     if (std::string reason = fallReason(q, nominal_height, stand_up.settings.enabled); !reason.empty()) {
       res.fell = true;
       res.fell_at = t;

@@ -158,7 +158,7 @@ void addCheckCommand(CLI::App* model) {
   check->add_flag("--json", *json, "Print one JSON object");
   check->callback([check_args, check_opts, json, problem] {
     if (!problem->empty())
-      check_opts->contact_frames = loadProblemConfig(*problem).contacts;
+      check_opts->contact_frames = loadProblemConfig(*problem).feet;
     else if (check_opts->contact_frames.empty())
       check_opts->contact_frames = legFeet(*check_args);
     const int code = runCheck(*check_args, *check_opts, *json);

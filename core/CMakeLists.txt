@@ -4,6 +4,7 @@ add_library(dwmpc_core SHARED
   src/util_small_dense.cpp
   src/util_input_file.cpp
   src/model/robot_model.cpp
+  src/model/foot_sole.cpp
   src/model/robot_data.cpp
   src/model/urdf_checks.cpp
   src/model/xml_guard.cpp

@@ -182,7 +182,7 @@ v (nv,) with the base twist first; the commands have one entry per moving joint.
       .def(
           "simulator",
           [](const Mpc& m) {
-            auto sim = std::make_unique<Sim>(m.robot, m.mpc->scenario().mjcf, m.mpc->config().contacts);
+            auto sim = std::make_unique<Sim>(m.robot, m.mpc->scenario().mjcf, m.mpc->config().feet);
             sim->sim.setState(m.mpc->nominalConfiguration(), VecX::Zero(m.mpc->model().nv));
             checkGroundHeight(sim->sim, m.mpc->config(), m.mpc->scenario().mjcf);
             return sim;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <dwmpc/config/problem_config.hpp>
 #include <dwmpc/config/toml_reader.hpp>
 #include <dwmpc/subsystems/config_tables.hpp>
@@ -164,6 +165,16 @@ void resolveSplit(SplitConfig& split, const RobotModel& model,
       joint_owner[idx] = s.name;
       s.joint_indices.push_back(idx);
     }
+    // A flat foot's name stands for its sole's corners ("<foot>:front_left", ...).
+    std::vector<std::string> points;
+    for (const auto& c : s.contacts) {
+      const std::size_t before = points.size();
+      if (std::find(contact_frames.begin(), contact_frames.end(), c) == contact_frames.end())
+        for (const auto& f : contact_frames)
+          if (f.rfind(c + ":", 0) == 0) points.push_back(f);
+      if (points.size() == before) points.push_back(c);  // a point, or an error below that names it
+    }
+    s.contacts = points;
     for (const auto& c : s.contacts) {
       int idx = -1;
       for (std::size_t i = 0; i < contact_frames.size(); ++i)

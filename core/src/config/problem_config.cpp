@@ -56,18 +56,60 @@ Vec3 weight3(const TomlTable& t, const std::string& key, const Vec3& fallback) {
   return v;
 }
 
+/// [robot.soles]: the feet that are flat, each a rectangle in its foot frame.
+void readSoles(const TomlTable& robot, ProblemConfig& c) {
+  const TomlTable soles = robot.table("soles");
+  for (const std::string& foot : soles.keys()) {
+    if (std::find(c.feet.begin(), c.feet.end(), foot) == c.feet.end())
+      throw ConfigError(soles.where(foot) + ": '" + foot + "' is not one of robot.contacts (closest: " +
+                        closestNames(foot, c.feet) + ")");
+    if (!soles.isTable(foot))
+      throw ConfigError(soles.where(foot) + ": expected a table { length = ..., width = ..., centre = [x, y, z] }");
+    const TomlTable t = soles.table(foot);
+    t.allowOnly({"length", "width", "centre"});
+    FootSole sole;
+    // Above 2 m no foot: a typo in the units.
+    sole.length = t.number("length", 0.0, 1e-3, 2.0);
+    sole.width = t.number("width", 0.0, 1e-3, 2.0);
+    if (!t.has("length") || !t.has("width"))
+      throw ConfigError(t.where(t.has("length") ? "width" : "length") +
+                        ": missing: the sole's size along the foot frame's x and y axes [m]");
+    sole.centre = t.vec3("centre", Vec3::Zero(), -10.0, 10.0);
+    c.soles[foot] = sole;
+  }
+  c.contacts.clear();
+  c.contact_foot.clear();
+  for (std::size_t f = 0; f < c.feet.size(); ++f) {
+    const auto sole = c.soles.find(c.feet[f]);
+    const std::vector<std::string> points =
+        sole == c.soles.end() ? std::vector<std::string>{c.feet[f]} : soleCornerNames(c.feet[f]);
+    for (const auto& name : points) {
+      c.contacts.push_back(name);
+      c.contact_foot.push_back(static_cast<int>(f));
+    }
+  }
+}
+
+/// Values given per foot (gait offsets), held per contact point.
+std::vector<double> perContact(const ProblemConfig& c, const std::vector<double>& per_foot) {
+  std::vector<double> out;
+  for (int f : c.contact_foot) out.push_back(per_foot[static_cast<std::size_t>(f)]);
+  return out;
+}
+
 /// The robot: its URDF, contact frames, nominal posture and ground height.
 void readRobot(const TomlTable& top, const std::string& file, ProblemConfig& c) {
   const TomlTable robot = top.table("robot");
-  robot.allowOnly({"urdf", "contacts", "nominal_joints", "ground_height"});
+  robot.allowOnly({"urdf", "contacts", "soles", "nominal_joints", "ground_height"});
   c.urdf = pathBeside(file, robot.requiredString("urdf"));
-  c.contacts = robot.strings("contacts");
-  if (c.contacts.empty())
+  c.feet = robot.strings("contacts");
+  if (c.feet.empty())
     throw ConfigError(robot.where("contacts") + ": expected at least one contact frame");
-  for (std::size_t i = 0; i < c.contacts.size(); ++i)
+  for (std::size_t i = 0; i < c.feet.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
-      if (c.contacts[i] == c.contacts[k])
-        throw ConfigError(robot.where("contacts") + ": '" + c.contacts[i] + "' is listed twice");
+      if (c.feet[i] == c.feet[k])
+        throw ConfigError(robot.where("contacts") + ": '" + c.feet[i] + "' is listed twice");
+  readSoles(robot, c);
   c.nominal_joints.where = robot.where("nominal_joints");
   if (robot.isTable("nominal_joints")) {
     const TomlTable named = robot.table("nominal_joints");
@@ -105,7 +147,7 @@ void readGait(const TomlTable& top, ProblemConfig& c) {
   c.gait.step_frequency = gait.number("step_frequency", 1.35, 0.0, 20.0);
   c.gait.step_height = gait.number("step_height", 0.10, 0.0, 1.0);
   if (gait.has("phase_offsets"))
-    c.gait.phase_offsets = gait.numbers("phase_offsets", c.contacts.size(), -1e3, 1e3);
+    c.gait.phase_offsets = perContact(c, gait.numbers("phase_offsets", c.feet.size(), -1e3, 1e3));
 }
 
 /// The stand-up, when the table is there.
@@ -122,11 +164,12 @@ void readStandUp(const TomlTable& top, ProblemConfig& c) {
     su.rise_time = up.number("rise_time", su.rise_time, 0.0, 1e3);
     su.lift_off = up.number("lift_off", su.start, su.start, 1e4);
     for (const auto& name : up.strings("lifted")) {
-      const auto it = std::find(c.contacts.begin(), c.contacts.end(), name);
-      if (it == c.contacts.end())
+      const auto it = std::find(c.feet.begin(), c.feet.end(), name);
+      if (it == c.feet.end())
         throw ConfigError(up.where("lifted") + ": '" + name +
-                          "' is not one of robot.contacts (closest: " + closestNames(name, c.contacts) + ")");
-      su.lifted.push_back(static_cast<int>(it - c.contacts.begin()));
+                          "' is not one of robot.contacts (closest: " + closestNames(name, c.feet) + ")");
+      for (std::size_t k = 0; k < c.contacts.size(); ++k)
+        if (c.contact_foot[k] == it - c.feet.begin()) su.lifted.push_back(static_cast<int>(k));
     }
     if (su.lifted.size() >= c.contacts.size())
       throw ConfigError(up.where("lifted") + ": at least one contact must stay on the ground");
@@ -135,7 +178,7 @@ void readStandUp(const TomlTable& top, ProblemConfig& c) {
     su.walk_step_frequency = up.number("walk_step_frequency", su.walk_step_frequency, 0.0, 20.0);
     su.walk_step_height = up.number("walk_step_height", su.walk_step_height, 0.0, 1.0);
     if (up.has("walk_phase_offsets"))
-      su.walk_phase_offsets = up.numbers("walk_phase_offsets", c.contacts.size(), -1e3, 1e3);
+      su.walk_phase_offsets = perContact(c, up.numbers("walk_phase_offsets", c.feet.size(), -1e3, 1e3));
     if (up.has("upright_joints")) {
       const std::vector<double> j = up.numbers("upright_joints", 0, -1e3, 1e3);
       su.upright_joints = Eigen::Map<const VecX>(j.data(), static_cast<Eigen::Index>(j.size()));
@@ -359,12 +402,18 @@ BuiltProblem buildProblem(const ProblemConfig& c) {
   if (model.base != BaseType::Floating)
     throw ConfigError(c.file + ": robot.urdf: " + c.urdf +
                       " has a fixed base; the OCP needs a floating base");
-  for (const auto& name : c.contacts) {
+  for (const auto& name : c.feet)
     if (!model.hasFrame(name))
       throw ConfigError(c.file + ": robot.contacts: no frame '" + name + "' in " + c.urdf +
                         " (closest: " + closestNames(name, model.frameNames()) + ")");
-    b.contacts.push_back(model.frameId(name));
+  for (const auto& [foot, sole] : c.soles) {
+    try {
+      addSoleCorners(*b.model, foot, sole);
+    } catch (const ModelError& e) {
+      throw ConfigError(c.file + ": robot.soles." + foot + ": " + e.what());
+    }
   }
+  for (const auto& name : c.contacts) b.contacts.push_back(model.frameId(name));
   const VecX joints = resolvePosture(c.nominal_joints, model, c.urdf);
   checkPostures(c, model, joints);
   const VecX q0 = standingConfiguration(model, b.contacts, joints, c.ground_height);

@@ -37,6 +37,7 @@ class MjcfBuilder {
       : tree_(tree), options_(options), base_(base) {
     feet_.insert(options.foot_frames.begin(), options.foot_frames.end());
     for (const auto& [foot, sphere] : options.foot_spheres) feet_.insert(foot);
+    for (const auto& [foot, sole] : options.foot_soles) feet_.insert(foot);
     for (const auto& f : feet_)
       if (!tree.model->getLink(f))
         throw ModelError(tree.source + ": foot frame '" + f + "' is not a link of the model");
@@ -105,7 +106,13 @@ class MjcfBuilder {
            << num(in.mass) << "\" diaginertia=\"" << vec(moments) << "\"/>\n";
     }
     out_ << pad << "<site name=\"" << link.name << "\" pos=\"0 0 0\" size=\"0.005\"/>\n";
-    if (feet_.count(link.name)) {
+    if (auto sole = options_.foot_soles.find(link.name); sole != options_.foot_soles.end()) {
+      const double h = 0.5 * options_.foot_sole_thickness;
+      out_ << pad << "<geom name=\"" << link.name << "\" type=\"box\" pos=\""
+           << vec(sole->second.centre + Vec3(0.0, 0.0, h)) << "\" size=\""
+           << vec(Vec3(0.5 * sole->second.length, 0.5 * sole->second.width, h)) << "\" friction=\""
+           << num(options_.foot_friction) << " 0.005 0.0001\"/>\n";
+    } else if (feet_.count(link.name)) {
       ContactSphere sphere;
       sphere.radius = options_.foot_radius;
       if (auto it = options_.foot_spheres.find(link.name); it != options_.foot_spheres.end())

@@ -142,9 +142,17 @@ std::vector<double> Simulator::footClearance() const {
   const mjData* d = impl_->d;
   const double floor = d->geom_xpos[3 * impl_->floor + 2];
   std::vector<double> clearance;
-  for (int g : impl_->foot_geom)
-    clearance.push_back(
-        m->geom_type[g] == mjGEOM_SPHERE ? d->geom_xpos[3 * g + 2] - m->geom_size[3 * g] - floor : NAN);
+  for (int g : impl_->foot_geom) {
+    const double z = d->geom_xpos[3 * g + 2] - floor;
+    const double* size = m->geom_size + 3 * g;
+    const double* R = d->geom_xmat + 9 * g;  // row-major: R[6..8] is the world z row
+    if (m->geom_type[g] == mjGEOM_SPHERE)
+      clearance.push_back(z - size[0]);
+    else if (m->geom_type[g] == mjGEOM_BOX)  // a flat sole: its lowest corner
+      clearance.push_back(z - std::abs(R[6]) * size[0] - std::abs(R[7]) * size[1] - std::abs(R[8]) * size[2]);
+    else
+      clearance.push_back(NAN);
+  }
   return clearance;
 }
 

@@ -2,7 +2,8 @@
 // A problem file (configs/problems/*.toml): the robot, the horizon, the gait and command
 // that make the references, weights, limits and the solver. Paths are relative to the file.
 //
-//   [robot]    urdf, contacts, nominal_joints, ground_height
+//   [robot]    urdf, contacts, nominal_joints, ground_height; [robot.soles] the contacts that
+//              are flat feet: FOOT = { length, width, centre } (dwmpc/model/foot_sole.hpp)
 //   [horizon]  nodes, dt (a number, or one per interval)
 //   [gait]     duty_factor, step_frequency, step_height, phase_offsets
 //   [command]  base_velocity, yaw_rate, base_height, ramp_time (from standing to the velocity)
@@ -16,6 +17,7 @@
 //              upright_base_height (the biped stand-up, dwmpc/ocp/stand_up.hpp)
 
 #include <dwmpc/config/joint_overrides.hpp>
+#include <dwmpc/model/foot_sole.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
 #include <dwmpc/ocp/end_effector_path.hpp>
 #include <dwmpc/ocp/gait.hpp>
@@ -38,7 +40,14 @@ struct JointPosture {
 struct ProblemConfig {
   std::string file;
   std::string urdf;  // resolved against the file's folder
+  // robot.contacts as written: the feet, each a point contact or a flat sole ...
+  std::vector<std::string> feet;
+  std::map<std::string, FootSole> soles;  // [robot.soles]: the feet that are flat
+  // ... and the OCP's point contacts: a point foot's frame, a sole's four corners
+  // ("<foot>:front_left", ...), foot after foot; contact_foot[k] is contact k's foot.
+  // Gait offsets and lifted contacts are given per foot and held here per contact.
   std::vector<std::string> contacts;
+  std::vector<int> contact_foot;
   JointPosture nominal_joints;  // resolved by buildProblem
   double ground_height = 0.0;
   std::vector<double> dt;

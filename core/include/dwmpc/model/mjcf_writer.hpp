@@ -4,11 +4,12 @@
 // link, fixed ones welded without a joint (so MuJoCo's dynamics check our merging of
 // fixed joints independently; fusestatic stays off because MuJoCo's fusing loses about
 // 1e-8 of precision), one site per link, a free joint on a floating root, and
-// optionally a floor, foot contact spheres and torque motors with the URDF's limits, and
+// optionally a floor, foot contact spheres or sole boxes and torque motors with the URDF's limits, and
 // visual-only geometry for pictures (capsules along the links, a box for the root, a
 // checkered floor and a light: no mass, no contacts, so the dynamics do not change).
 
 #include <dwmpc/model/collision_shapes.hpp>
+#include <dwmpc/model/foot_sole.hpp>
 #include <dwmpc/model/urdf_loader.hpp>
 #include <map>
 #include <string>
@@ -24,6 +25,9 @@ struct MjcfOptions {
   /// A foot's sphere with its centre in the link frame (e.g. from its collision geometry,
   /// lowestContactSphere), over foot_radius at the link origin.
   std::map<std::string, ContactSphere> foot_spheres;
+  /// Flat feet: a box whose bottom face is the sole (its contact geom, instead of a sphere).
+  std::map<std::string, FootSole> foot_soles;
+  double foot_sole_thickness = 0.02;  // [m]
   double foot_friction = 1.0;
   bool motors = true;   // torque motors, ctrlrange = +-effort where the URDF gives one
   bool visuals = true;  // visual-only geometry for rendering (group 1, contype 0)

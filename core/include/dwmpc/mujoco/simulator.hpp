@@ -40,8 +40,8 @@ class Simulator {
   std::string divergence() const;
   /// Per foot: touching the floor.
   std::vector<bool> footContacts() const;
-  /// Per foot: the height of its sphere's lowest point above the floor at the current state
-  /// [m] (NaN for a foot geom that is not a sphere).
+  /// Per foot: the height of its sphere's or sole box's lowest point above the floor at the
+  /// current state [m] (NaN for a foot geom of another shape).
   std::vector<double> footClearance() const;
 
  private:

@@ -5,7 +5,7 @@
 //
 //   [subsystems.front]
 //   joints = ["FL_hip_joint", ...]      # or joint_prefixes = ["FL_", "FR_"]
-//   contacts = ["FL_foot", "FR_foot"]
+//   contacts = ["FL_foot", "FR_foot"]  # a flat foot's name: its sole's four corners
 //   backend = "sqp"
 //   owns_base = true                    # false: base motion from the consensus (an arm)
 //   [subsystems.front.options]          # passed to the backend by name
