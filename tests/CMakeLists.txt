@@ -408,6 +408,24 @@ add_test(NAME cli.robot_init_no_overwrite
 set_tests_properties(cli.robot_init_no_overwrite PROPERTIES FIXTURES_REQUIRED robot_init_files PASS_REGULAR_EXPRESSION
   "exists \\(nothing written\\); --force overwrites")
 
+# The public humanoid (../shared/reference: Talos with box feet) the same way: its box feet
+# become flat soles of four corner contacts, and it walks on the written files with one
+# subsystem per leg and one for the torso, head and arms (1.5 s: the ramp to 0.2 m/s and the
+# first steps).
+set(talos_dir ${CMAKE_CURRENT_BINARY_DIR}/robot_init_talos)
+set(talos_ref ${PROJECT_SOURCE_DIR}/../shared/reference/robots)
+add_test(NAME cli.robot_init_talos_prepare COMMAND ${CMAKE_COMMAND} -E rm -rf ${talos_dir})
+set_tests_properties(cli.robot_init_talos_prepare PROPERTIES FIXTURES_SETUP robot_init_talos_clean)
+add_test(NAME cli.robot_init_talos
+  COMMAND dwmpc robot init ${talos_ref}/talos_reduced_box.urdf --srdf ${talos_ref}/talos.srdf --out ${talos_dir})
+set_tests_properties(cli.robot_init_talos PROPERTIES FIXTURES_REQUIRED robot_init_talos_clean
+  FIXTURES_SETUP robot_init_talos_files PASS_REGULAR_EXPRESSION
+  "2 legs.*foot left_sole_link: flat sole 0\\.210 x 0\\.130 m.*limb torso_1_link +20 joints.*guessed.*wrote .*walk_push\\.toml")
+add_test(NAME cli.robot_init_talos_walks
+  COMMAND dwmpc sim --scenario ${talos_dir}/walk_push.toml --duration 1.5 --out ${talos_dir}/sim)
+set_tests_properties(cli.robot_init_talos_walks PROPERTIES FIXTURES_REQUIRED robot_init_talos_files
+  PASS_REGULAR_EXPRESSION "split_per_limb\\.toml \\(3 subsystems\\).*did not fall.*health         healthy.*\\(0 with a failed subsystem\\)")
+
 # The closed loop over MPI, processes on this machine (mpirun --oversubscribe: more processes
 # than its cores). The Python of Debian runs the script (the PATH's may be another).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -101,6 +101,17 @@ TEST(Config, MistakesNameTheFileAndTheKey) {
       {"bad_contact.toml", std::string(base).replace(base.find("\"FL_foot\""), 9, "\"FL_fot\""),
        "robot.contacts: no frame 'FL_fot'"},
       {"syntax.toml", base + "\n[gait\n", "syntax.toml:"},
+      {"sole_no_contact.toml", base + "\n[robot.soles]\nFL_fot = { length = 0.1, width = 0.05 }\n",
+       "robot.soles.FL_fot: 'FL_fot' is not one of robot.contacts (closest: 'FL_foot'"},
+      {"sole_no_width.toml", base + "\n[robot.soles]\nFL_foot = { length = 0.1 }\n",
+       "robot.soles.FL_foot.width: missing"},
+      {"sole_flat_zero.toml", base + "\n[robot.soles]\nFL_foot = { length = 0.0, width = 0.05 }\n",
+       "robot.soles.FL_foot.length: 0.000000 is out of range"},
+      {"sole_not_table.toml", base + "\n[robot.soles]\nFL_foot = 0.1\n",
+       "robot.soles.FL_foot: expected a table"},
+      {"sole_key.toml",
+       base + "\n[robot.soles]\nFL_foot = { length = 0.1, width = 0.05, center = [0, 0, 0] }\n",
+       "robot.soles.FL_foot.center: unknown key"},
       {"ee_no_frame.toml", base + "\n[end_effector]\nsize = 0.1\n", "end_effector.frame: missing"},
       {"ee_bad_frame.toml", base + "\n[end_effector]\nframe = \"FL_fot\"\n",
        "end_effector.frame: no frame 'FL_fot'"},
@@ -310,4 +321,29 @@ TEST(Config, DirectoriesAndDevicesAreRefusedBeforeReading) {
           "device_scenario.toml: scenario.mjcf: /dev/zero: not a regular file (expected a MuJoCo XML file)"),
       std::string::npos)
       << msg;
+}
+
+// A sole is four corner contacts; offsets and lifted feet name the foot and hold for its corners.
+TEST(Config, SolesExpandToFourCornerContactsFootAfterFoot) {
+  std::string text = shippedStand();
+  text += "\n[robot.soles]\nFR_foot = { length = 0.02, width = 0.01, centre = [0.005, 0.0, 0.0] }\n";
+  const std::size_t gait = text.find("[gait]");
+  ASSERT_NE(gait, std::string::npos);
+  text.insert(text.find('\n', gait) + 1, "phase_offsets = [0.0, 0.5, 0.25, 0.75]\n");
+  const ProblemConfig c = loadProblemConfig(test::writeTemp("soles.toml", text));
+  EXPECT_EQ(c.feet, (std::vector<std::string>{"FL_foot", "FR_foot", "RL_foot", "RR_foot"}));
+  EXPECT_EQ(c.contacts,
+            (std::vector<std::string>{"FL_foot", "FR_foot:front_left", "FR_foot:front_right",
+                                      "FR_foot:back_left", "FR_foot:back_right", "RL_foot", "RR_foot"}));
+  EXPECT_EQ(c.contact_foot, (std::vector<int>{0, 1, 1, 1, 1, 2, 3}));
+  EXPECT_EQ(c.gait.phase_offsets, (std::vector<double>{0.0, 0.5, 0.5, 0.5, 0.5, 0.25, 0.75}));
+  // The corners sit on the foot's body at the sole's rectangle around its centre (a small
+  // sole: the quadruped's foot frame tilts with its calf, and a corner must reach the ground).
+  const BuiltProblem b = buildProblem(c);
+  const RobotModel& m = *b.model;
+  const Frame& foot = m.frames[static_cast<std::size_t>(m.frameId("FR_foot"))];
+  const Frame& corner = m.frames[static_cast<std::size_t>(m.frameId("FR_foot:back_right"))];
+  EXPECT_EQ(corner.body, foot.body);
+  EXPECT_TRUE(corner.placement.p.isApprox(foot.placement.act(Vec3(0.005 - 0.01, -0.005, 0.0)), 1e-15));
+  EXPECT_EQ(b.contacts.size(), 7u);
 }

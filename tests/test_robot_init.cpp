@@ -177,22 +177,74 @@ TEST(RobotInit, PublicQuadrupedsFeetAndOffsets) {
   }
 }
 
-TEST(RobotInit, BipedsAreToldWhatTheWrittenFilesCannotDo) {
-  for (const char* robot : {"bolt", "talos_reduced_box"}) {
-    const std::string urdf = referenceRobot(std::string(robot) + ".urdf");
-    if (!fs::exists(urdf)) GTEST_SKIP() << "no ../shared/reference/robots beside the checkout";
-    InitPlanResult r = planRobotInit(request(urdf));
-    ASSERT_EQ(r.plan.anatomy.legs().size(), 2u) << robot;
-    ASSERT_EQ(app::unsupportedFor(r.plan).size(), 1u) << robot;
-    EXPECT_NE(app::unsupportedFor(r.plan).front().find("2 legs on point feet"), std::string::npos);
-    const std::string scenario = app::initFiles(r.plan).at("trot_push.toml");
-    EXPECT_EQ(scenario.rfind("# NOT SUPPORTED YET: 2 legs on point feet", 0), 0u) << robot;
-  }
+TEST(RobotInit, PointFootedBipedsAreToldWhatTheWrittenFilesCannotDo) {
+  const std::string urdf = referenceRobot("bolt.urdf");
+  if (!fs::exists(urdf)) GTEST_SKIP() << "no ../shared/reference/robots beside the checkout";
+  InitPlanResult r = planRobotInit(request(urdf));
+  ASSERT_EQ(r.plan.anatomy.legs().size(), 2u);
+  ASSERT_EQ(app::unsupportedFor(r.plan).size(), 1u);
+  EXPECT_NE(app::unsupportedFor(r.plan).front().find("2 legs on point feet"), std::string::npos);
+  const std::string scenario = app::initFiles(r.plan).at("trot_push.toml");
+  EXPECT_EQ(scenario.rfind("# NOT SUPPORTED YET: 2 legs on point feet", 0), 0u);
   const std::string a1 = referenceRobot("a1.urdf");
-  if (!fs::exists(a1)) GTEST_SKIP() << "no ../shared/reference/robots beside the checkout";
   InitPlanResult quadruped = planRobotInit(request(a1, referenceRobot("a1.srdf")));
   EXPECT_TRUE(app::unsupportedFor(quadruped.plan).empty());
   EXPECT_EQ(app::initFiles(quadruped.plan).at("trot_push.toml").find("NOT SUPPORTED"), std::string::npos);
+}
+
+// Talos's box feet (0.21 x 0.13 x 0.02 m, 0.1 m under the ankle link, whose welded sole link
+// sits 0.107 m under it) become soles of four corner contacts on the floor when standing.
+TEST(RobotInit, BoxFeetBecomeSolesOfFourCornerContactsOnTheFloor) {
+  const std::string urdf = referenceRobot("talos_reduced_box.urdf");
+  if (!fs::exists(urdf)) GTEST_SKIP() << "no ../shared/reference/robots beside the checkout";
+  InitPlanResult r = planRobotInit(request(urdf, referenceRobot("talos.srdf")));
+  const auto legs = r.plan.anatomy.legs();
+  ASSERT_EQ(legs.size(), 2u);
+  for (const app::Limb* leg : legs) {
+    ASSERT_TRUE(leg->flat) << leg->foot;
+    EXPECT_NEAR(leg->sole.length, 0.21, 1e-12);
+    EXPECT_NEAR(leg->sole.width, 0.13, 1e-12);
+    EXPECT_NEAR(leg->sole.centre.z(), 0.107 - 0.11, 1e-12) << leg->foot;
+    EXPECT_NEAR(leg->sole_thickness, 0.02, 1e-12);
+  }
+  EXPECT_TRUE(app::unsupportedFor(r.plan).empty());
+  const fs::path dir = writeInit(r, "talos");
+  ASSERT_TRUE(fs::exists(dir / "walk.toml"));
+  const ProblemConfig config = loadProblemConfig((dir / "walk.toml").string());
+  ASSERT_EQ(config.feet.size(), 2u);
+  ASSERT_EQ(config.contacts.size(), 8u);
+  EXPECT_EQ(config.contacts[0], config.feet[0] + ":front_left");
+  EXPECT_EQ(config.gait.phase_offsets, (std::vector<double>{0, 0, 0, 0, 0.5, 0.5, 0.5, 0.5}));
+  const BuiltProblem built = buildProblem(config);
+  const RobotModel& model = *built.model;
+  RobotData data(model);
+  forwardKinematics(model, data, built.ocp->initialConfiguration());
+  for (std::size_t f = 0; f < 2; ++f) {
+    const Transform foot = framePlacement(model, data, model.frameId(config.feet[f]));
+    Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+    for (std::size_t k = 4 * f; k < 4 * f + 4; ++k) {
+      const Vec3 p = framePlacement(model, data, built.contacts[k]).p;
+      // On the floor: the half-sitting ankle roll (-0.0017 rad) lifts a side by 0.22 mm.
+      EXPECT_NEAR(p.z(), 0.0, 3e-4) << config.contacts[k];
+      lo = lo.cwiseMin(foot.inverse().act(p));
+      hi = hi.cwiseMax(foot.inverse().act(p));
+    }
+    EXPECT_NEAR(hi.x() - lo.x(), 0.21, 1e-9);
+    EXPECT_NEAR(hi.y() - lo.y(), 0.13, 1e-9);
+  }
+  // The per-limb split names the feet; each leg's subsystem holds its sole's four corners.
+  SplitConfig split = loadSplitConfig((dir / "split_per_limb.toml").string());
+  resolveSplit(split, model, config.contacts);
+  int with_contacts = 0;
+  for (const auto& s : split.subsystems)
+    if (!s.contact_indices.empty()) {
+      ++with_contacts;
+      EXPECT_EQ(s.contact_indices.size(), 4u) << s.name;
+    }
+  EXPECT_EQ(with_contacts, 2);
+  // MuJoCo gets the soles as boxes under the feet.
+  const std::string mjcf = app::initFiles(r.plan).at("talos.xml");
+  EXPECT_NE(mjcf.find("<geom name=\"left_sole_link\" type=\"box\""), std::string::npos);
 }
 
 TEST(RobotInit, SrdfErrorsNameTheFileThePostureAndTheJoint) {

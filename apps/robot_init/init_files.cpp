@@ -75,6 +75,10 @@ std::string consensusSection(int subsystems) {
   return s.str();
 }
 
+bool soles(const std::vector<const Limb*>& legs) {
+  return std::any_of(legs.begin(), legs.end(), [](const Limb* l) { return l->flat; });
+}
+
 std::vector<const Limb*> others(const RobotAnatomy& a) {
   std::vector<const Limb*> out;
   for (const Limb& l : a.limbs)
@@ -93,27 +97,51 @@ double massScaledWeight(double shipped, double mass) { return shipped * std::pow
 double stepFrequency(double h) { return std::clamp(1.35 * std::sqrt(0.3 / std::max(h, 0.05)), 1.35, 2.5); }
 double stepHeight(double h) { return std::min(0.10, 0.35 * h); }
 
+bool flatFootedBiped(const RobotAnatomy& anatomy) {
+  const auto legs = anatomy.legs();
+  return legs.size() == 2 && legs[0]->flat && legs[1]->flat;
+}
+
+std::string gaitName(const RobotAnatomy& anatomy) { return flatFootedBiped(anatomy) ? "walk" : "trot"; }
+
 std::string defaultSplitFile(const RobotAnatomy& anatomy) {
   if (anatomy.quadruped() && !anatomy.legs().front()->role.empty())
     return others(anatomy).empty() ? "split_front_back.toml" : "split_three_way.toml";
   return "split_per_limb.toml";
 }
 
-/// trot.toml: the trot problem, with the robot's feet, pose, gait and mass-scaled weights.
+/// trot.toml (walk.toml): the gait's problem, with the robot's feet, pose, gait and mass-scaled weights.
 std::string problemFile(const RobotInitPlan& plan, const std::vector<const Limb*>& legs,
                         const std::string& mjcf_name) {
   const RobotModel& model = *plan.model;
   const double mass = model.totalMass();
+  const bool walk = flatFootedBiped(plan.anatomy);
+  const double speed = walk ? 0.2 : 0.3;
   std::ostringstream p;
-  p << "# " << model.name << ": a trot at 0.3 m/s for the closed loop, written by `dwmpc robot init` from\n"
+  p << "# " << model.name << ": a " << gaitName(plan.anatomy) << " at " << num(speed)
+    << " m/s for the closed loop, written by `dwmpc robot init` from\n"
     << "# " << plan.urdf_source << ". Edit freely; `dwmpc robot init` again overwrites it.\n"
     << "[robot]\n"
     << "urdf = \"" << plan.urdf << "\"\n"
     << "contacts = " << quoted(feetOf(legs)) << "  # each leg's foot: its lowest leaf link\n"
     << "ground_height = " << num(plan.ground_height)
     << "  # [m] the contact frames above the floor when the foot\n"
-    << "                       # spheres of " << mjcf_name << " touch it (their radius and offset)\n\n"
-    << "# The standing pose by joint name (" << plan.pose.from << ").\n[robot.nominal_joints]\n";
+    << "                       # " << (soles(legs) ? "soles" : "spheres") << " of " << mjcf_name
+    << (soles(legs) ? " touch it (the contacts are the soles' corners)\n\n"
+                    : " touch it (their radius and offset)\n\n");
+  if (soles(legs)) {
+    p << "# Flat feet: the bottom face of each foot's collision box, in the foot frame; its four\n"
+      << "# corners are the OCP's contacts (a friction pyramid each, the centre of pressure free on the "
+         "sole).\n"
+      << "[robot.soles]\n";
+    for (const Limb* l : legs)
+      if (l->flat)
+        p << l->foot << " = { length = " << num(l->sole.length) << ", width = " << num(l->sole.width)
+          << ", centre = [" << num(l->sole.centre.x()) << ", " << num(l->sole.centre.y()) << ", "
+          << num(l->sole.centre.z()) << "] }\n";
+    p << "\n";
+  }
+  p << "# The standing pose by joint name (" << plan.pose.from << ").\n[robot.nominal_joints]\n";
   const auto names = model.jointNames();
   for (int j = 0; j < model.nj; ++j)
     p << names[j] << " = " << num(std::round(plan.pose.joints[j] * 1e6) / 1e6 + 0.0, 6)
@@ -123,18 +151,25 @@ std::string problemFile(const RobotInitPlan& plan, const std::vector<const Limb*
     phases.push_back((l->role == "FR" || l->role == "HL" || l->role == "R") ? 0.5 : 0.0);
   if (legs.size() != 4 && legs.size() != 2)
     for (std::size_t k = 0; k < legs.size(); ++k) phases[k] = k % 2 == 0 ? 0.0 : 0.5;
-  p << "\n[horizon]\nnodes = 50\ndt = 0.01\n\n[gait]\nduty_factor = 0.65\n"
-    << "# The shipped quadruped's 1.35 Hz and 0.10 m for a base " << num(plan.standing_height, 3)
-    << " m high: lower robots step faster, as sqrt(g / h), and lower (35 % of h)\n"
-    << "step_frequency = " << num(stepFrequency(plan.standing_height), 3) << "\n"
-    << "step_height = " << num(stepHeight(plan.standing_height), 3) << "\n"
-    << "phase_offsets = [";
+  p << "\n[horizon]\nnodes = 50\ndt = 0.01\n\n[gait]\n";
+  if (walk)
+    p << "# A walk: each foot in stance 70 % of the cycle, so both are down for 20 % of each step\n"
+      << "# (double support); one cycle a second with 5 cm steps (Talos walks at 0.2 m/s on them)\n"
+      << "duty_factor = 0.7\nstep_frequency = 1.0\nstep_height = 0.05\n";
+  else
+    p << "duty_factor = 0.65\n"
+      << "# The shipped quadruped's 1.35 Hz and 0.10 m for a base " << num(plan.standing_height, 3)
+      << " m high: lower robots step faster, as sqrt(g / h), and lower (35 % of h)\n"
+      << "step_frequency = " << num(stepFrequency(plan.standing_height), 3) << "\n"
+      << "step_height = " << num(stepHeight(plan.standing_height), 3) << "\n";
+  p << "phase_offsets = [";
   for (std::size_t k = 0; k < phases.size(); ++k) p << (k ? ", " : "") << phases[k];
   p << "]  #";
   for (const Limb* l : legs) p << " " << (l->role.empty() ? l->name : l->role);
   p << (legs.size() == 4 ? ": trot (diagonal pairs)" : ": alternating") << "\n\n"
-    << "[command]\nbase_velocity = [0.3, 0.0, 0.0]\n"
-    << "ramp_time = 1.0  # [s] from standing to 0.3 m/s: a first step at full speed can fling a light\n"
+    << "[command]\nbase_velocity = [" << num(speed) << ", 0.0, 0.0]\n"
+    << "ramp_time = 1.0  # [s] from standing to " << num(speed)
+    << " m/s: a first step at full speed can fling a light\n"
     << "                 # shank past its velocity limit (ANYmal C's knees, docs/benchmarks.md)\n\n"
     << "# The shipped quadruped's weights; those on forces and torques scaled by (24.9 kg / " << num(mass, 3)
     << " kg)^2\n# so that a force as a share of the robot's weight costs the same.\n"
@@ -167,7 +202,7 @@ std::string commentWrapped(const std::string& text) {
   return line.empty() ? out : out + "# " + line + "\n";
 }
 
-/// trot_push.toml: the closed-loop scenario with the shipped quadruped's settings.
+/// trot_push.toml (walk_push.toml): the closed-loop scenario with the shipped quadruped's settings.
 std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name) {
   const RobotModel& model = *plan.model;
   const RobotAnatomy& a = plan.anatomy;
@@ -175,9 +210,11 @@ std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name
   const auto names = model.jointNames();
   std::ostringstream c;
   for (const std::string& line : unsupportedFor(plan)) c << commentWrapped("NOT SUPPORTED YET: " + line);
-  c << "# " << model.name << " trots at 0.3 m/s for 5 s under random pushes, the distributed MPC at 100 Hz\n"
+  const bool walk = flatFootedBiped(a);
+  c << "# " << model.name << (walk ? " walks at 0.2" : " trots at 0.3")
+    << " m/s for 5 s under random pushes, the distributed MPC at 100 Hz\n"
     << "# in MuJoCo (written by `dwmpc robot init`; the settings of the shipped quadruped's scenario).\n"
-    << "[scenario]\nproblem = \"trot.toml\"\nsplit = \"" << defaultSplitFile(a)
+    << "[scenario]\nproblem = \"" << gaitName(a) << ".toml\"\nsplit = \"" << defaultSplitFile(a)
     << "\"  # --split overrides; split_centralized.toml for the baseline\n"
     << "mjcf = \"" << mjcf_name << "\"\nduration = 5.0       # [s] of simulated time\n"
     << "mpc_rate = 100.0     # [Hz] one node (dt = 0.01 s) per tick\n"
@@ -201,7 +238,7 @@ std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name
 
 std::vector<std::string> unsupportedFor(const RobotInitPlan& plan) {
   const std::size_t legs = plan.anatomy.legs().size();
-  if (legs >= 4) return {};
+  if (legs >= 4 || flatFootedBiped(plan.anatomy)) return {};
   // Measured with the written files: Bolt falls after 0.8 s (distributed) and 1.1 s
   // (centralised), Talos on its box feet after 0.9 s and 1.3 s (docs/benchmarks.md).
   return {std::to_string(legs) + (legs == 1 ? " leg" : " legs") +
@@ -217,7 +254,7 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
   const auto legs = a.legs();
   std::map<std::string, std::string> files;
 
-  files["trot.toml"] = problemFile(plan, legs, mjcf_name);
+  files[gaitName(a) + ".toml"] = problemFile(plan, legs, mjcf_name);
 
   // The splits.
   files["split_centralized.toml"] =
@@ -247,10 +284,17 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
     files[defaultSplitFile(a)] = s.str();
   }
 
-  files["trot_push.toml"] = scenarioFile(plan, mjcf_name);
+  files[gaitName(a) + "_push.toml"] = scenarioFile(plan, mjcf_name);
 
   MjcfOptions mjcf;
-  for (const Limb* l : legs) mjcf.foot_spheres[l->foot] = l->sphere;
+  for (const Limb* l : legs) {
+    if (l->flat) {
+      mjcf.foot_soles[l->foot] = l->sole;
+      mjcf.foot_sole_thickness = l->sole_thickness;
+    } else {
+      mjcf.foot_spheres[l->foot] = l->sphere;
+    }
+  }
   files[mjcf_name] = mjcfFromUrdf(plan.urdf_source, mjcf);
   if (const std::string refusal = mujocoRefusal(files[mjcf_name]); !refusal.empty())
     throw ModelError(plan.urdf_source +

@@ -22,9 +22,14 @@ struct RobotInitPlan {
   std::map<int, double> guessed_torque;  // joints whose URDF effort is missing or a placeholder
 };
 
-/// File name -> text: the MJCF (<robot name>.xml, with the feet's contact spheres, loaded by
-/// MuJoCo first: ModelError if it refuses it), trot.toml, the splits, trot_push.toml.
+/// File name -> text: the MJCF (<robot name>.xml, with the feet's contact spheres or sole
+/// boxes, loaded by MuJoCo first: ModelError if it refuses it), the gait's problem (trot.toml;
+/// walk.toml for a biped on flat feet), the splits, its scenario (trot_push.toml, walk_push.toml).
 std::map<std::string, std::string> initFiles(const RobotInitPlan& plan);
+
+/// "walk" for a biped on flat feet, else "trot": the written problem's and scenario's stem.
+std::string gaitName(const RobotAnatomy& anatomy);
+bool flatFootedBiped(const RobotAnatomy& anatomy);
 
 /// What the written files cannot do for this robot, one sentence each (empty: nothing
 /// known): printed by `dwmpc robot init` and written at the top of the scenario.

@@ -73,12 +73,20 @@ InitPlanResult planRobotInit(const InitRequest& request) {
   RobotData data(model);
   forwardKinematics(model, data, q);
   double lo = 1e9, hi = -1e9;
+  for (Limb& l : anatomy.limbs)
+    if (l.leg && findSole(model, q, shapes, l))
+      guessed.erase(
+          std::remove_if(guessed.begin(), guessed.end(),
+                         [&](const std::string& g) { return g.rfind("foot " + l.foot + ":", 0) == 0; }),
+          guessed.end());  // a sole, not the guessed sphere
   for (const Limb* l : anatomy.legs()) {
     const Transform T = framePlacement(model, data, model.frameId(l->foot));
-    const double above = T.p.z() - (T.act(l->sphere.centre).z() - l->sphere.radius);
+    // A sole's corners are the contact frames: on the floor when standing.
+    const double above = l->flat ? 0.0 : T.p.z() - (T.act(l->sphere.centre).z() - l->sphere.radius);
+    const double depth = l->flat ? -T.act(l->sole.centre).z() : footDepth(model, q, l->foot, l->sphere);
     lo = std::min(lo, above);
     hi = std::max(hi, above);
-    plan.standing_height = std::max(plan.standing_height, footDepth(model, q, l->foot, l->sphere));
+    plan.standing_height = std::max(plan.standing_height, depth);
   }
   plan.ground_height = 0.5 * (lo + hi);
   if (hi - lo > 2e-3)

@@ -1,6 +1,7 @@
 #include "robot_anatomy.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <dwmpc/algorithms/kinematics.hpp>
 #include <dwmpc/model/model_error.hpp>
 #include <dwmpc/model/robot_data.hpp>
@@ -68,6 +69,40 @@ double footDepth(const RobotModel& model, const VecX& q, const std::string& foot
   forwardKinematics(model, data, q);
   const Transform T = framePlacement(model, data, model.frameId(foot));
   return -(T.act(sphere.centre).z() - sphere.radius);
+}
+
+bool findSole(const RobotModel& model, const VecX& q,
+              const std::map<std::string, std::vector<CollisionShape>>& shapes, Limb& leg) {
+  constexpr double kLevel = 0.999;    // cosine between the box's and the foot frame's axes
+  constexpr double kSmallest = 0.04;  // [m] a sole side below this is a point foot
+  RobotData data(model);
+  forwardKinematics(model, data, q);
+  const Frame& foot = model.frames[static_cast<std::size_t>(model.frameId(leg.foot))];
+  const Transform world_foot = framePlacement(model, data, model.frameId(leg.foot));
+  if (world_foot.R(2, 2) < kLevel) return false;  // the foot frame is not upright when standing
+  double lowest = 1e9;
+  for (const Frame& f : model.frames) {
+    if (f.body != foot.body) continue;  // the foot's link and those welded to it
+    const auto it = shapes.find(f.name);
+    if (it == shapes.end()) continue;
+    for (const CollisionShape& shape : it->second) {
+      if (shape.kind != CollisionShape::Kind::Box) continue;
+      const Transform foot_box = foot.placement.inverse() * f.placement * shape.origin;
+      if (std::abs(foot_box.R(0, 0)) < kLevel || std::abs(foot_box.R(2, 2)) < kLevel) continue;
+      const Vec3 half = shape.size.cwiseAbs();
+      if (2.0 * half.x() < kSmallest || 2.0 * half.y() < kSmallest) continue;
+      const Vec3 bottom = foot_box.p - Vec3(0.0, 0.0, half.z());
+      const double z = world_foot.act(bottom).z();
+      if (z >= lowest) continue;
+      lowest = z;
+      leg.flat = true;
+      leg.sole.centre = bottom;
+      leg.sole.length = 2.0 * half.x();
+      leg.sole.width = 2.0 * half.y();
+      leg.sole_thickness = 2.0 * half.z();
+    }
+  }
+  return leg.flat;
 }
 
 RobotAnatomy findAnatomy(const RobotModel& model, const VecX& q,

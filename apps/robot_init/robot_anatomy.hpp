@@ -4,6 +4,7 @@
 // their feet with contact spheres, and a role for each leg (front/hind, left/right).
 
 #include <dwmpc/model/collision_shapes.hpp>
+#include <dwmpc/model/foot_sole.hpp>
 #include <dwmpc/model/robot_model.hpp>
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ struct Limb {
   bool leg = false;
   std::string role;      // legs: "FL", "FR", "HL", "HR" (quadrupeds), "L", "R" (bipeds), else ""
   ContactSphere sphere;  // legs: the foot's contact sphere
+  bool flat = false;     // legs: a box under the foot, level when standing: a sole of four corners
+  FootSole sole;         // in the foot frame
+  double sole_thickness = 0.0;
 };
 
 struct RobotAnatomy {
@@ -33,6 +37,12 @@ struct RobotAnatomy {
 RobotAnatomy findAnatomy(const RobotModel& model, const VecX& q,
                          const std::map<std::string, std::vector<CollisionShape>>& shapes,
                          const std::vector<std::string>& given_feet, double guess_radius);
+
+/// The flat sole of a foot at q: the bottom face of the lowest box on the foot's link or a link
+/// welded to it, when the box is level, aligned with the foot frame and at least 4 cm on a side
+/// (smaller: a point foot). False when there is none.
+bool findSole(const RobotModel& model, const VecX& q,
+              const std::map<std::string, std::vector<CollisionShape>>& shapes, Limb& leg);
 
 /// The body that carries joint j (0..nj-1).
 inline const Body& jointBody(const RobotModel& model, int j) {

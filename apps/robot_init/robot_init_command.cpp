@@ -48,7 +48,11 @@ void runInit(const InitArgs& args) {
               model.totalMass(), model.nj, anatomy.legs().size(), plan.standing_height);
   std::printf("found\n");
   for (const Limb& l : anatomy.limbs) {
-    if (l.leg)
+    if (l.leg && l.flat)
+      std::printf("  leg %-10s %-3s %zu joints, foot %s: flat sole %.3f x %.3f m at (%.3f, %.3f, %.3f)\n",
+                  l.name.c_str(), l.role.c_str(), l.joints.size(), l.foot.c_str(), l.sole.length,
+                  l.sole.width, l.sole.centre.x(), l.sole.centre.y(), l.sole.centre.z());
+    else if (l.leg)
       std::printf("  leg %-10s %-3s %zu joints, foot %s: sphere %s at (%.3f, %.3f, %.3f) from its %s\n",
                   l.name.c_str(), l.role.c_str(), l.joints.size(), l.foot.c_str(),
                   millimetres(l.sphere.radius).c_str(), l.sphere.centre.x(), l.sphere.centre.y(),
@@ -64,8 +68,8 @@ void runInit(const InitArgs& args) {
   for (const std::string& line : unsupportedFor(plan)) std::printf("not supported yet\n  %s\n", line.c_str());
   std::printf("wrote %s:", out.string().c_str());
   for (const auto& [name, text] : files) std::printf(" %s", name.c_str());
-  std::printf("\nnext   dwmpc sim --scenario %s --out %s\n", (out / "trot_push.toml").string().c_str(),
-              (out / "sim").string().c_str());
+  std::printf("\nnext   dwmpc sim --scenario %s --out %s\n",
+              (out / (gaitName(anatomy) + "_push.toml")).string().c_str(), (out / "sim").string().c_str());
 }
 
 }  // namespace

@@ -61,10 +61,11 @@ void readSoles(const TomlTable& robot, ProblemConfig& c) {
   const TomlTable soles = robot.table("soles");
   for (const std::string& foot : soles.keys()) {
     if (std::find(c.feet.begin(), c.feet.end(), foot) == c.feet.end())
-      throw ConfigError(soles.where(foot) + ": '" + foot + "' is not one of robot.contacts (closest: " +
-                        closestNames(foot, c.feet) + ")");
+      throw ConfigError(soles.where(foot) + ": '" + foot +
+                        "' is not one of robot.contacts (closest: " + closestNames(foot, c.feet) + ")");
     if (!soles.isTable(foot))
-      throw ConfigError(soles.where(foot) + ": expected a table { length = ..., width = ..., centre = [x, y, z] }");
+      throw ConfigError(soles.where(foot) +
+                        ": expected a table { length = ..., width = ..., centre = [x, y, z] }");
     const TomlTable t = soles.table(foot);
     t.allowOnly({"length", "width", "centre"});
     FootSole sole;
@@ -103,8 +104,7 @@ void readRobot(const TomlTable& top, const std::string& file, ProblemConfig& c) 
   robot.allowOnly({"urdf", "contacts", "soles", "nominal_joints", "ground_height"});
   c.urdf = pathBeside(file, robot.requiredString("urdf"));
   c.feet = robot.strings("contacts");
-  if (c.feet.empty())
-    throw ConfigError(robot.where("contacts") + ": expected at least one contact frame");
+  if (c.feet.empty()) throw ConfigError(robot.where("contacts") + ": expected at least one contact frame");
   for (std::size_t i = 0; i < c.feet.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
       if (c.feet[i] == c.feet[k])

@@ -1,6 +1,6 @@
+#include <cmath>
 #include <dwmpc/model/foot_sole.hpp>
 #include <dwmpc/model/model_error.hpp>
-#include <cmath>
 
 namespace dwmpc {
 
@@ -27,7 +27,8 @@ std::vector<std::string> addSoleCorners(RobotModel& model, const std::string& fo
   const std::array<Vec3, 4> corners = soleCorners(sole);
   for (std::size_t k = 0; k < names.size(); ++k) {
     if (model.hasFrame(names[k]))
-      throw ModelError(model.source + ": the sole of '" + foot + "': a frame '" + names[k] + "' exists already");
+      throw ModelError(model.source + ": the sole of '" + foot + "': a frame '" + names[k] +
+                       "' exists already");
     Frame corner;
     corner.name = names[k];
     corner.body = base.body;

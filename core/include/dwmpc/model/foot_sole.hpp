@@ -5,8 +5,8 @@
 // the foot frame's body, named "<foot>:front_left", "<foot>:front_right", "<foot>:back_left",
 // "<foot>:back_right" (front along the foot frame's x axis, left along its y axis).
 
-#include <dwmpc/model/robot_model.hpp>
 #include <array>
+#include <dwmpc/model/robot_model.hpp>
 #include <string>
 #include <vector>
 
@@ -19,7 +19,7 @@ struct FootSole {
 };
 
 inline constexpr std::array<const char*, 4> kSoleCornerNames = {"front_left", "front_right", "back_left",
-                                                                 "back_right"};
+                                                                "back_right"};
 
 /// The four corner frames' names of the foot's sole.
 std::vector<std::string> soleCornerNames(const std::string& foot);
