@@ -209,7 +209,15 @@ TEST(RobotInit, BoxFeetBecomeSolesOfFourCornerContactsOnTheFloor) {
   }
   EXPECT_TRUE(app::unsupportedFor(r.plan).empty());
   const fs::path dir = writeInit(r, "talos");
-  ASSERT_TRUE(fs::exists(dir / "walk.toml"));
+  for (const char* motion : {"walk", "step", "balance"}) {
+    ASSERT_TRUE(fs::exists(dir / (std::string(motion) + ".toml"))) << motion;
+    const ScenarioConfig scenario = loadScenarioConfig((dir / (std::string(motion) + "_push.toml")).string());
+    EXPECT_EQ(fs::path(scenario.problem).filename(), std::string(motion) + ".toml");
+  }
+  const ProblemConfig balance = loadProblemConfig((dir / "balance.toml").string());
+  EXPECT_EQ(balance.gait.duty_factor, 1.0);
+  EXPECT_EQ(balance.command.base_velocity, Vec3::Zero());
+  EXPECT_EQ(loadProblemConfig((dir / "step.toml").string()).command.base_velocity, Vec3::Zero());
   const ProblemConfig config = loadProblemConfig((dir / "walk.toml").string());
   ASSERT_EQ(config.feet.size(), 2u);
   ASSERT_EQ(config.contacts.size(), 8u);

@@ -102,7 +102,10 @@ bool flatFootedBiped(const RobotAnatomy& anatomy) {
   return legs.size() == 2 && legs[0]->flat && legs[1]->flat;
 }
 
-std::string gaitName(const RobotAnatomy& anatomy) { return flatFootedBiped(anatomy) ? "walk" : "trot"; }
+std::vector<Motion> motionsFor(const RobotAnatomy& anatomy) {
+  if (!flatFootedBiped(anatomy)) return {{"trot", 0.3, true}};
+  return {{"walk", 0.2, true}, {"step", 0.0, true}, {"balance", 0.0, false}};
+}
 
 std::string defaultSplitFile(const RobotAnatomy& anatomy) {
   if (anatomy.quadruped() && !anatomy.legs().front()->role.empty())
@@ -110,16 +113,23 @@ std::string defaultSplitFile(const RobotAnatomy& anatomy) {
   return "split_per_limb.toml";
 }
 
-/// trot.toml (walk.toml): the gait's problem, with the robot's feet, pose, gait and mass-scaled weights.
+std::string motionText(const Motion& m) {
+  if (m.name == "step") return "stepping in place";
+  if (m.name == "balance") return "standing balance";
+  return "a " + m.name + " at " + num(m.speed) + " m/s";
+}
+
+/// trot.toml (walk.toml, step.toml, balance.toml): the motion's problem, with the robot's
+/// feet, pose, gait and mass-scaled weights.
 std::string problemFile(const RobotInitPlan& plan, const std::vector<const Limb*>& legs,
-                        const std::string& mjcf_name) {
+                        const std::string& mjcf_name, const Motion& motion) {
   const RobotModel& model = *plan.model;
   const double mass = model.totalMass();
   const bool walk = flatFootedBiped(plan.anatomy);
-  const double speed = walk ? 0.2 : 0.3;
+  const double speed = motion.speed;
   std::ostringstream p;
-  p << "# " << model.name << ": a " << gaitName(plan.anatomy) << " at " << num(speed)
-    << " m/s for the closed loop, written by `dwmpc robot init` from\n"
+  p << "# " << model.name << ": " << motionText(motion)
+    << " for the closed loop, written by `dwmpc robot init` from\n"
     << "# " << plan.urdf_source << ". Edit freely; `dwmpc robot init` again overwrites it.\n"
     << "[robot]\n"
     << "urdf = \"" << plan.urdf << "\"\n"
@@ -151,8 +161,12 @@ std::string problemFile(const RobotInitPlan& plan, const std::vector<const Limb*
     phases.push_back((l->role == "FR" || l->role == "HL" || l->role == "R") ? 0.5 : 0.0);
   if (legs.size() != 4 && legs.size() != 2)
     for (std::size_t k = 0; k < legs.size(); ++k) phases[k] = k % 2 == 0 ? 0.0 : 0.5;
+  // Bipeds too: Talos on 25 nodes of 0.02 s at 50 Hz (real time on two cores) walks healthy
+  // under pushes in 3 of 10 runs, on these in 5 of 10 (docs/benchmarks.md section 12).
   p << "\n[horizon]\nnodes = 50\ndt = 0.01\n\n[gait]\n";
-  if (walk)
+  if (walk && !motion.stepping)
+    p << "duty_factor = 1.0  # both feet down throughout\nstep_frequency = 1.0\nstep_height = 0.05\n";
+  else if (walk)
     p << "# A walk: each foot in stance 70 % of the cycle, so both are down for 20 % of each step\n"
       << "# (double support); one cycle a second with 5 cm steps (Talos walks at 0.2 m/s on them)\n"
       << "duty_factor = 0.7\nstep_frequency = 1.0\nstep_height = 0.05\n";
@@ -167,17 +181,27 @@ std::string problemFile(const RobotInitPlan& plan, const std::vector<const Limb*
   p << "]  #";
   for (const Limb* l : legs) p << " " << (l->role.empty() ? l->name : l->role);
   p << (legs.size() == 4 ? ": trot (diagonal pairs)" : ": alternating") << "\n\n"
-    << "[command]\nbase_velocity = [" << num(speed) << ", 0.0, 0.0]\n"
-    << "ramp_time = 1.0  # [s] from standing to " << num(speed)
-    << " m/s: a first step at full speed can fling a light\n"
-    << "                 # shank past its velocity limit (ANYmal C's knees, docs/benchmarks.md)\n\n"
+    << "[command]\nbase_velocity = [" << num(speed) << ", 0.0, 0.0]\n";
+  if (speed > 0.0)
+    p << "ramp_time = 1.0  # [s] from standing to " << num(speed)
+      << " m/s: a first step at full speed can fling a light\n"
+      << "                 # shank past its velocity limit (ANYmal C's knees, docs/benchmarks.md)\n";
+  p << "\n"
     << "# The shipped quadruped's weights; those on forces and torques scaled by (24.9 kg / " << num(mass, 3)
     << " kg)^2\n# so that a force as a share of the robot's weight costs the same.\n"
     << "[weights]\nstance_foot_velocity = 1e4  # no-slip as a penalty: a landing or a push cannot make the "
        "plan infeasible\n"
     << "contact_force = " << num(massScaledWeight(2e-2, mass), 3) << "\n"
-    << "torque = " << num(massScaledWeight(1e-2, mass), 3) << "\n\n"
-    << "[limits]\nmax_normal_force = " << num(std::ceil(2.0 * mass * 9.81 / 10.0) * 10.0)
+    << "torque = " << num(massScaledWeight(1e-2, mass), 3) << "\n\n";
+  if (walk) {
+    p << "# The upper body held near its pose: free, the whole-body MPC swings the arms to their torque\n"
+      << "# limits and diverges within 4 s of walking (Talos, docs/benchmarks.md section 8).\n"
+      << "[weights.joint_position_by_prefix]\n";
+    for (const Limb* l : others(plan.anatomy))
+      for (int j : l->joints) p << names[j] << " = 1e3\n";
+    p << "\n";
+  }
+  p << "[limits]\nmax_normal_force = " << num(std::ceil(2.0 * mass * 9.81 / 10.0) * 10.0)
     << "  # [N] per foot: twice the robot's weight\n";
   if (!plan.guessed_torque.empty()) {
     p << "# The URDF gives no usable effort for these joints: three times the torque holding the\n"
@@ -202,19 +226,19 @@ std::string commentWrapped(const std::string& text) {
   return line.empty() ? out : out + "# " + line + "\n";
 }
 
-/// trot_push.toml (walk_push.toml): the closed-loop scenario with the shipped quadruped's settings.
-std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name) {
+/// trot_push.toml (walk_push.toml, ...): the motion's closed-loop scenario with the shipped
+/// quadruped's settings.
+std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name, const Motion& motion) {
   const RobotModel& model = *plan.model;
   const RobotAnatomy& a = plan.anatomy;
   const double mass = model.totalMass();
   const auto names = model.jointNames();
   std::ostringstream c;
   for (const std::string& line : unsupportedFor(plan)) c << commentWrapped("NOT SUPPORTED YET: " + line);
-  const bool walk = flatFootedBiped(a);
-  c << "# " << model.name << (walk ? " walks at 0.2" : " trots at 0.3")
-    << " m/s for 5 s under random pushes, the distributed MPC at 100 Hz\n"
+  c << "# " << model.name << ": " << motionText(motion)
+    << " for 5 s under random pushes, the distributed MPC at 100 Hz\n"
     << "# in MuJoCo (written by `dwmpc robot init`; the settings of the shipped quadruped's scenario).\n"
-    << "[scenario]\nproblem = \"" << gaitName(a) << ".toml\"\nsplit = \"" << defaultSplitFile(a)
+    << "[scenario]\nproblem = \"" << motion.name << ".toml\"\nsplit = \"" << defaultSplitFile(a)
     << "\"  # --split overrides; split_centralized.toml for the baseline\n"
     << "mjcf = \"" << mjcf_name << "\"\nduration = 5.0       # [s] of simulated time\n"
     << "mpc_rate = 100.0     # [Hz] one node (dt = 0.01 s) per tick\n"
@@ -254,7 +278,7 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
   const auto legs = a.legs();
   std::map<std::string, std::string> files;
 
-  files[gaitName(a) + ".toml"] = problemFile(plan, legs, mjcf_name);
+  for (const Motion& m : motionsFor(a)) files[m.name + ".toml"] = problemFile(plan, legs, mjcf_name, m);
 
   // The splits.
   files["split_centralized.toml"] =
@@ -284,7 +308,7 @@ std::map<std::string, std::string> initFiles(const RobotInitPlan& plan) {
     files[defaultSplitFile(a)] = s.str();
   }
 
-  files[gaitName(a) + "_push.toml"] = scenarioFile(plan, mjcf_name);
+  for (const Motion& m : motionsFor(a)) files[m.name + "_push.toml"] = scenarioFile(plan, mjcf_name, m);
 
   MjcfOptions mjcf;
   for (const Limb* l : legs) {

@@ -23,12 +23,19 @@ struct RobotInitPlan {
 };
 
 /// File name -> text: the MJCF (<robot name>.xml, with the feet's contact spheres or sole
-/// boxes, loaded by MuJoCo first: ModelError if it refuses it), the gait's problem (trot.toml;
-/// walk.toml for a biped on flat feet), the splits, its scenario (trot_push.toml, walk_push.toml).
+/// boxes, loaded by MuJoCo first: ModelError if it refuses it), per motion its problem
+/// (trot.toml; walk.toml, step.toml, balance.toml for a biped on flat feet) and its scenario
+/// (trot_push.toml, ...), the splits.
 std::map<std::string, std::string> initFiles(const RobotInitPlan& plan);
 
-/// "walk" for a biped on flat feet, else "trot": the written problem's and scenario's stem.
-std::string gaitName(const RobotAnatomy& anatomy);
+/// A motion `robot init` writes a problem (NAME.toml) and a scenario (NAME_push.toml) for.
+struct Motion {
+  std::string name;      // "trot", "walk", "step" (in place), "balance" (standing)
+  double speed = 0.0;    // [m/s] forward
+  bool stepping = true;  // false: both feet down throughout
+};
+/// A biped on flat feet: walk, step and balance; any other robot: trot. The first is the main one.
+std::vector<Motion> motionsFor(const RobotAnatomy& anatomy);
 bool flatFootedBiped(const RobotAnatomy& anatomy);
 
 /// What the written files cannot do for this robot, one sentence each (empty: nothing

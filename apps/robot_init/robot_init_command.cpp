@@ -69,7 +69,8 @@ void runInit(const InitArgs& args) {
   std::printf("wrote %s:", out.string().c_str());
   for (const auto& [name, text] : files) std::printf(" %s", name.c_str());
   std::printf("\nnext   dwmpc sim --scenario %s --out %s\n",
-              (out / (gaitName(anatomy) + "_push.toml")).string().c_str(), (out / "sim").string().c_str());
+              (out / (motionsFor(anatomy).front().name + "_push.toml")).string().c_str(),
+              (out / "sim").string().c_str());
 }
 
 }  // namespace
