@@ -14,6 +14,7 @@ import argparse
 import csv
 import json
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -32,6 +33,21 @@ def cases(source, talos):
         ("quadruped + arm", 24, 3, f"{c}/scenarios/quadruped_arm_spiral.toml", f"{c}/splits/centralized.toml"),
         ("humanoid (Talos)", 38, 3, f"{talos}/walk_push.toml", f"{talos}/split_centralized.toml"),
     ]
+
+
+def twoIterations(scenario, out):
+    """A copy of the scenario in out with two linearisations per tick (the arm spiral ships one)
+    and its paths made absolute."""
+    folder = os.path.dirname(os.path.abspath(scenario))
+    text = open(scenario).read()
+    text = re.sub(r'^(problem|split|mjcf)\s*=\s*"([^"]+)"',
+                  lambda m: f'{m.group(1)} = "{os.path.join(folder, m.group(2))}"', text, flags=re.M)
+    text = re.sub(r"^iterations_per_tick\s*=.*$", "", text, flags=re.M)
+    text = text.replace("[scenario]\n", "[scenario]\niterations_per_tick = 2\n", 1)
+    path = os.path.join(out, os.path.basename(scenario))
+    with open(path, "w") as f:
+        f.write(text)
+    return path
 
 
 def run(dwmpc, scenario, split, duration, out):
@@ -55,7 +71,8 @@ def main():
     source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     os.makedirs(a.out, exist_ok=True)
     rows = []
-    for robot, dof, subsystems, scenario, central in cases(source, a.talos):
+    for robot, dof, subsystems, shipped, central in cases(source, a.talos):
+        scenario = twoIterations(shipped, a.out)
         measured = {"distributed": [], "centralised": []}
         for r in range(a.repeats):
             for mpc, s in (("distributed", None), ("centralised", central)):

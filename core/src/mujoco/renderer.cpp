@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <png.h>
@@ -98,7 +99,7 @@ OffscreenRenderer::OffscreenRenderer(const Simulator& sim, int width, int height
   // A free camera aimed at the trunk at every render: MuJoCo's tracking camera filters its
   // motion, so sparse snapshots would lag behind the robot.
   r.camera.type = mjCAMERA_FREE;
-  r.camera.distance = view.distance;
+  view_distance_ = view.distance;
   r.camera.azimuth = view.azimuth;
   r.camera.elevation = view.elevation;
   rgb_.resize(static_cast<std::size_t>(width) * height * 3);
@@ -113,6 +114,9 @@ void OffscreenRenderer::render(const Simulator& sim) {
   mjData* d = sim.impl_->d;
   mj_forward(m, d);  // positions of the current state (a step leaves them one step behind)
   for (int k = 0; k < 3; ++k) r.camera.lookat[k] = d->xpos[3 * sim.impl_->trunk + k];
+  // A tall robot (a humanoid's trunk a metre up) seen whole, feet included: farther away.
+  const double trunk_height = d->xpos[3 * sim.impl_->trunk + 2] - d->geom_xpos[3 * sim.impl_->floor + 2];
+  r.camera.distance = std::max(view_distance_, 2.5 * trunk_height);
   mjv_updateScene(m, d, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &r.scene, &r.gl);

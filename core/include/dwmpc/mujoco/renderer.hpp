@@ -13,7 +13,7 @@
 namespace dwmpc {
 
 struct CameraView {
-  double distance = 1.6;     // [m] from the trunk
+  double distance = 1.6;     // [m] from the trunk, at least 2.5 times its height above the floor
   double azimuth = 135.0;    // [deg] around the vertical
   double elevation = -20.0;  // [deg]
 };
@@ -39,6 +39,7 @@ class OffscreenRenderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int width_, height_;
+  double view_distance_ = 1.6;
   std::vector<unsigned char> rgb_;
 };
 
