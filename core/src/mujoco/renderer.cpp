@@ -1,8 +1,8 @@
-#include <algorithm>
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <png.h>
 
+#include <algorithm>
 #include <csignal>
 #include <dwmpc/mujoco/renderer.hpp>
 #include <stdexcept>
