@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "text_format.hpp"
+
 namespace dwmpc::app {
 
 namespace {
-std::string format(const char* f, double a, double b = 0.0, double c = 0.0) {
-  char s[200];
-  std::snprintf(s, sizeof(s), f, a, b, c);
-  return s;
-}
+std::string format(const char* f, double a, double b = 0.0, double c = 0.0) { return formatText(f, a, b, c); }
 }  // namespace
 
 JointHealthMonitor::JointHealthMonitor(const RobotModel& model, const VecX& tau_lower, const VecX& tau_upper,

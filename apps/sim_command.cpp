@@ -53,9 +53,7 @@ std::string jsonStrings(const std::vector<std::string>& texts) {
 /// A JSON number, or null for NaN (JSON has no NaN).
 std::string jsonNumber(double x, const char* format = "%.5f") {
   if (!std::isfinite(x)) return "null";
-  char s[32];
-  std::snprintf(s, sizeof(s), format, x);
-  return s;
+  return formatText(format, x);
 }
 
 /// The joints' health as a JSON array.
@@ -63,18 +61,15 @@ std::string jointsJson(const ClosedLoopResult& r) {
   std::string out = "[";
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
     const JointHealth& h = r.joints[j];
-    char item[400];
-    std::snprintf(item, sizeof(item),
-                  "%s{\"name\": \"%s\", \"kp\": %s, \"kd\": %s, \"torque_limit\": %s, "
-                  "\"at_limit_share\": %.5f, \"max_commanded\": %.3f, \"velocity_limit\": %s, "
-                  "\"max_velocity_overrun\": %.4f, \"reversals_per_second\": %.2f}",
-                  j ? ", " : "", h.name.c_str(),
-                  jsonNumber(r.kp[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
-                  jsonNumber(r.kd[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
-                  jsonNumber(h.torque_limit, "%.3f").c_str(), h.at_limit_share, h.max_commanded,
-                  jsonNumber(h.velocity_limit, "%.3f").c_str(), std::max(0.0, h.max_velocity_overrun),
-                  h.reversals_per_second);
-    out += item;
+    out += formatText(
+        "%s{\"name\": \"%s\", \"kp\": %s, \"kd\": %s, \"torque_limit\": %s, "
+        "\"at_limit_share\": %.5f, \"max_commanded\": %s, \"velocity_limit\": %s, "
+        "\"max_velocity_overrun\": %s, \"reversals_per_second\": %.2f}",
+        j ? ", " : "", h.name.c_str(), jsonNumber(r.kp[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
+        jsonNumber(r.kd[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
+        jsonNumber(h.torque_limit, "%.3f").c_str(), h.at_limit_share,
+        jsonNumber(h.max_commanded, "%.6g").c_str(), jsonNumber(h.velocity_limit, "%.3f").c_str(),
+        jsonNumber(std::max(0.0, h.max_velocity_overrun), "%.6g").c_str(), h.reversals_per_second);
   }
   return out + "]";
 }
@@ -102,9 +97,7 @@ std::string worstJoint(const ClosedLoopResult& r, Measure measure, const char* f
   for (std::size_t j = 1; j < r.joints.size(); ++j)
     if (measure(r.joints[j]) > measure(r.joints[worst])) worst = j;
   if (r.joints.empty()) return "-";
-  char s[120];
-  std::snprintf(s, sizeof(s), format, measure(r.joints[worst]));
-  return r.joints[worst].name + " " + s;
+  return r.joints[worst].name + " " + formatText(format, measure(r.joints[worst]));
 }
 
 /// The closed loop's options from the command line (--image-size and --fault checked).

@@ -18,6 +18,7 @@
 #include "solver_setup.hpp"
 #include "suite_records.hpp"
 #include "summary_lines.hpp"
+#include "text_format.hpp"
 
 namespace dwmpc::app {
 
@@ -150,20 +151,19 @@ void writeTables(std::ostream& md, const std::vector<SplitSummary>& splits, cons
         "end-effector rms error, mean / worst run [m] |\n"
      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& s : splits) {
-    char line[600];
-    char ee[64] = "-";
-    if (!s.end_effector_error.empty())
-      std::snprintf(ee, sizeof(ee), "%.4f / %.4f", mean(s.end_effector_error),
-                    quantile(s.end_effector_error, 1.0));
-    std::snprintf(line, sizeof(line), "| %s | %s | %d / %d | %s | %s | %s | %s | %s | %d / %d | %s | %s |\n",
-                  s.label.c_str(), fs::path(s.split).filename().c_str(), s.runs - s.falls, s.runs,
-                  figure(mean(s.mean_velocity)).c_str(), figure(mean(s.velocity_error)).c_str(),
-                  figure(quantile(s.slowest_ms, 0.5), "%.2f").c_str(),
-                  figure(quantile(s.slowest_ms, 0.95), "%.2f").c_str(),
-                  figure(quantile(s.wall_ms, 0.5), "%.2f").c_str(), s.deadline_misses, s.ticks,
-                  residualFigure(s).c_str(), ee);
+    const std::string ee =
+        s.end_effector_error.empty()
+            ? "-"
+            : formatText("%.4f / %.4f", mean(s.end_effector_error), quantile(s.end_effector_error, 1.0));
+    const std::string line = formatText(
+        "| %s | %s | %d / %d | %s | %s | %s | %s | %s | %d / %d | %s | %s |\n", s.label.c_str(),
+        fs::path(s.split).filename().c_str(), s.runs - s.falls, s.runs, figure(mean(s.mean_velocity)).c_str(),
+        figure(mean(s.velocity_error)).c_str(), figure(quantile(s.slowest_ms, 0.5), "%.2f").c_str(),
+        figure(quantile(s.slowest_ms, 0.95), "%.2f").c_str(),
+        figure(quantile(s.wall_ms, 0.5), "%.2f").c_str(), s.deadline_misses, s.ticks,
+        residualFigure(s).c_str(), ee.c_str());
     md << line;
-    std::printf("%s", line);
+    std::printf("%s", line.c_str());
   }
   md << "\nHealth (a run is healthy when it did not fall, no joint was at its torque limit in more than "
      << 100 * HealthLimits::kMaxAtLimitShare
@@ -178,15 +178,13 @@ void writeTables(std::ostream& md, const std::vector<SplitSummary>& splits, cons
         "(joint) | most torque reversals [1/s] (joint) | failed ticks (runs failing in their last second) |\n"
      << "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& s : splits) {
-    char line[600];
-    std::snprintf(line, sizeof(line),
-                  "| %s | %d / %d | %d / %d | %.1f %% (%s) | %.3f (%s) | %.0f (%s) | %d (%d) |\n",
-                  s.label.c_str(), s.healthy, s.runs, s.on_time, s.runs, 100.0 * s.worst_at_limit,
-                  s.worst_at_limit_joint.c_str(), s.worst_overrun,
-                  s.worst_overrun_joint.empty() ? "none" : s.worst_overrun_joint.c_str(), s.worst_reversals,
-                  s.worst_reversals_joint.c_str(), s.failed_ticks, s.runs_failing_at_end);
+    const std::string line = formatText(
+        "| %s | %d / %d | %d / %d | %.1f %% (%s) | %.3f (%s) | %.0f (%s) | %d (%d) |\n", s.label.c_str(),
+        s.healthy, s.runs, s.on_time, s.runs, 100.0 * s.worst_at_limit, s.worst_at_limit_joint.c_str(),
+        s.worst_overrun, s.worst_overrun_joint.empty() ? "none" : s.worst_overrun_joint.c_str(),
+        s.worst_reversals, s.worst_reversals_joint.c_str(), s.failed_ticks, s.runs_failing_at_end);
     md << line;
-    std::printf("health %s", line);
+    std::printf("health %s", line.c_str());
   }
   for (const auto& s : splits)
     for (std::size_t k = 0; k < s.unhealthy.size() && k < 10; ++k) {
@@ -196,15 +194,13 @@ void writeTables(std::ostream& md, const std::vector<SplitSummary>& splits, cons
     }
   for (const auto& s : splits) {
     if (s.max_pitch.empty()) continue;
-    char line[300];
-    std::snprintf(
-        line, sizeof(line),
+    const std::string line = formatText(
         "stand-up, %s: %d / %d runs stood (pitch >= %.1f rad) and walked >= %.1f m upright without a "
         "fall; max pitch median %.3f rad, upright distance median %.3f m\n",
         s.label.c_str(), s.stood_and_walked, s.runs, kStoodPitch, kWalkedDistance, quantile(s.max_pitch, 0.5),
         quantile(s.upright_distance, 0.5));
     md << "\n" << line;
-    std::printf("%s", line);
+    std::printf("%s", line.c_str());
   }
 }
 
@@ -234,13 +230,12 @@ void writeTimesAndResidual(std::ostream& md, const std::vector<SplitSummary>& sp
     if (!s.base_consensus || s.node_residual.ticks == 0) continue;
     node_labels.push_back(s.label);
     node_profiles.push_back(&s.node_residual);
-    char line[200];
-    std::snprintf(line, sizeof(line),
-                  "residual along the horizon, %s: its last fifth holds %.0f %% of the squared residual "
-                  "(residual_by_node.csv)\n",
-                  s.label.c_str(), 100.0 * s.node_residual.tailShare(0.2));
+    const std::string line = formatText(
+        "residual along the horizon, %s: its last fifth holds %.0f %% of the squared residual "
+        "(residual_by_node.csv)\n",
+        s.label.c_str(), 100.0 * s.node_residual.tailShare(0.2));
     md << "\n" << line;
-    std::printf("%s", line);
+    std::printf("%s", line.c_str());
   }
   if (!node_labels.empty())
     writeNodeResidualCsv((fs::path(a.out) / "residual_by_node.csv").string(), node_labels, node_profiles);

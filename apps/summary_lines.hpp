@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "text_format.hpp"
+
 namespace dwmpc::app {
 
 /// A figure for a summary, "-" when there is none (NaN: no sample, e.g. a run that ended
 /// before the first measured second).
 inline std::string figure(double x, const char* format = "%.3f") {
   if (!std::isfinite(x)) return "-";
-  char s[32];
-  std::snprintf(s, sizeof(s), format, x);
-  return s;
+  return formatText(format, x);
 }
 
 class SummaryLines {
@@ -23,9 +23,7 @@ class SummaryLines {
   /// One line, printf-formatted; a line that starts with spaces continues the one before.
   template <typename... Values>
   void add(const char* format, Values... values) {
-    char line[600];
-    std::snprintf(line, sizeof line, format, values...);
-    lines_.emplace_back(line);
+    lines_.push_back(formatText(format, values...));
   }
   void print() const {
     for (const std::string& line : lines_) std::printf("%s\n", line.c_str());

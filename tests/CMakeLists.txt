@@ -39,6 +39,8 @@ dwmpc_test(test_robot_init)
 dwmpc_test(test_derivative_oracle)
 target_link_libraries(test_robot_init PRIVATE dwmpc_robot_init dwmpc_subsystems)
 target_include_directories(test_progress PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+dwmpc_test(test_text_format)
+target_include_directories(test_text_format PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 
 # The layers: core includes nothing above it, backends only the contract.
