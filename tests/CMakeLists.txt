@@ -40,6 +40,9 @@ dwmpc_test(test_derivative_oracle)
 target_link_libraries(test_robot_init PRIVATE dwmpc_robot_init dwmpc_subsystems)
 target_include_directories(test_progress PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 dwmpc_test(test_text_format)
+dwmpc_test(test_mpc_references)
+target_link_libraries(test_mpc_references PRIVATE dwmpc_sqp dwmpc_subsystems)
+add_dependencies(test_mpc_references dwmpc_backend_sqp)  # loaded by the registry
 target_include_directories(test_text_format PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(test_model_files PRIVATE mujoco::mujoco)
 

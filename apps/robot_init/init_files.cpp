@@ -192,7 +192,12 @@ std::string problemFile(const RobotInitPlan& plan, const std::vector<const Limb*
     << "[weights]\nstance_foot_velocity = 1e4  # no-slip as a penalty: a landing or a push cannot make the "
        "plan infeasible\n"
     << "contact_force = " << num(massScaledWeight(2e-2, mass), 3) << "\n"
-    << "torque = " << num(massScaledWeight(1e-2, mass), 3) << "\n\n";
+    << "torque = " << num(massScaledWeight(1e-2, mass), 3) << "\n";
+  if (speed == 0.0)
+    p << "# Standing or stepping in place, the MPC holds the base over the feet, as firmly as its\n"
+      << "# height: with the default 10 Talos creeps forward as it balances (docs/benchmarks.md)\n"
+      << "base_position = [1e3, 1e3, 1e3]\n";
+  p << "\n";
   if (walk) {
     p << "# The upper body held near its pose: free, the whole-body MPC swings the arms to their torque\n"
       << "# limits and diverges within 4 s of walking (Talos, docs/benchmarks.md section 8).\n"

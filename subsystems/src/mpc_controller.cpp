@@ -27,13 +27,14 @@ void MpcController::prepare(double t, const VecX& q, const VecX& v) {
   start.time = t;
   start.base_position = q.head<3>();
   const Mat3 R = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-  start.yaw = headingOf(R);                        // defined upright too (stand-up)
+  start.yaw = headingOf(R);  // defined upright too (stand-up)
+  forwardKinematics(model_, data_, q);
+  if (holdsPosition()) start.base_position.head<2>() = baseOverStanceFeet(t, start.yaw);
   std::vector<NodeReference>& refs = references_;  // kept: rebuilt in place every tick
   gaitReferences(gait_, motion_, start, nominal_joints_, dt_, refs);
   // A foot standing now stays where it stands until it lifts off: the height constraint of
   // its stance takes the measured height, not the nominal ground. (A simulated contact sinks
   // a little; with the nominal height and the no-slip bound the first nodes are infeasible.)
-  forwardKinematics(model_, data_, q);
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     if (!refs[0].stance[c]) continue;
     const double z = framePlacement(model_, data_, contacts_[c]).p.z();
@@ -42,6 +43,24 @@ void MpcController::prepare(double t, const VecX& q, const VecX& v) {
   if (tracks_ee_) setEndEffectorReferences(ee_path_, ee_origin_, t, dt_, refs);
   engine_.setReferences(refs);
   engine_.setInitialState(q, v);
+}
+
+bool MpcController::holdsPosition() const {
+  return motion_.base_velocity.head<2>().isZero() && motion_.yaw_rate == 0.0 && !gait_.stand_up.enabled;
+}
+
+Eigen::Vector2d MpcController::baseOverStanceFeet(double t, double yaw) const {
+  // Where the nominal pose puts the base over the feet standing now (data_ at the measured q).
+  const Eigen::Rotation2Dd turn(yaw);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int standing = 0;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    if (!inStance(gait_, static_cast<int>(c), t)) continue;
+    const Eigen::Vector2d foot = framePlacement(model_, data_, contacts_[c]).p.head<2>();
+    sum += foot - turn * nominal_.nominal_feet[c].head<2>();
+    ++standing;
+  }
+  return standing ? Eigen::Vector2d(sum / standing) : Eigen::Vector2d(start_.base_position.head<2>());
 }
 
 void MpcController::extractCommand(int k) {

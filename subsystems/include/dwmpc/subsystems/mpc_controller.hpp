@@ -60,6 +60,11 @@ class MpcController {
 
  private:
   void prepare(double t, const VecX& q, const VecX& v);
+  /// Commanded to stand or step in place: the base reference starts over the stance feet
+  /// (the nominal pose's offset), so that a push or a slow creep is undone; commanded to
+  /// move, it starts where the base is and tracks the velocity.
+  bool holdsPosition() const;
+  Eigen::Vector2d baseOverStanceFeet(double t, double yaw) const;
   void extractCommand(int node);
   const RobotModel& model_;
   ConsensusEngine& engine_;
