@@ -24,7 +24,7 @@ int OcpProblem::stanceRowCount() const {
 
 void OcpProblem::addStanceRows(OcpData& data, int k, int c, NodeEvaluation& e, ConstraintRows& rows) const {
   // State rows: the node's kinematics are computed.
-  const int n = ndof_, nzk = nz(k);
+  const int n = ndof_;
   const RobotData& d = data.robot;
   MatX &J = data.J, &dvdq = data.dvdq;
   const NodeReference& ref = references_[k];
@@ -36,8 +36,10 @@ void OcpProblem::addStanceRows(OcpData& data, int k, int c, NodeEvaluation& e, C
   auto height = rows.add(p.z(), ref.foot_positions[c].z(), ref.foot_positions[c].z());
   for (int i = 0; i < n; ++i) height[i] = J(2, dofs_[i]);
   if (weights_.stance_foot_velocity > 0.0) {
+    // The slip depends on the state only: its Hessian block is the first 2n columns of z,
+    // not the node's forces and torques (a 3 x nz outer product was 5 % of a Talos tick).
     KeptMatrix& Jslip = data.Jslip;
-    Jslip.setZero(3, nzk);
+    Jslip.setZero(3, 2 * n);
     for (int i = 0; i < n; ++i) {
       Jslip.col(i) = dvdq.col(dofs_[i]);
       Jslip.col(n + i) = J.block<3, 1>(0, dofs_[i]);
