@@ -7,10 +7,6 @@
 
 namespace dwmpc::app {
 
-namespace {
-std::string format(const char* f, double a, double b = 0.0, double c = 0.0) { return formatText(f, a, b, c); }
-}  // namespace
-
 JointHealthMonitor::JointHealthMonitor(const RobotModel& model, const VecX& tau_lower, const VecX& tau_upper,
                                        double h)
     : lower_(tau_lower), upper_(tau_upper), h_(h) {
@@ -63,37 +59,38 @@ std::vector<std::string> jointProblems(const std::vector<JointHealth>& joints) {
   std::vector<std::string> out;
   for (const JointHealth& j : joints) {
     if (j.at_limit_share > HealthLimits::kMaxAtLimitShare)
-      out.push_back(j.name +
-                    format(" at its torque limit (%.0f Nm) in %.1f %% of samples (commanded up to %.0f Nm)",
-                           j.torque_limit, 100.0 * j.at_limit_share, j.max_commanded));
+      out.push_back(
+          j.name +
+          formatText(" at its torque limit (%.0f Nm) in %.1f %% of samples (commanded up to %.0f Nm)",
+                     j.torque_limit, 100.0 * j.at_limit_share, j.max_commanded));
     if (j.max_velocity_overrun > 0.0)
-      out.push_back(j.name + format(" %.2f rad/s past its velocity limit (%.2f rad/s)",
-                                    j.max_velocity_overrun, j.velocity_limit));
+      out.push_back(j.name + formatText(" %.2f rad/s past its velocity limit (%.2f rad/s)",
+                                        j.max_velocity_overrun, j.velocity_limit));
     if (j.reversals_per_second > HealthLimits::kMaxReversalsPerSecond)
-      out.push_back(j.name +
-                    format(" chatters: its torque turns back %.0f times per second", j.reversals_per_second));
+      out.push_back(j.name + formatText(" chatters: its torque turns back %.0f times per second",
+                                        j.reversals_per_second));
   }
   return out;
 }
 
 HealthVerdict judgeHealth(const std::vector<JointHealth>& joints, const RunFacts& f) {
   std::vector<std::string> problems;
-  if (f.fell) problems.push_back(format("ended at %.2f s", f.fell_at) + ": " + f.fall_reason);
+  if (f.fell) problems.push_back(formatText("ended at %.2f s", f.fell_at) + ": " + f.fall_reason);
   for (std::string& p : jointProblems(joints)) problems.push_back(std::move(p));
   if (f.failed_ticks > 0)
     problems.push_back(std::to_string(f.failed_ticks) + " failed solver ticks" +
                        (f.failed_in_quiet_tail ? " (failing in the run's last second)" : ""));
   if (f.consensus && !(f.residual_median <= HealthLimits::kMaxResidualMedian))
-    problems.push_back(format("consensus residual median %.3f (at most %.3f: the subsystems disagree)",
-                              f.residual_median, HealthLimits::kMaxResidualMedian));
+    problems.push_back(formatText("consensus residual median %.3f (at most %.3f: the subsystems disagree)",
+                                  f.residual_median, HealthLimits::kMaxResidualMedian));
   HealthVerdict v;
   v.healthy = problems.empty();
   for (const std::string& p : problems) v.problems += (v.problems.empty() ? "" : "; ") + p;
   const double late = f.ticks ? static_cast<double>(f.deadline_misses) / f.ticks : 0.0;
   v.on_time = late <= HealthLimits::kMaxLateShare;
   if (!v.on_time)
-    v.lateness = format("%.1f %% of ticks past the deadline (at most %.0f %%)", 100.0 * late,
-                        100.0 * HealthLimits::kMaxLateShare);
+    v.lateness = formatText("%.1f %% of ticks past the deadline (at most %.0f %%)", 100.0 * late,
+                            100.0 * HealthLimits::kMaxLateShare);
   return v;
 }
 

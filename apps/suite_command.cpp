@@ -209,9 +209,8 @@ void writeTables(std::ostream& md, const std::vector<SplitSummary>& splits, cons
 void writeTimesAndResidual(std::ostream& md, const std::vector<SplitSummary>& splits, const SuiteArgs& a,
                            double mpc_rate) {
   const double ratio = quantile(splits[1].slowest_ms, 0.5) / quantile(splits[0].slowest_ms, 0.5);
-  char ratio_text[32];
-  std::snprintf(ratio_text, sizeof ratio_text, "%.2f", ratio);
-  md << "\nMedian solve time, centralised / distributed (slowest subsystem): " << ratio_text << "\n"
+  md << "\nMedian solve time, centralised / distributed (slowest subsystem): " << formatText("%.2f", ratio)
+     << "\n"
      << "\nSolve time: per MPC tick, the CPU time of the slowest subsystem's local solves (what "
         "it costs on a core of its own). Wall: the tick's wall clock on this machine ("
      << std::thread::hardware_concurrency()
