@@ -241,7 +241,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
     res.subsystems.push_back(s.name);
     if (s.owns_base) res.base_owners.push_back(s.name);
   }
-  if (o.fault &&
+  if (o.fault && !o.fault->onPlant() &&
       std::find(res.subsystems.begin(), res.subsystems.end(), o.fault->subsystem) == res.subsystems.end())
     throw std::invalid_argument("--fault: no subsystem '" + o.fault->subsystem + "' in " + res.split +
                                 " (closest: " + closestNames(o.fault->subsystem, res.subsystems) + ")");
@@ -331,6 +331,11 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
                                  " s: " + e.what());
       }
       recordTick(tick, t, relay_seconds, res);
+      if (o.fault && o.fault->onPlant() && o.fault->activeAt(tick_index)) {
+        VecX diverged = v;  // the simulation's, not the measurement the torques come from
+        diverged[0] = std::numeric_limits<double>::quiet_NaN();
+        sim.setState(q, diverged);
+      }
     }
     const MpcCommand& cmd = mpc.commandAt(t);
     jointTorques(gains, cmd.tau_ff, cmd.q_des, cmd.v_des, q, v, tau);

@@ -36,7 +36,7 @@ class FaultySolver : public SubsystemSolver {
  private:
   template <typename F>
   SolverStatus step(OcpTrajectory& w, F&& real) {
-    if (*tick_ < spec_.first_tick || *tick_ > spec_.last_tick) return real();
+    if (!spec_.activeAt(*tick_)) return real();
     switch (spec_.kind) {
       case FaultSpec::Kind::Throw:
         throw std::runtime_error("injected fault (" + spec_.describe() + ")");
@@ -63,7 +63,8 @@ class FaultySolver : public SubsystemSolver {
 }  // namespace
 
 std::string FaultSpec::describe() const {
-  const char* what = kind == Kind::Nan     ? "returns nan"
+  const char* what = onPlant()             ? "state turns nan"
+                     : kind == Kind::Nan   ? "returns nan"
                      : kind == Kind::Throw ? "throws"
                      : kind == Kind::Kill  ? "kills its process"
                                            : "is late";
@@ -76,7 +77,8 @@ std::string FaultSpec::describe() const {
 FaultSpec parseFaultSpec(const std::string& text) {
   const std::string expected =
       "expected SUBSYSTEM:KIND@TICK or SUBSYSTEM:KIND@FIRST-LAST with KIND nan, "
-      "throw, late or kill and ticks >= 1 (e.g. front:throw@30-34), got '" +
+      "throw, late or kill and ticks >= 1 (e.g. front:throw@30-34; plant:nan@TICK for the "
+      "simulated state), got '" +
       text + "'";
   const auto colon = text.find(':'), at = text.find('@');
   if (colon == std::string::npos || at == std::string::npos || colon == 0 || at < colon)
@@ -109,6 +111,8 @@ FaultSpec parseFaultSpec(const std::string& text) {
     throw std::invalid_argument(expected);
   }
   if (f.first_tick < 1 || f.last_tick < f.first_tick) throw std::invalid_argument(expected);
+  if (f.onPlant() && f.kind != FaultSpec::Kind::Nan)
+    throw std::invalid_argument("the plant takes only nan (plant:nan@TICK), got '" + text + "'");
   return f;
 }
 

@@ -300,7 +300,7 @@ void addSimCommand(CLI::App& app) {
   cmd->add_option("--fault", args->fault,
                   "Inject a fault: SUBSYSTEM:KIND@TICK[-LAST], KIND nan (a non-finite iterate), throw, "
                   "late (1.5 MPC periods late) or kill (SIGKILL to the process solving it); e.g. "
-                  "front:throw@30-34");
+                  "front:throw@30-34; plant:nan@TICK makes the simulated state non-finite");
   cmd->add_option("--transport", args->transport,
                   "Where the subsystems are solved: threads (this process) or mpi (one process per "
                   "subsystem or fewer, started by mpirun; rank 0 runs the simulation)")

@@ -351,6 +351,15 @@ dwmpc_sim_test(sim_fault_nan quadruped_trot_push 1.0
 dwmpc_sim_test(sim_fault_late quadruped_trot_push 1.0
   "\"fell\": false.*\"deadline_misses\": ([3-9]|[1-9][0-9]), .*\"failed_ticks\": 0,.*\"fault\": \"front is late at ticks 20-22\""
   --fault front:late@20-22)
+# A simulation that diverges (its state not finite at tick 20) ends the run with that reason
+# and an unhealthy verdict, and no figure of the summary is nan.
+dwmpc_sim_test(sim_fault_plant_nan quadruped_trot_push 1.0
+  "\"fell\": true, \"simulated_s\": 0\\.200,.*\"fault\": \"plant state turns nan at tick 20\",.*\"verdict\": \"UNHEALTHY: ended at 0\\.20 s: [^\"]*not finite.*\"fall_reason\": \"[^\"]*not finite[^\"]*\""
+  --fault plant:nan@20)
+set_tests_properties(cli.sim_fault_plant_nan PROPERTIES FAIL_REGULAR_EXPRESSION ": -?nan[,} ]")
+add_test(NAME cli.sim_fault_plant_kind
+  COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml --fault plant:throw@3)
+set_tests_properties(cli.sim_fault_plant_kind PROPERTIES PASS_REGULAR_EXPRESSION "--fault.*the plant takes only nan")
 add_test(NAME cli.sim_fault_bad_spec
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml --fault front:melt@3)
 set_tests_properties(cli.sim_fault_bad_spec PROPERTIES PASS_REGULAR_EXPRESSION "--fault.*expected SUBSYSTEM:KIND@TICK")
