@@ -356,7 +356,8 @@ dwmpc_sim_test(sim_fault_late quadruped_trot_push 1.0
 dwmpc_sim_test(sim_fault_plant_nan quadruped_trot_push 1.0
   "\"fell\": true, \"simulated_s\": 0\\.200,.*\"fault\": \"plant state turns nan at tick 20\",.*\"verdict\": \"UNHEALTHY: ended at 0\\.20 s: [^\"]*not finite.*\"fall_reason\": \"[^\"]*not finite[^\"]*\""
   --fault plant:nan@20)
-set_tests_properties(cli.sim_fault_plant_nan PROPERTIES FAIL_REGULAR_EXPRESSION ": -?nan[,} ]")
+# ... and MuJoCo's warning of the diverged state goes to the log, not into the JSON on stdout.
+set_tests_properties(cli.sim_fault_plant_nan PROPERTIES FAIL_REGULAR_EXPRESSION ": -?nan[,} ];(^|\n)WARNING: ")
 add_test(NAME cli.sim_fault_plant_kind
   COMMAND dwmpc sim --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/quadruped_trot_push.toml --fault plant:throw@3)
 set_tests_properties(cli.sim_fault_plant_kind PROPERTIES PASS_REGULAR_EXPRESSION "--fault.*the plant takes only nan")

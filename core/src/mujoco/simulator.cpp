@@ -1,4 +1,5 @@
 #include <mujoco/mujoco.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,19 @@
 #include "simulator_impl.hpp"
 
 namespace dwmpc {
+
+namespace {
+
+// MuJoCo's own handler prints its warnings to stdout (into `dwmpc sim --json`'s object) and
+// appends them to MUJOCO_LOG.TXT in the working directory: they go to the project's log
+// (stderr) instead, from the moment this library is loaded.
+void logMujocoWarning(const char* message) { spdlog::warn("MuJoCo: {}", message); }
+const bool kMujocoWarningsLogged = [] {
+  mju_user_warning = logMujocoWarning;
+  return true;
+}();
+
+}  // namespace
 
 Simulator::Simulator(const RobotModel& model, const std::string& mjcf_path,
                      const std::vector<std::string>& feet)
