@@ -354,7 +354,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
       break;
     }
     tau_applied = sim.appliedJointTorques();
-    health.sample(tau, tau_applied, v.tail(model.nj));
+    health.sample(t, tau, tau_applied, v.tail(model.nj), solved);
     if (log.open()) log.row(t, q, v, tau, tau_applied, contacts_now, push, is_tick, solved, tick, res);
     if (stand_up.settings.enabled) {
       const std::vector<bool> feet_touching = sim.footContacts();

@@ -13,6 +13,7 @@ JointHealthMonitor::JointHealthMonitor(const RobotModel& model, const VecX& tau_
   const auto nj = static_cast<std::size_t>(model.nj);
   joints_.resize(nj);
   step_threshold_.resize(model.nj);
+  tick_threshold_.resize(model.nj);
   for (int j = 0; j < model.nj; ++j) {
     JointHealth& jh = joints_[static_cast<std::size_t>(j)];
     jh.name = model.bodies[j + 1].joint_name;
@@ -20,14 +21,18 @@ JointHealthMonitor::JointHealthMonitor(const RobotModel& model, const VecX& tau_
     jh.velocity_limit = model.bodies[j + 1].velocity < 1e19 ? model.bodies[j + 1].velocity : INFINITY;
     // A step of 1 % of the motor's range counts; 0.01 Nm for a motor without one.
     step_threshold_[j] = std::isfinite(jh.torque_limit) ? 0.01 * jh.torque_limit : 0.01;
+    tick_threshold_[j] = HealthLimits::kTickJumpShare / 0.01 * step_threshold_[j];
   }
   at_limit_.assign(nj, 0);
   reversals_.assign(nj, 0);
   last_sign_.assign(nj, 0);
   before_last_sign_.assign(nj, 0);
+  tick_sign_.assign(nj, 0);
+  tick_run_.assign(nj, 0);
 }
 
-void JointHealthMonitor::sample(const VecX& tau_commanded, const VecX& tau_applied, const VecX& dq) {
+void JointHealthMonitor::sample(double t, const VecX& tau_commanded, const VecX& tau_applied, const VecX& dq,
+                                bool new_plan) {
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     const auto i = static_cast<Eigen::Index>(j);
     JointHealth& jh = joints_[j];
@@ -41,9 +46,22 @@ void JointHealthMonitor::sample(const VecX& tau_commanded, const VecX& tau_appli
       before_last_sign_[j] = last_sign_[j];
       last_sign_[j] = sign;
     }
+    if (new_plan && samples_ > 0) tickJump(j, t, tau_commanded[i] - last_commanded_[i]);
   }
   last_applied_ = tau_applied;
+  last_commanded_ = tau_commanded;
   ++samples_;
+}
+
+void JointHealthMonitor::tickJump(std::size_t j, double t, double jump) {
+  const int sign = std::abs(jump) <= tick_threshold_[static_cast<Eigen::Index>(j)] ? 0 : jump > 0 ? 1 : -1;
+  tick_run_[j] = sign == 0 ? 0 : sign == -tick_sign_[j] ? tick_run_[j] + 1 : 1;
+  tick_sign_[j] = sign;
+  JointHealth& jh = joints_[j];
+  if (tick_run_[j] > jh.alternating_ticks) {
+    jh.alternating_ticks = tick_run_[j];
+    jh.alternating_at = t;
+  }
 }
 
 std::vector<JointHealth> JointHealthMonitor::joints() const {
@@ -69,6 +87,11 @@ std::vector<std::string> jointProblems(const std::vector<JointHealth>& joints) {
     if (j.reversals_per_second > HealthLimits::kMaxReversalsPerSecond)
       out.push_back(j.name + formatText(" chatters: its torque turns back %.0f times per second",
                                         j.reversals_per_second));
+    if (j.alternating_ticks > HealthLimits::kMaxAlternatingTicks)
+      out.push_back(j.name +
+                    formatText(" flips from tick to tick: its torque jumped with alternating sign at %d "
+                               "consecutive MPC ticks (until %.2f s)",
+                               j.alternating_ticks, j.alternating_at));
   }
   return out;
 }

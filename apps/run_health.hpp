@@ -18,6 +18,12 @@ struct HealthLimits {
   // rate gives one per step (1000/s at 1 ms); the MPC's plan updates (a jump, then a
   // recovery, after small steps) and contacts give next to none.
   static constexpr double kMaxReversalsPerSecond = 50;
+  // Consecutive MPC ticks at which the commanded torque jumps (by over 5 % of its limit)
+  // with alternating sign: the plan flips from tick to tick, a limit cycle of the iteration
+  // at half the MPC rate that the physics-rate count above does not see. The shipped
+  // scenarios' runs reach 4; a flipping plan keeps it up for tens to a hundred ticks.
+  static constexpr int kMaxAlternatingTicks = 10;
+  static constexpr double kTickJumpShare = 0.05;      // of the torque limit: a jump that counts
   static constexpr double kMaxResidualMedian = 0.02;  // the trot's consensus quality
   static constexpr double kMaxLateShare = 0.01;       // of ticks past the deadline
   static constexpr double kQuietTail = 1.0;           // [s] at the end of a run with no failed tick
@@ -31,19 +37,25 @@ struct JointHealth {
   double velocity_limit = INFINITY;   // [rad/s] the URDF's
   double max_velocity_overrun = 0.0;  // [rad/s] largest |dq| - limit, 0 when never over
   double reversals_per_second = 0.0;  // chatter: see kMaxReversalsPerSecond
+  int alternating_ticks = 0;          // longest tick-to-tick flip [ticks]: see kMaxAlternatingTicks
+  double alternating_at = 0.0;        // [s] where that run ended
 };
 
 /// Accumulates JointHealth over the physics samples of a run.
 class JointHealthMonitor {
  public:
   JointHealthMonitor(const RobotModel& model, const VecX& tau_lower, const VecX& tau_upper, double h);
-  void sample(const VecX& tau_commanded, const VecX& tau_applied, const VecX& joint_velocity);
+  /// One physics sample at time t; new_plan: the MPC's plan changed at this sample.
+  void sample(double t, const VecX& tau_commanded, const VecX& tau_applied, const VecX& joint_velocity,
+              bool new_plan);
   std::vector<JointHealth> joints() const;
 
  private:
+  void tickJump(std::size_t j, double t, double jump);
   std::vector<JointHealth> joints_;
-  VecX lower_, upper_, step_threshold_, last_applied_;
+  VecX lower_, upper_, step_threshold_, tick_threshold_, last_applied_, last_commanded_;
   std::vector<int> at_limit_, reversals_, last_sign_, before_last_sign_;
+  std::vector<int> tick_sign_, tick_run_;  // the last significant jump's sign at a tick; the run's length
   int samples_ = 0;
   double h_;
 };

@@ -64,12 +64,13 @@ std::string jointsJson(const ClosedLoopResult& r) {
     out += formatText(
         "%s{\"name\": \"%s\", \"kp\": %s, \"kd\": %s, \"torque_limit\": %s, "
         "\"at_limit_share\": %.5f, \"max_commanded\": %s, \"velocity_limit\": %s, "
-        "\"max_velocity_overrun\": %s, \"reversals_per_second\": %.2f}",
+        "\"max_velocity_overrun\": %s, \"reversals_per_second\": %.2f, \"alternating_ticks\": %d}",
         j ? ", " : "", h.name.c_str(), jsonNumber(r.kp[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
         jsonNumber(r.kd[static_cast<Eigen::Index>(j)], "%.6g").c_str(),
         jsonNumber(h.torque_limit, "%.3f").c_str(), h.at_limit_share,
         jsonNumber(h.max_commanded, "%.6g").c_str(), jsonNumber(h.velocity_limit, "%.3f").c_str(),
-        jsonNumber(std::max(0.0, h.max_velocity_overrun), "%.6g").c_str(), h.reversals_per_second);
+        jsonNumber(std::max(0.0, h.max_velocity_overrun), "%.6g").c_str(), h.reversals_per_second,
+        h.alternating_ticks);
   }
   return out + "]";
 }
@@ -80,13 +81,14 @@ void writeJointsCsv(const std::string& path, const ClosedLoopResult& r) {
   if (!f) throw std::runtime_error(path + ": cannot write");
   f << "joint,reflected_inertia,kp,kd,torque_limit,at_limit_share,max_commanded,velocity_limit,max_velocity_"
        "overrun,"
-       "reversals_per_second\n";
+       "reversals_per_second,alternating_ticks\n";
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
     const JointHealth& h = r.joints[j];
     f << h.name << ',' << r.reflected_inertia[static_cast<Eigen::Index>(j)] << ','
       << r.kp[static_cast<Eigen::Index>(j)] << ',' << r.kd[static_cast<Eigen::Index>(j)] << ','
       << h.torque_limit << ',' << h.at_limit_share << ',' << h.max_commanded << ',' << h.velocity_limit << ','
-      << std::max(0.0, h.max_velocity_overrun) << ',' << h.reversals_per_second << '\n';
+      << std::max(0.0, h.max_velocity_overrun) << ',' << h.reversals_per_second << ',' << h.alternating_ticks
+      << '\n';
   }
 }
 
@@ -178,8 +180,8 @@ SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const Clos
   const std::string joints_csv = (std::filesystem::path(a.out) / "joints.csv").string();
   writeJointsCsv(joints_csv, r);
   lines.add(
-      "joints         most at the torque limit %s; largest velocity overrun %s; most torque reversals %s "
-      "(%s)",
+      "joints         most at the torque limit %s; largest velocity overrun %s; most torque reversals %s; "
+      "longest tick-to-tick flip %s (%s)",
       worstJoint(
           r, [](const JointHealth& h) { return 100.0 * h.at_limit_share; }, "%.1f %%")
           .c_str(),
@@ -188,6 +190,9 @@ SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const Clos
           .c_str(),
       worstJoint(
           r, [](const JointHealth& h) { return h.reversals_per_second; }, "%.0f /s")
+          .c_str(),
+      worstJoint(
+          r, [](const JointHealth& h) { return static_cast<double>(h.alternating_ticks); }, "%.0f ticks")
           .c_str(),
       joints_csv.c_str());
   if (o.fault) lines.add("fault          injected: %s", o.fault->describe().c_str());

@@ -51,7 +51,8 @@ struct SplitSummary {
   bool base_consensus = false;   // ClosedLoopResult::hasBaseConsensus
   int healthy = 0, on_time = 0;  // runs
   double worst_at_limit = 0.0, worst_overrun = 0.0, worst_reversals = 0.0;  // over runs and joints
-  std::string worst_at_limit_joint, worst_overrun_joint, worst_reversals_joint;
+  double worst_alternation = 0.0;
+  std::string worst_at_limit_joint, worst_overrun_joint, worst_reversals_joint, worst_alternation_joint;
   int failed_ticks = 0, runs_failing_at_end = 0;
   std::vector<std::string> unhealthy;  // "seed N: what was wrong"
 };
@@ -69,12 +70,19 @@ void addJointHealth(SplitSummary& s, const ClosedLoopResult& r) {
     if (j.max_velocity_overrun > 0.0)
       keep(j.max_velocity_overrun, j.name, s.worst_overrun, s.worst_overrun_joint);
     keep(j.reversals_per_second, j.name, s.worst_reversals, s.worst_reversals_joint);
+    keep(static_cast<double>(j.alternating_ticks), j.name, s.worst_alternation, s.worst_alternation_joint);
   }
 }
 
 double worstOf(const ClosedLoopResult& r, double JointHealth::*measure) {
   double w = 0.0;
   for (const JointHealth& j : r.joints) w = std::max(w, j.*measure);
+  return w;
+}
+
+int longestAlternation(const ClosedLoopResult& r) {
+  int w = 0;
+  for (const JointHealth& j : r.joints) w = std::max(w, j.alternating_ticks);
   return w;
 }
 
@@ -113,7 +121,8 @@ void addRun(SplitSummary& s, const ClosedLoopResult& res, unsigned seed, double 
            << res.verdict.healthy << ',' << res.verdict.on_time << ','
            << worstOf(res, &JointHealth::at_limit_share) << ','
            << std::max(0.0, worstOf(res, &JointHealth::max_velocity_overrun)) << ','
-           << worstOf(res, &JointHealth::reversals_per_second) << ',' << csvField(res.verdict.text()) << '\n';
+           << worstOf(res, &JointHealth::reversals_per_second) << ',' << longestAlternation(res) << ','
+           << csvField(res.verdict.text()) << '\n';
   s.healthy += res.verdict.healthy;
   s.on_time += res.verdict.on_time;
   s.failed_ticks += res.failed_ticks;
@@ -169,20 +178,25 @@ void writeTables(std::ostream& md, const std::vector<SplitSummary>& splits, cons
      << 100 * HealthLimits::kMaxAtLimitShare
      << " % of samples, none passed its velocity limit, none chattered "
      << "(more than " << HealthLimits::kMaxReversalsPerSecond
-     << " torque reversals per second), no solver tick "
-     << "failed and, for a split, the consensus residual median is at most "
+     << " torque reversals per second) and none flipped from tick to tick (its torque jumping with "
+     << "alternating sign at more than " << HealthLimits::kMaxAlternatingTicks
+     << " consecutive MPC ticks), no solver tick failed and, for a split, the consensus residual median is "
+        "at most "
      << HealthLimits::kMaxResidualMedian << "; on time: at most " << 100 * HealthLimits::kMaxLateShare
      << " % of ticks past the deadline):\n\n"
      << "| MPC | healthy runs | on-time runs | worst torque-limit share (joint) | worst velocity overrun "
         "[rad/s] "
-        "(joint) | most torque reversals [1/s] (joint) | failed ticks (runs failing in their last second) |\n"
-     << "| --- | --- | --- | --- | --- | --- | --- |\n";
+        "(joint) | most torque reversals [1/s] (joint) | longest tick-to-tick flip [ticks] (joint) | failed "
+        "ticks (runs failing in their last second) |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& s : splits) {
     const std::string line = formatText(
-        "| %s | %d / %d | %d / %d | %.1f %% (%s) | %.3f (%s) | %.0f (%s) | %d (%d) |\n", s.label.c_str(),
-        s.healthy, s.runs, s.on_time, s.runs, 100.0 * s.worst_at_limit, s.worst_at_limit_joint.c_str(),
-        s.worst_overrun, s.worst_overrun_joint.empty() ? "none" : s.worst_overrun_joint.c_str(),
-        s.worst_reversals, s.worst_reversals_joint.c_str(), s.failed_ticks, s.runs_failing_at_end);
+        "| %s | %d / %d | %d / %d | %.1f %% (%s) | %.3f (%s) | %.0f (%s) | %.0f (%s) | %d (%d) |\n",
+        s.label.c_str(), s.healthy, s.runs, s.on_time, s.runs, 100.0 * s.worst_at_limit,
+        s.worst_at_limit_joint.c_str(), s.worst_overrun,
+        s.worst_overrun_joint.empty() ? "none" : s.worst_overrun_joint.c_str(), s.worst_reversals,
+        s.worst_reversals_joint.c_str(), s.worst_alternation, s.worst_alternation_joint.c_str(),
+        s.failed_ticks, s.runs_failing_at_end);
     md << line;
     std::printf("health %s", line.c_str());
   }
@@ -258,7 +272,7 @@ class SuiteWriter {
            "median_residual,median_force_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_"
            "distance,lifted_touchdowns,"
            "deadline_misses,healthy,on_time,worst_at_limit_share,worst_velocity_overrun,worst_reversals_per_"
-           "second,"
+           "second,longest_alternating_ticks,"
            "verdict\n";
     ticks_csv_ << "mpc,seed,tick,time,slowest_ms,wall_ms,residual,force_residual\n";
   }

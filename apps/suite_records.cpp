@@ -141,7 +141,8 @@ void writeSuiteRun(std::ostream& out, const SuiteRun& s) {
     const JointHealth& h = r.joints[j];
     out << "joint_" << j << "_name " << oneLine(h.name) << '\n';
     numbers(out, ("joint_" + std::to_string(j) + "_health").c_str(),
-            {h.at_limit_share, h.max_velocity_overrun, h.reversals_per_second});
+            {h.at_limit_share, h.max_velocity_overrun, h.reversals_per_second,
+             static_cast<double>(h.alternating_ticks), h.alternating_at});
   }
   out << "end\n";
 }
@@ -200,10 +201,12 @@ SuiteRun runFrom(const Fields& f) {
     const std::string key = "joint_" + std::to_string(j);
     h.name = f.text(key + "_name");
     const std::vector<double> health = f.list(key + "_health");
-    if (health.size() != 3) f.fail(key + "_health: expected 3 numbers");
+    if (health.size() != 5) f.fail(key + "_health: expected 5 numbers");
     h.at_limit_share = health[0];
     h.max_velocity_overrun = health[1];
     h.reversals_per_second = health[2];
+    h.alternating_ticks = static_cast<int>(health[3]);
+    h.alternating_at = health[4];
     r.joints.push_back(h);
   }
   return s;

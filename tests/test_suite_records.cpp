@@ -62,6 +62,8 @@ TEST(SuiteRecords, RunsComeBackToTheBit) {
   r.joints[0].at_limit_share = awkward[3];
   r.joints[1].name = "FR_hip";
   r.joints[1].reversals_per_second = awkward[5];
+  r.joints[1].alternating_ticks = 37;
+  r.joints[1].alternating_at = awkward[2];
   std::stringstream file;
   writeSuiteHeader(file, id);
   writeSuiteRun(file, run);
@@ -83,8 +85,10 @@ TEST(SuiteRecords, RunsComeBackToTheBit) {
                              {b.max_pitch, r.max_pitch},
                              {b.upright_distance, r.upright_distance},
                              {b.joints[0].at_limit_share, r.joints[0].at_limit_share},
-                             {b.joints[1].reversals_per_second, r.joints[1].reversals_per_second}})
+                             {b.joints[1].reversals_per_second, r.joints[1].reversals_per_second},
+                             {b.joints[1].alternating_at, r.joints[1].alternating_at}})
     EXPECT_TRUE(sameBits(x, y)) << x << " came back as " << y;
+  EXPECT_EQ(b.joints[1].alternating_ticks, 37);
   ASSERT_EQ(b.slowest_ms.size(), r.slowest_ms.size());
   for (std::size_t k = 0; k < r.slowest_ms.size(); ++k)
     EXPECT_TRUE(sameBits(b.slowest_ms[k], r.slowest_ms[k])) << k;
