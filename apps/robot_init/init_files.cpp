@@ -238,21 +238,36 @@ std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name
   const RobotAnatomy& a = plan.anatomy;
   const double mass = model.totalMass();
   const auto names = model.jointNames();
+  // A humanoid's settings differ from the quadruped's where its suites measured them to
+  // (docs/benchmarks.md, the humanoid on flat feet).
+  const bool humanoid = flatFootedBiped(a);
   std::ostringstream c;
   for (const std::string& line : unsupportedFor(plan)) c << commentWrapped("NOT SUPPORTED YET: " + line);
   c << "# " << model.name << ": " << motionText(motion)
-    << " for 5 s under random pushes, the distributed MPC at 100 Hz\n"
-    << "# in MuJoCo (written by `dwmpc robot init`; the settings of the shipped quadruped's scenario).\n"
+    << " for 5 s under random pushes, the distributed MPC at " << (humanoid ? "50" : "100") << " Hz\n"
+    << "# in MuJoCo (written by `dwmpc robot init`; the settings of the shipped "
+    << (humanoid ? "quadruped's scenario where\n# not said otherwise" : "quadruped's scenario") << ").\n"
     << "[scenario]\nproblem = \"" << motion.name << ".toml\"\nsplit = \"" << defaultSplitFile(a)
     << "\"  # --split overrides; split_centralized.toml for the baseline\n"
-    << "mjcf = \"" << mjcf_name << "\"\nduration = 5.0       # [s] of simulated time\n"
-    << "mpc_rate = 100.0     # [Hz] one node (dt = 0.01 s) per tick\n"
-    << "startup_iterations = 30  # ADMM iterations of the first solve, before the clock runs\n"
-    << "iterations_per_tick = 2  # linearisations per tick: push recovery (docs/benchmarks.md)\n\n"
-    << "# Consensus weights over the split file's: a stronger base-twist consensus and a light one\n"
-    << "# on the shared forces (the A1, B1, ANYmal C and Talos suites of docs/benchmarks.md).\n"
-    << "[consensus]\nrho = 1000.0\nrho_force = 0.01\nexchange_sensitivities = false\n\n"
-    << "[low_level]          # tau = tau_ff + kp (q_des - q) + kd (dq_des - dq), at the physics rate\n"
+    << "mjcf = \"" << mjcf_name << "\"\nduration = 5.0       # [s] of simulated time\n";
+  if (humanoid)
+    c << "mpc_rate = 50.0      # [Hz] a tick every two nodes (dt = 0.01 s): three linearisations fit its "
+         "period\n"
+      << "startup_iterations = 30  # ADMM iterations of the first solve, before the clock runs\n"
+      << "iterations_per_tick = 3  # linearisations per tick: with two the walk flipped its plan from tick "
+         "to "
+         "tick\n\n"
+      << "# Consensus weights over the split file's: a stronger base-twist consensus and the shared\n"
+      << "# forces' copies free (rho_force 0.01 and 0.1 made standing balance fall; Talos suites).\n"
+      << "[consensus]\nrho = 500.0\nrho_force = 0.0\nexchange_sensitivities = false\n\n";
+  else
+    c << "mpc_rate = 100.0     # [Hz] one node (dt = 0.01 s) per tick\n"
+      << "startup_iterations = 30  # ADMM iterations of the first solve, before the clock runs\n"
+      << "iterations_per_tick = 2  # linearisations per tick: push recovery (docs/benchmarks.md)\n\n"
+      << "# Consensus weights over the split file's: a stronger base-twist consensus and a light one\n"
+      << "# on the shared forces (the A1, B1 and ANYmal C suites of docs/benchmarks.md).\n"
+      << "[consensus]\nrho = 1000.0\nrho_force = 0.01\nexchange_sensitivities = false\n\n";
+  c << "[low_level]          # tau = tau_ff + kp (q_des - q) + kd (dq_des - dq), at the physics rate\n"
     << "# Gains per joint from its reflected inertia I at the standing pose: kp = I w^2, kd = 2 zeta I w;\n"
     << "# kp / kd = a number, or per joint / prefix, e.g. kd = { " << names.front() << " = 1.0 }.\n"
     << "bandwidth = 15.0     # [Hz]\ndamping_ratio = 1.5\n"
