@@ -2,13 +2,13 @@
 """How the split's advantage grows with the robot: per MPC tick, the centralised MPC against
 the distributed one (its slowest subsystem's CPU time and the tick's wall clock) for the
 quadruped, the quadruped with an arm and the humanoid, each a short closed-loop run of
-`dwmpc sim` with the same horizon (50 nodes of 0.01 s) and two linearisations per tick; the
-centralised and distributed runs alternate, `--repeats` times, so that the machine's drift
-falls on both. Uses Debian's python3-matplotlib.
+`dwmpc sim` with the same horizon (50 nodes of 0.01 s), two linearisations per tick and a tick
+per node (100 Hz); the centralised and distributed runs alternate, `--repeats` times, so that
+the machine's drift falls on both. Uses Debian's python3-matplotlib.
 
 usage: scaling_study.py --dwmpc build/apps/dwmpc --talos DIR [--duration 2] [--repeats 2] --out OUT
-  DIR: `dwmpc robot init` of ../shared/reference/robots/talos_reduced_box.urdf (walk_push.toml,
-  its files at 100 Hz: nodes = 50, dt = 0.01 there). Writes OUT/scaling.csv and OUT/scaling.png.
+  DIR: `dwmpc robot init` of ../shared/reference/robots/talos_reduced_box.urdf (walk_push.toml:
+  nodes = 50, dt = 0.01 there). Writes OUT/scaling.csv and OUT/scaling.png.
 """
 import argparse
 import csv
@@ -36,14 +36,14 @@ def cases(source, talos):
 
 
 def twoIterations(scenario, out):
-    """A copy of the scenario in out with two linearisations per tick (the arm spiral ships one)
-    and its paths made absolute."""
+    """A copy of the scenario in out with two linearisations per tick at 100 Hz (the arm spiral
+    ships one; the humanoid's files three at 50 Hz) and its paths made absolute."""
     folder = os.path.dirname(os.path.abspath(scenario))
     text = open(scenario).read()
     text = re.sub(r'^(problem|split|mjcf)\s*=\s*"([^"]+)"',
                   lambda m: f'{m.group(1)} = "{os.path.join(folder, m.group(2))}"', text, flags=re.M)
-    text = re.sub(r"^iterations_per_tick\s*=.*$", "", text, flags=re.M)
-    text = text.replace("[scenario]\n", "[scenario]\niterations_per_tick = 2\n", 1)
+    text = re.sub(r"^(iterations_per_tick|mpc_rate)\s*=.*$", "", text, flags=re.M)
+    text = text.replace("[scenario]\n", "[scenario]\niterations_per_tick = 2\nmpc_rate = 100.0\n", 1)
     path = os.path.join(out, os.path.basename(scenario))
     with open(path, "w") as f:
         f.write(text)
