@@ -91,6 +91,20 @@ class ClosedLoopLog {
   std::ofstream log_;
 };
 
+/// The angle between the base's measured up axis and the one the tick's reference plans
+/// (its first node), kept when it is the run's largest. A floating base only.
+void recordTilt(const VecX& q, const NodeReference& reference, double t, ClosedLoopResult& res) {
+  const Vec3 up = Quat(q[3], q[4], q[5], q[6]).normalized() * Vec3::UnitZ();
+  const Vec3 planned_up = reference.base_orientation.normalized() * Vec3::UnitZ();
+  const double tilt = std::acos(std::clamp(up.dot(planned_up), -1.0, 1.0));
+  res.tilt.push_back(tilt);
+  res.tilt_time.push_back(t);
+  if (tilt > res.max_tilt) {
+    res.max_tilt = tilt;
+    res.max_tilt_at = t;
+  }
+}
+
 /// An MPC tick's figures into the result.
 /// relay_seconds: handing the measurement to the other processes before the tick.
 void recordTick(const MpcTick& tick, double t, double relay_seconds, ClosedLoopResult& res) {
@@ -178,6 +192,10 @@ void finishResult(ClosedLoopResult& res, const TrackingErrors& e, const StandUpT
   facts.failed_in_quiet_tail = res.failed_at_end;
   facts.consensus = res.hasBaseConsensus();
   facts.residual_median = quantile(res.residual, 0.5);
+  for (std::size_t k = 0; k < res.tilt.size(); ++k)
+    if (res.tilt_time[k] >= res.simulated_seconds - HealthLimits::kQuietTail)
+      res.end_tilt = std::max(res.end_tilt, res.tilt[k]);
+  facts.end_tilt = res.end_tilt;
   res.verdict = judgeHealth(res.joints, facts);
 }
 
@@ -331,6 +349,7 @@ ClosedLoopResult runClosedLoop(const ScenarioConfig& sc, const ClosedLoopOptions
                                  " s: " + e.what());
       }
       recordTick(tick, t, relay_seconds, res);
+      if (model.base == BaseType::Floating) recordTilt(q, mpc.controller().references().front(), t, res);
       if (o.fault && o.fault->onPlant() && o.fault->activeAt(tick_index)) {
         VecX diverged = v;  // the simulation's, not the measurement the torques come from
         diverged[0] = std::numeric_limits<double>::quiet_NaN();

@@ -80,6 +80,12 @@ struct ClosedLoopResult {
   double upright_distance = NAN;  // [m] forward base travel while upright (pitch >= 1 rad) with
                                   // the lifted feet off the ground
   int lifted_touchdowns = 0;      // physics steps in which a lifted foot touched the floor
+  // [rad] The angle, at each tick, between the base's measured up axis and the one its
+  // reference plans for the tick's first node: the largest, when (s; -1: no tick), and the
+  // largest over the run's last HealthLimits::kQuietTail seconds (where a plan that lost the
+  // robot's attitude shows; a stand-up is far from its reference while it rises).
+  std::vector<double> tilt, tilt_time;
+  double max_tilt = 0.0, max_tilt_at = -1.0, end_tilt = 0.0;
   // Health (run_health.hpp): per joint, then the verdict over everything above.
   std::vector<JointHealth> joints;
   VecX kp, kd;                        // the joint-level gains the run used

@@ -99,6 +99,10 @@ std::vector<std::string> jointProblems(const std::vector<JointHealth>& joints) {
 HealthVerdict judgeHealth(const std::vector<JointHealth>& joints, const RunFacts& f) {
   std::vector<std::string> problems;
   if (f.fell) problems.push_back(formatText("ended at %.2f s", f.fell_at) + ": " + f.fall_reason);
+  if (!f.fell && f.end_tilt > HealthLimits::kMaxEndTilt)
+    problems.push_back(
+        formatText("the base ended %.2f rad from its planned attitude (in the last %.0f s; at most %.2f)",
+                   f.end_tilt, HealthLimits::kQuietTail, HealthLimits::kMaxEndTilt));
   for (std::string& p : jointProblems(joints)) problems.push_back(std::move(p));
   if (f.failed_ticks > 0)
     problems.push_back(std::to_string(f.failed_ticks) + " failed solver ticks" +

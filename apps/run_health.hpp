@@ -25,8 +25,13 @@ struct HealthLimits {
   static constexpr int kMaxAlternatingTicks = 10;
   static constexpr double kTickJumpShare = 0.05;      // of the torque limit: a jump that counts
   static constexpr double kMaxResidualMedian = 0.02;  // the trot's consensus quality
-  static constexpr double kMaxLateShare = 0.01;       // of ticks past the deadline
-  static constexpr double kQuietTail = 1.0;           // [s] at the end of a run with no failed tick
+  // [rad] The base's up axis away from the planned one at a tick in the run's last
+  // kQuietTail seconds: a plan that has lost the robot's attitude. Every healthy run of the
+  // shipped and the humanoid's scenarios ends within 0.12 rad; a standing Talos drifting to
+  // a fall passes 0.3 rad.
+  static constexpr double kMaxEndTilt = 0.2;
+  static constexpr double kMaxLateShare = 0.01;  // of ticks past the deadline
+  static constexpr double kQuietTail = 1.0;      // [s] at the end of a run with no failed tick
 };
 
 struct JointHealth {
@@ -78,6 +83,7 @@ struct RunFacts {  // what the verdict reads besides the joints
   bool failed_in_quiet_tail = false;  // a failed tick in the run's last kQuietTail seconds
   bool consensus = false;             // several subsystems hold the base (a residual to judge)
   double residual_median = NAN;
+  double end_tilt = 0.0;  // [rad] ClosedLoopResult's
 };
 
 HealthVerdict judgeHealth(const std::vector<JointHealth>& joints, const RunFacts& facts);

@@ -137,7 +137,8 @@ void printJson(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopRes
       "\"wall_ms_median\": %s, \"wall_ms_max\": %s, \"deadline_ms\": %.3f, \"deadline_misses\": %d, "
       "\"residual_median\": %s, \"ticks\": %d, \"failed_ticks\": %d, "
       "\"pushes\": %d, \"log\": \"%s\", \"snapshots\": %zu, \"end_effector_rms_error_m\": %s, "
-      "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d, "
+      "\"max_pitch_rad\": %s, \"upright_distance_m\": %s, \"lifted_touchdowns\": %d, \"max_tilt_rad\": %.4f, "
+      "\"end_tilt_rad\": %.4f, "
       "\"residual_last_fifth_share\": %s, \"fault\": %s, \"failures\": %s, "
       "\"failed_at_end\": %s, \"healthy\": %s, \"verdict\": %s, \"on_time\": %s, \"lateness\": %s, "
       "\"fall_reason\": %s, "
@@ -153,13 +154,13 @@ void printJson(const SimArgs& a, const ClosedLoopOptions& o, const ClosedLoopRes
       jsonNumber(quantile(r.wall_ms, 1), "%.3f").c_str(), r.deadline_ms, r.deadline_misses,
       jsonNumber(res_med, "%.3e").c_str(), r.ticks, r.failed_ticks, r.pushes, o.log_csv.c_str(),
       r.snapshots.size(), jsonNumber(r.end_effector_rms_error).c_str(), jsonNumber(r.max_pitch).c_str(),
-      jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, jsonNumber(tail_share, "%.4f").c_str(),
-      o.fault ? jsonString(o.fault->describe()).c_str() : "null", jsonString(r.failures).c_str(),
-      r.failed_at_end ? "true" : "false", r.verdict.healthy ? "true" : "false",
-      jsonString(r.verdict.text()).c_str(), r.verdict.on_time ? "true" : "false",
-      jsonString(r.verdict.lateness).c_str(), jsonString(r.fall_reason).c_str(), r.push_max_force,
-      r.push_duration, r.robot_mass, jointsJson(r).c_str(),
-      jsonString(r.transport.empty() ? "threads" : r.transport).c_str(),
+      jsonNumber(r.upright_distance).c_str(), r.lifted_touchdowns, r.max_tilt, r.end_tilt,
+      jsonNumber(tail_share, "%.4f").c_str(), o.fault ? jsonString(o.fault->describe()).c_str() : "null",
+      jsonString(r.failures).c_str(), r.failed_at_end ? "true" : "false",
+      r.verdict.healthy ? "true" : "false", jsonString(r.verdict.text()).c_str(),
+      r.verdict.on_time ? "true" : "false", jsonString(r.verdict.lateness).c_str(),
+      jsonString(r.fall_reason).c_str(), r.push_max_force, r.push_duration, r.robot_mass,
+      jointsJson(r).c_str(), jsonString(r.transport.empty() ? "threads" : r.transport).c_str(),
       jsonNumber(quantile(r.exchange_ms, 0.5), "%.4f").c_str(),
       jsonNumber(quantile(r.force_residual, 0.5), "%.3e").c_str(), jsonStrings(r.base_owners).c_str());
 }
@@ -199,6 +200,10 @@ SummaryLines simSummary(const SimArgs& a, const ClosedLoopOptions& o, const Clos
   if (!r.failures.empty())
     lines.add("failures       %d ticks with a failed subsystem (plan kept): %s", r.failed_ticks,
               r.failures.c_str());
+  lines.add(
+      "attitude       the base's up axis at most %.3f rad from the planned one (at %.2f s), %.3f rad in the "
+      "last second",
+      r.max_tilt, r.max_tilt_at, r.end_tilt);
   lines.add("velocity       mean forward %s m/s (command %.3f), rms error %s m/s (after 1 s)",
             figure(r.mean_forward_velocity).c_str(), r.commanded_velocity,
             figure(r.velocity_rms_error).c_str());

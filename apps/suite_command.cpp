@@ -117,9 +117,9 @@ void addRun(SplitSummary& s, const ClosedLoopResult& res, unsigned seed, double 
            << quantile(res.slowest_ms, 0.5) << ',' << quantile(res.wall_ms, 0.5) << ','
            << quantile(res.residual, 0.5) << ',' << quantile(res.force_residual, 0.5) << ','
            << res.failed_ticks << ',' << res.end_effector_rms_error << ',' << res.max_pitch << ','
-           << res.upright_distance << ',' << res.lifted_touchdowns << ',' << res.deadline_misses << ','
-           << res.verdict.healthy << ',' << res.verdict.on_time << ','
-           << worstOf(res, &JointHealth::at_limit_share) << ','
+           << res.upright_distance << ',' << res.lifted_touchdowns << ',' << res.max_tilt << ','
+           << res.end_tilt << ',' << res.deadline_misses << ',' << res.verdict.healthy << ','
+           << res.verdict.on_time << ',' << worstOf(res, &JointHealth::at_limit_share) << ','
            << std::max(0.0, worstOf(res, &JointHealth::max_velocity_overrun)) << ','
            << worstOf(res, &JointHealth::reversals_per_second) << ',' << longestAlternation(res) << ','
            << csvField(res.verdict.text()) << '\n';
@@ -175,8 +175,9 @@ void writeTables(std::ostream& md, const std::vector<SplitSummary>& splits, cons
     std::printf("%s", line.c_str());
   }
   md << "\nHealth (a run is healthy when it did not fall, no joint was at its torque limit in more than "
-     << 100 * HealthLimits::kMaxAtLimitShare
-     << " % of samples, none passed its velocity limit, none chattered "
+     << 100 * HealthLimits::kMaxAtLimitShare << " % of samples, in the last " << HealthLimits::kQuietTail
+     << " s the base's up axis stayed within " << HealthLimits::kMaxEndTilt
+     << " rad of the planned one, no joint passed its velocity limit, none chattered "
      << "(more than " << HealthLimits::kMaxReversalsPerSecond
      << " torque reversals per second) and none flipped from tick to tick (its torque jumping with "
      << "alternating sign at more than " << HealthLimits::kMaxAlternatingTicks
@@ -270,7 +271,7 @@ class SuiteWriter {
     runs_csv_
         << "mpc,seed,fell,fell_at,mean_forward_velocity,velocity_rms_error,median_slowest_ms,median_wall_ms,"
            "median_residual,median_force_residual,failed_ticks,end_effector_rms_error,max_pitch,upright_"
-           "distance,lifted_touchdowns,"
+           "distance,lifted_touchdowns,max_tilt,end_tilt,"
            "deadline_misses,healthy,on_time,worst_at_limit_share,worst_velocity_overrun,worst_reversals_per_"
            "second,longest_alternating_ticks,"
            "verdict\n";

@@ -117,6 +117,9 @@ void writeSuiteRun(std::ostream& out, const SuiteRun& s) {
   num("velocity_rms_error", r.velocity_rms_error);
   num("end_effector_rms_error", r.end_effector_rms_error);
   num("max_pitch", r.max_pitch);
+  num("max_tilt", r.max_tilt);
+  num("max_tilt_at", r.max_tilt_at);
+  num("end_tilt", r.end_tilt);
   num("upright_distance", r.upright_distance);
   num("lifted_touchdowns", r.lifted_touchdowns);
   num("ticks", r.ticks);
@@ -176,6 +179,9 @@ SuiteRun runFrom(const Fields& f) {
   r.velocity_rms_error = f.number("velocity_rms_error");
   r.end_effector_rms_error = f.number("end_effector_rms_error");
   r.max_pitch = f.number("max_pitch");
+  r.max_tilt = f.number("max_tilt");
+  r.max_tilt_at = f.number("max_tilt_at");
+  r.end_tilt = f.number("end_tilt");
   r.upright_distance = f.number("upright_distance");
   r.lifted_touchdowns = f.integer("lifted_touchdowns");
   r.ticks = f.integer("ticks");

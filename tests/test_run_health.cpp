@@ -68,3 +68,21 @@ TEST(RunHealth, TheBoundIsInclusiveAndARunEndsAtASmallOrSameSignJump) {
   // A run broken by a jump of the same sign starts again.
   EXPECT_EQ(run(40, [](int k) { return k == 6 ? 10.0 : (k % 2 ? 10.0 : -10.0); }).alternating_ticks, 34);
 }
+
+TEST(RunHealth, ARunEndingAwayFromItsPlannedAttitudeIsFaulted) {
+  RunFacts facts;
+  facts.end_tilt = HealthLimits::kMaxEndTilt;  // at the bound: healthy
+  EXPECT_TRUE(judgeHealth({}, facts).healthy) << judgeHealth({}, facts).text();
+  facts.end_tilt = 0.55;
+  const HealthVerdict tilted = judgeHealth({}, facts);
+  EXPECT_FALSE(tilted.healthy);
+  EXPECT_NE(tilted.problems.find("the base ended 0.55 rad from its planned attitude"), std::string::npos)
+      << tilted.problems;
+  // A fall is its own verdict: the attitude at the end of a fall says nothing more.
+  facts.fell = true;
+  facts.fell_at = 4.5;
+  facts.fall_reason = "tipped over";
+  const HealthVerdict fell = judgeHealth({}, facts);
+  EXPECT_EQ(fell.problems.find("planned attitude"), std::string::npos) << fell.problems;
+  EXPECT_NE(fell.problems.find("tipped over"), std::string::npos) << fell.problems;
+}

@@ -63,6 +63,9 @@ TEST(SuiteRecords, RunsComeBackToTheBit) {
   r.joints[1].name = "FR_hip";
   r.joints[1].reversals_per_second = awkward[5];
   r.joints[1].alternating_ticks = 37;
+  r.max_tilt = awkward[1];
+  r.max_tilt_at = 2.5;
+  r.end_tilt = awkward[4];
   r.joints[1].alternating_at = awkward[2];
   std::stringstream file;
   writeSuiteHeader(file, id);
@@ -86,7 +89,10 @@ TEST(SuiteRecords, RunsComeBackToTheBit) {
                              {b.upright_distance, r.upright_distance},
                              {b.joints[0].at_limit_share, r.joints[0].at_limit_share},
                              {b.joints[1].reversals_per_second, r.joints[1].reversals_per_second},
-                             {b.joints[1].alternating_at, r.joints[1].alternating_at}})
+                             {b.joints[1].alternating_at, r.joints[1].alternating_at},
+                             {b.max_tilt, r.max_tilt},
+                             {b.max_tilt_at, r.max_tilt_at},
+                             {b.end_tilt, r.end_tilt}})
     EXPECT_TRUE(sameBits(x, y)) << x << " came back as " << y;
   EXPECT_EQ(b.joints[1].alternating_ticks, 37);
   ASSERT_EQ(b.slowest_ms.size(), r.slowest_ms.size());

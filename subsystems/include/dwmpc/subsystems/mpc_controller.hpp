@@ -50,6 +50,8 @@ class MpcController {
   double lastTickTime() const { return last_time_; }
   void setJointReference(JointReference reference) { reference_ = reference; }
   const ConsensusEngine& engine() const { return engine_; }
+  /// The references of the last tick (or of start()), node by node.
+  const std::vector<NodeReference>& references() const { return references_; }
   void setCommand(const MotionCommand& command) { motion_ = command; }
   /// The end effector follows origin + path.at(t) (the problems name its frame).
   void setEndEffectorPath(const TriangularSpiral& path, const Vec3& origin) {
