@@ -21,7 +21,7 @@ struct HealthLimits {
   // Consecutive MPC ticks at which the commanded torque jumps (by over 5 % of its limit)
   // with alternating sign: the plan flips from tick to tick, a limit cycle of the iteration
   // at half the MPC rate that the physics-rate count above does not see. The shipped
-  // scenarios' runs reach 4; a flipping plan keeps it up for tens to a hundred ticks.
+  // scenarios' 10-seed suites reach 6; a flipping plan keeps it up for tens to a hundred.
   static constexpr int kMaxAlternatingTicks = 10;
   static constexpr double kTickJumpShare = 0.05;      // of the torque limit: a jump that counts
   static constexpr double kMaxResidualMedian = 0.02;  // the trot's consensus quality
