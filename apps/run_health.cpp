@@ -19,9 +19,11 @@ JointHealthMonitor::JointHealthMonitor(const RobotModel& model, const VecX& tau_
     jh.name = model.bodies[j + 1].joint_name;
     jh.torque_limit = std::max(std::abs(tau_lower[j]), std::abs(tau_upper[j]));
     jh.velocity_limit = model.bodies[j + 1].velocity < 1e19 ? model.bodies[j + 1].velocity : INFINITY;
-    // A step of 1 % of the motor's range counts; 0.01 Nm for a motor without one.
-    step_threshold_[j] = std::isfinite(jh.torque_limit) ? 0.01 * jh.torque_limit : 0.01;
-    tick_threshold_[j] = HealthLimits::kTickJumpShare / 0.01 * step_threshold_[j];
+    // A step of 1 % of the motor's range counts, a jump at a tick of kTickJumpShare of it;
+    // for a motor without a range, as if it were 1 Nm.
+    const double range = std::isfinite(jh.torque_limit) ? jh.torque_limit : 1.0;
+    step_threshold_[j] = 0.01 * range;
+    tick_threshold_[j] = HealthLimits::kTickJumpShare * range;
   }
   at_limit_.assign(nj, 0);
   reversals_.assign(nj, 0);

@@ -74,15 +74,10 @@ void addJointHealth(SplitSummary& s, const ClosedLoopResult& r) {
   }
 }
 
-double worstOf(const ClosedLoopResult& r, double JointHealth::*measure) {
-  double w = 0.0;
+template <typename T>
+T worstOf(const ClosedLoopResult& r, T JointHealth::*measure) {
+  T w = 0;
   for (const JointHealth& j : r.joints) w = std::max(w, j.*measure);
-  return w;
-}
-
-int longestAlternation(const ClosedLoopResult& r) {
-  int w = 0;
-  for (const JointHealth& j : r.joints) w = std::max(w, j.alternating_ticks);
   return w;
 }
 
@@ -121,8 +116,8 @@ void addRun(SplitSummary& s, const ClosedLoopResult& res, unsigned seed, double 
            << res.end_tilt << ',' << res.deadline_misses << ',' << res.verdict.healthy << ','
            << res.verdict.on_time << ',' << worstOf(res, &JointHealth::at_limit_share) << ','
            << std::max(0.0, worstOf(res, &JointHealth::max_velocity_overrun)) << ','
-           << worstOf(res, &JointHealth::reversals_per_second) << ',' << longestAlternation(res) << ','
-           << csvField(res.verdict.text()) << '\n';
+           << worstOf(res, &JointHealth::reversals_per_second) << ','
+           << worstOf(res, &JointHealth::alternating_ticks) << ',' << csvField(res.verdict.text()) << '\n';
   s.healthy += res.verdict.healthy;
   s.on_time += res.verdict.on_time;
   s.failed_ticks += res.failed_ticks;

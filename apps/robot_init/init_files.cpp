@@ -249,20 +249,18 @@ std::string scenarioFile(const RobotInitPlan& plan, const std::string& mjcf_name
     << (humanoid ? "quadruped's scenario where\n# not said otherwise" : "quadruped's scenario") << ").\n"
     << "[scenario]\nproblem = \"" << motion.name << ".toml\"\nsplit = \"" << defaultSplitFile(a)
     << "\"  # --split overrides; split_centralized.toml for the baseline\n"
-    << "mjcf = \"" << mjcf_name << "\"\nduration = 5.0       # [s] of simulated time\n";
+    << "mjcf = \"" << mjcf_name << "\"\nduration = 5.0       # [s] of simulated time\n"
+    << "startup_iterations = 30  # ADMM iterations of the first solve, before the clock runs\n";
   if (humanoid)
     c << "mpc_rate = 50.0      # [Hz] a tick every two nodes (dt = 0.01 s): three linearisations fit its "
          "period\n"
-      << "startup_iterations = 30  # ADMM iterations of the first solve, before the clock runs\n"
-      << "iterations_per_tick = 3  # linearisations per tick: with two the walk flipped its plan from tick "
-         "to "
+      << "iterations_per_tick = 3  # linearisations per tick: with two the walk flipped its plan every "
          "tick\n\n"
       << "# Consensus weights over the split file's: a stronger base-twist consensus and the shared\n"
       << "# forces' copies free (rho_force 0.01 and 0.1 made standing balance fall; Talos suites).\n"
       << "[consensus]\nrho = 500.0\nrho_force = 0.0\nexchange_sensitivities = false\n\n";
   else
     c << "mpc_rate = 100.0     # [Hz] one node (dt = 0.01 s) per tick\n"
-      << "startup_iterations = 30  # ADMM iterations of the first solve, before the clock runs\n"
       << "iterations_per_tick = 2  # linearisations per tick: push recovery (docs/benchmarks.md)\n\n"
       << "# Consensus weights over the split file's: a stronger base-twist consensus and a light one\n"
       << "# on the shared forces (the A1, B1 and ANYmal C suites of docs/benchmarks.md).\n"
